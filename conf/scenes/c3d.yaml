@@ -1,0 +1,11 @@
+# C3D: 8 environments of 10 random boxes (sides 5 or 10 in a [-20, 20]^3 world, divided by 40).
+name: c3d
+dim: 3
+d_max: 0.1
+d_min: 0.01
+generator:
+  type: random_boxes
+  seed: 0
+  n_envs: 8
+  params: {n_boxes: 10, sides: [5.0, 10.0], world_half: 20.0}
+planner: {beta: 0.03, d_g: 0.06, max_iters: 400}

@@ -1,0 +1,279 @@
+"""Configuration as data: YAML files in ``conf/`` validated by pydantic, with errors that name file and key.
+
+A run's configuration is layered: the preset (``conf/presets/<preset>.yaml``), then the method
+(``conf/methods/<method>.yaml``), then the scene's own per-preset overrides (``presets.<preset>`` in the
+scene file), then ``--set key=value`` overrides. Every leaf remembers which layer set it, so a bad value is
+reported against the file that holds it.
+"""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+from pnmp.errors import PnmpError
+
+CONF_DIR = Path(__file__).resolve().parent.parent / "conf"
+
+
+class Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+# ----------------------------------------------------------------------------------------------- scenes
+class BoxSpec(Strict):
+    """An axis-aligned box: centre and full side lengths, in workspace units."""
+
+    type: Literal["box"] = "box"
+    center: list[float]
+    size: list[float]
+
+    @field_validator("size")
+    @classmethod
+    def _positive(cls, v: list[float]) -> list[float]:
+        if any(s <= 0 for s in v):
+            raise ValueError(f"side lengths must be positive, got {v}")
+        return v
+
+
+class GeneratorSpec(Strict):
+    """A seeded scene generator (a module in ``pnmp/scenes/generators``) and its parameters."""
+
+    type: str
+    seed: int = 0
+    n_envs: int = Field(1, ge=1)
+    params: dict[str, Any] = {}
+
+
+class PlannerSpec(Strict):
+    """Bidirectional gradient planner: q <- q - beta S^2 grad T, until |q_s - q_g| < d_g."""
+
+    beta: float = Field(0.03, gt=0)
+    d_g: float = Field(0.06, gt=0)
+    max_iters: int = Field(400, ge=1)
+
+
+class SceneConfig(Strict):
+    """A scene family: one or more environments in the workspace [-0.5, 0.5]^dim."""
+
+    name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$")
+    dim: Literal[2, 3]
+    obstacles: list[BoxSpec] | None = None
+    generator: GeneratorSpec | None = None
+    d_max: float = Field(0.1, gt=0)
+    d_min: float | None = Field(None, gt=0)
+    planner: PlannerSpec = PlannerSpec()
+    presets: dict[str, dict[str, Any]] = {}
+
+    @model_validator(mode="after")
+    def _check(self) -> SceneConfig:
+        if (self.obstacles is None) == (self.generator is None):
+            raise ValueError("give exactly one of 'obstacles' or 'generator'")
+        if self.d_min is not None and self.d_min >= self.d_max:
+            raise ValueError(f"d_min ({self.d_min}) must be below d_max ({self.d_max})")
+        return self
+
+    @property
+    def speed_d_min(self) -> float:
+        """d_min defaults to d_max / 10, as in the paper."""
+        return self.d_min if self.d_min is not None else self.d_max / 10
+
+
+# ------------------------------------------------------------------------------------------ run config
+class DataConfig(Strict):
+    """Pair sampling: starts kept in the band d_min < d < d_max, goals along a random ray from the start."""
+
+    pairs_per_env: int = Field(ge=1)
+    seed: int = 0
+    band_fraction: float = Field(1.0, ge=0, le=1)
+    candidate_batch: int = Field(200_000, ge=1000)
+
+
+class ModelConfig(Strict):
+    fourier_features: int = Field(128, ge=1)
+    fourier_std: float = Field(0.5, gt=0)
+    encoder_width: int = Field(128, ge=1)
+    encoder_blocks: int = Field(2, ge=0)
+    generator_blocks: int = Field(3, ge=0)
+    softplus_beta: float = Field(10.0, gt=0)
+    smooth_scale: float = Field(10.0, gt=0)
+    tau_scale: float = Field(0.1, gt=0)
+    seed: int = 0
+
+
+class AlphaConfig(Strict):
+    """The paper's progressive speed schedule, with its epoch scale compressed to ``period_epochs``."""
+
+    schedule: Literal["paper", "constant"] = "paper"
+    start: float = Field(0.5, gt=0)
+    final: float = Field(1.07, gt=0)
+    period_epochs: float = Field(4000, gt=0)
+
+
+class SpikeConfig(Strict):
+    eta: float = Field(1.5, gt=1)
+    max_retries: int = Field(5, ge=0)
+
+
+class TrainConfig(Strict):
+    epochs: int = Field(ge=1)
+    steps_per_epoch: int = Field(ge=1)
+    batch_size: int = Field(ge=1)
+    lr: float = Field(1e-3, gt=0)
+    lr_final: float = Field(5e-4, gt=0)
+    lr_decay_fraction: float = Field(0.1, ge=0, le=1)
+    weight_decay: float = Field(0.1, ge=0)
+    alpha: AlphaConfig = AlphaConfig()
+    spike: SpikeConfig = SpikeConfig()
+    field_images_every: int = Field(10, ge=1)
+    accelerator: str = "auto"
+    devices: int | str = 1
+    strategy: str = "auto"
+    precision: str = "32-true"
+    seed: int = 0
+
+
+class EvalConfig(Strict):
+    queries_per_env: int = Field(ge=1)
+    seed: int = 12345
+    clearance: float | None = Field(None, ge=0)
+    single_query_samples: int = Field(20, ge=0)
+    plot_queries: int = Field(12, ge=0)
+
+
+class MethodConfig(Strict):
+    """A training method: the loss, the viscosity eps and whether alpha is scheduled."""
+
+    name: str
+    loss: Literal["pntfields"] = "pntfields"
+    viscosity: float = Field(1e-3, ge=0)
+    description: str = ""
+
+
+class RunConfig(Strict):
+    preset: str
+    method: MethodConfig
+    data: DataConfig
+    model: ModelConfig = ModelConfig()
+    train: TrainConfig
+    evaluate: EvalConfig
+
+
+# ------------------------------------------------------------------------------------------- loading
+def read_yaml(path: Path) -> dict[str, Any]:
+    """Parse a YAML mapping, or raise a one-line PnmpError naming the file."""
+    if not path.is_file():
+        raise PnmpError(f"{path}: file not found")
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" (line {mark.line + 1})" if mark else ""
+        raise PnmpError(f"{path}{where}: not valid YAML: {getattr(exc, 'problem', exc)}") from None
+    if not isinstance(data, dict):
+        raise PnmpError(f"{path}: expected a mapping of keys to values, got {type(data).__name__}")
+    return data
+
+
+def _describe(err: dict[str, Any]) -> tuple[str, str]:
+    key = ".".join(str(p) for p in err["loc"]) or "(top level)"
+    msg = err["msg"]
+    if err["type"] == "extra_forbidden":
+        msg = "unknown key"
+    return key, f"{msg} (got {err['input']!r})" if err["type"] != "missing" else msg
+
+
+def validation_error(source: str, exc: ValidationError) -> PnmpError:
+    """The first pydantic error as one line: ``source: key: message (got value)``."""
+    key, msg = _describe(exc.errors()[0])
+    return PnmpError(f"{source}: {key}: {msg}")
+
+
+def resolve_scene_path(scene: str) -> Path:
+    """A scene is a name of a file in ``conf/scenes`` or a path to a user's YAML file."""
+    as_path = Path(scene)
+    if as_path.suffix in (".yaml", ".yml") or as_path.exists():
+        return as_path
+    path = CONF_DIR / "scenes" / f"{scene}.yaml"
+    if not path.exists():
+        known = ", ".join(sorted(p.stem for p in (CONF_DIR / "scenes").glob("*.yaml")))
+        raise PnmpError(f"--scene: unknown scene {scene!r} (known: {known}; or give a path to a YAML file)")
+    return path
+
+
+def load_scene_config(scene: str) -> tuple[SceneConfig, Path]:
+    path = resolve_scene_path(scene)
+    try:
+        return SceneConfig.model_validate(read_yaml(path)), path
+    except ValidationError as exc:
+        raise validation_error(str(path), exc) from None
+
+
+def _merge(base: dict, layer: dict, source: str, sources: dict, prefix: tuple = ()) -> None:
+    """Deep-merge ``layer`` into ``base``, recording in ``sources`` which file set each key path."""
+    for key, value in layer.items():
+        path = (*prefix, key)
+        if isinstance(value, dict) and isinstance(base.get(key), dict):
+            _merge(base[key], value, source, sources, path)
+        else:
+            base[key] = copy.deepcopy(value)
+        sources[path] = source
+
+
+def parse_override(text: str) -> tuple[list[str], Any]:
+    """``train.epochs=10`` -> (["train", "epochs"], 10); the value is parsed as YAML."""
+    if "=" not in text:
+        raise PnmpError(f"--set: expected key=value, got {text!r}")
+    key, raw = text.split("=", 1)
+    if not key.strip():
+        raise PnmpError(f"--set: empty key in {text!r}")
+    try:
+        value = yaml.safe_load(raw)
+    except yaml.YAMLError:
+        value = raw
+    return key.strip().split("."), value
+
+
+def _nest(keys: list[str], value: Any) -> dict:
+    out: Any = value
+    for k in reversed(keys):
+        out = {k: out}
+    return out
+
+
+def load_run_config(
+    scene: SceneConfig, scene_path: Path, preset: str, method: str, overrides: list[str] = ()
+) -> RunConfig:
+    """Resolve preset <- method <- scene overrides <- --set, and validate with errors naming their file."""
+    merged: dict[str, Any] = {}
+    sources: dict[tuple, str] = {}
+    preset_path = CONF_DIR / "presets" / f"{preset}.yaml"
+    if not preset_path.exists():
+        raise PnmpError(f"--preset: unknown preset {preset!r} (known: {_names('presets')})")
+    method_path = CONF_DIR / "methods" / f"{method}.yaml"
+    if not method_path.exists():
+        raise PnmpError(f"--method: unknown method {method!r} (known: {_names('methods')})")
+    _merge(merged, read_yaml(preset_path), str(preset_path.relative_to(CONF_DIR.parent)), sources)
+    method_layer = read_yaml(method_path)
+    method_overrides = method_layer.pop("overrides", {}) or {}
+    _merge(merged, {"method": method_layer}, str(method_path.relative_to(CONF_DIR.parent)), sources)
+    _merge(merged, method_overrides, str(method_path.relative_to(CONF_DIR.parent)), sources)
+    _merge(merged, scene.presets.get(preset, {}), f"{scene_path} (presets.{preset})", sources)
+    for text in overrides:
+        keys, value = parse_override(text)
+        _merge(merged, _nest(keys, value), f"--set {text}", sources)
+    merged["preset"] = preset
+    try:
+        return RunConfig.model_validate(merged)
+    except ValidationError as exc:
+        loc = tuple(exc.errors()[0]["loc"])
+        source = next((sources[loc[:n]] for n in range(len(loc), 0, -1) if loc[:n] in sources), str(preset_path))
+        raise validation_error(source, exc) from None
+
+
+def _names(folder: str) -> str:
+    return ", ".join(sorted(p.stem for p in (CONF_DIR / folder).glob("*.yaml")))

@@ -1,0 +1,1 @@
+"""Training data: start/goal pairs, their speed labels, and batching for Lightning."""

@@ -1,0 +1,77 @@
+"""Seeded sampling of training pairs and of held-out planning queries."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from pnmp.scenes import Scene
+
+
+def _uniform(rng: np.random.Generator, n: int, dim: int) -> np.ndarray:
+    return rng.uniform(-0.5, 0.5, size=(n, dim))
+
+
+def sample_starts(scene: Scene, env: int, n: int, rng: np.random.Generator,
+                  band_fraction: float = 1.0, batch: int = 200_000) -> np.ndarray:
+    """Starts uniform in the workspace, kept when d_min < d(q) < d_max (a ``1 - band_fraction`` share is
+    kept anywhere, for scenes whose free space is far from every obstacle)."""
+    n_band = int(round(n * band_fraction))
+    kept: list[np.ndarray] = []
+    total = 0
+    while total < n_band:
+        cand = _uniform(rng, batch, scene.dim)
+        d = scene.envs[env].signed_distance(cand)
+        sel = cand[(d > scene.d_min) & (d < scene.d_max)]
+        kept.append(sel)
+        total += len(sel)
+    band = np.concatenate(kept)[:n_band] if kept else np.zeros((0, scene.dim))
+    return np.concatenate([band, _uniform(rng, n - n_band, scene.dim)])
+
+
+def sample_goals(starts: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """Goals along a random ray from each start, at a length uniform in (0, diagonal), kept inside the box."""
+    dim = starts.shape[1]
+    goals = np.empty_like(starts)
+    todo = np.arange(len(starts))
+    max_len = np.sqrt(dim)
+    while len(todo):
+        u = rng.normal(size=(len(todo), dim))
+        u /= np.linalg.norm(u, axis=1, keepdims=True)
+        cand = starts[todo] + u * rng.uniform(0, max_len, size=(len(todo), 1))
+        ok = np.all(np.abs(cand) <= 0.5, axis=1)
+        goals[todo[ok]] = cand[ok]
+        todo = todo[~ok]
+    return goals
+
+
+def sample_pairs(scene: Scene, n_per_env: int, seed: int, band_fraction: float = 1.0,
+                 batch: int = 200_000) -> dict[str, np.ndarray]:
+    """Pairs for every environment; environment e draws from the seed sequence (seed, e)."""
+    starts, goals, envs = [], [], []
+    for e in range(len(scene.envs)):
+        rng = np.random.default_rng([seed, e])
+        s = sample_starts(scene, e, n_per_env, rng, band_fraction, batch)
+        starts.append(s)
+        goals.append(sample_goals(s, rng))
+        envs.append(np.full(n_per_env, e, dtype=np.int64))
+    return {
+        "starts": np.concatenate(starts).astype(np.float32),
+        "goals": np.concatenate(goals).astype(np.float32),
+        "env": np.concatenate(envs),
+    }
+
+
+def sample_queries(scene: Scene, n_per_env: int, seed: int, clearance: float) -> dict[str, np.ndarray]:
+    """Held-out planning queries: start and goal uniform in free space with d >= clearance."""
+    starts, goals, envs = [], [], []
+    for e in range(len(scene.envs)):
+        rng = np.random.default_rng([seed, 1_000_003, e])
+        pts: list[np.ndarray] = []
+        while sum(len(p) for p in pts) < 2 * n_per_env:
+            cand = _uniform(rng, 10_000, scene.dim)
+            pts.append(cand[scene.envs[e].signed_distance(cand) >= clearance])
+        p = np.concatenate(pts)[: 2 * n_per_env]
+        starts.append(p[:n_per_env])
+        goals.append(p[n_per_env:])
+        envs.append(np.full(n_per_env, e, dtype=np.int64))
+    return {"starts": np.concatenate(starts), "goals": np.concatenate(goals), "env": np.concatenate(envs)}

@@ -1,0 +1,79 @@
+"""The P-NTFields time-field network.
+
+Each point q is encoded as Fourier features [sin, cos](2 pi q B_e), with B_e ~ N(0, std^2) a fixed
+(d x m) matrix per environment e (the environment's code, stored in the model's buffers), then by an
+encoder MLP with residual blocks. The two encodings are combined symmetrically as
+[smax(f_s, f_g), smin(f_s, f_g)], so tau(q_s, q_g) = tau(q_g, q_s), and a generator MLP maps them to
+tau = sigmoid(0.1 y) in (0, 1). The travel time is T(q_s, q_g) = |q_g - q_s| / tau.
+"""
+
+from __future__ import annotations
+
+import math
+
+import torch
+from torch import Tensor, nn
+
+from pnmp.config import ModelConfig
+from pnmp.model import jets
+from pnmp.model.jets import Jet
+
+
+class ResidualBlock(nn.Module):
+    """y = act(x + W2 act(W1 x + b1) + b2)."""
+
+    def __init__(self, width: int):
+        super().__init__()
+        self.inner = nn.Linear(width, width)
+        self.outer = nn.Linear(width, width)
+
+    def jet(self, j: Jet, beta: float) -> Jet:
+        h = jets.softplus(jets.linear(j, self.inner), beta)
+        return jets.softplus(jets.add(jets.linear(h, self.outer), j), beta)
+
+
+class TimeField(nn.Module):
+    def __init__(self, dim: int, n_envs: int, cfg: ModelConfig):
+        super().__init__()
+        self.dim, self.n_envs, self.cfg = dim, n_envs, cfg
+        w, m = cfg.encoder_width, cfg.fourier_features
+        gen = torch.Generator().manual_seed(cfg.seed)
+        self.register_buffer("fourier_b", torch.randn(n_envs, dim, m, generator=gen) * cfg.fourier_std)
+        self.encoder_in = nn.Linear(2 * m, w)
+        self.encoder_blocks = nn.ModuleList(ResidualBlock(w) for _ in range(cfg.encoder_blocks))
+        self.encoder_out = nn.Linear(w, w)
+        self.generator_blocks = nn.ModuleList(ResidualBlock(2 * w) for _ in range(cfg.generator_blocks))
+        self.generator_hidden = nn.Linear(2 * w, w)
+        self.generator_out = nn.Linear(w, 1)
+        self.reset_parameters(gen)
+
+    def reset_parameters(self, gen: torch.Generator) -> None:
+        """Uniform(-2/sqrt(fan_in), 2/sqrt(fan_in)) for weights and biases, as in the P-NTFields code."""
+        for mod in self.modules():
+            if isinstance(mod, nn.Linear):
+                bound = 2.0 / math.sqrt(mod.weight.shape[1])
+                with torch.no_grad():
+                    mod.weight.uniform_(-bound, bound, generator=gen)
+                    mod.bias.uniform_(-bound, bound, generator=gen)
+
+    def _encode(self, x: Tensor, env: Tensor, order: int) -> Jet:
+        beta = self.cfg.softplus_beta
+        j = jets.softplus(jets.linear(jets.fourier(x, self.fourier_b[env], order), self.encoder_in), beta)
+        for block in self.encoder_blocks:
+            j = block.jet(j, beta)
+        return jets.linear(j, self.encoder_out)
+
+    def tau_jet(self, xs: Tensor, xg: Tensor, env: Tensor, order: int = 2) -> Jet:
+        """tau and, to ``order``, its gradient (N, 2d, 1) and start/goal Laplacians (N, 2, 1)."""
+        n = xs.shape[0]
+        enc = self._encode(torch.cat([xs, xg]), torch.cat([env, env]), order)
+        j = jets.smooth_max_min(*jets.split(enc, n), self.cfg.smooth_scale)
+        beta = self.cfg.softplus_beta
+        for block in self.generator_blocks:
+            j = block.jet(j, beta)
+        j = jets.softplus(jets.linear(j, self.generator_hidden), beta)
+        return jets.sigmoid_scaled(jets.linear(j, self.generator_out), self.cfg.tau_scale)
+
+    def forward(self, xs: Tensor, xg: Tensor, env: Tensor) -> Tensor:
+        """tau(q_s, q_g) for environment indices ``env``, shape (N,)."""
+        return self.tau_jet(xs, xg, env, order=0).v[:, 0]

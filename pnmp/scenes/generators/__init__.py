@@ -1,0 +1,47 @@
+"""Seeded scene generators. Each module here registers itself with ``@register("name")``.
+
+A generator maps (params, dim, rng) to one environment as (centers, halves) arrays; a new generator is
+one new module in this package plus a scene config that names it.
+"""
+
+from __future__ import annotations
+
+import importlib
+import inspect
+import pkgutil
+from collections.abc import Callable
+
+import numpy as np
+
+from pnmp.config import GeneratorSpec
+from pnmp.errors import PnmpError
+
+EnvBoxes = tuple[np.ndarray, np.ndarray]
+Generator = Callable[..., EnvBoxes]
+_REGISTRY: dict[str, Generator] = {}
+
+
+def register(name: str) -> Callable[[Generator], Generator]:
+    def deco(fn: Generator) -> Generator:
+        _REGISTRY[name] = fn
+        return fn
+
+    return deco
+
+
+def _load_all() -> None:
+    for mod in pkgutil.iter_modules(__path__):
+        importlib.import_module(f"{__name__}.{mod.name}")
+
+
+def generate(spec: GeneratorSpec, dim: int, where: str) -> list[EnvBoxes]:
+    """Environments ``0..n_envs-1`` of a generator; environment i uses the seed sequence (seed, i)."""
+    _load_all()
+    if spec.type not in _REGISTRY:
+        raise PnmpError(f"{where}.type: unknown generator {spec.type!r} (known: {', '.join(sorted(_REGISTRY))})")
+    fn = _REGISTRY[spec.type]
+    accepted = set(inspect.signature(fn).parameters) - {"dim", "rng"}
+    unknown = sorted(set(spec.params) - accepted)
+    if unknown:
+        raise PnmpError(f"{where}.params.{unknown[0]}: unknown parameter (known: {', '.join(sorted(accepted))})")
+    return [fn(dim=dim, rng=np.random.default_rng([spec.seed, i]), **spec.params) for i in range(spec.n_envs)]

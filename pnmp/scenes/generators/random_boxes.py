@@ -1,0 +1,23 @@
+"""C3D-style random boxes (as in the MPNet / NTFields C3D set)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from pnmp.scenes.generators import EnvBoxes, register
+
+
+@register("random_boxes")
+def random_boxes(
+    dim: int,
+    rng: np.random.Generator,
+    n_boxes: int = 10,
+    sides: tuple[float, ...] = (5.0, 10.0),
+    world_half: float = 20.0,
+) -> EnvBoxes:
+    """``n_boxes`` axis-aligned boxes, each side drawn from ``sides``, centres uniform in
+    [-world_half, world_half]^dim, all divided by 2 * world_half to land in [-0.5, 0.5]^dim."""
+    scale = 2.0 * world_half
+    centers = rng.uniform(-world_half, world_half, size=(n_boxes, dim)) / scale
+    halves = rng.choice(np.asarray(sides, float), size=(n_boxes, dim)) / scale / 2.0
+    return centers, halves

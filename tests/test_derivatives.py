@@ -1,0 +1,66 @@
+"""The forward-mode value, gradient and Laplacians against autograd in float64."""
+
+import pytest
+import torch
+
+from pnmp.config import ModelConfig
+from pnmp.model import TimeField
+from pnmp.model.eikonal import travel_time_gradients
+
+
+def _autograd_reference(model: TimeField, xs, xg, env):
+    x = torch.cat([xs, xg], 1).requires_grad_(True)
+    d = xs.shape[1]
+    tau = model(x[:, :d], x[:, d:], env)
+    (grad,) = torch.autograd.grad(tau.sum(), x, create_graph=True)
+    lap = torch.zeros(len(x), 2, dtype=x.dtype)
+    for k in range(2 * d):
+        (h,) = torch.autograd.grad(grad[:, k].sum(), x, retain_graph=True)
+        lap[:, k // d] += h[:, k]
+    return tau.detach(), grad.detach(), lap
+
+
+@pytest.mark.parametrize("dim", [2, 3, 6])
+def test_jet_matches_autograd(dim):
+    torch.manual_seed(0)
+    cfg = ModelConfig(fourier_features=16, encoder_width=24, encoder_blocks=2, generator_blocks=2)
+    model = TimeField(dim, n_envs=3, cfg=cfg).double()
+    n = 7
+    xs, xg = torch.rand(n, dim, dtype=torch.float64) - 0.5, torch.rand(n, dim, dtype=torch.float64) - 0.5
+    env = torch.randint(0, 3, (n,))
+    j = model.tau_jet(xs, xg, env, order=2)
+    tau, grad, lap = _autograd_reference(model, xs, xg, env)
+    torch.testing.assert_close(j.v[:, 0], tau, rtol=1e-10, atol=1e-12)
+    torch.testing.assert_close(j.g[:, :, 0], grad, rtol=1e-8, atol=1e-10)
+    torch.testing.assert_close(j.l[:, :, 0], lap, rtol=1e-7, atol=1e-9)
+    # Laplacians are not trivially small: the check would catch a missing second-order term.
+    assert lap.abs().max() > 1e-3
+
+
+def test_tau_is_symmetric_and_in_unit_interval():
+    model = TimeField(3, n_envs=2, cfg=ModelConfig(fourier_features=8, encoder_width=16)).double()
+    xs, xg = torch.rand(20, 3, dtype=torch.float64) - 0.5, torch.rand(20, 3, dtype=torch.float64) - 0.5
+    env = torch.randint(0, 2, (20,))
+    t1, t2 = model(xs, xg, env), model(xg, xs, env)
+    torch.testing.assert_close(t1, t2)
+    assert torch.all((t1 > 0) & (t1 < 1))
+
+
+def test_travel_time_gradient_matches_finite_differences():
+    torch.manual_seed(1)
+    model = TimeField(2, n_envs=1, cfg=ModelConfig(fourier_features=8, encoder_width=16)).double()
+    xs, xg = torch.tensor([[-0.3, 0.1]], dtype=torch.float64), torch.tensor([[0.2, -0.25]], dtype=torch.float64)
+    env = torch.zeros(1, dtype=torch.long)
+    _, g_s, g_g = travel_time_gradients(model.tau_jet(xs, xg, env, order=1), xs, xg)
+
+    def time(a, b):
+        return ((b - a).norm(dim=1) / model(a, b, env)).item()
+
+    h = 1e-6
+    for k in range(2):
+        e = torch.zeros(1, 2, dtype=torch.float64)
+        e[0, k] = h
+        fd_s = (time(xs + e, xg) - time(xs - e, xg)) / (2 * h)
+        fd_g = (time(xs, xg + e) - time(xs, xg - e)) / (2 * h)
+        assert abs(fd_s - g_s[0, k].item()) < 1e-6
+        assert abs(fd_g - g_g[0, k].item()) < 1e-6
