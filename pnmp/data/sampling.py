@@ -44,20 +44,15 @@ def sample_goals(starts: np.ndarray, rng: np.random.Generator) -> np.ndarray:
     return goals
 
 
-def sample_pairs(scene: Scene, n_per_env: int, seed: int, band_fraction: float = 1.0,
-                 batch: int = 200_000) -> dict[str, np.ndarray]:
-    """Pairs for every environment; environment e draws from the seed sequence (seed, e)."""
-    starts, goals, envs = [], [], []
-    for e in range(len(scene.envs)):
-        rng = np.random.default_rng([seed, e])
-        s = sample_starts(scene, e, n_per_env, rng, band_fraction, batch)
-        starts.append(s)
-        goals.append(sample_goals(s, rng))
-        envs.append(np.full(n_per_env, e, dtype=np.int64))
+def sample_pairs_env(scene: Scene, env: int, n: int, seed: int, band_fraction: float = 1.0,
+                     batch: int = 200_000) -> dict[str, np.ndarray]:
+    """Pairs for environment ``env``, drawn from the seed sequence (seed, env)."""
+    rng = np.random.default_rng([seed, env])
+    starts = sample_starts(scene, env, n, rng, band_fraction, batch)
     return {
-        "starts": np.concatenate(starts).astype(np.float32),
-        "goals": np.concatenate(goals).astype(np.float32),
-        "env": np.concatenate(envs),
+        "starts": starts.astype(np.float32),
+        "goals": sample_goals(starts, rng).astype(np.float32),
+        "env": np.full(n, env, dtype=np.int64),
     }
 
 

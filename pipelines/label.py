@@ -1,0 +1,37 @@
+"""Stage ``label``: ground-truth speeds S*(q) at both ends of every pair."""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from pipelines.context import StageContext
+from pipelines.tracking import log_metrics, stage_run
+from pnmp.atomic import write_npz
+from pnmp.data.labels import label_pairs
+from pnmp.errors import PnmpError
+
+
+def load_npz(path, what: str) -> dict[str, np.ndarray]:
+    if not path.is_file():
+        raise PnmpError(f"{path}: {what} not found (run the stage that writes it first)")
+    with np.load(path) as f:
+        return {k: f[k] for k in f.files}
+
+
+def run(ctx: StageContext) -> None:
+    pairs = load_npz(ctx.pairs_file, "pairs")
+    with stage_run(ctx, "label", method="data") as (client, run_id):
+        t0 = time.perf_counter()
+        labels = label_pairs(ctx.scene, pairs["starts"], pairs["goals"], pairs["env"])
+        seconds = time.perf_counter() - t0
+        write_npz(ctx.labels_file, **labels)
+        n = 2 * len(pairs["env"])
+        speeds = np.concatenate([labels["speed_start"], labels["speed_goal"]])
+        log_metrics(client, run_id, {
+            "label_time_s": seconds, "label_points_per_s": n / max(seconds, 1e-9),
+            "speed_mean": float(speeds.mean()),
+            "fraction_at_min_speed": float(np.mean(speeds <= ctx.scene.d_min / ctx.scene.d_max + 1e-6)),
+        })
+    print(f"wrote {ctx.labels_file}: {n} speeds in {seconds:.2f} s")

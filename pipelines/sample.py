@@ -1,0 +1,26 @@
+"""Stage ``sample``: seeded start/goal pairs for every environment of a scene."""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+from rich.progress import track
+
+from pipelines.context import StageContext
+from pipelines.tracking import log_metrics, stage_run
+from pnmp.atomic import write_npz
+from pnmp.data.sampling import sample_pairs_env
+
+
+def run(ctx: StageContext) -> None:
+    cfg = ctx.run.data
+    with stage_run(ctx, "sample", method="data") as (client, run_id):
+        t0 = time.perf_counter()
+        parts = [sample_pairs_env(ctx.scene, e, cfg.pairs_per_env, cfg.seed, cfg.band_fraction, cfg.candidate_batch)
+                 for e in track(range(len(ctx.scene.envs)), description=f"sampling {ctx.scene.name}")]
+        arrays = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
+        write_npz(ctx.pairs_file, **arrays)
+        seconds = time.perf_counter() - t0
+        log_metrics(client, run_id, {"n_pairs": len(arrays["env"]), "sample_time_s": seconds})
+    print(f"wrote {ctx.pairs_file}: {len(arrays['env'])} pairs in {seconds:.1f} s")

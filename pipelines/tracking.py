@@ -1,0 +1,87 @@
+"""MLflow bookkeeping shared by the stages: one experiment per scene family, one run per (method, stage),
+tagged with scene, method, stage, preset, git commit and DVC stage, with the resolved config as params."""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import subprocess
+import time
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import mlflow
+from mlflow.tracking import MlflowClient
+
+from pipelines.context import StageContext
+
+DEFAULT_TRACKING_URI = "sqlite:///mlflow.db"
+
+
+def tracking_uri() -> str:
+    return os.environ.get("MLFLOW_TRACKING_URI", DEFAULT_TRACKING_URI)
+
+
+def _git_commit() -> str:
+    try:
+        out = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, timeout=5)
+        return out.stdout.strip() or "unknown"
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+
+
+def flatten(d: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for k, v in d.items():
+        key = f"{prefix}{k}"
+        if isinstance(v, dict):
+            out.update(flatten(v, f"{key}."))
+        else:
+            out[key] = v
+    return out
+
+
+def experiment_id(client: MlflowClient, name: str) -> str:
+    exp = client.get_experiment_by_name(name)
+    if exp is not None:
+        return exp.experiment_id
+    artifacts = None
+    if tracking_uri().startswith("sqlite:"):
+        artifacts = (Path.cwd() / "mlartifacts").resolve().as_uri()
+    return client.create_experiment(name, artifact_location=artifacts)
+
+
+@contextlib.contextmanager
+def stage_run(ctx: StageContext, stage: str, method: str | None = None, run_id: str | None = None
+              ) -> Iterator[tuple[MlflowClient, str]]:
+    """An MLflow run for one stage (resumed when ``run_id`` is given); ends FAILED on an exception."""
+    mlflow.set_tracking_uri(tracking_uri())
+    client = MlflowClient(tracking_uri())
+    method = method or ctx.method
+    if run_id is None:
+        tags = {
+            "scene": ctx.scene.name, "method": method, "stage": stage, "preset": ctx.run.preset,
+            "git_commit": _git_commit(), "dvc_stage": os.environ.get("PNMP_DVC_STAGE", f"{stage}@{ctx.scene.name}"),
+            "mlflow.runName": f"{method}/{stage}",
+        }
+        run_id = client.create_run(experiment_id(client, ctx.scene.name), tags=tags).info.run_id
+        params = {"scene.source": str(ctx.scene.source), **flatten(ctx.scene.config.model_dump(exclude={"presets"}), "scene."),
+                  **flatten(ctx.run.model_dump())}
+        items = [mlflow.entities.Param(k, str(v)[:6000]) for k, v in params.items()]
+        for i in range(0, len(items), 100):
+            client.log_batch(run_id, params=items[i : i + 100])
+    else:
+        client.update_run(run_id, status="RUNNING")
+    try:
+        yield client, run_id
+    except BaseException:
+        client.set_terminated(run_id, status="FAILED")
+        raise
+    client.set_terminated(run_id, status="FINISHED")
+
+
+def log_metrics(client: MlflowClient, run_id: str, metrics: dict[str, float], step: int = 0) -> None:
+    now = int(time.time() * 1000)
+    items = [mlflow.entities.Metric(k, float(v), now, step) for k, v in metrics.items()]
+    client.log_batch(run_id, metrics=items)

@@ -1,0 +1,84 @@
+"""Stage ``train``: progressive P-NTFields training with Lightning, logged to MLflow, resumable."""
+
+from __future__ import annotations
+
+import functools
+import time
+from pathlib import Path
+
+import lightning as L
+from lightning.pytorch.callbacks import ModelCheckpoint
+from lightning.pytorch.loggers import MLFlowLogger
+
+from pipelines.context import StageContext
+from pipelines.label import load_npz
+from pipelines.tracking import log_metrics, stage_run, tracking_uri
+from pnmp.data.datamodule import PairDataModule
+from pnmp.errors import PnmpError
+from pnmp.model.checkpoint import save_time_field
+from pnmp.training.callbacks import training_callbacks
+from pnmp.training.module import TimeFieldModule
+from pnmp.viz.fields import field_figure
+
+LAST = "last.ckpt"
+RUN_ID_FILE = "mlflow_run_id"
+
+
+def build_module(ctx: StageContext) -> TimeFieldModule:
+    return TimeFieldModule(ctx.scene.dim, len(ctx.scene.envs), ctx.run.model.model_dump(),
+                           ctx.run.method.model_dump(), ctx.run.train.model_dump())
+
+
+def run(ctx: StageContext, resume: bool = False) -> None:
+    cfg = ctx.run.train
+    arrays = {**load_npz(ctx.pairs_file, "pairs"), **load_npz(ctx.labels_file, "labels")}
+    ckpt_dir = ctx.checkpoint_dir
+    last = ckpt_dir / LAST
+    run_id = None
+    if resume:
+        if not last.is_file():
+            raise PnmpError(f"{last}: no checkpoint to resume from (train without --resume first)")
+        run_id = (ckpt_dir / RUN_ID_FILE).read_text().strip() if (ckpt_dir / RUN_ID_FILE).is_file() else None
+    elif ckpt_dir.exists():
+        for stale in ckpt_dir.glob("*.ckpt"):
+            stale.unlink()
+    L.seed_everything(cfg.seed, workers=True, verbose=False)
+    module = build_module(ctx)
+    data = PairDataModule(arrays, cfg.batch_size, cfg.steps_per_epoch, cfg.seed)
+    with stage_run(ctx, "train", run_id=run_id) as (client, run_id):
+        ckpt_dir.mkdir(parents=True, exist_ok=True)
+        (ckpt_dir / RUN_ID_FILE).write_text(run_id)
+        logger = MLFlowLogger(tracking_uri=tracking_uri(), run_id=run_id, experiment_name=ctx.scene.name)
+        callbacks = training_callbacks(
+            cfg.alpha, cfg.spike, cfg.batch_size * cfg.steps_per_epoch, cfg.field_images_every,
+            functools.partial(field_figure, ctx.scene),
+        )
+        checkpoint = ModelCheckpoint(dirpath=ckpt_dir, filename="epoch{epoch:04d}", save_last=True,
+                                     save_top_k=0, every_n_epochs=1)
+        trainer = L.Trainer(
+            max_epochs=cfg.epochs, accelerator=cfg.accelerator, devices=cfg.devices, strategy=cfg.strategy,
+            precision=cfg.precision, logger=logger, callbacks=[*callbacks, checkpoint],
+            use_distributed_sampler=False, enable_model_summary=False, num_sanity_val_steps=0,
+            log_every_n_steps=max(1, cfg.steps_per_epoch), deterministic=False,
+        )
+        t0 = time.perf_counter()
+        trainer.fit(module, datamodule=data, ckpt_path=str(last) if resume else None)
+        seconds = time.perf_counter() - t0
+        if trainer.is_global_zero:
+            export(ctx, module, client, run_id, seconds, trainer)
+
+
+def export(ctx: StageContext, module: TimeFieldModule, client, run_id: str, seconds: float, trainer) -> None:
+    """Write the model file and log it, the last checkpoint and the final metrics to MLflow."""
+    field = module.field.to("cpu").float()
+    save_time_field(ctx.model_file, field, {
+        "scene": ctx.scene.name, "method": ctx.method, "preset": ctx.run.preset, "run_id": run_id,
+        "epochs": trainer.current_epoch, "train_time_s": seconds,
+    })
+    client.log_artifact(run_id, str(ctx.model_file), "checkpoints")
+    last = Path(ctx.checkpoint_dir) / LAST
+    if last.is_file():
+        client.log_artifact(run_id, str(last), "checkpoints")
+    n_params = sum(p.numel() for p in field.parameters())
+    log_metrics(client, run_id, {"train_time_s": seconds, "n_parameters": n_params})
+    print(f"wrote {ctx.model_file} ({n_params} parameters) after {seconds:.0f} s")

@@ -1,0 +1,118 @@
+"""The ``pnmp`` command line: one command per pipeline stage, plus ``plan`` (one query) and ``ui``.
+
+Every stage command runs the same function that ``dvc repro`` runs. Errors in the user's input are printed
+as one line and exit with code 2.
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from pnmp.errors import PnmpError
+
+app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
+                  help="Physics-informed neural motion planning (P-NTFields): sample, label, train, evaluate, plan.")
+
+Scene = Annotated[str, typer.Option("--scene", "-s", help="Scene name in conf/scenes, or a path to a scene YAML.")]
+Preset = Annotated[str, typer.Option("--preset", "-p", help="smoke | cpu | paper (conf/presets).")]
+Method = Annotated[str, typer.Option("--method", "-m", help="Method config in conf/methods.")]
+Sets = Annotated[Optional[list[str]], typer.Option("--set", help="Override a config key: --set train.epochs=10.")]
+
+
+def user_errors(fn):
+    """Turn a PnmpError into one line on stderr and exit code 2."""
+    @functools.wraps(fn)
+    def wrapper(*args, **kwargs):
+        try:
+            return fn(*args, **kwargs)
+        except PnmpError as exc:
+            typer.echo(f"error: {exc}", err=True)
+            raise typer.Exit(2) from None
+    return wrapper
+
+
+def _context(scene: str, preset: str, method: str, sets: list[str] | None):
+    from pipelines.context import make_context
+
+    return make_context(scene, preset, method, sets or [])
+
+
+@app.command()
+@user_errors
+def sample(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None) -> None:
+    """Sample start/goal training pairs for every environment of a scene."""
+    from pipelines import sample as stage
+
+    stage.run(_context(scene, preset, method, set))
+
+
+@app.command()
+@user_errors
+def label(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None) -> None:
+    """Label the pairs with the ground-truth speed S* = clip(d, d_min, d_max) / d_max."""
+    from pipelines import label as stage
+
+    stage.run(_context(scene, preset, method, set))
+
+
+@app.command()
+@user_errors
+def train(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None,
+          resume: Annotated[bool, typer.Option(help="Resume from the last checkpoint of this scene and method.")] = False) -> None:
+    """Train the time field (Lightning; progress bar, MLflow logging, checkpoints)."""
+    from pipelines import train as stage
+
+    stage.run(_context(scene, preset, method, set), resume=resume)
+
+
+@app.command()
+@user_errors
+def evaluate(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None,
+             queries: Annotated[Optional[Path], typer.Option(help='JSON {"starts": [[...]], "goals": [[...]]}.')] = None) -> None:
+    """Plan held-out (or given) queries; write metrics/<scene>/<method>.json and log to MLflow."""
+    from pipelines import evaluate as stage
+
+    stage.run(_context(scene, preset, method, set), str(queries) if queries else None)
+
+
+def _point(text: str, option: str) -> list[float]:
+    try:
+        return [float(v) for v in text.replace(",", " ").split()]
+    except ValueError:
+        raise PnmpError(f"{option}: expected numbers separated by commas, got {text!r}") from None
+
+
+@app.command()
+@user_errors
+def plan(scene: Scene, start: Annotated[str, typer.Option(help="Start, e.g. '-0.4,0.3'.")],
+         goal: Annotated[str, typer.Option(help="Goal, e.g. '0.4,-0.3'.")],
+         env: Annotated[int, typer.Option(help="Environment index of the scene.")] = 0,
+         preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None,
+         plot: Annotated[Optional[Path], typer.Option(help="Save a picture of the path (PNG).")] = None) -> None:
+    """Plan one query with the trained model; print the path and its metrics as JSON."""
+    from pipelines import plan_one
+
+    result = plan_one.run(_context(scene, preset, method, set), _point(start, "--start"), _point(goal, "--goal"),
+                          env, plot)
+    typer.echo(json.dumps(result))
+
+
+@app.command()
+def ui(port: Annotated[int, typer.Option(help="Port of the MLflow UI.")] = 5000) -> None:
+    """Open the MLflow UI on the project's tracking store (sqlite:///mlflow.db unless MLFLOW_TRACKING_URI)."""
+    from pipelines.tracking import tracking_uri
+
+    cmd = [sys.executable, "-m", "mlflow", "ui", "--backend-store-uri", tracking_uri(), "--port", str(port)]
+    raise typer.Exit(subprocess.call(cmd, env=os.environ.copy()))
+
+
+if __name__ == "__main__":
+    app()

@@ -1,0 +1,44 @@
+"""The exported model file: weights, the per-environment Fourier matrices and the config to rebuild it."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from pnmp.atomic import atomic_path
+from pnmp.config import ModelConfig
+from pnmp.errors import PnmpError
+from pnmp.model.network import TimeField
+
+FORMAT = "pnmp-timefield/1"
+
+
+def save_time_field(path: str | Path, field: TimeField, meta: dict[str, Any]) -> None:
+    payload = {
+        "format": FORMAT,
+        "dim": field.dim,
+        "n_envs": field.n_envs,
+        "model": field.cfg.model_dump(),
+        "state_dict": {k: v.detach().cpu() for k, v in field.state_dict().items()},
+        "meta": meta,
+    }
+    with atomic_path(path) as tmp:
+        torch.save(payload, tmp)
+
+
+def load_time_field(path: str | Path, device: torch.device | str = "cpu") -> tuple[TimeField, dict[str, Any]]:
+    """Rebuild a TimeField from its file, or raise a one-line error naming the file."""
+    path = Path(path)
+    if not path.is_file():
+        raise PnmpError(f"{path}: model checkpoint not found (run `pnmp train` for this scene first)")
+    try:
+        payload = torch.load(path, map_location=device, weights_only=True)
+    except Exception as exc:  # a truncated or foreign file
+        raise PnmpError(f"{path}: not a readable pnmp model file ({type(exc).__name__})") from None
+    if not isinstance(payload, dict) or payload.get("format") != FORMAT:
+        raise PnmpError(f"{path}: format: expected {FORMAT!r}, got {payload.get('format') if isinstance(payload, dict) else None!r}")
+    field = TimeField(payload["dim"], payload["n_envs"], ModelConfig(**payload["model"]))
+    field.load_state_dict(payload["state_dict"])
+    return field.to(device).eval(), payload["meta"]

@@ -1,0 +1,70 @@
+"""Run the neural planner (and the straight line) on a query set and judge every path the same way."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from pnmp.config import PlannerSpec
+from pnmp.model import TimeField
+from pnmp.planning.metrics import PathCheck, check_path
+from pnmp.planning.planner import plan
+from pnmp.scenes import Scene
+
+
+@dataclass
+class Evaluation:
+    metrics: dict[str, float]
+    paths: list[np.ndarray | None]
+    checks: list[PathCheck]
+
+
+def judge(scene: Scene, queries: dict[str, np.ndarray], paths: list[np.ndarray | None]) -> list[PathCheck]:
+    return [check_path(scene, int(e), p, s, g) for p, s, g, e in
+            zip(paths, queries["starts"], queries["goals"], queries["env"])]
+
+
+def summarise(checks: list[PathCheck], env: np.ndarray) -> dict[str, float]:
+    ok = np.array([c.success for c in checks])
+    good = [c for c in checks if c.success]
+    out = {
+        "success_rate": float(ok.mean()),
+        "n_queries": float(len(checks)),
+        "length_mean": float(np.mean([c.length for c in good])) if good else float("nan"),
+        "margin_mean": float(np.mean([c.margin for c in good])) if good else float("nan"),
+    }
+    for e in np.unique(env):
+        out[f"success_rate_env{int(e)}"] = float(ok[env == e].mean())
+    return out
+
+
+def evaluate_neural(scene: Scene, field: TimeField, queries: dict[str, np.ndarray], planner: PlannerSpec,
+                    single_query_samples: int) -> Evaluation:
+    """Batched planning of every query (time per query = wall time / Q), then ``single_query_samples``
+    queries planned one at a time for the latency a single user sees."""
+    starts, goals, env = queries["starts"], queries["goals"], queries["env"]
+    args = dict(beta=planner.beta, d_g=planner.d_g, max_iters=planner.max_iters)
+    t0 = time.perf_counter()
+    result = plan(field, starts, goals, env, **args)
+    batched = (time.perf_counter() - t0) / len(starts)
+    single = []
+    for i in range(min(single_query_samples, len(starts))):
+        t0 = time.perf_counter()
+        plan(field, starts[i : i + 1], goals[i : i + 1], env[i : i + 1], **args)
+        single.append(time.perf_counter() - t0)
+    paths = [p if r else None for p, r in zip(result.paths, result.reached)]
+    checks = judge(scene, queries, paths)
+    metrics = summarise(checks, env)
+    single_times = np.array(single) if single else np.array([batched])
+    metrics.update({
+        "time_s_mean": float(single_times.mean()),
+        "time_s_median": float(np.median(single_times)),
+        "time_s_batched_per_query": batched,
+        "reached_rate": float(result.reached.mean()),
+        "iterations_mean": float(result.iterations.mean()),
+    })
+    straight = summarise(judge(scene, queries, [np.stack([s, g]) for s, g in zip(starts, goals)]), env)
+    metrics["straight_line_success_rate"] = straight["success_rate"]
+    return Evaluation(metrics, paths, checks)

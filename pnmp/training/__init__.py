@@ -1,0 +1,1 @@
+"""Lightning training of the time field: the module and its callbacks."""

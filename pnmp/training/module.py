@@ -1,0 +1,71 @@
+"""The LightningModule: the P-NTFields loss on speeds scheduled by alpha, optimised with AdamW."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import lightning as L
+import torch
+
+from pnmp.config import MethodConfig, ModelConfig, TrainConfig
+from pnmp.model import TimeField
+from pnmp.model.eikonal import inverse_speeds
+from pnmp.model.losses import LOSSES
+
+
+def lr_factor(epoch: int, train: TrainConfig) -> float:
+    """Constant learning rate, then a linear decay to lr_final over the last lr_decay_fraction of epochs."""
+    start = train.epochs * (1 - train.lr_decay_fraction)
+    if epoch < start or train.lr_decay_fraction == 0:
+        return 1.0
+    t = min(1.0, (epoch - start) / (train.epochs * train.lr_decay_fraction))
+    return 1.0 + t * (train.lr_final / train.lr - 1.0)
+
+
+class TimeFieldModule(L.LightningModule):
+    """Trains ``TimeField`` so that its speed 1/|grad T| (+ eps lap tau) matches S*_alpha at both ends,
+    where S*_alpha = alpha S* + 1 - alpha (the progressive schedule; alpha is set by AlphaScheduler)."""
+
+    def __init__(self, dim: int, n_envs: int, model: dict[str, Any], method: dict[str, Any], train: dict[str, Any]):
+        super().__init__()
+        self.save_hyperparameters()
+        self.model_cfg = ModelConfig(**model)
+        self.method_cfg = MethodConfig(**method)
+        self.train_cfg = TrainConfig(**train)
+        self.field = TimeField(dim, n_envs, self.model_cfg)
+        self.loss_fn = LOSSES[self.method_cfg.loss]
+        self.alpha = 1.0
+        self.epoch_rejected = False
+        self.epoch_metrics: dict[str, float] = {}
+        self._loss_sum = torch.zeros(())
+        self._batches = 0
+
+    def on_train_epoch_start(self) -> None:
+        self._loss_sum = torch.zeros((), device=self.device)
+        self._batches = 0
+        self.epoch_rejected = False
+        self.epoch_metrics = {}
+
+    def training_step(self, batch: dict[str, torch.Tensor], batch_idx: int) -> torch.Tensor:
+        xs, xg, env = batch["starts"], batch["goals"], batch["env"]
+        eps = self.method_cfg.viscosity
+        jet = self.field.tau_jet(xs, xg, env, order=2 if eps > 0 else 1)
+        inv_s, inv_g = inverse_speeds(jet, xs, xg, eps)
+        a = self.alpha
+        target_s = a * batch["speed_start"] + 1 - a
+        target_g = a * batch["speed_goal"] + 1 - a
+        loss = self.loss_fn(inv_s, inv_g, target_s, target_g).mean()
+        self._loss_sum = self._loss_sum + loss.detach()
+        self._batches += 1
+        return loss
+
+    def epoch_loss(self) -> float:
+        """Mean training loss of this epoch over batches (and ranks)."""
+        mean = self._loss_sum / max(1, self._batches)
+        return float(self.trainer.strategy.reduce(mean, reduce_op="mean"))
+
+    def configure_optimizers(self) -> dict[str, Any]:
+        cfg = self.train_cfg
+        opt = torch.optim.AdamW(self.field.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+        sched = torch.optim.lr_scheduler.LambdaLR(opt, lambda e: lr_factor(e, cfg))
+        return {"optimizer": opt, "lr_scheduler": {"scheduler": sched, "interval": "epoch"}}

@@ -1,0 +1,1 @@
+"""Pictures: speed and time fields with contours, planned paths."""

@@ -1,0 +1,75 @@
+"""Speed and travel-time fields of a trained model on a 2-D slice, next to the ground-truth speed."""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+import torch
+from matplotlib.figure import Figure
+from matplotlib.patches import Rectangle
+
+from pnmp.model import TimeField
+from pnmp.model.eikonal import inverse_speeds
+from pnmp.scenes import Scene
+
+
+def draw_slice_obstacles(ax, scene: Scene, env: int, z: float | None) -> None:
+    """Box outlines in the x-y plane (for 3-D scenes, the boxes that cut the plane at height z)."""
+    e = scene.envs[env]
+    for c, h in zip(e.centers, e.halves):
+        if z is not None and abs(z - c[2]) > h[2]:
+            continue
+        ax.add_patch(Rectangle((c[0] - h[0], c[1] - h[1]), 2 * h[0], 2 * h[1], fill=False, ec="white", lw=1.2))
+
+
+def free_source(scene: Scene, env: int, near: tuple[float, ...] | None = None) -> np.ndarray:
+    """A deterministic free point with clearance, near ``near`` (default: the (-0.3, ..., -0.3) corner)."""
+    grid = np.stack(np.meshgrid(*[np.linspace(-0.45, 0.45, 19)] * scene.dim, indexing="ij"), -1).reshape(-1, scene.dim)
+    grid = grid[scene.envs[env].signed_distance(grid) >= scene.d_max]
+    target = np.asarray(near if near is not None else [-0.3] * scene.dim)
+    return grid[np.argmin(np.linalg.norm(grid - target, axis=1))]
+
+
+@torch.no_grad()
+def predicted_fields(field: TimeField, env: int, source: np.ndarray, points: np.ndarray,
+                     chunk: int = 4096) -> tuple[np.ndarray, np.ndarray]:
+    """Travel time T(source, p) and model speed S(p) (no viscosity) at ``points``."""
+    device = next(field.parameters()).device
+    times, speeds = [], []
+    for i in range(0, len(points), chunk):
+        xg = torch.as_tensor(points[i : i + chunk], dtype=torch.float32, device=device)
+        xs = torch.as_tensor(source, dtype=torch.float32, device=device).expand_as(xg).contiguous()
+        e = torch.full((len(xg),), env, dtype=torch.long, device=device)
+        jet = field.tau_jet(xs, xg, e, order=1)
+        _, inv_g = inverse_speeds(jet, xs, xg, 0.0)
+        times.append(((xg - xs).norm(dim=1) / jet.v[:, 0]).cpu().numpy())
+        speeds.append((1 / inv_g).cpu().numpy())
+    return np.concatenate(times), np.concatenate(speeds)
+
+
+def field_figure(scene: Scene, field: TimeField, title: str = "", env: int = 0, resolution: int = 81) -> Figure:
+    """Ground-truth speed (left) and predicted speed with travel-time contours from a source (right)."""
+    source = free_source(scene, env)
+    xs = np.linspace(-0.5, 0.5, resolution)
+    gx, gy = np.meshgrid(xs, xs, indexing="xy")
+    pts = np.stack([gx.ravel(), gy.ravel()], 1)
+    z = None
+    if scene.dim == 3:
+        z = float(source[2])
+        pts = np.concatenate([pts, np.full((len(pts), 1), z)], 1)
+    times, speeds = predicted_fields(field, env, source, pts)
+    truth = scene.speed(env, pts)
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.6), constrained_layout=True)
+    for ax, values, name in ((axes[0], truth, "ground-truth speed S*"), (axes[1], speeds, "predicted speed S")):
+        mesh = ax.pcolormesh(gx, gy, values.reshape(gx.shape), vmin=0, vmax=1, cmap="viridis", shading="auto")
+        ax.contour(gx, gy, times.reshape(gx.shape), levels=np.arange(0, 3, 0.05), cmap="bone", linewidths=0.6)
+        draw_slice_obstacles(ax, scene, env, z)
+        ax.plot(*source[:2], "r*", ms=12)
+        ax.set(aspect="equal", xlim=(-0.5, 0.5), ylim=(-0.5, 0.5), title=name)
+    fig.colorbar(mesh, ax=axes, shrink=0.85, label="speed")
+    where = f", slice z = {z:.2f}" if z is not None else ""
+    fig.suptitle(f"{scene.name} env {env}{where}: contours of T from the red star. {title}")
+    return fig
