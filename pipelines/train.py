@@ -54,7 +54,7 @@ def run(ctx: StageContext, resume: bool = False) -> None:
             functools.partial(field_figure, ctx.scene),
         )
         checkpoint = ModelCheckpoint(dirpath=ckpt_dir, filename="epoch{epoch:04d}", save_last=True,
-                                     save_top_k=0, every_n_epochs=1)
+                                     save_top_k=1, every_n_epochs=1)
         trainer = L.Trainer(
             max_epochs=cfg.epochs, accelerator=cfg.accelerator, devices=cfg.devices, strategy=cfg.strategy,
             precision=cfg.precision, logger=logger, callbacks=[*callbacks, checkpoint],

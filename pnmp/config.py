@@ -9,6 +9,7 @@ reported against the file that holds it.
 from __future__ import annotations
 
 import copy
+import os
 from pathlib import Path
 from typing import Any, Literal
 
@@ -17,7 +18,15 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 
 from pnmp.errors import PnmpError
 
-CONF_DIR = Path(__file__).resolve().parent.parent / "conf"
+def conf_dir() -> Path:
+    """``$PNMP_CONF_DIR``, else ``./conf`` of the project the command runs in, else the one beside the package."""
+    if os.environ.get("PNMP_CONF_DIR"):
+        return Path(os.environ["PNMP_CONF_DIR"])
+    local = Path.cwd() / "conf"
+    return local if (local / "presets").is_dir() else Path(__file__).resolve().parent.parent / "conf"
+
+
+
 
 
 class Strict(BaseModel):
@@ -198,9 +207,9 @@ def resolve_scene_path(scene: str) -> Path:
     as_path = Path(scene)
     if as_path.suffix in (".yaml", ".yml") or as_path.exists():
         return as_path
-    path = CONF_DIR / "scenes" / f"{scene}.yaml"
+    path = conf_dir() / "scenes" / f"{scene}.yaml"
     if not path.exists():
-        known = ", ".join(sorted(p.stem for p in (CONF_DIR / "scenes").glob("*.yaml")))
+        known = ", ".join(sorted(p.stem for p in (conf_dir() / "scenes").glob("*.yaml")))
         raise PnmpError(f"--scene: unknown scene {scene!r} (known: {known}; or give a path to a YAML file)")
     return path
 
@@ -251,17 +260,17 @@ def load_run_config(
     """Resolve preset <- method <- scene overrides <- --set, and validate with errors naming their file."""
     merged: dict[str, Any] = {}
     sources: dict[tuple, str] = {}
-    preset_path = CONF_DIR / "presets" / f"{preset}.yaml"
+    preset_path = conf_dir() / "presets" / f"{preset}.yaml"
     if not preset_path.exists():
         raise PnmpError(f"--preset: unknown preset {preset!r} (known: {_names('presets')})")
-    method_path = CONF_DIR / "methods" / f"{method}.yaml"
+    method_path = conf_dir() / "methods" / f"{method}.yaml"
     if not method_path.exists():
         raise PnmpError(f"--method: unknown method {method!r} (known: {_names('methods')})")
-    _merge(merged, read_yaml(preset_path), str(preset_path.relative_to(CONF_DIR.parent)), sources)
+    _merge(merged, read_yaml(preset_path), _shown(preset_path), sources)
     method_layer = read_yaml(method_path)
     method_overrides = method_layer.pop("overrides", {}) or {}
-    _merge(merged, {"method": method_layer}, str(method_path.relative_to(CONF_DIR.parent)), sources)
-    _merge(merged, method_overrides, str(method_path.relative_to(CONF_DIR.parent)), sources)
+    _merge(merged, {"method": method_layer}, _shown(method_path), sources)
+    _merge(merged, method_overrides, _shown(method_path), sources)
     _merge(merged, scene.presets.get(preset, {}), f"{scene_path} (presets.{preset})", sources)
     for text in overrides:
         keys, value = parse_override(text)
@@ -275,5 +284,13 @@ def load_run_config(
         raise validation_error(source, exc) from None
 
 
+def _shown(path: Path) -> str:
+    """A config path as the user would type it: relative to the working directory when inside it."""
+    try:
+        return str(path.resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return str(path)
+
+
 def _names(folder: str) -> str:
-    return ", ".join(sorted(p.stem for p in (CONF_DIR / folder).glob("*.yaml")))
+    return ", ".join(sorted(p.stem for p in (conf_dir() / folder).glob("*.yaml")))

@@ -1,0 +1,147 @@
+"""The alpha schedule, the loss-spike guard and resuming an interrupted training run."""
+
+from __future__ import annotations
+
+import lightning as L
+import numpy as np
+import pytest
+import torch
+from lightning.pytorch.callbacks import Callback, ModelCheckpoint
+
+from pnmp.config import AlphaConfig, SpikeConfig, TrainConfig, ModelConfig, MethodConfig
+from pnmp.data.datamodule import PairDataModule
+from pnmp.training.callbacks import AlphaScheduler, ReshuffleOnSpike, training_callbacks
+from pnmp.training.module import TimeFieldModule
+from pnmp.training.schedules import paper_alpha
+
+
+def test_paper_alpha_schedule():
+    cfg = AlphaConfig(period_epochs=4000)
+    assert paper_alpha(0, cfg) == 0.5
+    assert paper_alpha(2000, cfg) == pytest.approx(0.5)
+    assert paper_alpha(4000, cfg) == pytest.approx(0.75)
+    assert paper_alpha(8000, cfg) == pytest.approx(1.0)
+    assert paper_alpha(9000, cfg) == pytest.approx(1.0 + 0.5 * 1000 / 4000 / 3)
+    assert paper_alpha(20000, cfg) == pytest.approx(1.07)
+    values = [paper_alpha(e, cfg) for e in range(0, 12000, 50)]
+    assert all(b >= a for a, b in zip(values, values[1:]))
+    steps = np.diff([paper_alpha(e, cfg) for e in (2000, 4000, 6000, 8000)])
+    assert steps[0] > steps[1] > 0 and steps[1] == pytest.approx(steps[2])  # slower after each period
+    assert paper_alpha(123, AlphaConfig(schedule="constant", final=1.0)) == 1.0
+
+
+def _tiny(epochs: int, **train):
+    rng = np.random.default_rng(0)
+    n = 512
+    arrays = {"starts": rng.uniform(-0.5, 0.5, (n, 2)).astype(np.float32),
+              "goals": rng.uniform(-0.5, 0.5, (n, 2)).astype(np.float32),
+              "env": np.zeros(n, np.int64),
+              "speed_start": rng.uniform(0.1, 1, n).astype(np.float32),
+              "speed_goal": rng.uniform(0.1, 1, n).astype(np.float32)}
+    cfg = TrainConfig(epochs=epochs, steps_per_epoch=3, batch_size=64, lr_decay_fraction=0,
+                      alpha=AlphaConfig(period_epochs=2), **train)
+    module = TimeFieldModule(2, 1, ModelConfig(fourier_features=8, encoder_width=16, encoder_blocks=1,
+                                               generator_blocks=1).model_dump(),
+                             MethodConfig(name="t").model_dump(), cfg.model_dump())
+    return module, PairDataModule(arrays, cfg.batch_size, cfg.steps_per_epoch, 0), cfg
+
+
+def _trainer(epochs, callbacks, **kw):
+    return L.Trainer(max_epochs=epochs, accelerator="cpu", logger=False, enable_progress_bar=False,
+                     enable_model_summary=False, use_distributed_sampler=False, callbacks=callbacks, **kw)
+
+
+class PlantSpike(Callback):
+    """On the first try of epoch ``at``, blow the weights up before its first batch; remember the epoch-start state."""
+
+    def __init__(self, at: int):
+        self.at, self.planted, self.start_state, self.alpha_at_spike = at, False, None, None
+
+    def on_train_epoch_start(self, trainer, pl_module):
+        if trainer.current_epoch == self.at and not self.planted:
+            self.start_state = {k: v.clone() for k, v in pl_module.state_dict().items()}
+
+    def on_train_batch_start(self, trainer, pl_module, batch, batch_idx):
+        if trainer.current_epoch == self.at and not self.planted and batch_idx == 0:
+            with torch.no_grad():
+                for p in pl_module.field.generator_out.parameters():
+                    p.mul_(50.0)
+            self.planted = True
+            self.alpha_at_spike = pl_module.alpha
+
+
+class AfterGuard(Callback):
+    """Runs after the guard at each epoch end: records what the guard decided."""
+
+    def __init__(self, plant: PlantSpike):
+        self.plant, self.records = plant, []
+
+    def on_train_epoch_end(self, trainer, pl_module):
+        restored = None
+        if trainer.current_epoch == self.plant.at:
+            restored = all(torch.equal(v, self.plant.start_state[k]) for k, v in pl_module.state_dict().items())
+        self.records.append((trainer.current_epoch, pl_module.epoch_rejected, restored, pl_module.alpha))
+
+
+def test_planted_spike_is_rolled_back_and_retried():
+    module, data, cfg = _tiny(5)
+    guard, alpha = ReshuffleOnSpike(SpikeConfig(eta=1.5, max_retries=3)), AlphaScheduler(cfg.alpha)
+    plant = PlantSpike(at=2)
+    after = AfterGuard(plant)
+    trainer = _trainer(5, [plant, guard, alpha, after])
+    trainer.fit(module, datamodule=data)
+    epoch, rejected, restored, alpha_value = after.records[2]
+    assert rejected and restored, after.records
+    assert guard.rollbacks >= 1 and data.shuffle_round == guard.shuffle_round >= 1
+    # the retried epoch runs at the same alpha, and the budget grew so five epochs still stand
+    assert after.records[3][3] == alpha_value
+    assert trainer.current_epoch == 5 + guard.rollbacks
+    assert alpha.epochs_done == 5
+
+
+def test_nan_loss_is_rolled_back():
+    module, data, cfg = _tiny(3)
+    guard = ReshuffleOnSpike(SpikeConfig(max_retries=1))
+
+    class Poison(Callback):
+        def on_train_batch_end(self, trainer, pl_module, outputs, batch, batch_idx):
+            if trainer.current_epoch == 1 and guard.rollbacks == 0:
+                with torch.no_grad():
+                    pl_module.field.generator_out.bias.fill_(float("nan"))
+
+    trainer = _trainer(3, [Poison(), guard, AlphaScheduler(cfg.alpha)])
+    trainer.fit(module, datamodule=data)
+    assert guard.rollbacks == 1
+    assert all(torch.isfinite(p).all() for p in module.parameters())
+
+
+class Interrupt(Callback):
+    def __init__(self, at: int):
+        self.at = at
+
+    def on_train_epoch_start(self, trainer, pl_module):
+        if trainer.current_epoch == self.at:
+            raise RuntimeError("killed")
+
+
+def _callbacks(cfg):
+    return training_callbacks(cfg.alpha, cfg.spike, 192, 100, draw=None)
+
+
+def test_interrupted_training_resumes_where_it_stopped(tmp_path):
+    module, data, cfg = _tiny(5)
+    reference_cbs = _callbacks(cfg)
+    _trainer(5, reference_cbs).fit(module, datamodule=data)
+    reference = {k: v.clone() for k, v in module.state_dict().items()}
+
+    ckpt = ModelCheckpoint(dirpath=tmp_path, save_last=True, save_top_k=1, every_n_epochs=1)
+    module, data, cfg = _tiny(5)
+    with pytest.raises(RuntimeError, match="killed"):
+        _trainer(5, [Interrupt(3), *_callbacks(cfg), ckpt]).fit(module, datamodule=data)
+    module, data, cfg = _tiny(5)
+    resumed_cbs = _callbacks(cfg)
+    trainer = _trainer(5, [*resumed_cbs, ModelCheckpoint(dirpath=tmp_path, save_last=True, save_top_k=1)])
+    trainer.fit(module, datamodule=data, ckpt_path=str(tmp_path / "last.ckpt"))
+    assert resumed_cbs[1].epochs_done == reference_cbs[1].epochs_done == 5
+    for k, v in module.state_dict().items():
+        torch.testing.assert_close(v, reference[k], rtol=1e-5, atol=1e-6)

@@ -1,0 +1,86 @@
+"""Bad input gets one line naming the file, key and value, exit code 2, and nothing half written."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from typer.testing import CliRunner
+
+from pnmp.cli import app
+
+runner = CliRunner()
+
+
+def _run(*args):
+    result = runner.invoke(app, list(args))
+    return result.exit_code, (result.stderr or "") + (result.stdout or "")
+
+
+def _assert_one_line_error(code, out, *needles):
+    assert code == 2, out
+    lines = [ln for ln in out.strip().splitlines() if ln.strip()]
+    assert len(lines) == 1, out
+    assert lines[0].startswith("error: ")
+    assert "Traceback" not in out
+    for n in needles:
+        assert n in lines[0], (n, lines[0])
+
+
+@pytest.mark.parametrize(
+    "body, needles",
+    [
+        ("name: x\ndim: 2\nobstacles: []\ncolour: red\n", ["colour", "unknown key"]),
+        ("name: x\ndim: 4\nobstacles: []\n", ["dim", "4"]),
+        ("name: x\ndim: 2\nobstacles:\n  - {type: box, center: [0.0, 0.0, 0.0], size: [0.1, 0.1]}\n",
+         ["obstacles.0.center", "expected 2 values", "[0.0, 0.0, 0.0]"]),
+        ("name: x\ndim: 2\nobstacles:\n  - {type: box, center: [0.45, 0.0], size: [0.2, 0.1]}\n",
+         ["obstacles.0", "outside the workspace", "[0.45, 0.0]"]),
+        ("name: x\ndim: 2\nobstacles:\n  - {type: box, center: [0.0, 0.0], size: [-0.1, 0.1]}\n",
+         ["obstacles.0.size", "positive"]),
+        ("name: x\ndim: 2\nobstacles: [\n", ["not valid YAML"]),
+    ],
+)
+def test_bad_scene_file(tmp_path, body, needles):
+    path = tmp_path / "bad.yaml"
+    path.write_text(body)
+    code, out = _run("sample", "--scene", str(path), "--preset", "smoke")
+    _assert_one_line_error(code, out, str(path), *needles)
+    assert not (tmp_path / "data").exists()
+
+
+def test_bad_override_names_its_source(wall_scene):
+    code, out = _run("sample", "--scene", str(wall_scene), "--preset", "smoke", "--set", "data.pairs_per_env=-5")
+    _assert_one_line_error(code, out, "--set data.pairs_per_env=-5", "data.pairs_per_env", "-5")
+    code, out = _run("sample", "--scene", str(wall_scene), "--preset", "smoke", "--set", "train.epocs=3")
+    _assert_one_line_error(code, out, "train.epocs", "unknown key")
+
+
+def test_unknown_scene_and_preset(wall_scene):
+    _assert_one_line_error(*_run("sample", "--scene", "nowhere", "--preset", "smoke"), "--scene", "nowhere")
+    _assert_one_line_error(*_run("sample", "--scene", str(wall_scene), "--preset", "huge"), "--preset", "huge")
+
+
+def test_missing_checkpoint(wall_scene):
+    code, out = _run("evaluate", "--scene", str(wall_scene), "--preset", "smoke")
+    _assert_one_line_error(code, out, "model.pt", "not found")
+    assert not (wall_scene.parent / "metrics").exists()
+
+
+@pytest.mark.parametrize(
+    "start, needle",
+    [("0.0,-0.2", "inside an obstacle"), ("0.7,0.0", "outside the workspace"), ("0.1", "expected 2 coordinates")],
+)
+def test_plan_rejects_bad_start(wall_scene, start, needle):
+    code, out = _run("plan", "--scene", str(wall_scene), "--preset", "smoke", "--start", start, "--goal", "0.3,0.0")
+    _assert_one_line_error(code, out, "--start", needle, )
+
+
+def test_bad_queries_file(wall_scene, tmp_path):
+    queries = tmp_path / "q.json"
+    queries.write_text(json.dumps({"starts": [[-0.3, 0.0], [0.0, -0.3]], "goals": [[0.3, 0.0], [0.3, 0.1]]}))
+    code, out = _run("evaluate", "--scene", str(wall_scene), "--preset", "smoke", "--queries", str(queries))
+    _assert_one_line_error(code, out, str(queries), "starts.1", "[0.0, -0.3]", "inside an obstacle")
+    queries.write_text(json.dumps({"starts": [[-0.3, 0.0]], "goals": [[0.3, 0.0, 0.1]]}))
+    code, out = _run("evaluate", "--scene", str(wall_scene), "--preset", "smoke", "--queries", str(queries))
+    _assert_one_line_error(code, out, "goals.0", "expected 2 coordinates")

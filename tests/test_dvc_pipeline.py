@@ -1,0 +1,48 @@
+"""`dvc repro` of the smoke preset in a temporary git repository, then `dvc status` is clean."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import yaml
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def _sh(args: list[str], cwd: Path, env: dict) -> str:
+    out = subprocess.run(args, cwd=cwd, env=env, capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, f"{' '.join(args)} failed:\n{out.stdout}\n{out.stderr}"
+    return out.stdout
+
+
+def test_dvc_repro_smoke(tmp_path):
+    project = tmp_path / "project"
+    project.mkdir()
+    for name in ("conf", "pnmp", "pipelines"):
+        shutil.copytree(REPO / name, project / name, ignore=shutil.ignore_patterns("__pycache__"))
+    for name in ("dvc.yaml", ".gitignore"):
+        shutil.copy(REPO / name, project / name)
+    params = yaml.safe_load((REPO / "params.yaml").read_text())
+    params.update(preset="smoke", scenes=["demo2d"])
+    (project / "params.yaml").write_text(yaml.safe_dump(params))
+
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("MLFLOW_", "PNMP_"))}
+    env["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}"
+    _sh(["git", "init", "-q"], project, env)
+    _sh(["git", "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-q", "--allow-empty", "-m", "init"], project, env)
+    _sh([sys.executable, "-m", "dvc", "init", "-q"], project, env)
+    _sh([sys.executable, "-m", "dvc", "repro"], project, env)
+
+    metrics = json.loads((project / "metrics" / "demo2d" / "pntfields.json").read_text())
+    assert 0.0 <= metrics["success_rate"] <= 1.0 and metrics["n_queries"] == 10
+    assert (project / "plots" / "demo2d" / "pntfields_paths.png").stat().st_size > 1000
+    assert (project / "mlflow.db").is_file()
+    status = _sh([sys.executable, "-m", "dvc", "status"], project, env)
+    assert "up to date" in status, status
+    lock = yaml.safe_load((project / "dvc.lock").read_text())
+    assert {"sample@demo2d", "label@demo2d", "train@demo2d", "evaluate@demo2d"} <= set(lock["stages"])

@@ -1,0 +1,101 @@
+"""A real `mlflow server` on 127.0.0.1: a training run's metrics, images and checkpoint read back over REST."""
+
+from __future__ import annotations
+
+import json
+import socket
+import subprocess
+import sys
+import time
+import urllib.parse
+import urllib.request
+
+import pytest
+
+from pipelines import label, sample, train
+from pipelines.context import make_context
+from pnmp.model.checkpoint import load_time_field
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _get(base: str, path: str, **query) -> dict:
+    with urllib.request.urlopen(f"{base}{path}?{urllib.parse.urlencode(query)}", timeout=30) as r:
+        return json.loads(r.read())
+
+
+def _post(base: str, path: str, body: dict) -> dict:
+    req = urllib.request.Request(f"{base}{path}", data=json.dumps(body).encode(),
+                                 headers={"Content-Type": "application/json"})
+    with urllib.request.urlopen(req, timeout=30) as r:
+        return json.loads(r.read())
+
+
+@pytest.fixture
+def mlflow_server(tmp_path):
+    port = _free_port()
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "mlflow", "server", "--host", "127.0.0.1", "--port", str(port), "--workers", "1",
+         "--backend-store-uri", f"sqlite:///{tmp_path / 'server.db'}",
+         "--artifacts-destination", str(tmp_path / "server-artifacts")],
+        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+    )
+    base = f"http://127.0.0.1:{port}"
+    try:
+        deadline = time.time() + 90
+        while True:
+            try:
+                urllib.request.urlopen(f"{base}/health", timeout=2)
+                break
+            except OSError:
+                if time.time() > deadline or proc.poll() is not None:
+                    raise RuntimeError("mlflow server did not start") from None
+                time.sleep(0.5)
+        yield base
+    finally:
+        proc.terminate()
+        proc.wait(timeout=30)
+
+
+def test_training_run_is_readable_through_the_server(mlflow_server, wall_scene, tmp_path, monkeypatch):
+    monkeypatch.setenv("MLFLOW_TRACKING_URI", mlflow_server)
+    ctx = make_context(str(wall_scene), "smoke", root=tmp_path / "out")
+    for stage in (sample, label, train):
+        stage.run(ctx)
+
+    exp = _get(mlflow_server, "/api/2.0/mlflow/experiments/get-by-name", experiment_name="wall")["experiment"]
+    runs = _post(mlflow_server, "/api/2.0/mlflow/runs/search",
+                 {"experiment_ids": [exp["experiment_id"]], "filter": "tags.stage = 'train'"})["runs"]
+    assert len(runs) == 1
+    run = runs[0]
+    run_id = run["info"]["run_id"]
+    assert run["info"]["status"] == "FINISHED"
+    tags = {t["key"]: t["value"] for t in run["data"]["tags"]}
+    assert tags["method"] == "pntfields" and tags["scene"] == "wall" and tags["preset"] == "smoke"
+    params = {p["key"]: p["value"] for p in run["data"]["params"]}
+    assert params["train.batch_size"] == "256"
+
+    epochs = ctx.run.train.epochs
+    for key in ("train/loss", "train/alpha", "train/lr", "train/rollbacks"):
+        history = _get(mlflow_server, "/api/2.0/mlflow/metrics/get-history", run_id=run_id, metric_key=key)["metrics"]
+        assert len(history) >= epochs, key
+    rollbacks = _get(mlflow_server, "/api/2.0/mlflow/metrics/get-history", run_id=run_id,
+                     metric_key="train/rollbacks")["metrics"]
+    assert len(history) == epochs + int(max(m["value"] for m in rollbacks))
+
+    fields = _get(mlflow_server, "/api/2.0/mlflow/artifacts/list", run_id=run_id, path="fields")["files"]
+    assert any(f["path"].endswith(".png") and int(f["file_size"]) > 1000 for f in fields)
+    ckpts = {f["path"] for f in _get(mlflow_server, "/api/2.0/mlflow/artifacts/list", run_id=run_id,
+                                     path="checkpoints")["files"]}
+    assert {"checkpoints/model.pt", "checkpoints/last.ckpt"} <= ckpts
+
+    url = f"{mlflow_server}/get-artifact?" + urllib.parse.urlencode({"path": "checkpoints/model.pt", "run_uuid": run_id})
+    downloaded = tmp_path / "downloaded.pt"
+    with urllib.request.urlopen(url, timeout=30) as r:
+        downloaded.write_bytes(r.read())
+    field, meta = load_time_field(downloaded)
+    assert field.dim == 2 and meta["run_id"] == run_id
