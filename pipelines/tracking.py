@@ -46,16 +46,16 @@ def experiment_id(client: MlflowClient, name: str) -> str:
     exp = client.get_experiment_by_name(name)
     if exp is not None:
         return exp.experiment_id
-    return client.create_experiment(name, artifact_location=local_artifact_root(tracking_uri()))
+    return client.create_experiment(name, artifact_location=local_artifact_root(tracking_uri(), name))
 
 
-def local_artifact_root(uri: str) -> str | None:
-    """For a SQLite store, artifacts go to ``mlartifacts/`` beside the database file (``./mlruns`` is
-    refused by MLflow 3); a tracking server decides for itself."""
+def local_artifact_root(uri: str, experiment: str) -> str | None:
+    """For a SQLite store, artifacts go to ``mlartifacts/<experiment>/`` beside the database file
+    (``./mlruns`` is refused by MLflow 3); a tracking server decides for itself."""
     if not uri.startswith("sqlite:///"):
         return None
     db = Path(uri[len("sqlite:///"):])
-    return (db.resolve().parent / "mlartifacts").as_uri()
+    return (db.resolve().parent / "mlartifacts" / experiment).as_uri()
 
 
 @contextlib.contextmanager

@@ -138,6 +138,7 @@ class TrainConfig(Strict):
     weight_decay: float = Field(0.1, ge=0)
     alpha: AlphaConfig = AlphaConfig()
     spike: SpikeConfig = SpikeConfig()
+    viscosity_scale: float = Field(1.0, ge=0)
     field_images_every: int = Field(10, ge=1)
     accelerator: str = "auto"
     devices: int | str = 1

@@ -1,11 +1,18 @@
-# A laptop: a 2-core CPU, minutes per scene. The paper's schedule compressed about 100x.
-# Short epochs keep alpha's step per epoch small, so the spike guard compares like with like.
+# A laptop: a 2-core CPU, minutes per scene; about 1000x fewer pair evaluations than the paper.
+# What the compression needs, measured on demo2d (see the README):
+#  - short epochs, so alpha's step per epoch stays small and the spike guard compares like with like;
+#  - alpha capped at 0.9: above ~0.93 a run this short loses its field to loss spikes (the paper ramps
+#    to 1.07 over ~8000 epochs);
+#  - viscosity x10 (eps = 1e-2): the Laplacian term keeps |grad T| from vanishing on the ridges of T;
+#  - a quarter-size network (136k parameters) with Fourier std 1.0: 3x the pairs per second.
 data: {pairs_per_env: 100000, seed: 0}
-model: {fourier_features: 128, encoder_width: 128, encoder_blocks: 2, generator_blocks: 3}
+model: {fourier_features: 64, fourier_std: 1.0, encoder_width: 64, encoder_blocks: 2, generator_blocks: 3}
 train:
-  epochs: 160
+  epochs: 120
   steps_per_epoch: 5
   batch_size: 2000
-  alpha: {period_epochs: 56}
+  lr_decay_fraction: 0.2
+  alpha: {period_epochs: 42, final: 0.9}
+  viscosity_scale: 10.0
   field_images_every: 40
-evaluate: {queries_per_env: 100, single_query_samples: 20}
+evaluate: {queries_per_env: 200, single_query_samples: 20}

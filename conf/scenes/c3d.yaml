@@ -9,3 +9,7 @@ generator:
   n_envs: 8
   params: {n_boxes: 10, sides: [5.0, 10.0], world_half: 20.0}
 planner: {beta: 0.03, d_g: 0.06, max_iters: 400}
+presets:
+  cpu:   # eight environments share one model: more pairs per epoch, 100 queries per environment
+    train: {epochs: 160, steps_per_epoch: 10, alpha: {period_epochs: 56}}
+    evaluate: {queries_per_env: 100}

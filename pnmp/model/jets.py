@@ -46,18 +46,27 @@ def add(a: Jet, b: Jet) -> Jet:
 
 def elementwise(j: Jet, f: Tensor, df: Tensor, d2f: Tensor | None) -> Jet:
     """Chain rule for y = f(v): g' = f'(v) g, l' = f'(v) l + f''(v) sum_group g^2."""
-    g = None if j.g is None else df.unsqueeze(1) * j.g
+    g = None if j.g is None else flush_tiny(df.unsqueeze(1) * j.g)
     lap = None
     if j.l is not None:
         lap = df.unsqueeze(1) * j.l + d2f.unsqueeze(1) * group_square_sum(j.g, j.l.shape[1])
     return Jet(f, g, lap)
 
 
+TINY = 1e-30
+
+
+def flush_tiny(t: Tensor) -> Tensor:
+    """Zero values below 1e-30 in magnitude. Softplus and sigmoid tails otherwise produce subnormal
+    floats, which make CPU matrix products several times slower as training saturates units."""
+    return torch.where(t.abs() < TINY, 0.0, t)
+
+
 def softplus(j: Jet, beta: float) -> Jet:
     """Softplus(beta): f' = sigmoid(beta v), f'' = beta f' (1 - f')."""
-    s = torch.sigmoid(beta * j.v)
+    s = flush_tiny(torch.sigmoid(beta * j.v))
     d2 = beta * s * (1 - s) if j.l is not None else None
-    return elementwise(j, F.softplus(j.v, beta=beta), s, d2)
+    return elementwise(j, flush_tiny(F.softplus(j.v, beta=beta)), s, d2)
 
 
 def sigmoid_scaled(j: Jet, scale: float) -> Jet:

@@ -24,7 +24,8 @@ def lr_factor(epoch: int, train: TrainConfig) -> float:
 
 class TimeFieldModule(L.LightningModule):
     """Trains ``TimeField`` so that its speed 1/|grad T| (+ eps lap tau) matches S*_alpha at both ends,
-    where S*_alpha = alpha S* + 1 - alpha (the progressive schedule; alpha is set by AlphaScheduler)."""
+    where S*_alpha = alpha S* + 1 - alpha (the progressive schedule; alpha is set by AlphaScheduler) and
+    eps = method viscosity x train.viscosity_scale (presets that compress the schedule raise the scale)."""
 
     def __init__(self, dim: int, n_envs: int, model: dict[str, Any], method: dict[str, Any], train: dict[str, Any]):
         super().__init__()
@@ -34,6 +35,7 @@ class TimeFieldModule(L.LightningModule):
         self.train_cfg = TrainConfig(**train)
         self.field = TimeField(dim, n_envs, self.model_cfg)
         self.loss_fn = LOSSES[self.method_cfg.loss]
+        self.viscosity = self.method_cfg.viscosity * self.train_cfg.viscosity_scale
         self.alpha = 1.0
         self.epoch_rejected = False
         self.epoch_metrics: dict[str, float] = {}
@@ -48,7 +50,7 @@ class TimeFieldModule(L.LightningModule):
 
     def training_step(self, batch: dict[str, torch.Tensor], batch_idx: int) -> torch.Tensor:
         xs, xg, env = batch["starts"], batch["goals"], batch["env"]
-        eps = self.method_cfg.viscosity
+        eps = self.viscosity
         jet = self.field.tau_jet(xs, xg, env, order=2 if eps > 0 else 1)
         inv_s, inv_g = inverse_speeds(jet, xs, xg, eps)
         a = self.alpha
