@@ -29,7 +29,8 @@ def run(ctx: StageContext, queries_file: str | None = None) -> dict[str, float]:
     queries = query_set(ctx, queries_file)
     field, meta = load_time_field(ctx.model_file, device())
     with stage_run(ctx, "evaluate") as (client, run_id):
-        ev = evaluate_neural(ctx.scene, field, queries, ctx.scene.config.planner, ctx.run.evaluate.single_query_samples)
+        ev = evaluate_neural(ctx.scene, field, queries, ctx.scene.config.planner, ctx.run.evaluate.single_query_samples,
+                             progress=True)
         metrics = {**ev.metrics, "train_time_s": float(meta.get("train_time_s", float("nan")))}
         metrics_file = ctx.metrics_dir / f"{ctx.method}.json"
         write_json(metrics_file, {"scene": ctx.scene.name, "method": ctx.method, "preset": ctx.run.preset,

@@ -6,18 +6,7 @@ import torch
 from pnmp.config import ModelConfig
 from pnmp.model import TimeField
 from pnmp.model.eikonal import travel_time_gradients
-
-
-def _autograd_reference(model: TimeField, xs, xg, env):
-    x = torch.cat([xs, xg], 1).requires_grad_(True)
-    d = xs.shape[1]
-    tau = model(x[:, :d], x[:, d:], env)
-    (grad,) = torch.autograd.grad(tau.sum(), x, create_graph=True)
-    lap = torch.zeros(len(x), 2, dtype=x.dtype)
-    for k in range(2 * d):
-        (h,) = torch.autograd.grad(grad[:, k].sum(), x, retain_graph=True)
-        lap[:, k // d] += h[:, k]
-    return tau.detach(), grad.detach(), lap
+from pnmp.model.reference import autograd_tau_derivatives
 
 
 @pytest.mark.parametrize("dim", [2, 3, 6])
@@ -29,7 +18,7 @@ def test_jet_matches_autograd(dim):
     xs, xg = torch.rand(n, dim, dtype=torch.float64) - 0.5, torch.rand(n, dim, dtype=torch.float64) - 0.5
     env = torch.randint(0, 3, (n,))
     j = model.tau_jet(xs, xg, env, order=2)
-    tau, grad, lap = _autograd_reference(model, xs, xg, env)
+    tau, grad, lap = (t.detach() for t in autograd_tau_derivatives(model, xs, xg, env))
     torch.testing.assert_close(j.v[:, 0], tau, rtol=1e-10, atol=1e-12)
     torch.testing.assert_close(j.g[:, :, 0], grad, rtol=1e-8, atol=1e-10)
     torch.testing.assert_close(j.l[:, :, 0], lap, rtol=1e-7, atol=1e-9)

@@ -11,5 +11,6 @@ generator:
 planner: {beta: 0.03, d_g: 0.06, max_iters: 400}
 presets:
   cpu:   # eight environments share one model: more pairs per epoch, 100 queries per environment
+    model: {fourier_std: 0.5}   # in 3-D, std 1.0 starts with a Laplacian term 100x too large
     train: {epochs: 160, steps_per_epoch: 10, alpha: {period_epochs: 56}}
     evaluate: {queries_per_env: 100}

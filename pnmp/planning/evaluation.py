@@ -6,6 +6,7 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
+from rich.progress import track
 
 from pnmp.config import PlannerSpec
 from pnmp.model import TimeField
@@ -41,7 +42,7 @@ def summarise(checks: list[PathCheck], env: np.ndarray) -> dict[str, float]:
 
 
 def evaluate_neural(scene: Scene, field: TimeField, queries: dict[str, np.ndarray], planner: PlannerSpec,
-                    single_query_samples: int) -> Evaluation:
+                    single_query_samples: int, progress: bool = False) -> Evaluation:
     """Batched planning of every query (time per query = wall time / Q), then ``single_query_samples``
     queries planned one at a time for the latency a single user sees."""
     starts, goals, env = queries["starts"], queries["goals"], queries["env"]
@@ -50,12 +51,15 @@ def evaluate_neural(scene: Scene, field: TimeField, queries: dict[str, np.ndarra
     result = plan(field, starts, goals, env, **args)
     batched = (time.perf_counter() - t0) / len(starts)
     single = []
-    for i in range(min(single_query_samples, len(starts))):
+    singles = range(min(single_query_samples, len(starts)))
+    for i in track(singles, description="single-query timing", disable=not progress):
         t0 = time.perf_counter()
         plan(field, starts[i : i + 1], goals[i : i + 1], env[i : i + 1], **args)
         single.append(time.perf_counter() - t0)
     paths = [p if r else None for p, r in zip(result.paths, result.reached)]
     checks = judge(scene, queries, paths)
+    if progress:
+        print(f"planned {len(starts)} queries in one batch: {batched * 1e3:.2f} ms per query")
     metrics = summarise(checks, env)
     single_times = np.array(single) if single else np.array([batched])
     metrics.update({

@@ -1,0 +1,23 @@
+"""Derivatives of tau by nested autograd: the reference the forward-mode jets are tested and timed against."""
+
+from __future__ import annotations
+
+import torch
+from torch import Tensor
+
+from pnmp.model.network import TimeField
+
+
+def autograd_tau_derivatives(field: TimeField, xs: Tensor, xg: Tensor, env: Tensor,
+                             create_graph: bool = False) -> tuple[Tensor, Tensor, Tensor]:
+    """tau (N,), grad tau (N, 2d) and the start/goal Laplacians (N, 2), by double backward."""
+    d = xs.shape[1]
+    x = torch.cat([xs, xg], 1).detach().requires_grad_(True)
+    tau = field(x[:, :d], x[:, d:], env)
+    (grad,) = torch.autograd.grad(tau.sum(), x, create_graph=True)
+    laps = []
+    for k in range(2 * d):
+        (h,) = torch.autograd.grad(grad[:, k].sum(), x, retain_graph=True, create_graph=create_graph)
+        laps.append(h[:, k])
+    lap = torch.stack([sum(laps[:d]), sum(laps[d:])], 1)
+    return tau, grad, lap
