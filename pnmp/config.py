@@ -124,8 +124,12 @@ class AlphaConfig(Strict):
 
 
 class SpikeConfig(Strict):
+    """Roll back an epoch whose loss rose by more than eta, at most max_retries times in a row and
+    max_rollbacks times in all (each rollback adds an epoch, so this bounds the run's length)."""
+
     eta: float = Field(1.5, gt=1)
     max_retries: int = Field(5, ge=0)
+    max_rollbacks: int = Field(100, ge=0)
 
 
 class TrainConfig(Strict):

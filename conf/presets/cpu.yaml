@@ -14,5 +14,6 @@ train:
   lr_decay_fraction: 0.2
   alpha: {period_epochs: 42, final: 0.9}
   viscosity_scale: 10.0
+  spike: {max_rollbacks: 40}   # keeps the default pipeline inside its 30 minutes
   field_images_every: 40
 evaluate: {queries_per_env: 200, single_query_samples: 20}

@@ -24,11 +24,12 @@ from pnmp.training.schedules import paper_alpha
 
 class ReshuffleOnSpike(Callback):
     """Snapshot model and optimizer at epoch start; when L_t / L_{t-1} > eta or L_t is not finite, restore
-    the snapshot, reshuffle the batches and run the epoch again (at most ``max_retries`` times in a row).
-    Each retry adds one epoch to the budget, so rollbacks do not shorten the schedule."""
+    the snapshot, reshuffle the batches and run the epoch again (at most ``max_retries`` times in a row,
+    ``max_rollbacks`` in all). Each retry adds one epoch to the budget, so rollbacks do not shorten the
+    schedule."""
 
     def __init__(self, cfg: SpikeConfig):
-        self.eta, self.max_retries = cfg.eta, cfg.max_retries
+        self.eta, self.max_retries, self.max_rollbacks = cfg.eta, cfg.max_retries, cfg.max_rollbacks
         self.prev_loss: float | None = None
         self.consecutive = 0
         self.rollbacks = 0
@@ -61,7 +62,7 @@ class ReshuffleOnSpike(Callback):
         finite = math.isfinite(loss)
         spike = not finite or ratio > self.eta or ratio <= 0
         pl_module.epoch_metrics.update({"train/loss": loss, "train/loss_ratio": ratio})
-        if spike and self.consecutive < self.max_retries:
+        if spike and self.consecutive < self.max_retries and self.rollbacks < self.max_rollbacks:
             self._restore(trainer, pl_module)
             trainer.datamodule.reshuffle()
             self.shuffle_round += 1
@@ -71,7 +72,7 @@ class ReshuffleOnSpike(Callback):
             pl_module.epoch_rejected = True
         elif not finite:
             self._restore(trainer, pl_module)
-            warnings.warn(f"loss not finite after {self.max_retries} retries: stopping at the last good epoch")
+            warnings.warn("loss not finite and no retries left: stopping at the last good epoch")
             pl_module.epoch_rejected = True
             trainer.should_stop = True
         else:
