@@ -14,9 +14,9 @@ from pnmp.planning.metrics import check_path
 
 # The cpu preset, shortened: about a minute on two cores.
 TINY = [
-    "data.pairs_per_env=20000", "model.encoder_blocks=1", "model.generator_blocks=2",
-    "train.epochs=70", "train.steps_per_epoch=4", "train.batch_size=1000", "train.alpha.period_epochs=25",
-    "train.field_images_every=1000", "evaluate.queries_per_env=40", "evaluate.single_query_samples=3",
+    "data.pairs_per_env=40000", "train.epochs=100", "train.steps_per_epoch=4", "train.batch_size=1000",
+    "train.alpha.period_epochs=35", "train.field_images_every=1000",
+    "evaluate.queries_per_env=40", "evaluate.single_query_samples=3",
 ]
 
 
