@@ -7,10 +7,9 @@ from pathlib import Path
 
 import torch
 
-from pnmp.config import RunConfig, load_run_config
-from pnmp.scenes import Scene, load_scene
+from pnmp.config import RunConfig, load_run_config, load_scene_config
+from pnmp.scenes import Scene
 from pnmp.scenes.scene import build_scene
-from pnmp.config import load_scene_config
 
 
 @dataclass(frozen=True)
@@ -60,5 +59,3 @@ def device() -> torch.device:
     """CUDA when present, else CPU."""
     return torch.device("cuda" if torch.cuda.is_available() else "cpu")
 
-
-__all__ = ["StageContext", "make_context", "device", "load_scene"]

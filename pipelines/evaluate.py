@@ -4,17 +4,17 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import matplotlib.pyplot as plt
 import numpy as np
 
 from pipelines.context import StageContext, device
 from pipelines.tracking import log_metrics, stage_run
-from pnmp.atomic import atomic_path, write_json
+from pnmp.atomic import write_json
 from pnmp.data.sampling import sample_queries
 from pnmp.model.checkpoint import load_time_field
 from pnmp.planning.evaluation import evaluate_neural
 from pnmp.planning.queries import load_queries
 from pnmp.viz.paths import paths_figure
+from pnmp.viz.save import save_png
 
 
 def query_set(ctx: StageContext, queries_file: str | None) -> dict[str, np.ndarray]:
@@ -52,8 +52,4 @@ def save_paths_picture(ctx: StageContext, queries: dict[str, np.ndarray], ev) ->
     ok = [ev.checks[i].success for i in idx]
     sr = ev.metrics["success_rate"]
     fig = paths_figure(ctx.scene, env0, paths, ok, f"{ctx.method}, SR {sr:.2f} (red: failed; straight if none)")
-    out = ctx.plots_dir / f"{ctx.method}_paths.png"
-    with atomic_path(out) as tmp:
-        fig.savefig(tmp, dpi=110, bbox_inches="tight", format="png")
-    plt.close(fig)
-    return out
+    return save_png(fig, ctx.plots_dir / f"{ctx.method}_paths.png")

@@ -5,16 +5,15 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-import matplotlib.pyplot as plt
 import numpy as np
 
 from pipelines.context import StageContext, device
-from pnmp.atomic import atomic_path
 from pnmp.errors import PnmpError
 from pnmp.model.checkpoint import load_time_field
 from pnmp.planning.metrics import check_path
 from pnmp.planning.planner import plan
 from pnmp.viz.paths import paths_figure
+from pnmp.viz.save import save_png
 
 
 def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot: Path | None) -> dict:
@@ -32,10 +31,7 @@ def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot
     check = check_path(ctx.scene, env, path, s, g)
     if plot is not None:
         shown = path if path is not None else result.paths[0]
-        fig = paths_figure(ctx.scene, env, [shown], [check.success], f"{ctx.method}: {check.reason}")
-        with atomic_path(plot) as tmp:
-            fig.savefig(tmp, dpi=110, bbox_inches="tight", format="png")
-        plt.close(fig)
+        save_png(paths_figure(ctx.scene, env, [shown], [check.success], f"{ctx.method}: {check.reason}"), plot)
     return {
         "scene": ctx.scene.name, "env": env, "method": ctx.method, "success": check.success,
         "reason": check.reason if result.reached[0] else "planner did not converge",
