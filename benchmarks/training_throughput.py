@@ -75,8 +75,11 @@ def main() -> None:
                 queue = ctx.Queue()
                 proc = ctx.Process(target=measure, args=(dim, batch, mode, args.width, max(2, args.pairs // batch), queue))
                 proc.start()
-                print(json.dumps(queue.get()), flush=True)
                 proc.join()
+                result = queue.get() if not queue.empty() else {
+                    "benchmark": "training_throughput", "dim": dim, "batch": batch, "derivatives": mode,
+                    "error": f"measurement process exited with code {proc.exitcode} (out of memory?)"}
+                print(json.dumps(result), flush=True)
 
 
 if __name__ == "__main__":
