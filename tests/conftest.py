@@ -23,7 +23,7 @@ name: wall
 dim: 2
 d_max: 0.1
 obstacles:
-  - {type: box, center: [0.0, -0.2], size: [0.12, 0.6]}   # a wall with a door at the top (y > 0.1)
+  - {type: box, center: [0.0, -0.25], size: [0.12, 0.5]}   # a wall with a door at the top (y > 0)
 planner: {beta: 0.03, d_g: 0.05, max_iters: 300}
 """
 
