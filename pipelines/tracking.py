@@ -55,7 +55,7 @@ def experiment_id(client: MlflowClient, name: str) -> str:
 
 def local_artifact_root(uri: str, experiment: str) -> str | None:
     """For a SQLite store, artifacts go to ``mlartifacts/<experiment>/`` beside the database file
-    (``./mlruns`` is refused by MLflow 3); a tracking server decides for itself."""
+    (MLflow 3 refuses a plain file store); a tracking server decides for itself."""
     if not uri.startswith("sqlite:///"):
         return None
     db = Path(uri[len("sqlite:///"):])
