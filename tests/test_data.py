@@ -1,0 +1,52 @@
+"""Sampling is seeded to the byte, respects the band and the box, and labels follow S* = clip(d)/d_max."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from pnmp.atomic import write_npz
+from pnmp.data.labels import label_pairs
+from pnmp.data.sampling import sample_pairs_env, sample_queries
+from pnmp.scenes import load_scene
+
+
+def test_same_seed_same_bytes(tmp_path):
+    scene = load_scene("c3d")
+    for name in ("a", "b"):
+        write_npz(tmp_path / f"{name}.npz", **sample_pairs_env(scene, 3, 500, seed=7))
+    assert (tmp_path / "a.npz").read_bytes() == (tmp_path / "b.npz").read_bytes()
+    other = sample_pairs_env(scene, 3, 500, seed=8)["starts"]
+    assert not np.array_equal(other, sample_pairs_env(scene, 3, 500, seed=7)["starts"])
+
+
+def test_starts_in_band_goals_in_box_and_labels():
+    scene = load_scene("demo2d")
+    pairs = sample_pairs_env(scene, 0, 2000, seed=0)
+    d = scene.envs[0].signed_distance(pairs["starts"].astype(np.float64))
+    assert np.all((d > scene.d_min - 1e-6) & (d < scene.d_max + 1e-6))
+    assert np.all(np.abs(pairs["goals"]) <= 0.5)
+    labels = label_pairs(scene, pairs["starts"], pairs["goals"], pairs["env"])
+    dg = scene.envs[0].signed_distance(pairs["goals"].astype(np.float64))
+    np.testing.assert_allclose(labels["speed_goal"], np.clip(dg, scene.d_min, scene.d_max) / scene.d_max, rtol=1e-6)
+    inside = dg < 0
+    assert inside.any() and np.allclose(labels["speed_goal"][inside], scene.d_min / scene.d_max)
+
+
+def test_queries_have_clearance():
+    scene = load_scene("c3d")
+    q = sample_queries(scene, 20, seed=1, clearance=scene.d_max)
+    for e in range(len(scene.envs)):
+        sel = q["env"] == e
+        assert sel.sum() == 20
+        for pts in (q["starts"][sel], q["goals"][sel]):
+            assert np.all(scene.envs[e].signed_distance(pts) >= scene.d_max)
+
+
+def test_box_signed_distance_is_exact():
+    from pnmp.scenes.boxes import box_signed_distance
+
+    c, h = np.zeros((1, 2)), np.full((1, 2), 0.5)
+    pts = np.array([[1.0, 0.0], [1.0, 1.0], [0.4, 0.0], [0.0, 0.0]])
+    np.testing.assert_allclose(box_signed_distance(pts, c, h), [0.5, np.sqrt(0.5), -0.1, -0.5])
+    two = box_signed_distance(np.array([[0.0, 2.0]]), np.array([[0.0, 0.0], [0.0, 3.0]]), np.full((2, 2), 0.5))
+    np.testing.assert_allclose(two, [0.5])
