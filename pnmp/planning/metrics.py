@@ -28,7 +28,7 @@ class PathCheck:
 def check_path(scene: Scene, env: int, path: np.ndarray | None, start: np.ndarray, goal: np.ndarray,
                resolution: float | None = None, tol: float = 1e-6) -> PathCheck:
     """Success: the path starts at ``start``, ends at ``goal``, stays in the workspace, and every point of
-    it, densified to ``resolution`` (default d_min / 4), has signed distance > 0.
+    it, densified to ``resolution`` (default: the scene's path resolution), has exact clearance > 0.
     Length is the sum of segment lengths; margin the minimum distance along the path."""
     if path is None or len(path) == 0:
         return PathCheck(False, float("nan"), float("nan"), "no path")
@@ -36,10 +36,10 @@ def check_path(scene: Scene, env: int, path: np.ndarray | None, start: np.ndarra
     length = float(np.linalg.norm(np.diff(path, axis=0), axis=1).sum())
     if np.linalg.norm(path[0] - start) > tol or np.linalg.norm(path[-1] - goal) > tol:
         return PathCheck(False, length, float("nan"), "does not join start and goal")
-    dense = densify(path, resolution or scene.d_min / 4) if len(path) > 1 else path
+    dense = densify(path, resolution or scene.path_resolution) if len(path) > 1 else path
     if not scene.in_workspace(dense).all():
         return PathCheck(False, length, float("nan"), "leaves the workspace")
-    margin = float(scene.envs[env].signed_distance(dense).min())
+    margin = float(scene.clearance(env, dense).min())
     if margin <= 0:
         return PathCheck(False, length, margin, "collides")
     return PathCheck(True, length, margin, "ok")

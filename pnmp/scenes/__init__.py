@@ -1,5 +1,6 @@
-"""Scenes: a family of environments in the workspace [-0.5, 0.5]^dim, each a union of boxes."""
+"""Scenes: a family of environments in the workspace [-0.5, 0.5]^dim, each offering a fast and an exact clearance."""
 
-from pnmp.scenes.scene import Environment, Scene, load_scene
+from pnmp.scenes.environment import BoxEnvironment, Environment
+from pnmp.scenes.scene import Scene, load_scene
 
-__all__ = ["Environment", "Scene", "load_scene"]
+__all__ = ["BoxEnvironment", "Environment", "Scene", "load_scene"]

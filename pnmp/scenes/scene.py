@@ -9,21 +9,10 @@ import numpy as np
 
 from pnmp.config import SceneConfig, load_scene_config
 from pnmp.errors import PnmpError
-from pnmp.scenes.boxes import box_signed_distance
+from pnmp.scenes.environment import BoxEnvironment, Environment
 from pnmp.scenes.generators import generate
 
 WORKSPACE_HALF = 0.5
-
-
-@dataclass(frozen=True)
-class Environment:
-    """One environment: boxes given by centres and half side lengths, shape (M, dim)."""
-
-    centers: np.ndarray
-    halves: np.ndarray
-
-    def signed_distance(self, points: np.ndarray) -> np.ndarray:
-        return box_signed_distance(points, self.centers, self.halves)
 
 
 @dataclass(frozen=True)
@@ -55,8 +44,22 @@ class Scene:
         d = self.envs[env].signed_distance(points)
         return np.clip(d, self.d_min, self.d_max) / self.d_max
 
+    @property
+    def path_resolution(self) -> float:
+        """Largest step between the points at which the success check tests a path: d_min / 4."""
+        return self.d_min / 4
+
     def in_workspace(self, points: np.ndarray, tol: float = 1e-9) -> np.ndarray:
         return np.all(np.abs(points) <= WORKSPACE_HALF + tol, axis=-1)
+
+    def clearance(self, env: int, points: np.ndarray) -> np.ndarray:
+        """Exact clearance of ``points`` in environment ``env`` (what the success check uses)."""
+        return self.envs[env].clearance(np.asarray(points, dtype=np.float64))
+
+    def is_valid(self, env: int, point: np.ndarray) -> bool:
+        """One configuration inside the workspace and out of collision, as a Python bool (for OMPL)."""
+        point = np.asarray(point, dtype=np.float64)[None]
+        return bool(self.in_workspace(point)[0] and self.clearance(env, point)[0] > 0)
 
     def check_point(self, env: int, point: np.ndarray, field: str) -> None:
         """Raise a one-line error when ``point`` is not a free configuration of environment ``env``."""
@@ -65,11 +68,11 @@ class Scene:
             raise PnmpError(f"{field}: expected {self.dim} coordinates, got {point.tolist()}")
         if not self.in_workspace(point[None])[0]:
             raise PnmpError(f"{field}: {point.tolist()} is outside the workspace [-0.5, 0.5]^{self.dim}")
-        if self.envs[env].signed_distance(point[None])[0] <= 0:
+        if self.clearance(env, point[None])[0] <= 0:
             raise PnmpError(f"{field}: {point.tolist()} is inside an obstacle of {self.name} (env {env})")
 
 
-def _explicit_env(config: SceneConfig, path: Path) -> Environment:
+def _explicit_env(config: SceneConfig, path: Path) -> BoxEnvironment:
     centers, halves = [], []
     for i, box in enumerate(config.obstacles or []):
         for key, values in (("center", box.center), ("size", box.size)):
@@ -85,13 +88,12 @@ def _explicit_env(config: SceneConfig, path: Path) -> Environment:
             )
         centers.append(c)
         halves.append(h)
-    return Environment(np.array(centers, float).reshape(-1, config.dim), np.array(halves, float).reshape(-1, config.dim))
+    return BoxEnvironment(np.array(centers, float).reshape(-1, config.dim), np.array(halves, float).reshape(-1, config.dim))
 
 
 def build_scene(config: SceneConfig, path: Path) -> Scene:
     if config.generator is not None:
-        boxes = generate(config.generator, config.dim, f"{path}: generator")
-        envs = tuple(Environment(c, h) for c, h in boxes)
+        envs = tuple(generate(config.generator, config.dim, f"{path}: generator"))
     else:
         envs = (_explicit_env(config, path),)
     return Scene(config=config, envs=envs, source=path)

@@ -9,20 +9,23 @@ import matplotlib.pyplot as plt
 import numpy as np
 import torch
 from matplotlib.figure import Figure
-from matplotlib.patches import Rectangle
 
 from pnmp.model import TimeField
 from pnmp.model.eikonal import inverse_speeds
 from pnmp.scenes import Scene
 
 
-def draw_slice_obstacles(ax, scene: Scene, env: int, z: float | None) -> None:
-    """Box outlines in the x-y plane (for 3-D scenes, the boxes that cut the plane at height z)."""
-    e = scene.envs[env]
-    for c, h in zip(e.centers, e.halves):
-        if z is not None and abs(z - c[2]) > h[2]:
-            continue
-        ax.add_patch(Rectangle((c[0] - h[0], c[1] - h[1]), 2 * h[0], 2 * h[1], fill=False, ec="white", lw=1.2))
+def draw_slice_obstacles(ax, scene: Scene, env: int, z: float | None, resolution: int = 161) -> None:
+    """Obstacle outlines in the x-y plane (for 3-D scenes, the cut at height z): the zero level set of
+    the environment's exact clearance, so any environment draws, not only boxes."""
+    xs = np.linspace(-0.5, 0.5, resolution)
+    gx, gy = np.meshgrid(xs, xs, indexing="xy")
+    pts = np.stack([gx.ravel(), gy.ravel()], 1)
+    if z is not None:
+        pts = np.concatenate([pts, np.full((len(pts), 1), z)], 1)
+    d = scene.clearance(env, pts).reshape(gx.shape)
+    if d.min() < 0 < d.max():
+        ax.contour(gx, gy, d, levels=[0.0], colors="white", linewidths=1.2)
 
 
 def free_source(scene: Scene, env: int, near: tuple[float, ...] | None = None) -> np.ndarray:

@@ -1,4 +1,4 @@
-"""Planned paths drawn over the scene: 2-D top view or 3-D boxes."""
+"""Planned paths drawn over the scene: 2-D top view (obstacles from the clearance) or 3-D boxes."""
 
 from __future__ import annotations
 
@@ -10,7 +10,6 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
-from matplotlib.patches import Rectangle
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from pnmp.scenes import Scene
@@ -32,13 +31,15 @@ def paths_figure(scene: Scene, env: int, paths: list[np.ndarray], success: list[
     e = scene.envs[env]
     if scene.dim == 2:
         fig, ax = plt.subplots(figsize=(6, 6))
-        for c, h in zip(e.centers, e.halves):
-            ax.add_patch(Rectangle(tuple(c - h), *(2 * h), color="0.35"))
+        xs = np.linspace(-0.5, 0.5, 241)
+        gx, gy = np.meshgrid(xs, xs, indexing="xy")
+        d = scene.clearance(env, np.stack([gx.ravel(), gy.ravel()], 1)).reshape(gx.shape)
+        ax.contourf(gx, gy, d, levels=[d.min() - 1.0, 0.0], colors=["0.35"])
         ax.set(aspect="equal", xlim=(-0.5, 0.5), ylim=(-0.5, 0.5))
     else:
         fig = plt.figure(figsize=(7, 7))
         ax = fig.add_subplot(projection="3d")
-        for c, h in zip(e.centers, e.halves):
+        for c, h in zip(getattr(e, "centers", ()), getattr(e, "halves", ())):
             ax.add_collection3d(Poly3DCollection(_box_faces(c, h), facecolor="0.6", edgecolor="0.3", alpha=0.25))
         ax.set(xlim=(-0.5, 0.5), ylim=(-0.5, 0.5), zlim=(-0.5, 0.5))
     for path, ok in zip(paths, success):

@@ -1,7 +1,7 @@
 """Seeded scene generators. Each module here registers itself with ``@register("name")``.
 
-A generator maps (params, dim, rng) to one environment as (centers, halves) arrays; a new generator is
-one new module in this package plus a scene config that names it.
+A generator maps (params, dim, rng) to one environment (see ``pnmp.scenes.environment``); a new
+generator is one new module in this package plus a scene config that names it.
 """
 
 from __future__ import annotations
@@ -16,8 +16,9 @@ import numpy as np
 from pnmp.config import GeneratorSpec
 from pnmp.errors import PnmpError
 
-EnvBoxes = tuple[np.ndarray, np.ndarray]
-Generator = Callable[..., EnvBoxes]
+from pnmp.scenes.environment import Environment
+
+Generator = Callable[..., Environment]
 _REGISTRY: dict[str, Generator] = {}
 
 
@@ -34,7 +35,7 @@ def _load_all() -> None:
         importlib.import_module(f"{__name__}.{mod.name}")
 
 
-def generate(spec: GeneratorSpec, dim: int, where: str) -> list[EnvBoxes]:
+def generate(spec: GeneratorSpec, dim: int, where: str) -> list[Environment]:
     """Environments ``0..n_envs-1`` of a generator; environment i uses the seed sequence (seed, i)."""
     _load_all()
     if spec.type not in _REGISTRY:

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from pnmp.scenes.generators import EnvBoxes, register
+from pnmp.scenes.environment import BoxEnvironment
+from pnmp.scenes.generators import register
 
 
 @register("random_boxes")
@@ -14,10 +15,10 @@ def random_boxes(
     n_boxes: int = 10,
     sides: tuple[float, ...] = (5.0, 10.0),
     world_half: float = 20.0,
-) -> EnvBoxes:
+) -> BoxEnvironment:
     """``n_boxes`` axis-aligned boxes, each side drawn from ``sides``, centres uniform in
     [-world_half, world_half]^dim, all divided by 2 * world_half to land in [-0.5, 0.5]^dim."""
     scale = 2.0 * world_half
     centers = rng.uniform(-world_half, world_half, size=(n_boxes, dim)) / scale
     halves = rng.choice(np.asarray(sides, float), size=(n_boxes, dim)) / scale / 2.0
-    return centers, halves
+    return BoxEnvironment(centers, halves)

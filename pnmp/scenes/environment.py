@@ -1,0 +1,38 @@
+"""What a scene's environment must offer, and the box environment of the point-robot scenes.
+
+An environment lives in the normalised configuration space [-0.5, 0.5]^dim. Two distances:
+``signed_distance`` is the fast batched one used for sampling and labels; ``clearance`` is the exact one
+that the success check and the baselines' validity checkers use. For boxes they are the same function;
+an arm approximates the first with points on its links and computes the second with fcl.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+
+from pnmp.scenes.boxes import box_signed_distance
+
+
+class Environment(Protocol):
+    def signed_distance(self, q: np.ndarray) -> np.ndarray:
+        """Fast batched clearance of configurations ``q`` (N, dim), negative in collision."""
+
+    def clearance(self, q: np.ndarray) -> np.ndarray:
+        """Exact clearance of configurations ``q`` (N, dim), negative (or zero) in collision."""
+
+
+@dataclass(frozen=True)
+class BoxEnvironment:
+    """A union of axis-aligned boxes given by centres and half side lengths, shape (M, dim)."""
+
+    centers: np.ndarray
+    halves: np.ndarray
+
+    def signed_distance(self, q: np.ndarray) -> np.ndarray:
+        return box_signed_distance(q, self.centers, self.halves)
+
+    def clearance(self, q: np.ndarray) -> np.ndarray:
+        return box_signed_distance(q, self.centers, self.halves)
