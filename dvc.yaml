@@ -13,6 +13,9 @@ stages:
         - pipelines/sample.py
       outs:
         - data/${item}/pairs.npz
+      metrics:
+        - metrics/${item}/sample.json:
+            cache: false
   label:
     foreach: ${scenes}
     do:
@@ -25,37 +28,94 @@ stages:
         - pipelines/label.py
       outs:
         - data/${item}/labels.npz
-  train:
-    foreach: ${scenes}
-    do:
-      cmd: pnmp train --scene ${item} --preset ${preset} --method ${method}
-      params: [preset, method]
-      deps:
-        - data/${item}/pairs.npz
-        - data/${item}/labels.npz
-        - conf/presets/${preset}.yaml
-        - conf/methods/${method}.yaml
-        - conf/scenes/${item}.yaml
-        - pnmp/model
-        - pnmp/training
-        - pnmp/data/datamodule.py
-        - pipelines/train.py
-      outs:
-        - models/${item}/${method}/model.pt
-  evaluate:
-    foreach: ${scenes}
-    do:
-      cmd: pnmp evaluate --scene ${item} --preset ${preset} --method ${method}
-      params: [preset, method]
-      deps:
-        - models/${item}/${method}/model.pt
-        - conf/scenes/${item}.yaml
-        - conf/presets/${preset}.yaml
-        - pnmp/planning
-        - pipelines/evaluate.py
       metrics:
-        - metrics/${item}/${method}.json:
+        - metrics/${item}/label.json:
             cache: false
-      plots:
-        - plots/${item}/${method}_paths.png:
+  fmm_data:
+    foreach: ${scenes}
+    do:
+      cmd: pnmp fmm-data --scene ${item} --preset ${preset}
+      params: [preset]
+      deps:
+        - conf/scenes/${item}.yaml
+        - conf/presets/${preset}.yaml
+        - conf/baselines/fmm.yaml
+        - pnmp/baselines/fmm.py
+        - pnmp/data/fmm_pairs.py
+        - pipelines/fmm_data.py
+      outs:
+        - data/${item}/fmm_pairs.npz
+      metrics:
+        - metrics/${item}/fmm_data.json:
+            cache: false
+  train:
+    matrix:
+      scene: ${scenes}
+      method: ${methods}
+    cmd: pnmp train --scene ${item.scene} --preset ${preset} --method ${item.method}
+    params: [preset]
+    deps:
+      - data/${item.scene}/pairs.npz
+      - data/${item.scene}/labels.npz
+      - data/${item.scene}/fmm_pairs.npz
+      - conf/presets/${preset}.yaml
+      - conf/methods/${item.method}.yaml
+      - conf/scenes/${item.scene}.yaml
+      - pnmp/model
+      - pnmp/training
+      - pnmp/data/datamodule.py
+      - pipelines/train.py
+    outs:
+      - models/${item.scene}/${item.method}/model.pt
+  evaluate:
+    matrix:
+      scene: ${scenes}
+      method: ${methods}
+    cmd: pnmp evaluate --scene ${item.scene} --preset ${preset} --method ${item.method}
+    params: [preset]
+    deps:
+      - models/${item.scene}/${item.method}/model.pt
+      - conf/scenes/${item.scene}.yaml
+      - conf/presets/${preset}.yaml
+      - conf/baselines/fmm.yaml
+      - pnmp/planning
+      - pnmp/baselines/fmm.py
+      - pipelines/evaluate.py
+    metrics:
+      - metrics/${item.scene}/${item.method}.json:
+          cache: false
+    outs:
+      - paths/${item.scene}/${item.method}.npz:
+          cache: false
+    plots:
+      - plots/${item.scene}/${item.method}_paths.png:
+          cache: false
+  baseline:
+    matrix:
+      scene: ${scenes}
+      baseline: ${baselines}
+    cmd: pnmp baseline --scene ${item.scene} --preset ${preset} --baseline ${item.baseline}
+    params: [preset]
+    deps:
+      - conf/scenes/${item.scene}.yaml
+      - conf/presets/${preset}.yaml
+      - conf/baselines/${item.baseline}.yaml
+      - pnmp/baselines
+      - pnmp/planning
+      - pipelines/baseline.py
+    metrics:
+      - metrics/${item.scene}/${item.baseline}.json:
+          cache: false
+  compare:
+    foreach: ${scenes}
+    do:
+      cmd: pnmp compare --scene ${item} --preset ${preset}
+      params: [methods, baselines]
+      deps:
+        - metrics/${item}
+        - paths/${item}
+        - pnmp/viz/compare.py
+        - pipelines/compare.py
+      outs:
+        - reports/${item}:
             cache: false

@@ -7,7 +7,8 @@ from pathlib import Path
 
 import torch
 
-from pnmp.config import RunConfig, load_run_config, load_scene_config
+from pnmp.config import RunConfig, load_run_config, load_scene_config, read_yaml
+from pnmp.errors import PnmpError
 from pnmp.scenes import Scene
 from pnmp.scenes.scene import build_scene
 
@@ -46,6 +47,23 @@ class StageContext:
     def plots_dir(self) -> Path:
         return self.root / "plots" / self.scene.name
 
+    def metrics_file(self, name: str) -> Path:
+        """Metrics of a learned method or a baseline, by its name: ``metrics/<scene>/<name>.json``."""
+        return self.metrics_dir / f"{name}.json"
+
+    def paths_file(self, name: str) -> Path:
+        """The paths of the first plotted queries: ``paths/<scene>/<name>.npz``."""
+        return self.root / "paths" / self.scene.name / f"{name}.npz"
+
+    @property
+    def fmm_pairs_file(self) -> Path:
+        """Expert data for ``supervised_fmm``: FMM travel times of sampled pairs."""
+        return self.root / "data" / self.scene.name / "fmm_pairs.npz"
+
+    @property
+    def report_dir(self) -> Path:
+        return self.root / "reports" / self.scene.name
+
 
 def make_context(scene: str, preset: str = "cpu", method: str = "pntfields", overrides: list[str] = (),
                  root: str | Path = ".") -> StageContext:
@@ -53,6 +71,15 @@ def make_context(scene: str, preset: str = "cpu", method: str = "pntfields", ove
     scene_cfg, path = load_scene_config(scene)
     run = load_run_config(scene_cfg, path, preset, method, list(overrides))
     return StageContext(scene=build_scene(scene_cfg, path), run=run, root=Path(root))
+
+
+def pipeline_rows(params_file: str | Path = "params.yaml") -> list[str]:
+    """The comparison's rows: ``methods`` then ``baselines`` of the pipeline's params file."""
+    params = read_yaml(Path(params_file))
+    rows = [*params.get("methods", []), *params.get("baselines", [])]
+    if not rows or not all(isinstance(r, str) for r in rows):
+        raise PnmpError(f"{params_file}: methods, baselines: expected lists of config names, got {rows!r}")
+    return rows
 
 
 def device() -> torch.device:

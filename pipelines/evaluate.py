@@ -8,10 +8,15 @@ import numpy as np
 
 from pipelines.context import StageContext, device
 from pipelines.tracking import log_metrics, stage_run
+from pipelines.train import data_stages
 from pnmp.atomic import write_json
+from pnmp.baselines import make_baseline
+from pnmp.config import load_baseline_config
 from pnmp.data.sampling import sample_queries
 from pnmp.model.checkpoint import load_time_field
-from pnmp.planning.evaluation import evaluate_neural
+from pnmp.planning.evaluation import Evaluation, evaluate_neural
+from pnmp.planning.field_error import field_error, field_error_supported
+from pnmp.planning.path_store import save_paths
 from pnmp.planning.queries import load_queries
 from pnmp.viz.paths import paths_figure
 from pnmp.viz.save import save_png
@@ -32,24 +37,43 @@ def run(ctx: StageContext, queries_file: str | None = None) -> dict[str, float]:
         ev = evaluate_neural(ctx.scene, field, queries, ctx.scene.config.planner, ctx.run.evaluate.single_query_samples,
                              progress=True)
         metrics = {**ev.metrics, "train_time_s": float(meta.get("train_time_s", float("nan")))}
-        metrics_file = ctx.metrics_dir / f"{ctx.method}.json"
-        write_json(metrics_file, {"scene": ctx.scene.name, "method": ctx.method, "preset": ctx.run.preset,
+        if queries_file is None and field_error_supported(ctx.scene):
+            metrics["field_mae"] = field_error(ctx.scene, field, ctx.run.field_error, fmm_grid(ctx))
+        metrics_file = ctx.metrics_file(ctx.method)
+        write_json(metrics_file, {"scene": ctx.scene.name, "method": ctx.method, "label": ctx.method,
+                                  "kind": "learned", "supported": True, "preset": ctx.run.preset,
+                                  "data_stages": data_stages(ctx),
                                   "queries": queries_file or "held-out", **metrics})
         log_metrics(client, run_id, metrics)
-        client.log_artifact(run_id, str(metrics_file), "metrics")
-        picture = save_paths_picture(ctx, queries, ev)
-        client.log_artifact(run_id, str(picture), "plots")
+        save_results(ctx, client, run_id, ctx.method, queries, ev)
     print(f"wrote {metrics_file}: success rate {metrics['success_rate']:.3f} "
           f"(straight line {metrics['straight_line_success_rate']:.3f}) on {len(queries['env'])} queries")
     return metrics
 
 
-def save_paths_picture(ctx: StageContext, queries: dict[str, np.ndarray], ev) -> Path:
-    env0 = int(queries["env"][0])
-    idx = [i for i in np.flatnonzero(queries["env"] == env0)][: ctx.run.evaluate.plot_queries]
-    paths = [ev.paths[i] if ev.paths[i] is not None else np.stack([queries["starts"][i], queries["goals"][i]])
+def fmm_grid(ctx: StageContext) -> int:
+    """The FMM baseline's grid size for this scene: the field error uses the same grid."""
+    cfg, source = load_baseline_config("fmm", ctx.run)
+    baseline, params = make_baseline(cfg.type, cfg.params, source)
+    return baseline.grid_size(ctx.scene, params)
+
+
+def plotted_queries(ctx: StageContext, queries: dict[str, np.ndarray]) -> np.ndarray:
+    """The queries every method draws: the first ``plot_queries`` of the first environment."""
+    return np.flatnonzero(queries["env"] == queries["env"][0])[: ctx.run.evaluate.plot_queries]
+
+
+def save_results(ctx: StageContext, client, run_id: str, name: str, queries: dict[str, np.ndarray],
+                 ev: Evaluation) -> Path:
+    """The metrics file, the plotted queries' paths (for the comparison) and their picture, to disk and MLflow."""
+    idx = plotted_queries(ctx, queries)
+    save_paths(ctx.paths_file(name), idx, [ev.paths[i] for i in idx], [ev.checks[i].success for i in idx])
+    drawn = [ev.paths[i] if ev.paths[i] is not None else np.stack([queries["starts"][i], queries["goals"][i]])
              for i in idx]
-    ok = [ev.checks[i].success for i in idx]
     sr = ev.metrics["success_rate"]
-    fig = paths_figure(ctx.scene, env0, paths, ok, f"{ctx.method}, SR {sr:.2f} (red: failed; straight if none)")
-    return save_png(fig, ctx.plots_dir / f"{ctx.method}_paths.png")
+    fig = paths_figure(ctx.scene, int(queries["env"][0]), drawn, [ev.checks[i].success for i in idx],
+                       f"{name}, SR {sr:.2f} (red: failed; straight if none)")
+    picture = save_png(fig, ctx.plots_dir / f"{name}_paths.png")
+    for file, folder in ((ctx.metrics_file(name), "metrics"), (ctx.paths_file(name), "paths"), (picture, "plots")):
+        client.log_artifact(run_id, str(file), folder)
+    return picture

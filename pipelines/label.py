@@ -8,7 +8,7 @@ import numpy as np
 
 from pipelines.context import StageContext
 from pipelines.tracking import log_metrics, stage_run
-from pnmp.atomic import write_npz
+from pnmp.atomic import write_json, write_npz
 from pnmp.data.labels import label_pairs
 from pnmp.errors import PnmpError
 
@@ -29,9 +29,11 @@ def run(ctx: StageContext) -> None:
         write_npz(ctx.labels_file, **labels)
         n = 2 * len(pairs["env"])
         speeds = np.concatenate([labels["speed_start"], labels["speed_goal"]])
-        log_metrics(client, run_id, {
+        metrics = {
             "label_time_s": seconds, "label_points_per_s": n / max(seconds, 1e-9),
             "speed_mean": float(speeds.mean()),
             "fraction_at_min_speed": float(np.mean(speeds <= ctx.scene.d_min / ctx.scene.d_max + 1e-6)),
-        })
+        }
+        log_metrics(client, run_id, metrics)
+        write_json(ctx.metrics_file("label"), {"scene": ctx.scene.name, "kind": "data", **metrics})
     print(f"wrote {ctx.labels_file}: {n} speeds in {seconds:.2f} s")

@@ -9,7 +9,7 @@ from rich.progress import track
 
 from pipelines.context import StageContext
 from pipelines.tracking import log_metrics, stage_run
-from pnmp.atomic import write_npz
+from pnmp.atomic import write_json, write_npz
 from pnmp.data.sampling import sample_pairs_env
 
 
@@ -22,5 +22,7 @@ def run(ctx: StageContext) -> None:
         arrays = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
         write_npz(ctx.pairs_file, **arrays)
         seconds = time.perf_counter() - t0
-        log_metrics(client, run_id, {"n_pairs": len(arrays["env"]), "sample_time_s": seconds})
+        metrics = {"n_pairs": len(arrays["env"]), "sample_time_s": seconds}
+        log_metrics(client, run_id, metrics)
+        write_json(ctx.metrics_file("sample"), {"scene": ctx.scene.name, "kind": "data", **metrics})
     print(f"wrote {ctx.pairs_file}: {len(arrays['env'])} pairs in {seconds:.1f} s")

@@ -29,9 +29,21 @@ def build_module(ctx: StageContext) -> TimeFieldModule:
                            ctx.run.method.model_dump(), ctx.run.train.model_dump())
 
 
+def data_stages(ctx: StageContext) -> list[str]:
+    """The stages whose output the method trains on (their time is the method's data-generation time)."""
+    return ["fmm_data"] if ctx.run.method.loss == "supervised_fmm" else ["sample", "label"]
+
+
+def training_arrays(ctx: StageContext) -> dict:
+    """Pairs with their speed labels, or, for the supervised method, FMM-labelled pairs."""
+    if data_stages(ctx) == ["fmm_data"]:
+        return load_npz(ctx.fmm_pairs_file, "FMM-labelled pairs (`pnmp fmm-data`)")
+    return {**load_npz(ctx.pairs_file, "pairs"), **load_npz(ctx.labels_file, "labels")}
+
+
 def run(ctx: StageContext, resume: bool = False) -> None:
     cfg = ctx.run.train
-    arrays = {**load_npz(ctx.pairs_file, "pairs"), **load_npz(ctx.labels_file, "labels")}
+    arrays = training_arrays(ctx)
     ckpt_dir = ctx.checkpoint_dir
     last = ckpt_dir / LAST
     run_id = None

@@ -19,7 +19,7 @@ import typer
 from pnmp.errors import PnmpError
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
-                  help="Physics-informed neural motion planning (P-NTFields): sample, label, train, evaluate, plan.")
+                  help="Physics-informed neural motion planning (P-NTFields): sample, label, train, evaluate, baseline, compare, plan.")
 
 Scene = Annotated[str, typer.Option("--scene", "-s", help="Scene name in conf/scenes, or a path to a scene YAML.")]
 Preset = Annotated[str, typer.Option("--preset", "-p", help="smoke | cpu | paper (conf/presets).")]
@@ -81,6 +81,36 @@ def evaluate(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields",
     from pipelines import evaluate as stage
 
     stage.run(_context(scene, preset, method, set), str(queries) if queries else None)
+
+
+@app.command()
+@user_errors
+def baseline(scene: Scene, name: Annotated[str, typer.Option("--baseline", "-b", help="Baseline config in conf/baselines.")],
+             preset: Preset = "cpu", set: Sets = None) -> None:
+    """Run one classical baseline on the held-out queries; write metrics/<scene>/<baseline>.json."""
+    from pipelines import baseline as stage
+
+    stage.run(_context(scene, preset, "pntfields", set), name)
+
+
+@app.command("fmm-data")
+@user_errors
+def fmm_data(scene: Scene, preset: Preset = "cpu", set: Sets = None) -> None:
+    """Expert FMM travel times for the supervised_fmm method (and the time they cost)."""
+    from pipelines import fmm_data as stage
+
+    stage.run(_context(scene, preset, "supervised_fmm", set))
+
+
+@app.command()
+@user_errors
+def compare(scene: Scene, preset: Preset = "cpu",
+            methods: Annotated[Optional[list[str]], typer.Option("--method", "-m", help="Rows, in order (default: params.yaml's methods and baselines).")] = None) -> None:
+    """Side-by-side table (Markdown, CSV, JSON), SR-against-time plot and every method's paths; logged to MLflow."""
+    from pipelines import compare as stage
+    from pipelines.context import pipeline_rows
+
+    stage.run(_context(scene, preset, "pntfields", None), methods or pipeline_rows())
 
 
 def _point(text: str, option: str) -> list[float]:

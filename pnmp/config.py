@@ -111,6 +111,7 @@ class ModelConfig(Strict):
     softplus_beta: float = Field(10.0, gt=0)
     smooth_scale: float = Field(10.0, gt=0)
     tau_scale: float = Field(0.1, gt=0)
+    per_environment: bool = False   # one network per environment (NTFields) instead of one for all
     seed: int = 0
 
 
@@ -160,12 +161,29 @@ class EvalConfig(Strict):
 
 
 class MethodConfig(Strict):
-    """A training method: the loss, the viscosity eps and whether alpha is scheduled."""
+    """A training method: the loss and the viscosity eps (the schedule and model it needs are overrides)."""
 
     name: str
-    loss: Literal["pntfields"] = "pntfields"
+    loss: Literal["pntfields", "ntfields", "supervised_fmm"] = "pntfields"
     viscosity: float = Field(1e-3, ge=0)
     description: str = ""
+
+
+class SupervisedConfig(Strict):
+    """Expert data for ``supervised_fmm``: FMM travel times from ``sources_per_env`` seeded free points,
+    to goals at grid nodes, ``pairs_per_source`` pairs from each."""
+
+    sources_per_env: int = Field(64, ge=1)
+    pairs_per_source: int = Field(2000, ge=1)
+    seed: int = 0
+
+
+class FieldErrorConfig(Strict):
+    """Mean |T - T_FMM| over free grid nodes, from ``sources_per_env`` seeded free sources."""
+
+    sources_per_env: int = Field(8, ge=1)
+    points_per_source: int = Field(2000, ge=1)
+    seed: int = 7
 
 
 class RunConfig(Strict):
@@ -175,6 +193,9 @@ class RunConfig(Strict):
     model: ModelConfig = ModelConfig()
     train: TrainConfig
     evaluate: EvalConfig
+    supervised: SupervisedConfig = SupervisedConfig()
+    field_error: FieldErrorConfig = FieldErrorConfig()
+    baselines: dict[str, dict[str, Any]] = {}
 
 
 # ------------------------------------------------------------------------------------------- loading
@@ -287,6 +308,31 @@ def load_run_config(
         loc = tuple(exc.errors()[0]["loc"])
         source = next((sources[loc[:n]] for n in range(len(loc), 0, -1) if loc[:n] in sources), str(preset_path))
         raise validation_error(source, exc) from None
+
+
+class BaselineConfig(Strict):
+    """``conf/baselines/<name>.yaml``: a registered baseline type and its parameters."""
+
+    name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$")
+    type: str
+    label: str = ""
+    params: dict[str, Any] = {}
+    description: str = ""
+
+
+def load_baseline_config(name: str, run: RunConfig) -> tuple[BaselineConfig, str]:
+    """The baseline's file with the preset's ``baselines.<name>`` params merged over it; returns the config
+    and a description of where its params came from (for error messages)."""
+    path = conf_dir() / "baselines" / f"{name}.yaml"
+    if not path.exists():
+        raise PnmpError(f"--baseline: unknown baseline {name!r} (known: {_names('baselines')})")
+    try:
+        cfg = BaselineConfig.model_validate(read_yaml(path))
+    except ValidationError as exc:
+        raise validation_error(_shown(path), exc) from None
+    overrides = run.baselines.get(name, {})
+    source = _shown(path) + (f" with presets/{run.preset}.yaml baselines.{name}" if overrides else "")
+    return cfg.model_copy(update={"params": {**cfg.params, **overrides}}), source
 
 
 def _shown(path: Path) -> str:

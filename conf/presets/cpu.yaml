@@ -16,4 +16,10 @@ train:
   viscosity_scale: 10.0
   spike: {max_rollbacks: 40}   # keeps the default pipeline inside its 30 minutes
   field_images_every: 40
-evaluate: {queries_per_env: 200, single_query_samples: 20}
+evaluate: {queries_per_env: 200, single_query_samples: 100000}   # every query also timed alone
+# Classical baselines at laptop budgets (the paper gives RRT* 10 s): conf/baselines/<name>.yaml's params.
+baselines:
+  rrt_star: {time_limit: 1.0}
+  rrt_connect: {time_limit: 2.0}
+  prm_star: {roadmap_time: 2.0, time_limit: 2.0}
+supervised: {sources_per_env: 48, pairs_per_source: 2000}

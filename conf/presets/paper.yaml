@@ -11,3 +11,5 @@ train:
   field_images_every: 500
   accelerator: auto
 evaluate: {queries_per_env: 100, single_query_samples: 50}
+baselines:
+  fmm: {grid_3d: 129}

@@ -8,3 +8,10 @@ train:
   alpha: {period_epochs: 2}
   field_images_every: 2
 evaluate: {queries_per_env: 10, single_query_samples: 2, plot_queries: 6}
+baselines:
+  rrt_star: {time_limit: 0.2}
+  rrt_connect: {time_limit: 0.5}
+  prm_star: {roadmap_time: 0.2, time_limit: 0.5}
+  fmm: {grid_2d: 65, grid_3d: 33}
+supervised: {sources_per_env: 4, pairs_per_source: 200}
+field_error: {sources_per_env: 2, points_per_source: 200}

@@ -14,14 +14,12 @@ import numpy as np
 import torch
 from torch.utils.data import DataLoader, Dataset, Sampler
 
-FIELDS = ("starts", "goals", "env", "speed_start", "speed_goal")
-
-
 class PairDataset(Dataset):
-    """All pairs as tensors; indexing with a tensor of indices returns a whole batch."""
+    """All pairs as tensors (starts, goals, env and their targets: speeds, or expert times); indexing with
+    a tensor of indices returns a whole batch."""
 
     def __init__(self, arrays: dict[str, np.ndarray]):
-        self.tensors = {k: torch.from_numpy(np.asarray(arrays[k])) for k in FIELDS}
+        self.tensors = {k: torch.from_numpy(np.asarray(v)) for k, v in arrays.items()}
         self.tensors["env"] = self.tensors["env"].long()
 
     def __len__(self) -> int:

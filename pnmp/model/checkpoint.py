@@ -10,7 +10,7 @@ import torch
 from pnmp.atomic import atomic_path
 from pnmp.config import ModelConfig
 from pnmp.errors import PnmpError
-from pnmp.model.network import TimeField
+from pnmp.model.network import TimeField, build_field
 
 FORMAT = "pnmp-timefield/1"
 
@@ -39,6 +39,6 @@ def load_time_field(path: str | Path, device: torch.device | str = "cpu") -> tup
         raise PnmpError(f"{path}: not a readable pnmp model file ({type(exc).__name__})") from None
     if not isinstance(payload, dict) or payload.get("format") != FORMAT:
         raise PnmpError(f"{path}: format: expected {FORMAT!r}, got {payload.get('format') if isinstance(payload, dict) else None!r}")
-    field = TimeField(payload["dim"], payload["n_envs"], ModelConfig(**payload["model"]))
+    field = build_field(payload["dim"], payload["n_envs"], ModelConfig(**payload["model"]))
     field.load_state_dict(payload["state_dict"])
     return field.to(device).eval(), payload["meta"]

@@ -77,3 +77,33 @@ class TimeField(nn.Module):
     def forward(self, xs: Tensor, xg: Tensor, env: Tensor) -> Tensor:
         """tau(q_s, q_g) for environment indices ``env``, shape (N,)."""
         return self.tau_jet(xs, xg, env, order=0).v[:, 0]
+
+
+class PerEnvironmentField(nn.Module):
+    """One TimeField per environment, as NTFields trains one model per scene: environment e is answered by
+    member e (seeded ``seed + e``). Trained together, the members share nothing: each one's gradient comes
+    from its own environment's pairs only."""
+
+    def __init__(self, dim: int, n_envs: int, cfg: ModelConfig):
+        super().__init__()
+        self.dim, self.n_envs, self.cfg = dim, n_envs, cfg
+        self.members = nn.ModuleList(
+            TimeField(dim, 1, cfg.model_copy(update={"seed": cfg.seed + e})) for e in range(n_envs))
+
+    def tau_jet(self, xs: Tensor, xg: Tensor, env: Tensor, order: int = 2) -> Jet:
+        parts = []
+        for e, member in enumerate(self.members):
+            idx = (env == e).nonzero()[:, 0]
+            if len(idx):
+                parts.append((idx, member.tau_jet(xs[idx], xg[idx], torch.zeros_like(idx), order)))
+        fields = [[j[k] for _, j in parts] for k in range(3)]
+        order_back = torch.argsort(torch.cat([idx for idx, _ in parts]))
+        return Jet(*[torch.cat(f)[order_back] if f[0] is not None else None for f in fields])
+
+    def forward(self, xs: Tensor, xg: Tensor, env: Tensor) -> Tensor:
+        return self.tau_jet(xs, xg, env, order=0).v[:, 0]
+
+
+def build_field(dim: int, n_envs: int, cfg: ModelConfig) -> TimeField | PerEnvironmentField:
+    """The network a model config asks for."""
+    return PerEnvironmentField(dim, n_envs, cfg) if cfg.per_environment else TimeField(dim, n_envs, cfg)

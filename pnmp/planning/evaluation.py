@@ -27,7 +27,9 @@ def judge(scene: Scene, queries: dict[str, np.ndarray], paths: list[np.ndarray |
             zip(paths, queries["starts"], queries["goals"], queries["env"])]
 
 
-def summarise(checks: list[PathCheck], env: np.ndarray) -> dict[str, float]:
+def summarise(checks: list[PathCheck], env: np.ndarray, times: np.ndarray | None = None) -> dict[str, float]:
+    """The metrics every method reports under the same names: success rate (overall and per environment),
+    length and margin of the successful paths, and per-query time (mean, std, median) when given."""
     ok = np.array([c.success for c in checks])
     good = [c for c in checks if c.success]
     out = {
@@ -36,6 +38,9 @@ def summarise(checks: list[PathCheck], env: np.ndarray) -> dict[str, float]:
         "length_mean": float(np.mean([c.length for c in good])) if good else float("nan"),
         "margin_mean": float(np.mean([c.margin for c in good])) if good else float("nan"),
     }
+    if times is not None:
+        out.update(time_s_mean=float(np.mean(times)), time_s_std=float(np.std(times)),
+                   time_s_median=float(np.median(times)))
     for e in np.unique(env):
         out[f"success_rate_env{int(e)}"] = float(ok[env == e].mean())
     return out
@@ -60,11 +65,8 @@ def evaluate_neural(scene: Scene, field: TimeField, queries: dict[str, np.ndarra
     checks = judge(scene, queries, paths)
     if progress:
         print(f"planned {len(starts)} queries in one batch: {batched * 1e3:.2f} ms per query")
-    metrics = summarise(checks, env)
-    single_times = np.array(single) if single else np.array([batched])
+    metrics = summarise(checks, env, np.array(single) if single else np.array([batched]))
     metrics.update({
-        "time_s_mean": float(single_times.mean()),
-        "time_s_median": float(np.median(single_times)),
         "time_s_batched_per_query": batched,
         "reached_rate": float(result.reached.mean()),
         "iterations_mean": float(result.iterations.mean()),

@@ -8,9 +8,9 @@ import lightning as L
 import torch
 
 from pnmp.config import MethodConfig, ModelConfig, TrainConfig
-from pnmp.model import TimeField
+from pnmp.model.network import build_field
 from pnmp.model.eikonal import inverse_speeds
-from pnmp.model.losses import LOSSES
+from pnmp.model.losses import LOSSES, supervised_time_loss
 
 
 def lr_factor(epoch: int, train: TrainConfig) -> float:
@@ -33,8 +33,8 @@ class TimeFieldModule(L.LightningModule):
         self.model_cfg = ModelConfig(**model)
         self.method_cfg = MethodConfig(**method)
         self.train_cfg = TrainConfig(**train)
-        self.field = TimeField(dim, n_envs, self.model_cfg)
-        self.loss_fn = LOSSES[self.method_cfg.loss]
+        self.field = build_field(dim, n_envs, self.model_cfg)
+        self.loss_fn = LOSSES.get(self.method_cfg.loss)
         self.viscosity = self.method_cfg.viscosity * self.train_cfg.viscosity_scale
         self.alpha = 1.0
         self.epoch_rejected = False
@@ -50,13 +50,16 @@ class TimeFieldModule(L.LightningModule):
 
     def training_step(self, batch: dict[str, torch.Tensor], batch_idx: int) -> torch.Tensor:
         xs, xg, env = batch["starts"], batch["goals"], batch["env"]
-        eps = self.viscosity
-        jet = self.field.tau_jet(xs, xg, env, order=2 if eps > 0 else 1)
-        inv_s, inv_g = inverse_speeds(jet, xs, xg, eps)
-        a = self.alpha
-        target_s = a * batch["speed_start"] + 1 - a
-        target_g = a * batch["speed_goal"] + 1 - a
-        loss = self.loss_fn(inv_s, inv_g, target_s, target_g).mean()
+        if self.method_cfg.loss == "supervised_fmm":
+            loss = supervised_time_loss(self.field(xs, xg, env), (xg - xs).norm(dim=1) / batch["time"]).mean()
+        else:
+            eps = self.viscosity
+            jet = self.field.tau_jet(xs, xg, env, order=2 if eps > 0 else 1)
+            inv_s, inv_g = inverse_speeds(jet, xs, xg, eps)
+            a = self.alpha
+            target_s = a * batch["speed_start"] + 1 - a
+            target_g = a * batch["speed_goal"] + 1 - a
+            loss = self.loss_fn(inv_s, inv_g, target_s, target_g).mean()
         self._loss_sum = self._loss_sum + loss.detach()
         self._batches += 1
         return loss

@@ -1,4 +1,5 @@
-"""Planned paths drawn over the scene: 2-D top view (obstacles from the clearance) or 3-D boxes."""
+"""Planned paths drawn over the scene: 2-D top view (obstacles from the clearance) or 3-D boxes;
+scenes of higher dimension are drawn in the plane of their first two coordinates."""
 
 from __future__ import annotations
 
@@ -26,26 +27,37 @@ def _box_faces(c: np.ndarray, h: np.ndarray) -> list[np.ndarray]:
     return faces
 
 
-def paths_figure(scene: Scene, env: int, paths: list[np.ndarray], success: list[bool], title: str = "") -> Figure:
-    """Paths of one environment, green where the success check passed and red where it failed."""
-    e = scene.envs[env]
+def scene_axes(fig: Figure, scene: Scene, env: int, position: tuple[int, int, int] = (1, 1, 1)):
+    """An axes with the environment drawn: filled obstacles in 2-D, translucent boxes in 3-D."""
+    if scene.dim == 3:
+        ax = fig.add_subplot(*position, projection="3d")
+        e = scene.envs[env]
+        for c, h in zip(getattr(e, "centers", ()), getattr(e, "halves", ())):
+            ax.add_collection3d(Poly3DCollection(_box_faces(c, h), facecolor="0.6", edgecolor="0.3", alpha=0.25))
+        ax.set(xlim=(-0.5, 0.5), ylim=(-0.5, 0.5), zlim=(-0.5, 0.5))
+        return ax
+    ax = fig.add_subplot(*position)
     if scene.dim == 2:
-        fig, ax = plt.subplots(figsize=(6, 6))
         xs = np.linspace(-0.5, 0.5, 241)
         gx, gy = np.meshgrid(xs, xs, indexing="xy")
         d = scene.clearance(env, np.stack([gx.ravel(), gy.ravel()], 1)).reshape(gx.shape)
         ax.contourf(gx, gy, d, levels=[d.min() - 1.0, 0.0], colors=["0.35"])
-        ax.set(aspect="equal", xlim=(-0.5, 0.5), ylim=(-0.5, 0.5))
-    else:
-        fig = plt.figure(figsize=(7, 7))
-        ax = fig.add_subplot(projection="3d")
-        for c, h in zip(getattr(e, "centers", ()), getattr(e, "halves", ())):
-            ax.add_collection3d(Poly3DCollection(_box_faces(c, h), facecolor="0.6", edgecolor="0.3", alpha=0.25))
-        ax.set(xlim=(-0.5, 0.5), ylim=(-0.5, 0.5), zlim=(-0.5, 0.5))
+    ax.set(aspect="equal", xlim=(-0.5, 0.5), ylim=(-0.5, 0.5))
+    return ax
+
+
+def draw_path(ax, path: np.ndarray, color: str, label: str | None = None, dims: int = 3) -> None:
+    coords = path[:, :dims].T
+    ax.plot(*coords, color=color, lw=1.5, label=label)
+    ax.plot(*coords[:, :1], "o", color=color, ms=4)
+    ax.plot(*coords[:, -1:], "s", color=color, ms=4)
+
+
+def paths_figure(scene: Scene, env: int, paths: list[np.ndarray], success: list[bool], title: str = "") -> Figure:
+    """Paths of one environment, green where the success check passed and red where it failed."""
+    fig = plt.figure(figsize=(7, 7) if scene.dim == 3 else (6, 6))
+    ax = scene_axes(fig, scene, env)
     for path, ok in zip(paths, success):
-        color = "tab:green" if ok else "tab:red"
-        ax.plot(*path.T, color=color, lw=1.5)
-        ax.plot(*path[0][:, None], "o", color=color, ms=4)
-        ax.plot(*path[-1][:, None], "s", color=color, ms=4)
+        draw_path(ax, path, "tab:green" if ok else "tab:red", dims=min(scene.dim, 3 if scene.dim == 3 else 2))
     ax.set_title(f"{scene.name} env {env}: {title}")
     return fig

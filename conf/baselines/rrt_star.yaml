@@ -1,0 +1,5 @@
+name: rrt_star
+type: ompl
+label: RRT*
+description: OMPL RRT* with the paper's 10 s budget; reports the time to the first solution and the length at the budget.
+params: {planner: RRTstar, time_limit: 10.0}

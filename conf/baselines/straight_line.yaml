@@ -1,0 +1,4 @@
+name: straight_line
+type: straight_line
+label: straight line
+description: The segment from start to goal; the floor of every table.

@@ -1,0 +1,36 @@
+"""Stage ``baseline``: one classical planner on the same held-out queries as the learned methods, judged
+by the same success check; metrics, the plotted paths and a picture, logged to MLflow."""
+
+from __future__ import annotations
+
+from pipelines.context import StageContext
+from pipelines.evaluate import query_set, save_results
+from pipelines.tracking import log_metrics, stage_run
+from pnmp.atomic import write_json
+from pnmp.baselines import make_baseline
+from pnmp.config import load_baseline_config
+from pnmp.planning.evaluation import Evaluation, judge, summarise
+
+
+def run(ctx: StageContext, name: str) -> dict[str, float]:
+    cfg, source = load_baseline_config(name, ctx.run)
+    baseline, params = make_baseline(cfg.type, cfg.params, source)
+    header = {"scene": ctx.scene.name, "method": name, "label": cfg.label or name, "kind": "baseline",
+              "preset": ctx.run.preset}
+    reason = baseline.supports(ctx.scene)
+    if reason is not None:
+        write_json(ctx.metrics_file(name), {**header, "supported": False, "reason": reason})
+        print(f"skipped {name} on {ctx.scene.name}: {reason}")
+        return {}
+    queries = query_set(ctx, None)
+    with stage_run(ctx, "baseline", method=name) as (client, run_id):
+        client.log_param(run_id, "baseline.params", str(params.model_dump()))
+        result = baseline.solve(ctx.scene, queries, params, progress=True)
+        checks = judge(ctx.scene, queries, result.paths)
+        metrics = {**summarise(checks, queries["env"], result.times), **result.extra}
+        write_json(ctx.metrics_file(name), {**header, "supported": True, **metrics})
+        log_metrics(client, run_id, metrics)
+        save_results(ctx, client, run_id, name, queries, Evaluation(metrics, result.paths, checks))
+    print(f"wrote {ctx.metrics_file(name)}: {name} success rate {metrics['success_rate']:.3f}, "
+          f"median {metrics['time_s_median'] * 1e3:.1f} ms per query")
+    return metrics

@@ -1,0 +1,113 @@
+"""Stage ``compare``: every method's metrics on one scene, side by side, as Markdown, CSV and JSON, with a
+success-rate-against-time plot and one figure of every method's paths; all logged to MLflow."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+
+from pipelines.context import StageContext
+from pipelines.tracking import stage_run
+from pnmp.atomic import atomic_path, write_json
+from pnmp.errors import PnmpError
+from pnmp.planning.path_store import load_paths
+from pnmp.viz.compare import all_paths_figure, sr_vs_time_figure
+from pnmp.viz.save import save_png
+
+COLUMNS = [  # (key in the metrics, header, scale, format)
+    ("success_rate", "SR", 1, "{:.3f}"),
+    ("time_s_mean", "time mean (ms)", 1e3, "{:.1f}"),
+    ("time_s_std", "time std (ms)", 1e3, "{:.1f}"),
+    ("time_s_median", "time median (ms)", 1e3, "{:.1f}"),
+    ("length_mean", "length", 1, "{:.3f}"),
+    ("margin_mean", "safe margin", 1, "{:.4f}"),
+    ("field_mae", "T error vs FMM", 1, "{:.4f}"),
+    ("data_time_s", "data time (s)", 1, "{:.1f}"),
+    ("train_time_s", "train time (s)", 1, "{:.0f}"),
+    ("first_solution_time_s", "first solution (ms)", 1e3, "{:.1f}"),
+    ("n_queries", "queries", 1, "{:.0f}"),
+]
+DATA_TIMES = {"sample": "sample_time_s", "label": "label_time_s", "fmm_data": "fmm_data_time_s"}
+REFERENCE = "rrt_connect"   # the classical planner whose per-query time the learned ones are compared with
+
+
+def _read(path) -> dict:
+    try:
+        return json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError) as exc:
+        raise PnmpError(f"{path}: not a readable metrics file ({type(exc).__name__})") from None
+
+
+def collect(ctx: StageContext, names: list[str]) -> list[dict]:
+    """One row per method, in the order given; data-generation time added to the learned methods."""
+    data = {k: _read(ctx.metrics_file(k)).get(v, math.nan) for k, v in DATA_TIMES.items() if ctx.metrics_file(k).is_file()}
+    rows = []
+    for name in names:
+        path = ctx.metrics_file(name)
+        if not path.is_file():
+            raise PnmpError(f"{path}: no metrics for {name!r} (run its evaluate or baseline stage first)")
+        row = _read(path)
+        if "data_stages" in row:
+            row["data_time_s"] = sum(data.get(stage, math.nan) for stage in row["data_stages"])
+        rows.append(row)
+    reference = next((r for r in rows if r["method"] == REFERENCE and r.get("supported", True)), None)
+    for row in rows:
+        if reference and row.get("kind") == "learned":
+            row[f"time_ratio_to_{REFERENCE}"] = row["time_s_median"] / reference["time_s_median"]
+    return rows
+
+
+def _cell(row: dict, key: str, scale: float, fmt: str) -> str:
+    value = row.get(key)
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "-"
+    return fmt.format(value * scale)
+
+
+def markdown_table(rows: list[dict], scene: str) -> str:
+    head = ["method", *[c[1] for c in COLUMNS]]
+    lines = [f"# {scene}: every method on the same {int(rows[0].get('n_queries', 0)) if rows else 0} queries",
+             "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for row in rows:
+        if not row.get("supported", True):
+            lines.append(f"| {row['label']} | not applicable: {row['reason']} |" + " |" * (len(head) - 2))
+            continue
+        cells = [_cell(row, key, scale, fmt) for key, _, scale, fmt in COLUMNS]
+        lines.append("| " + " | ".join([row["label"], *cells]) + " |")
+    ratios = [f"{r['label']} {r[f'time_ratio_to_{REFERENCE}']:.3f}" for r in rows if f"time_ratio_to_{REFERENCE}" in r]
+    if ratios:
+        lines += ["", f"Median time per query relative to {REFERENCE} on the same queries: " + ", ".join(ratios) + "."]
+    return "\n".join(lines) + "\n"
+
+
+def csv_table(rows: list[dict]) -> str:
+    out = io.StringIO()
+    writer = csv.writer(out)
+    writer.writerow(["method", "label", "kind", *[c[0] for c in COLUMNS]])
+    for row in rows:
+        writer.writerow([row["method"], row["label"], row.get("kind", ""), *[row.get(c[0], "") for c in COLUMNS]])
+    return out.getvalue()
+
+
+def run(ctx: StageContext, names: list[str]) -> list[dict]:
+    rows = collect(ctx, names)
+    report = ctx.report_dir
+    supported = [r for r in rows if r.get("supported", True)]
+    with stage_run(ctx, "compare", method="compare") as (client, run_id):
+        for suffix, text in (("md", markdown_table(rows, ctx.scene.name)), ("csv", csv_table(rows))):
+            with atomic_path(report / f"comparison.{suffix}") as tmp:
+                tmp.write_text(text)
+        write_json(report / "comparison.json", {"scene": ctx.scene.name, "methods": rows})
+        save_png(sr_vs_time_figure(supported, ctx.scene.name), report / "sr_vs_time.png")
+        paths = {r["method"]: load_paths(ctx.paths_file(r["method"])) for r in supported
+                 if ctx.paths_file(r["method"]).is_file()}
+        queries = sorted(next(iter(paths.values())).keys())[:4] if paths else []
+        if queries:
+            labels = {r["method"]: r["label"] for r in supported}
+            save_png(all_paths_figure(ctx.scene, 0, queries, paths, labels), report / "paths.png")
+        for file in sorted(report.iterdir()):
+            client.log_artifact(run_id, str(file), "comparison")
+    print((report / "comparison.md").read_text())
+    return rows

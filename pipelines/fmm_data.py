@@ -1,0 +1,27 @@
+"""Stage ``fmm_data``: expert travel times for the supervised baseline, and the time they cost."""
+
+from __future__ import annotations
+
+import time
+
+from pipelines.context import StageContext
+from pipelines.evaluate import fmm_grid
+from pipelines.tracking import log_metrics, stage_run
+from pnmp.atomic import write_json, write_npz
+from pnmp.data.fmm_pairs import fmm_pairs
+from pnmp.errors import PnmpError
+from pnmp.planning.field_error import field_error_supported
+
+
+def run(ctx: StageContext) -> None:
+    if not field_error_supported(ctx.scene):
+        raise PnmpError(f"--scene: {ctx.scene.name} has dimension {ctx.scene.dim}; FMM labels need 2-D or 3-D")
+    with stage_run(ctx, "fmm_data", method="data") as (client, run_id):
+        t0 = time.perf_counter()
+        arrays = fmm_pairs(ctx.scene, ctx.run.supervised, fmm_grid(ctx), progress=True)
+        seconds = time.perf_counter() - t0
+        write_npz(ctx.fmm_pairs_file, **arrays)
+        metrics = {"fmm_data_time_s": seconds, "n_pairs": len(arrays["env"])}
+        log_metrics(client, run_id, metrics)
+        write_json(ctx.metrics_file("fmm_data"), {"scene": ctx.scene.name, "kind": "data", **metrics})
+    print(f"wrote {ctx.fmm_pairs_file}: {len(arrays['env'])} FMM-labelled pairs in {seconds:.1f} s")

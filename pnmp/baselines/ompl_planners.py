@@ -1,0 +1,167 @@
+"""OMPL sampling-based planners (RRT*, RRT-Connect with path simplification, PRM*) on the scene's own
+validity checker, in a pool of processes (OMPL holds the GIL while it solves).
+
+Queries are split into one task per (environment, chunk); every worker process seeds OMPL's RNG once with
+``seed + worker index``. RRT* reports the time to its first solution and the path length at its budget:
+it first solves with an infinite cost threshold (so it stops at the first solution), then continues on the
+same tree with threshold 0 for the rest of the budget. PRM* grows one roadmap per environment for
+``roadmap_time`` seconds and answers all that environment's queries on it (``clearQuery`` between
+queries; the roadmap keeps growing while it searches). OMPL's Python wheel does not bind LazyPRM*.
+Motions are checked at the success check's step (``scene.path_resolution``) unless ``resolution`` is set.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import os
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from typing import Literal
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field
+from rich.progress import Progress
+
+from pnmp.baselines import BaselineResult, register
+from pnmp.scenes import Scene, load_scene
+
+_WORKER: dict = {}
+
+
+def _init_worker(scene_source: str, seed: int, counter) -> None:
+    from ompl import util as ou
+
+    ou.setLogLevel(ou.LOG_ERROR)
+    with counter.get_lock():
+        index = counter.value
+        counter.value += 1
+    ou.RNG.setSeed(seed + index)
+    _WORKER.clear()
+    _WORKER["scene"] = load_scene(scene_source)
+
+
+class _EnvPlanner:
+    """One OMPL SimpleSetup for one environment of the scene."""
+
+    def __init__(self, scene: Scene, env: int, params: "OmplParams"):
+        from ompl import base as ob, geometric as og
+
+        self.ob, self.dim, self.params = ob, scene.dim, params
+        self.space = ob.RealVectorStateSpace(scene.dim)
+        bounds = ob.RealVectorBounds(scene.dim)
+        bounds.setLow(-0.5)
+        bounds.setHigh(0.5)
+        self.space.setBounds(bounds)
+        self.setup = og.SimpleSetup(self.space)
+        dim = scene.dim
+        self.setup.setStateValidityChecker(lambda s: scene.is_valid(env, np.array([s[i] for i in range(dim)])))
+        si = self.setup.getSpaceInformation()
+        extent = self.space.getMaximumExtent()
+        si.setStateValidityCheckingResolution(params.resolution or scene.path_resolution / extent)
+        self.planner = getattr(og, params.planner)(si)
+        if params.range is not None and hasattr(self.planner, "setRange"):
+            self.planner.setRange(params.range)
+        self.setup.setPlanner(self.planner)
+        self.objective = ob.PathLengthOptimizationObjective(si)
+        self.setup.setOptimizationObjective(self.objective)
+        self.roadmap_time = 0.0
+
+    def _state(self, q: np.ndarray):
+        s = self.space.allocState()
+        for i, v in enumerate(q):
+            s[i] = float(v)
+        return s
+
+    def _path(self) -> np.ndarray:
+        path = self.setup.getSolutionPath()
+        return np.array([[path.getState(i)[j] for j in range(self.dim)] for i in range(path.getStateCount())])
+
+    def solve(self, start: np.ndarray, goal: np.ndarray) -> tuple[np.ndarray | None, float, float]:
+        """(path or None, seconds, seconds to the first solution)."""
+        ob, p = self.ob, self.params
+        if p.planner == "PRMstar":
+            if self.roadmap_time == 0.0:
+                t0 = time.perf_counter()
+                self.setup.setup()
+                self.planner.growRoadmap(p.roadmap_time)
+                self.roadmap_time = time.perf_counter() - t0
+            self.planner.clearQuery()
+        else:
+            self.setup.clear()
+        self.setup.setStartAndGoalStates(self._state(start), self._state(goal))
+        t0 = time.perf_counter()
+        self.objective.setCostThreshold(ob.Cost(float("inf")))
+        self.setup.solve(p.time_limit)
+        first = time.perf_counter() - t0
+        if not self.setup.haveExactSolutionPath():
+            return None, first, float("nan")
+        if p.planner == "RRTstar" and not p.stop_at_first_solution and first < p.time_limit:
+            self.objective.setCostThreshold(ob.Cost(0.0))
+            self.setup.solve(p.time_limit - first)
+        if p.simplify:
+            self.setup.simplifySolution(max(1e-3, p.time_limit - (time.perf_counter() - t0)))
+        path = self._path()
+        path[0], path[-1] = start, goal
+        return path, time.perf_counter() - t0, first
+
+
+def _run_task(env: int, index: np.ndarray, starts: np.ndarray, goals: np.ndarray, params: dict):
+    key = ("planner", env)
+    if key not in _WORKER:
+        _WORKER[key] = _EnvPlanner(_WORKER["scene"], env, OmplParams(**params))
+    planner = _WORKER[key]
+    out = [(int(i), *planner.solve(s, g)) for i, s, g in zip(index, starts, goals)]
+    return out, planner.roadmap_time
+
+
+class OmplParams(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    planner: Literal["RRTstar", "RRTConnect", "PRMstar"]
+    time_limit: float = Field(1.0, gt=0)
+    simplify: bool = False
+    stop_at_first_solution: bool = False
+    roadmap_time: float = Field(1.0, ge=0)
+    resolution: float | None = Field(None, gt=0, lt=1)   # None: the success check's step / extent
+    range: float | None = Field(None, gt=0)
+    workers: int = Field(2, ge=1)
+    chunk: int = Field(25, ge=1)
+    seed: int = 0
+
+
+@register("ompl")
+class Ompl:
+    Params = OmplParams
+
+    def supports(self, scene: Scene) -> str | None:
+        return None
+
+    def solve(self, scene: Scene, queries: dict[str, np.ndarray], params: OmplParams, progress: bool) -> BaselineResult:
+        n = len(queries["env"])
+        tasks = []
+        for e in np.unique(queries["env"]):
+            idx = np.flatnonzero(queries["env"] == e)
+            step = len(idx) if params.planner == "PRMstar" else params.chunk
+            tasks += [(int(e), idx[i : i + step]) for i in range(0, len(idx), step)]
+        paths: list[np.ndarray | None] = [None] * n
+        times, firsts = np.full(n, np.nan), np.full(n, np.nan)
+        roadmaps: list[float] = []
+        ctx = mp.get_context("spawn")
+        counter = ctx.Value("i", 0)
+        env_vars = {"OMP_NUM_THREADS": "1"}
+        os.environ.update({k: os.environ.get(k, v) for k, v in env_vars.items()})
+        with ProcessPoolExecutor(params.workers, mp_context=ctx, initializer=_init_worker,
+                                 initargs=(str(scene.source), params.seed, counter)) as pool, \
+                Progress(disable=not progress) as bar:
+            job = bar.add_task(f"OMPL {params.planner}", total=n)
+            futures = [pool.submit(_run_task, e, idx, queries["starts"][idx], queries["goals"][idx],
+                                   params.model_dump()) for e, idx in tasks]
+            for fut in as_completed(futures):
+                results, roadmap = fut.result()
+                roadmaps.append(roadmap)
+                for i, path, seconds, first in results:
+                    paths[i], times[i], firsts[i] = path, seconds, first
+                bar.advance(job, len(results))
+        extra = {"first_solution_time_s": float(np.nanmean(firsts)) if np.isfinite(firsts).any() else float("nan")}
+        if params.planner == "PRMstar":
+            extra["roadmap_time_s"] = float(np.mean(roadmaps))
+        return BaselineResult(paths, times, extra)

@@ -1,0 +1,38 @@
+"""Expert data for the supervised baseline: pairs labelled with fast-marching travel times.
+
+For each environment, ``sources_per_env`` sources are drawn uniformly in free space (clearance > d_min);
+FMM from each gives T(source, node) on the grid, and ``pairs_per_source`` free nodes become goals.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from rich.progress import Progress
+
+from pnmp.baselines.fmm import grid_points, speed_grid, travel_time
+from pnmp.config import SupervisedConfig
+from pnmp.scenes import Scene
+
+
+def fmm_pairs(scene: Scene, cfg: SupervisedConfig, grid: int, progress: bool = False) -> dict[str, np.ndarray]:
+    nodes = grid_points(grid, scene.dim)
+    out: dict[str, list[np.ndarray]] = {"starts": [], "goals": [], "env": [], "time": []}
+    with Progress(disable=not progress) as bar:
+        job = bar.add_task(f"FMM labels on a {grid}^{scene.dim} grid", total=len(scene.envs) * cfg.sources_per_env)
+        for env in range(len(scene.envs)):
+            rng = np.random.default_rng([cfg.seed, env])
+            free = np.flatnonzero(scene.clearance(env, nodes) > scene.d_min)
+            speed = speed_grid(scene, env, grid)
+            for source in nodes[rng.choice(free, cfg.sources_per_env)]:
+                goals = rng.choice(free, cfg.pairs_per_source)
+                t = travel_time(speed, source).ravel()[goals]
+                keep = t > 0
+                out["starts"].append(np.repeat(source[None], keep.sum(), 0))
+                out["goals"].append(nodes[goals[keep]])
+                out["time"].append(t[keep])
+                out["env"].append(np.full(keep.sum(), env, dtype=np.int64))
+                bar.advance(job)
+    arrays = {k: np.concatenate(v) for k, v in out.items()}
+    for k in ("starts", "goals", "time"):
+        arrays[k] = arrays[k].astype(np.float32)
+    return arrays

@@ -1,0 +1,45 @@
+"""How far a learned travel-time field is from fast marching's on the same speed model.
+
+For ``sources_per_env`` seeded free sources per environment, FMM gives T_FMM(source, node) on the grid;
+the error is mean |T(source, node) - T_FMM(source, node)| over ``points_per_source`` random free nodes,
+with the network's T = |node - source| / tau.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from pnmp.baselines.fmm import grid_points, speed_grid, travel_time
+from pnmp.config import FieldErrorConfig
+from pnmp.model import TimeField
+from pnmp.scenes import Scene
+
+
+def field_error_supported(scene: Scene) -> bool:
+    return scene.dim in (2, 3)
+
+
+@torch.no_grad()
+def network_times(field: TimeField, env: int, source: np.ndarray, points: np.ndarray) -> np.ndarray:
+    device = next(field.parameters()).device
+    xg = torch.as_tensor(points, dtype=torch.float32, device=device)
+    xs = torch.as_tensor(source, dtype=torch.float32, device=device).expand_as(xg).contiguous()
+    e = torch.full((len(xg),), env, dtype=torch.long, device=device)
+    return ((xg - xs).norm(dim=1) / field(xs, xg, e)).cpu().numpy()
+
+
+def field_error(scene: Scene, field: TimeField, cfg: FieldErrorConfig, grid: int) -> float:
+    nodes = grid_points(grid, scene.dim)
+    errors = []
+    for env in range(len(scene.envs)):
+        rng = np.random.default_rng([cfg.seed, env])
+        clearance = scene.clearance(env, nodes)
+        free = np.flatnonzero(clearance > 0)
+        sources = nodes[rng.choice(np.flatnonzero(clearance >= scene.d_max), cfg.sources_per_env)]
+        speed = speed_grid(scene, env, grid)
+        for source in sources:
+            t_fmm = travel_time(speed, source).ravel()
+            pick = rng.choice(free, min(cfg.points_per_source, len(free)), replace=False)
+            errors.append(np.abs(network_times(field, env, source, nodes[pick]) - t_fmm[pick]))
+    return float(np.mean(np.concatenate(errors)))

@@ -1,0 +1,51 @@
+"""Comparison pictures: success rate against time per query, and every method's paths for the same queries."""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.figure import Figure
+
+from pnmp.scenes import Scene
+from pnmp.viz.paths import draw_path, scene_axes
+
+
+def sr_vs_time_figure(rows: list[dict], scene_name: str) -> Figure:
+    """One marker per method at (median time per query, success rate); log time axis."""
+    fig, ax = plt.subplots(figsize=(7, 4.5), constrained_layout=True)
+    for row in rows:
+        marker = "o" if row["kind"] == "learned" else "s"
+        ax.scatter(row["time_s_median"], row["success_rate"], marker=marker, s=50)
+        ax.annotate(row["label"], (row["time_s_median"], row["success_rate"]), textcoords="offset points",
+                    xytext=(5, 4), fontsize=8)
+    ax.set(xscale="log", xlabel="median time per query (s)", ylabel="success rate", ylim=(-0.02, 1.05),
+           title=f"{scene_name}: success rate against planning time (circles: learned, squares: classical)")
+    ax.grid(alpha=0.3, which="both")
+    return fig
+
+
+def all_paths_figure(scene: Scene, env: int, queries: list[int], paths: dict[str, dict[int, tuple]],
+                     labels: dict[str, str]) -> Figure:
+    """One panel per query; in each, every method's path in its own colour (dashed where it failed)."""
+    n = len(queries)
+    cols = min(n, 3)
+    rows = int(np.ceil(n / cols))
+    fig = plt.figure(figsize=(5 * cols, 5 * rows), constrained_layout=True)
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    dims = 3 if scene.dim == 3 else 2
+    for k, q in enumerate(queries):
+        ax = scene_axes(fig, scene, env, (rows, cols, k + 1))
+        for m, (name, by_query) in enumerate(paths.items()):
+            path, ok = by_query.get(q, (None, False))
+            if path is None:
+                continue
+            draw_path(ax, path, colors[m % len(colors)], labels[name] + ("" if ok else " (failed)"), dims)
+            if not ok:
+                ax.lines[-3].set_linestyle("--")
+        ax.set_title(f"query {q}")
+        ax.legend(fontsize=7, loc="lower left")
+    fig.suptitle(f"{scene.name} env {env}: paths of every method")
+    return fig
