@@ -1,4 +1,5 @@
-"""`dvc repro` of the smoke preset in a temporary git repository, then `dvc status` is clean."""
+"""`dvc repro` of the smoke preset in a temporary git repository (every stage kind: data, FMM data,
+training, evaluation, baselines, comparison), then `dvc status` is clean and the notebook draws the runs."""
 
 from __future__ import annotations
 
@@ -23,12 +24,13 @@ def _sh(args: list[str], cwd: Path, env: dict) -> str:
 def test_dvc_repro_smoke(tmp_path):
     project = tmp_path / "project"
     project.mkdir()
-    for name in ("conf", "pnmp", "pipelines"):
+    for name in ("conf", "pnmp", "pipelines", "notebooks"):
         shutil.copytree(REPO / name, project / name, ignore=shutil.ignore_patterns("__pycache__"))
     for name in ("dvc.yaml", ".gitignore"):
         shutil.copy(REPO / name, project / name)
     params = yaml.safe_load((REPO / "params.yaml").read_text())
-    params.update(preset="smoke", scenes=["demo2d"])
+    params.update(preset="smoke", scenes=["demo2d"], methods=["pntfields", "ntfields", "supervised_fmm"],
+                  baselines=["straight_line", "fmm", "rrt_connect"])
     (project / "params.yaml").write_text(yaml.safe_dump(params))
 
     env = {k: v for k, v in os.environ.items() if not k.startswith(("MLFLOW_", "PNMP_"))}
@@ -46,4 +48,25 @@ def test_dvc_repro_smoke(tmp_path):
     status = _sh([sys.executable, "-m", "dvc", "status"], project, env)
     assert "up to date" in status, status
     lock = yaml.safe_load((project / "dvc.lock").read_text())
-    assert {"sample@demo2d", "label@demo2d", "train@demo2d", "evaluate@demo2d"} <= set(lock["stages"])
+    assert {"sample@demo2d", "label@demo2d", "fmm_data@demo2d", "train@demo2d-ntfields",
+            "evaluate@demo2d-supervised_fmm", "baseline@demo2d-rrt_connect", "compare@demo2d"} <= set(lock["stages"])
+
+    report = project / "reports" / "demo2d"
+    table = json.loads((report / "comparison.json").read_text())["methods"]
+    assert [r["method"] for r in table] == params["methods"] + params["baselines"]
+    assert all(r["n_queries"] == 10 for r in table)
+    assert all(r["field_mae"] > 0 for r in table if r["kind"] == "learned")
+    assert "| FMM |" in (report / "comparison.md").read_text()
+    assert (report / "comparison.csv").read_text().count("\n") == 1 + len(table)
+    for picture in ("paths.png", "sr_vs_time.png"):
+        assert (report / picture).stat().st_size > 5000
+
+    import nbclient
+    import nbformat
+
+    notebook = nbformat.read(project / "notebooks" / "compare.ipynb", as_version=4)
+    os.environ["MLFLOW_TRACKING_URI"] = f"sqlite:///{project / 'mlflow.db'}"
+    nbclient.NotebookClient(notebook, timeout=300, kernel_name="python3",
+                            resources={"metadata": {"path": str(project / "notebooks")}}).execute()
+    shown = "".join(str(o.get("data", {}).get("text/plain", "")) for c in notebook.cells for o in c.get("outputs", []))
+    assert "rrt_connect" in shown and "supervised_fmm" in shown

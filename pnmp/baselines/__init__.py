@@ -7,8 +7,6 @@ query, and the shared success check in ``pnmp.planning.metrics`` judges them lik
 
 from __future__ import annotations
 
-import importlib
-import pkgutil
 from dataclasses import dataclass, field
 from typing import Any, ClassVar, Protocol
 
@@ -16,6 +14,7 @@ import numpy as np
 from pydantic import BaseModel, ValidationError
 
 from pnmp.config import validation_error
+from pnmp.registry import Registry
 from pnmp.scenes import Scene
 
 
@@ -36,30 +35,13 @@ class Baseline(Protocol):
         """Plan every query of ``queries`` (starts, goals, env)."""
 
 
-_REGISTRY: dict[str, type] = {}
-
-
-def register(name: str):
-    def deco(cls: type) -> type:
-        _REGISTRY[name] = cls
-        return cls
-
-    return deco
-
-
-def _load_all() -> None:
-    for mod in pkgutil.iter_modules(__path__):
-        importlib.import_module(f"{__name__}.{mod.name}")
+_BASELINES = Registry("baseline", __name__)
+register = _BASELINES.register
 
 
 def make_baseline(kind: str, params: dict[str, Any], source: str) -> tuple[Baseline, BaseModel]:
     """The registered baseline ``kind`` and its validated params; errors name ``source``."""
-    from pnmp.errors import PnmpError
-
-    _load_all()
-    if kind not in _REGISTRY:
-        raise PnmpError(f"{source}: type: unknown baseline {kind!r} (known: {', '.join(sorted(_REGISTRY))})")
-    cls = _REGISTRY[kind]
+    cls = _BASELINES.get(kind, f"{source}: type")
     try:
         return cls(), cls.Params.model_validate(params)
     except ValidationError as exc:

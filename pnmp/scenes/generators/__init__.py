@@ -6,41 +6,25 @@ generator is one new module in this package plus a scene config that names it.
 
 from __future__ import annotations
 
-import importlib
 import inspect
-import pkgutil
 from collections.abc import Callable
 
 import numpy as np
 
 from pnmp.config import GeneratorSpec
 from pnmp.errors import PnmpError
+from pnmp.registry import Registry
 
 from pnmp.scenes.environment import Environment
 
 Generator = Callable[..., Environment]
-_REGISTRY: dict[str, Generator] = {}
-
-
-def register(name: str) -> Callable[[Generator], Generator]:
-    def deco(fn: Generator) -> Generator:
-        _REGISTRY[name] = fn
-        return fn
-
-    return deco
-
-
-def _load_all() -> None:
-    for mod in pkgutil.iter_modules(__path__):
-        importlib.import_module(f"{__name__}.{mod.name}")
+_GENERATORS = Registry("generator", __name__)
+register = _GENERATORS.register
 
 
 def generate(spec: GeneratorSpec, dim: int, where: str) -> list[Environment]:
     """Environments ``0..n_envs-1`` of a generator; environment i uses the seed sequence (seed, i)."""
-    _load_all()
-    if spec.type not in _REGISTRY:
-        raise PnmpError(f"{where}.type: unknown generator {spec.type!r} (known: {', '.join(sorted(_REGISTRY))})")
-    fn = _REGISTRY[spec.type]
+    fn = _GENERATORS.get(spec.type, f"{where}.type")
     accepted = set(inspect.signature(fn).parameters) - {"dim", "rng"}
     unknown = sorted(set(spec.params) - accepted)
     if unknown:
