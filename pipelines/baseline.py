@@ -23,8 +23,9 @@ def run(ctx: StageContext, name: str) -> dict[str, float]:
         print(f"skipped {name} on {ctx.scene.name}: {reason}")
         return {}
     queries = query_set(ctx, None)
-    with stage_run(ctx, "baseline", method=name) as (client, run_id):
-        client.log_param(run_id, "baseline.params", str(params.model_dump()))
+    logged = {"preset": ctx.run.preset, "evaluate": ctx.run.evaluate.model_dump(),
+              "baseline": {"name": name, "type": cfg.type, "params": params.model_dump()}}
+    with stage_run(ctx, "baseline", method=name, params=logged) as (client, run_id):
         result = baseline.solve(ctx.scene, queries, params, progress=True)
         checks = judge(ctx.scene, queries, result.paths)
         metrics = {**summarise(checks, queries["env"], result.times), **result.extra}

@@ -63,21 +63,24 @@ def local_artifact_root(uri: str, experiment: str) -> str | None:
 
 
 @contextlib.contextmanager
-def stage_run(ctx: StageContext, stage: str, method: str | None = None, run_id: str | None = None
-              ) -> Iterator[tuple[MlflowClient, str]]:
-    """An MLflow run for one stage (resumed when ``run_id`` is given); ends FAILED on an exception."""
+def stage_run(ctx: StageContext, stage: str, method: str | None = None, run_id: str | None = None,
+              params: dict[str, Any] | None = None) -> Iterator[tuple[MlflowClient, str]]:
+    """An MLflow run for one stage (resumed when ``run_id`` is given); ends FAILED on an exception.
+    Its params are the scene and the resolved run config, or ``params`` when the stage gives its own
+    (a baseline has no model or training config)."""
     mlflow.set_tracking_uri(tracking_uri())
     client = MlflowClient(tracking_uri())
     method = method or ctx.method
     if run_id is None:
         tags = {
             "scene": ctx.scene.name, "method": method, "stage": stage, "preset": ctx.run.preset,
-            "git_commit": _git_commit(), "dvc_stage": os.environ.get("PNMP_DVC_STAGE", f"{stage}@{ctx.scene.name}"),
+            "git_commit": _git_commit(), "dvc_stage": os.environ.get("DVC_STAGE", "none (run from the CLI)"),
             "mlflow.runName": f"{method}/{stage}",
         }
         run_id = client.create_run(experiment_id(client, ctx.scene.name), tags=tags).info.run_id
+        own = flatten(params) if params is not None else flatten(ctx.run.model_dump())
         params = {"scene.source": str(ctx.scene.source), **flatten(ctx.scene.config.model_dump(exclude={"presets"}), "scene."),
-                  **flatten(ctx.run.model_dump())}
+                  **own}
         items = [mlflow.entities.Param(k, str(v)[:6000]) for k, v in params.items()]
         for i in range(0, len(items), 100):
             client.log_batch(run_id, params=items[i : i + 100])

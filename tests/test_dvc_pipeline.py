@@ -70,3 +70,13 @@ def test_dvc_repro_smoke(tmp_path):
                             resources={"metadata": {"path": str(project / "notebooks")}}).execute()
     shown = "".join(str(o.get("data", {}).get("text/plain", "")) for c in notebook.cells for o in c.get("outputs", []))
     assert "rrt_connect" in shown and "supervised_fmm" in shown
+
+    from mlflow.tracking import MlflowClient
+
+    client = MlflowClient(f"sqlite:///{project / 'mlflow.db'}")
+    runs = client.search_runs([client.get_experiment_by_name("demo2d").experiment_id])
+    by_stage = {r.data.tags["dvc_stage"]: r for r in runs}
+    assert {"train@demo2d-ntfields", "baseline@demo2d-fmm", "compare@demo2d"} <= set(by_stage)
+    fmm = by_stage["baseline@demo2d-fmm"].data
+    assert fmm.tags["method"] == "fmm" and fmm.params["baseline.type"] == "fmm" and "train.epochs" not in fmm.params
+    assert set(fmm.metrics) >= {"success_rate", "time_s_median", "length_mean", "margin_mean"}
