@@ -91,6 +91,16 @@ def csv_table(rows: list[dict]) -> str:
     return out.getvalue()
 
 
+def shown_queries(paths: dict[str, dict[int, tuple]], n: int = 4) -> list[int]:
+    """The queries to draw: first those the straight line fails (the ones that need planning)."""
+    if not paths:
+        return []
+    ids = sorted(next(iter(paths.values())))
+    straight = paths.get("straight_line", {})
+    hard = [q for q in ids if q in straight and not straight[q][1]]
+    return (hard + [q for q in ids if q not in hard])[:n]
+
+
 def run(ctx: StageContext, names: list[str]) -> list[dict]:
     rows = collect(ctx, names)
     report = ctx.report_dir
@@ -103,7 +113,7 @@ def run(ctx: StageContext, names: list[str]) -> list[dict]:
         save_png(sr_vs_time_figure(supported, ctx.scene.name), report / "sr_vs_time.png")
         paths = {r["method"]: load_paths(ctx.paths_file(r["method"])) for r in supported
                  if ctx.paths_file(r["method"]).is_file()}
-        queries = sorted(next(iter(paths.values())).keys())[:4] if paths else []
+        queries = shown_queries(paths)
         if queries:
             labels = {r["method"]: r["label"] for r in supported}
             save_png(all_paths_figure(ctx.scene, 0, queries, paths, labels), report / "paths.png")

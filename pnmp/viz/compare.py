@@ -8,6 +8,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
 
 from pnmp.scenes import Scene
 from pnmp.viz.paths import draw_path, scene_axes
@@ -29,23 +30,27 @@ def sr_vs_time_figure(rows: list[dict], scene_name: str) -> Figure:
 
 def all_paths_figure(scene: Scene, env: int, queries: list[int], paths: dict[str, dict[int, tuple]],
                      labels: dict[str, str]) -> Figure:
-    """One panel per query; in each, every method's path in its own colour (dashed where it failed)."""
+    """One panel per query; in each, every method's path in its own colour (dotted where it failed)."""
     n = len(queries)
     cols = min(n, 3)
     rows = int(np.ceil(n / cols))
     fig = plt.figure(figsize=(5 * cols, 5 * rows), constrained_layout=True)
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     dims = 3 if scene.dim == 3 else 2
+    handles = {}
     for k, q in enumerate(queries):
         ax = scene_axes(fig, scene, env, (rows, cols, k + 1))
+        failed = []
         for m, (name, by_query) in enumerate(paths.items()):
             path, ok = by_query.get(q, (None, False))
+            if not ok:
+                failed.append(labels[name])
             if path is None:
                 continue
-            draw_path(ax, path, colors[m % len(colors)], labels[name] + ("" if ok else " (failed)"), dims)
-            if not ok:
-                ax.lines[-3].set_linestyle("--")
-        ax.set_title(f"query {q}")
-        ax.legend(fontsize=7, loc="lower left")
-    fig.suptitle(f"{scene.name} env {env}: paths of every method")
+            draw_path(ax, path, colors[m % len(colors)], labels[name], dims)
+            ax.lines[-3].set_linestyle("-" if ok else ":")
+            handles.setdefault(labels[name], Line2D([], [], color=colors[m % len(colors)]))
+        ax.set_title(f"query {q}: {len(failed)} of {len(paths)} methods failed", fontsize=9)
+    fig.legend(list(handles.values()), list(handles), loc="outside lower center", ncol=min(5, len(handles)), fontsize=8)
+    fig.suptitle(f"{scene.name} env {env}: paths of every method (dotted: failed the success check)")
     return fig
