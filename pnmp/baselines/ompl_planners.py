@@ -13,7 +13,6 @@ Motions are checked at the success check's step (``scene.path_resolution``) unle
 from __future__ import annotations
 
 import multiprocessing as mp
-import os
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from typing import Literal
@@ -147,8 +146,6 @@ class Ompl:
         roadmaps: list[float] = []
         ctx = mp.get_context("spawn")
         counter = ctx.Value("i", 0)
-        env_vars = {"OMP_NUM_THREADS": "1"}
-        os.environ.update({k: os.environ.get(k, v) for k, v in env_vars.items()})
         with ProcessPoolExecutor(params.workers, mp_context=ctx, initializer=_init_worker,
                                  initargs=(str(scene.source), params.seed, counter)) as pool, \
                 Progress(disable=not progress) as bar:
