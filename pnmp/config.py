@@ -66,11 +66,30 @@ class PlannerSpec(Strict):
     max_iters: int = Field(400, ge=1)
 
 
+class RobotSpec(Strict):
+    """A serial arm from a URDF: a packaged model (``airo-models:ur5e``) or a path to a URDF file.
+
+    Its joint space, normalised to [-0.5, 0.5]^dof, is the scene's C-space; the obstacles live in its
+    world frame (metres), with the URDF root placed at ``base_xyz`` / ``base_rpy``."""
+
+    urdf: str
+    end_link: str = "tool0"
+    base_xyz: list[float] = Field([0.0, 0.0, 0.0], min_length=3, max_length=3)
+    base_rpy: list[float] = Field([0.0, 0.0, 0.0], min_length=3, max_length=3)
+    surface_points: int = Field(640, ge=8)           # points on all links for the fast distance
+    sphere_tolerance: float = Field(0.015, gt=0)      # metres: self-collision spheres' excess over the links
+    allowed_collisions: list[tuple[str, str]] = []   # link pairs never checked (besides adjacent ones)
+    sdf_resolution: float = Field(0.01, gt=0)        # metres, the grid of the scene's signed distance
+    path_step_rad: float = Field(0.01, gt=0)         # largest joint motion between success checks
+
+
 class SceneConfig(Strict):
-    """A scene family: one or more environments in the workspace [-0.5, 0.5]^dim."""
+    """A scene family: one or more environments in the configuration space [-0.5, 0.5]^dim. Without a
+    robot the configuration is a point of the workspace (dim 2 or 3); with one, dim is its number of joints."""
 
     name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$")
-    dim: Literal[2, 3]
+    dim: int = Field(ge=2)
+    robot: RobotSpec | None = None
     obstacles: list[BoxSpec] | None = None
     generator: GeneratorSpec | None = None
     d_max: float = Field(0.1, gt=0)
@@ -82,6 +101,8 @@ class SceneConfig(Strict):
     def _check(self) -> SceneConfig:
         if (self.obstacles is None) == (self.generator is None):
             raise ValueError("give exactly one of 'obstacles' or 'generator'")
+        if self.robot is None and self.dim not in (2, 3):
+            raise ValueError(f"a scene without a robot has dim 2 or 3, got {self.dim}")
         if self.d_min is not None and self.d_min >= self.d_max:
             raise ValueError(f"d_min ({self.d_min}) must be below d_max ({self.d_max})")
         return self

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -12,16 +13,21 @@ from pnmp.errors import PnmpError
 from pnmp.scenes.environment import BoxEnvironment, Environment
 from pnmp.scenes.generators import generate
 
+if TYPE_CHECKING:
+    from pnmp.robots.arm import SerialArm
+
 WORKSPACE_HALF = 0.5
 
 
 @dataclass(frozen=True)
 class Scene:
-    """A scene family: environments sharing a dimension and a speed model."""
+    """A scene family: environments sharing a dimension and a speed model; with a robot, the configuration
+    space is the robot's normalised joint space and distances are in metres."""
 
     config: SceneConfig
     envs: tuple[Environment, ...]
     source: Path
+    robot: SerialArm | None = None
 
     @property
     def name(self) -> str:
@@ -46,8 +52,17 @@ class Scene:
 
     @property
     def path_resolution(self) -> float:
-        """Largest step between the points at which the success check tests a path: d_min / 4."""
-        return self.d_min / 4
+        """Largest step between the points at which the success check tests a path, measured in the norm
+        :attr:`path_norm`: d_min / 4 for a point robot; for an arm, ``robot.path_step_rad`` of motion of
+        any joint, i.e. that many radians over the widest joint range in normalised units."""
+        if self.robot is None:
+            return self.d_min / 4
+        return self.config.robot.path_step_rad / float(self.robot.joint_range.max())
+
+    @property
+    def path_norm(self) -> float:
+        """The norm of a path step: Euclidean for a point robot, the largest joint motion for an arm."""
+        return 2 if self.robot is None else np.inf
 
     def in_workspace(self, points: np.ndarray, tol: float = 1e-9) -> np.ndarray:
         return np.all(np.abs(points) <= WORKSPACE_HALF + tol, axis=-1)
@@ -72,31 +87,43 @@ class Scene:
             raise PnmpError(f"{field}: {point.tolist()} is inside an obstacle of {self.name} (env {env})")
 
 
-def _explicit_env(config: SceneConfig, path: Path) -> BoxEnvironment:
+def _explicit_env(config: SceneConfig, path: Path, dim: int) -> BoxEnvironment:
     centers, halves = [], []
     for i, box in enumerate(config.obstacles or []):
         for key, values in (("center", box.center), ("size", box.size)):
-            if len(values) != config.dim:
-                raise PnmpError(
-                    f"{path}: obstacles.{i}.{key}: expected {config.dim} values for dim {config.dim}, got {values}"
-                )
+            if len(values) != dim:
+                raise PnmpError(f"{path}: obstacles.{i}.{key}: expected {dim} values in a {dim}-D workspace, got {values}")
         c, h = np.array(box.center, float), np.array(box.size, float) / 2
-        if np.any(c - h < -WORKSPACE_HALF - 1e-9) or np.any(c + h > WORKSPACE_HALF + 1e-9):
+        bounded = config.robot is None   # a point robot's workspace is its C-space [-0.5, 0.5]^dim
+        if bounded and (np.any(c - h < -WORKSPACE_HALF - 1e-9) or np.any(c + h > WORKSPACE_HALF + 1e-9)):
             raise PnmpError(
                 f"{path}: obstacles.{i}: box with center {box.center} and size {box.size} "
                 f"reaches outside the workspace [-0.5, 0.5]^{config.dim}"
             )
         centers.append(c)
         halves.append(h)
-    return BoxEnvironment(np.array(centers, float).reshape(-1, config.dim), np.array(halves, float).reshape(-1, config.dim))
+    return BoxEnvironment(np.array(centers, float).reshape(-1, dim), np.array(halves, float).reshape(-1, dim))
 
 
 def build_scene(config: SceneConfig, path: Path) -> Scene:
+    """The environments of a scene; with ``robot:``, its boxes (a 3-D world, metres) around the arm."""
+    dim = 3 if config.robot is not None else config.dim
     if config.generator is not None:
-        envs = tuple(generate(config.generator, config.dim, f"{path}: generator"))
+        envs = tuple(generate(config.generator, dim, f"{path}: generator"))
     else:
-        envs = (_explicit_env(config, path),)
-    return Scene(config=config, envs=envs, source=path)
+        envs = (_explicit_env(config, path, dim),)
+    if config.robot is None:
+        return Scene(config=config, envs=envs, source=path)
+    from pnmp.geometry.link_points import LinkGeometry   # the arm's stack (torch, fcl) only when needed
+    from pnmp.robots.arm import load_arm
+    from pnmp.scenes.arm import ArmEnvironment
+
+    arm = load_arm(config.robot)
+    if arm.dof != config.dim:
+        raise PnmpError(f"{path}: dim: the robot has {arm.dof} joints, got dim {config.dim}")
+    links = LinkGeometry.build(arm, config.robot.surface_points, config.robot.sphere_tolerance)
+    envs = tuple(ArmEnvironment.build(arm, e, links, config.robot, config.d_max) for e in envs)
+    return Scene(config=config, envs=envs, source=path, robot=arm)
 
 
 def load_scene(scene: str) -> Scene:

@@ -1,6 +1,7 @@
 """Seeded scene generators. Each module here registers itself with ``@register("name")``.
 
-A generator maps (params, dim, rng) to one environment (see ``pnmp.scenes.environment``); a new
+A generator maps (params, dim, rng) to one environment (see ``pnmp.scenes.environment``), and may also take
+``index``, the environment's number in the family; a new
 generator is one new module in this package plus a scene config that names it.
 """
 
@@ -41,8 +42,13 @@ def generate(spec: GeneratorSpec, dim: int, where: str) -> list[Environment]:
     if spec.type not in _REGISTRY:
         raise PnmpError(f"{where}.type: unknown generator {spec.type!r} (known: {', '.join(sorted(_REGISTRY))})")
     fn = _REGISTRY[spec.type]
-    accepted = set(inspect.signature(fn).parameters) - {"dim", "rng"}
+    signature = set(inspect.signature(fn).parameters)
+    accepted = signature - {"dim", "rng", "index"}
     unknown = sorted(set(spec.params) - accepted)
     if unknown:
         raise PnmpError(f"{where}.params.{unknown[0]}: unknown parameter (known: {', '.join(sorted(accepted))})")
-    return [fn(dim=dim, rng=np.random.default_rng([spec.seed, i]), **spec.params) for i in range(spec.n_envs)]
+    envs = []
+    for i in range(spec.n_envs):
+        extra = {"index": i} if "index" in signature else {}
+        envs.append(fn(dim=dim, rng=np.random.default_rng([spec.seed, i]), **extra, **spec.params))
+    return envs

@@ -1,0 +1,85 @@
+"""Exact clearance of an arm among boxes with python-fcl: robot-scene distance and self-collision.
+
+clearance(q) = min over links and boxes of the fcl distance (metres) when no two non-adjacent links touch,
+else 0. fcl gives primitives a negative penetration depth but a triangle mesh 0 when it penetrates, so
+"in collision" is clearance <= 0, never a depth.
+"""
+
+from __future__ import annotations
+
+import fcl
+import numpy as np
+
+from pnmp.robots.arm import SerialArm
+from pnmp.robots.urdf import CollisionShape
+
+
+def _geometry(shape: CollisionShape) -> tuple[fcl.CollisionGeometry, np.ndarray]:
+    """An fcl geometry and its pose in the link frame (meshes carry their origin in their vertices)."""
+    if shape.kind == "sphere":
+        return fcl.Sphere(*shape.params), shape.origin
+    if shape.kind == "box":
+        return fcl.Box(*shape.params), shape.origin
+    if shape.kind == "cylinder":
+        return fcl.Cylinder(*shape.params), shape.origin
+    bvh = fcl.BVHModel()
+    bvh.beginModel(len(shape.mesh.vertices), len(shape.mesh.faces))
+    bvh.addSubModel(np.asarray(shape.mesh.vertices, float), np.asarray(shape.mesh.faces, np.int32))
+    bvh.endModel()
+    return bvh, np.eye(4)
+
+
+def _transform(pose: np.ndarray) -> fcl.Transform:
+    return fcl.Transform(pose[:3, :3], pose[:3, 3])
+
+
+class FclArmChecker:
+    """The arm's collision objects and a broad-phase manager of the scene's boxes (world frame)."""
+
+    def __init__(self, arm: SerialArm, centers: np.ndarray, halves: np.ndarray):
+        self.arm = arm
+        # keep references to every geometry: fcl objects do not own them from Python's point of view
+        self._geoms = [fcl.Box(*(2 * h)) for h in halves]
+        boxes = [fcl.CollisionObject(g, fcl.Transform(np.asarray(c, float))) for g, c in zip(self._geoms, centers)]
+        self.scene = fcl.DynamicAABBTreeCollisionManager()
+        self.scene.registerObjects(boxes)
+        self.scene.setup()
+        self._boxes = boxes
+        self.objects: dict[str, list[tuple[fcl.CollisionObject, np.ndarray]]] = {}
+        for link, shapes in arm.shapes.items():
+            for shape in shapes:
+                geom, local = _geometry(shape)
+                self._geoms.append(geom)
+                self.objects.setdefault(link, []).append((fcl.CollisionObject(geom), local))
+        self.robot = fcl.DynamicAABBTreeCollisionManager()
+        self.robot.registerObjects([o for objs in self.objects.values() for o, _ in objs])
+        self.robot.setup()
+        self._pairs = [(a, b) for la, lb in arm.self_pairs for a, _ in self.objects[la] for b, _ in self.objects[lb]]
+
+    def _place(self, poses: dict[str, np.ndarray], i: int) -> None:
+        for link, objs in self.objects.items():
+            for obj, local in objs:
+                obj.setTransform(_transform(poses[link][i] @ local))
+        self.robot.update()
+
+    def _self_collides(self) -> bool:
+        request, result = fcl.CollisionRequest(), fcl.CollisionResult()
+        return any(fcl.collide(a, b, request, result) for a, b in self._pairs)
+
+    def clearance_of_poses(self, poses: dict[str, np.ndarray]) -> np.ndarray:
+        """Clearance (metres) of N configurations given as link poses (link -> (N, 4, 4))."""
+        n = len(next(iter(poses.values())))
+        out = np.empty(n)
+        request = fcl.DistanceRequest(enable_signed_distance=True)
+        for i in range(n):
+            self._place(poses, i)
+            data = fcl.DistanceData(request, fcl.DistanceResult())
+            self.robot.distance(self.scene, data, fcl.defaultDistanceCallback)
+            d = data.result.min_distance
+            out[i] = min(d, 0.0) if d > 0 and self._self_collides() else d
+        return out
+
+    def clearance(self, q: np.ndarray) -> np.ndarray:
+        """Clearance (metres) of normalised configurations ``q`` (N, dof)."""
+        poses = {k: v.double().numpy() for k, v in self.arm.link_poses(q).items()}
+        return self.clearance_of_poses(poses)

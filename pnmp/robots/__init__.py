@@ -1,0 +1,1 @@
+"""Robots: a serial arm from a URDF (kinematics, joint limits, collision geometry)."""
