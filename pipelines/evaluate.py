@@ -13,7 +13,7 @@ from pnmp.data.sampling import sample_queries
 from pnmp.model.checkpoint import load_time_field
 from pnmp.planning.evaluation import evaluate_neural
 from pnmp.planning.queries import load_queries
-from pnmp.viz.paths import paths_figure
+from pnmp.viz.paths import path_picture
 from pnmp.viz.save import save_png
 
 
@@ -51,5 +51,5 @@ def save_paths_picture(ctx: StageContext, queries: dict[str, np.ndarray], ev) ->
              for i in idx]
     ok = [ev.checks[i].success for i in idx]
     sr = ev.metrics["success_rate"]
-    fig = paths_figure(ctx.scene, env0, paths, ok, f"{ctx.method}, SR {sr:.2f} (red: failed; straight if none)")
+    fig = path_picture(ctx.scene, env0, paths, ok, f"{ctx.method}, SR {sr:.2f} (red: failed; straight if none)")
     return save_png(fig, ctx.plots_dir / f"{ctx.method}_paths.png")

@@ -12,7 +12,7 @@ from pnmp.errors import PnmpError
 from pnmp.model.checkpoint import load_time_field
 from pnmp.planning.metrics import check_path
 from pnmp.planning.planner import plan
-from pnmp.viz.paths import paths_figure
+from pnmp.viz.paths import path_picture
 from pnmp.viz.save import save_png
 
 
@@ -31,7 +31,7 @@ def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot
     check = check_path(ctx.scene, env, path, s, g)
     if plot is not None:
         shown = path if path is not None else result.paths[0]
-        save_png(paths_figure(ctx.scene, env, [shown], [check.success], f"{ctx.method}: {check.reason}"), plot)
+        save_png(path_picture(ctx.scene, env, [shown], [check.success], f"{ctx.method}: {check.reason}"), plot)
     return {
         "scene": ctx.scene.name, "env": env, "method": ctx.method, "success": check.success,
         "reason": check.reason if result.reached[0] else "planner did not converge",

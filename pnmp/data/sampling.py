@@ -57,14 +57,16 @@ def sample_pairs_env(scene: Scene, env: int, n: int, seed: int, band_fraction: f
 
 
 def sample_queries(scene: Scene, n_per_env: int, seed: int, clearance: float) -> dict[str, np.ndarray]:
-    """Held-out planning queries: start and goal uniform in free space with d >= clearance."""
+    """Held-out planning queries: start and goal uniform in free space with d >= clearance, by the fast
+    distance and then by the exact one (for an arm, fcl's)."""
     starts, goals, envs = [], [], []
     for e in range(len(scene.envs)):
         rng = np.random.default_rng([seed, 1_000_003, e])
         pts: list[np.ndarray] = []
         while sum(len(p) for p in pts) < 2 * n_per_env:
             cand = _uniform(rng, 10_000, scene.dim)
-            pts.append(cand[scene.envs[e].signed_distance(cand) >= clearance])
+            cand = cand[scene.envs[e].signed_distance(cand) >= clearance]
+            pts.append(cand[scene.clearance(e, cand) >= clearance])
         p = np.concatenate(pts)[: 2 * n_per_env]
         starts.append(p[:n_per_env])
         goals.append(p[n_per_env:])

@@ -15,22 +15,27 @@ from pnmp.model.eikonal import inverse_speeds
 from pnmp.scenes import Scene
 
 
-def draw_slice_obstacles(ax, scene: Scene, env: int, z: float | None, resolution: int = 161) -> None:
-    """Obstacle outlines in the x-y plane (for 3-D scenes, the cut at height z): the zero level set of
-    the environment's exact clearance, so any environment draws, not only boxes."""
+def slice_points(gx: np.ndarray, gy: np.ndarray, rest: np.ndarray) -> np.ndarray:
+    """Configurations of a 2-D slice: the first two coordinates from the grid, the others fixed at ``rest``."""
+    pts = np.stack([gx.ravel(), gy.ravel()], 1)
+    return np.concatenate([pts, np.broadcast_to(rest, (len(pts), len(rest)))], 1)
+
+
+def draw_slice_obstacles(ax, scene: Scene, env: int, rest: np.ndarray, resolution: int = 161) -> None:
+    """Obstacle outlines in the plane of the first two coordinates (the others fixed at ``rest``): the zero
+    level set of the environment's exact clearance, so any environment draws, not only boxes."""
     xs = np.linspace(-0.5, 0.5, resolution)
     gx, gy = np.meshgrid(xs, xs, indexing="xy")
-    pts = np.stack([gx.ravel(), gy.ravel()], 1)
-    if z is not None:
-        pts = np.concatenate([pts, np.full((len(pts), 1), z)], 1)
-    d = scene.clearance(env, pts).reshape(gx.shape)
+    d = scene.clearance(env, slice_points(gx, gy, rest)).reshape(gx.shape)
     if d.min() < 0 < d.max():
         ax.contour(gx, gy, d, levels=[0.0], colors="white", linewidths=1.2)
 
 
 def free_source(scene: Scene, env: int, near: tuple[float, ...] | None = None) -> np.ndarray:
-    """A deterministic free point with clearance, near ``near`` (default: the (-0.3, ..., -0.3) corner)."""
-    grid = np.stack(np.meshgrid(*[np.linspace(-0.45, 0.45, 19)] * scene.dim, indexing="ij"), -1).reshape(-1, scene.dim)
+    """A deterministic free point with clearance, near ``near`` (default: the (-0.3, ..., -0.3) corner),
+    from a grid of at most 19 (and about 20,000 in all) values per axis."""
+    n = min(19, int(round(20_000 ** (1 / scene.dim))))
+    grid = np.stack(np.meshgrid(*[np.linspace(-0.45, 0.45, n)] * scene.dim, indexing="ij"), -1).reshape(-1, scene.dim)
     grid = grid[scene.envs[env].signed_distance(grid) >= scene.d_max]
     target = np.asarray(near if near is not None else [-0.3] * scene.dim)
     return grid[np.argmin(np.linalg.norm(grid - target, axis=1))]
@@ -53,26 +58,28 @@ def predicted_fields(field: TimeField, env: int, source: np.ndarray, points: np.
     return np.concatenate(times), np.concatenate(speeds)
 
 
-def field_figure(scene: Scene, field: TimeField, title: str = "", env: int = 0, resolution: int = 81) -> Figure:
-    """Ground-truth speed (left) and predicted speed with travel-time contours from a source (right)."""
+def field_figure(scene: Scene, field: TimeField, title: str = "", env: int = 0, resolution: int = 81,
+                 outline_resolution: int | None = None) -> Figure:
+    """Ground-truth speed (left) and predicted speed with travel-time contours from a source (right), on
+    the slice through the source spanned by the first two coordinates. Obstacle outlines come from the
+    exact clearance at ``outline_resolution`` (default 161 for point robots, ``resolution`` for arms,
+    whose exact clearance costs about a millisecond per configuration)."""
     source = free_source(scene, env)
+    rest = source[2:]
     xs = np.linspace(-0.5, 0.5, resolution)
     gx, gy = np.meshgrid(xs, xs, indexing="xy")
-    pts = np.stack([gx.ravel(), gy.ravel()], 1)
-    z = None
-    if scene.dim == 3:
-        z = float(source[2])
-        pts = np.concatenate([pts, np.full((len(pts), 1), z)], 1)
+    pts = slice_points(gx, gy, rest)
+    outline = outline_resolution or (161 if scene.robot is None else resolution)
     times, speeds = predicted_fields(field, env, source, pts)
     truth = scene.speed(env, pts)
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.6), constrained_layout=True)
     for ax, values, name in ((axes[0], truth, "ground-truth speed S*"), (axes[1], speeds, "predicted speed S")):
         mesh = ax.pcolormesh(gx, gy, values.reshape(gx.shape), vmin=0, vmax=1, cmap="viridis", shading="auto")
         ax.contour(gx, gy, times.reshape(gx.shape), levels=np.arange(0, 3, 0.05), cmap="bone", linewidths=0.6)
-        draw_slice_obstacles(ax, scene, env, z)
+        draw_slice_obstacles(ax, scene, env, rest, outline)
         ax.plot(*source[:2], "r*", ms=12)
         ax.set(aspect="equal", xlim=(-0.5, 0.5), ylim=(-0.5, 0.5), title=name)
     fig.colorbar(mesh, ax=axes, shrink=0.85, label="speed")
-    where = f", slice z = {z:.2f}" if z is not None else ""
+    where = f", slice x[2:] = {np.round(rest, 2).tolist()}" if len(rest) else ""
     fig.suptitle(f"{scene.name} env {env}{where}: contours of T from the red star. {title}")
     return fig

@@ -1,4 +1,5 @@
-"""Planned paths drawn over the scene: 2-D top view (obstacles from the clearance) or 3-D boxes."""
+"""Planned paths drawn over the scene: 2-D top view (obstacles from the clearance) or 3-D boxes; for an arm,
+its motion (``pnmp.viz.arm``)."""
 
 from __future__ import annotations
 
@@ -15,7 +16,7 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 from pnmp.scenes import Scene
 
 
-def _box_faces(c: np.ndarray, h: np.ndarray) -> list[np.ndarray]:
+def box_faces(c: np.ndarray, h: np.ndarray) -> list[np.ndarray]:
     corners = np.array(list(itertools.product(*[(-1, 1)] * 3))) * h + c
     faces = []
     for axis in range(3):
@@ -40,7 +41,7 @@ def paths_figure(scene: Scene, env: int, paths: list[np.ndarray], success: list[
         fig = plt.figure(figsize=(7, 7))
         ax = fig.add_subplot(projection="3d")
         for c, h in zip(getattr(e, "centers", ()), getattr(e, "halves", ())):
-            ax.add_collection3d(Poly3DCollection(_box_faces(c, h), facecolor="0.6", edgecolor="0.3", alpha=0.25))
+            ax.add_collection3d(Poly3DCollection(box_faces(c, h), facecolor="0.6", edgecolor="0.3", alpha=0.25))
         ax.set(xlim=(-0.5, 0.5), ylim=(-0.5, 0.5), zlim=(-0.5, 0.5))
     for path, ok in zip(paths, success):
         color = "tab:green" if ok else "tab:red"
@@ -49,3 +50,12 @@ def paths_figure(scene: Scene, env: int, paths: list[np.ndarray], success: list[
         ax.plot(*path[-1][:, None], "s", color=color, ms=4)
     ax.set_title(f"{scene.name} env {env}: {title}")
     return fig
+
+
+def path_picture(scene: Scene, env: int, paths: list[np.ndarray], success: list[bool], title: str = "") -> Figure:
+    """The picture of planned paths that suits the scene: the arm's motion for an arm, else the paths."""
+    if scene.robot is not None:
+        from pnmp.viz.arm import arm_motion_figure
+
+        return arm_motion_figure(scene, env, paths, success, title)
+    return paths_figure(scene, env, paths, success, title)

@@ -1,0 +1,58 @@
+"""An arm's motion along planned paths: strips of 3-D frames of its posed collision meshes in the scene."""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+import trimesh
+from matplotlib.figure import Figure
+from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+from pnmp.scenes import Scene
+from pnmp.viz.paths import box_faces
+
+
+def _link_meshes(scene: Scene, max_faces: int = 400) -> dict[str, trimesh.Trimesh]:
+    """Each link's collision surface in its frame, as its convex hull when the mesh is large (for drawing)."""
+    out = {}
+    for link, shapes in scene.robot.shapes.items():
+        mesh = trimesh.util.concatenate([s.mesh for s in shapes])
+        out[link] = mesh.convex_hull if len(mesh.faces) > max_faces else mesh
+    return out
+
+
+def arm_motion_figure(scene: Scene, env: int, paths: list[np.ndarray], success: list[bool], title: str = "",
+                      frames: int = 6, rows: int = 2) -> Figure:
+    """One row per path (the first ``rows``, successful ones first): ``frames`` configurations evenly along
+    it, the links green on a successful path and red otherwise, the cabinet in grey, and the trace of the
+    end of the chain over the whole path."""
+    order = sorted(range(len(paths)), key=lambda i: not success[i])[:rows]
+    meshes = _link_meshes(scene)
+    boxes = scene.envs[env].boxes
+    lo = np.minimum((boxes.centers - boxes.halves).min(0), -0.6)
+    hi = np.maximum((boxes.centers + boxes.halves).max(0), 0.9)
+    fig = plt.figure(figsize=(3.2 * frames, 3.4 * len(order)))
+    for row, i in enumerate(order):
+        path = np.asarray(paths[i])
+        poses = {k: v.double().numpy() for k, v in scene.robot.link_poses(path).items()}
+        tip = poses[scene.robot.links[-1]][:, :3, 3]
+        color = "tab:green" if success[i] else "tab:red"
+        for col, k in enumerate(np.linspace(0, len(path) - 1, frames).round().astype(int)):
+            ax = fig.add_subplot(len(order), frames, row * frames + col + 1, projection="3d")
+            for c, h in zip(boxes.centers, boxes.halves):
+                ax.add_collection3d(Poly3DCollection(box_faces(c, h), facecolor="0.6", edgecolor="0.4",
+                                                     alpha=0.15, linewidths=0.3))
+            for link, mesh in meshes.items():
+                tris = trimesh.transform_points(mesh.vertices, poses[link][k])[mesh.faces]
+                ax.add_collection3d(Poly3DCollection(tris, facecolor=color, edgecolor="none", alpha=0.8))
+            ax.plot(*tip.T, color="k", lw=0.8)
+            ax.plot(*tip[k], "ko", ms=3)
+            ax.set(xlim=(lo[0], hi[0]), ylim=(lo[1], hi[1]), zlim=(lo[2], hi[2]), xticks=[], yticks=[], zticks=[])
+            ax.set_box_aspect(hi - lo)
+            ax.view_init(elev=25, azim=-140)
+            ax.set_title(f"query {i}, step {k}/{len(path) - 1}", fontsize=8)
+    fig.suptitle(f"{scene.name} env {env}: {title}")
+    return fig
