@@ -9,6 +9,8 @@ stages:
         - conf/scenes/${item}.yaml
         - conf/presets/${preset}.yaml
         - pnmp/scenes
+        - pnmp/robots
+        - pnmp/geometry
         - pnmp/data/sampling.py
         - pipelines/sample.py
       outs:
@@ -21,6 +23,9 @@ stages:
       deps:
         - data/${item}/pairs.npz
         - conf/scenes/${item}.yaml
+        - pnmp/scenes
+        - pnmp/robots
+        - pnmp/geometry
         - pnmp/data/labels.py
         - pipelines/label.py
       outs:
@@ -51,7 +56,11 @@ stages:
         - models/${item}/${method}/model.pt
         - conf/scenes/${item}.yaml
         - conf/presets/${preset}.yaml
+        - pnmp/scenes
+        - pnmp/robots
+        - pnmp/geometry
         - pnmp/planning
+        - pnmp/viz
         - pipelines/evaluate.py
       metrics:
         - metrics/${item}/${method}.json:

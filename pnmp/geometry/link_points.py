@@ -34,31 +34,30 @@ def farthest_points(points: np.ndarray, count: int) -> tuple[np.ndarray, float]:
     return points[chosen], float(dist.max())
 
 
-def shape_spheres(shape: CollisionShape, surface: np.ndarray, rng: np.random.Generator,
-                  tolerance: float) -> tuple[np.ndarray, np.ndarray]:
+def shape_spheres(shape: CollisionShape, rng: np.random.Generator, tolerance: float) -> tuple[np.ndarray, np.ndarray]:
     """A sphere primitive is its own sphere; any other shape is covered by :func:`covering_spheres`."""
     if shape.kind == "sphere":
         return shape.origin[None, :3, 3], np.array(shape.params)
-    return covering_spheres(shape.mesh, surface, rng, tolerance)
+    return covering_spheres(shape.mesh, rng, tolerance)
 
 
-def covering_spheres(mesh: trimesh.Trimesh, surface: np.ndarray, rng: np.random.Generator, tolerance: float,
-                     coverage: float = 0.97, max_spheres: int = 10,
-                     candidates: int = 1500) -> tuple[np.ndarray, np.ndarray]:
-    """Spheres inscribed in a closed mesh and grown by ``tolerance``: candidates are random interior points
-    with radius = distance to the nearest ``surface`` point; a greedy set cover picks the one covering most
-    uncovered surface points until ``coverage`` of them are covered or ``max_spheres`` are chosen (thin
-    rims left over are what makes the self distance slightly optimistic)."""
+def covering_spheres(mesh: trimesh.Trimesh, rng: np.random.Generator, tolerance: float, coverage: float = 0.97,
+                     max_spheres: int = 10, samples: int = 1500, candidates: int = 600) -> tuple[np.ndarray, np.ndarray]:
+    """Spheres inscribed in a closed mesh and grown by ``tolerance``. Candidates are random interior points
+    with radius the distance to the nearest of ``samples`` surface points; a greedy set cover picks the
+    candidate covering most uncovered surface points until ``coverage`` of them are covered or
+    ``max_spheres`` are chosen (the thin rims left over make the self distance slightly optimistic there)."""
+    surface = trimesh.sample.sample_surface(mesh, samples, seed=int(rng.integers(2**31)))[0]
     box = rng.uniform(mesh.bounds[0], mesh.bounds[1], size=(candidates, 3))
-    inside = box[mesh.contains(box)]
-    radius = cKDTree(surface).query(inside)[0]
-    covers = np.linalg.norm(surface[None] - inside[:, None], axis=-1) <= (radius + tolerance)[:, None]
+    box = box[mesh.contains(box)]
+    radius = cKDTree(surface).query(box)[0]
+    covers = np.linalg.norm(surface[None] - box[:, None], axis=-1) <= (radius + tolerance)[:, None]
     chosen, todo = [], np.ones(len(surface), bool)
     while todo.mean() > 1 - coverage and len(chosen) < max_spheres:
         best = int((covers & todo).sum(1).argmax())
         chosen.append(best)
         todo &= ~covers[best]
-    return inside[chosen], radius[chosen] + tolerance
+    return box[chosen], radius[chosen] + tolerance
 
 
 def posed(pose: torch.Tensor, local: torch.Tensor) -> torch.Tensor:
@@ -96,8 +95,7 @@ class LinkGeometry:
         for link, mesh, count in zip(arm.links, meshes, counts):
             chosen, cover = farthest_points(surface(mesh, count * oversample), count)
             spacing = max(spacing, cover)
-            spheres = [shape_spheres(shape, surface(shape.mesh, 1500), rng, sphere_tolerance)
-                       for shape in arm.shapes[link]]
+            spheres = [shape_spheres(shape, rng, sphere_tolerance) for shape in arm.shapes[link]]
             points.append(torch.as_tensor(chosen, dtype=torch.float32))
             centers.append(torch.as_tensor(np.concatenate([c for c, _ in spheres]), dtype=torch.float32))
             radii.append(np.concatenate([r for _, r in spheres]))

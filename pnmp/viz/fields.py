@@ -62,14 +62,14 @@ def field_figure(scene: Scene, field: TimeField, title: str = "", env: int = 0, 
                  outline_resolution: int | None = None) -> Figure:
     """Ground-truth speed (left) and predicted speed with travel-time contours from a source (right), on
     the slice through the source spanned by the first two coordinates. Obstacle outlines come from the
-    exact clearance at ``outline_resolution`` (default 161 for point robots, ``resolution`` for arms,
-    whose exact clearance costs about a millisecond per configuration)."""
+    exact clearance at ``outline_resolution`` (default 161 for point robots, 41 for arms, whose exact
+    clearance costs about a millisecond per configuration)."""
     source = free_source(scene, env)
     rest = source[2:]
     xs = np.linspace(-0.5, 0.5, resolution)
     gx, gy = np.meshgrid(xs, xs, indexing="xy")
     pts = slice_points(gx, gy, rest)
-    outline = outline_resolution or (161 if scene.robot is None else resolution)
+    outline = outline_resolution or (161 if scene.robot is None else 41)
     times, speeds = predicted_fields(field, env, source, pts)
     truth = scene.speed(env, pts)
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.6), constrained_layout=True)

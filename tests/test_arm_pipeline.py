@@ -1,0 +1,33 @@
+"""`pnmp sample|label|train|evaluate --scene manipulator` at the smoke preset, through the CLI and MLflow."""
+
+from __future__ import annotations
+
+import json
+
+from mlflow.tracking import MlflowClient
+from typer.testing import CliRunner
+
+from pipelines.tracking import tracking_uri
+from pnmp.cli import app
+
+
+def test_manipulator_stages_run_end_to_end(tmp_path):
+    runner = CliRunner()
+    for stage in ("sample", "label", "train", "evaluate"):
+        result = runner.invoke(app, [stage, "--scene", "manipulator", "--preset", "smoke"])
+        assert result.exit_code == 0, f"{stage}: {result.output}"
+
+    metrics = json.loads((tmp_path / "metrics" / "manipulator" / "pntfields.json").read_text())
+    assert metrics["n_queries"] == 8 and 0 <= metrics["success_rate"] <= 1
+    assert 0 <= metrics["straight_line_success_rate"] <= 1
+    assert (tmp_path / "plots" / "manipulator" / "pntfields_paths.png").stat().st_size > 10_000
+
+    client = MlflowClient(tracking_uri())
+    runs = client.search_runs([client.get_experiment_by_name("manipulator").experiment_id])
+    by_stage = {r.data.tags["stage"]: r for r in runs}
+    assert set(by_stage) == {"sample", "label", "train", "evaluate"}
+    assert all(r.info.status == "FINISHED" for r in runs)
+    train = by_stage["train"].info.run_id
+    assert [a.path for a in client.list_artifacts(train, "fields")], "no field image logged"
+    assert "success_rate" in by_stage["evaluate"].data.metrics
+    assert [a.path for a in client.list_artifacts(by_stage["evaluate"].info.run_id, "plots")]
