@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, ValidationInfo, field_validator, model_validator
 
 from pnmp.errors import PnmpError
 
@@ -88,8 +88,8 @@ class SceneConfig(Strict):
     robot the configuration is a point of the workspace (dim 2 or 3); with one, dim is its number of joints."""
 
     name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$")
-    dim: int = Field(ge=2)
     robot: RobotSpec | None = None
+    dim: int
     obstacles: list[BoxSpec] | None = None
     generator: GeneratorSpec | None = None
     d_max: float = Field(0.1, gt=0)
@@ -97,12 +97,17 @@ class SceneConfig(Strict):
     planner: PlannerSpec = PlannerSpec()
     presets: dict[str, dict[str, Any]] = {}
 
+    @field_validator("dim")
+    @classmethod
+    def _dim(cls, v: int, info: ValidationInfo) -> int:
+        if info.data.get("robot") is None and v not in (2, 3):
+            raise ValueError("a scene without a robot has dim 2 or 3 (with one, its number of joints)")
+        return v
+
     @model_validator(mode="after")
     def _check(self) -> SceneConfig:
         if (self.obstacles is None) == (self.generator is None):
             raise ValueError("give exactly one of 'obstacles' or 'generator'")
-        if self.robot is None and self.dim not in (2, 3):
-            raise ValueError(f"a scene without a robot has dim 2 or 3, got {self.dim}")
         if self.d_min is not None and self.d_min >= self.d_max:
             raise ValueError(f"d_min ({self.d_min}) must be below d_max ({self.d_max})")
         return self
