@@ -5,8 +5,9 @@ Robot-scene: d~(q) = min over sampled surface points p of sdf(p). With the point
 surface to within delta (the farthest-point spacing, reported), and sdf 1-Lipschitz, the true distance d
 satisfies d <= d~ <= d + delta (plus the grid's interpolation error).
 Self: d_self(q) = min over spheres i, j of non-adjacent links of |c_i - c_j| - r_i - r_j, with each link
-covered by spheres inscribed in it and grown by a tolerance tol until they cover its surface samples, so
-d_self is within about 2 tol below the true distance between the links.
+covered by up to ten spheres inscribed in it and grown by a tolerance; no bound holds (thin rims stay
+uncovered, the grown spheres bulge), so benchmarks/arm_labelling.py measures how often it agrees with fcl.
+Links (and link pairs) whose bounding spheres are surely farther than a cap are skipped.
 """
 
 from __future__ import annotations
@@ -18,9 +19,9 @@ import torch
 import trimesh
 from scipy.spatial import cKDTree
 
+from pnmp.geometry.sdf_grid import SdfGrid
 from pnmp.robots.arm import SerialArm
 from pnmp.robots.urdf import CollisionShape
-from pnmp.geometry.sdf_grid import SdfGrid
 
 
 def farthest_points(points: np.ndarray, count: int) -> tuple[np.ndarray, float]:
