@@ -73,10 +73,12 @@ def make_context(scene: str, preset: str = "cpu", method: str = "pntfields", ove
     return StageContext(scene=build_scene(scene_cfg, path), run=run, root=Path(root))
 
 
-def pipeline_rows(params_file: str | Path = "params.yaml") -> list[str]:
-    """The comparison's rows: ``methods`` then ``baselines`` of the pipeline's params file."""
+def pipeline_rows(scene: str, params_file: str | Path = "params.yaml") -> list[str]:
+    """The comparison's rows for ``scene``: ``methods``, ``supervised_fmm`` when the scene is one of the
+    ``expert_scenes``, then ``baselines``, from the pipeline's params file."""
     params = read_yaml(Path(params_file))
-    rows = [*params.get("methods", []), *params.get("baselines", [])]
+    expert = ["supervised_fmm"] if scene in params.get("expert_scenes", []) else []
+    rows = [*params.get("methods", []), *expert, *params.get("baselines", [])]
     if not rows or not all(isinstance(r, str) for r in rows):
         raise PnmpError(f"{params_file}: methods, baselines: expected lists of config names, got {rows!r}")
     return rows

@@ -18,7 +18,7 @@ from pnmp.planning.evaluation import Evaluation, evaluate_neural
 from pnmp.planning.field_error import field_error, field_error_supported
 from pnmp.planning.path_store import save_paths
 from pnmp.planning.queries import load_queries
-from pnmp.viz.paths import paths_figure
+from pnmp.viz.paths import path_picture
 from pnmp.viz.save import save_png
 
 
@@ -71,8 +71,8 @@ def save_results(ctx: StageContext, client, run_id: str, name: str, queries: dic
     drawn = [ev.paths[i] if ev.paths[i] is not None else np.stack([queries["starts"][i], queries["goals"][i]])
              for i in idx]
     sr = ev.metrics["success_rate"]
-    fig = paths_figure(ctx.scene, int(queries["env"][0]), drawn, [ev.checks[i].success for i in idx],
-                       f"{name}, SR {sr:.2f} (red: failed; straight if none)")
+    fig = path_picture(ctx.scene, int(queries["env"][0]), drawn, [ev.checks[i].success for i in idx],
+                        f"{name}, SR {sr:.2f} (red: failed; straight if none)")
     picture = save_png(fig, ctx.plots_dir / f"{name}_paths.png")
     for file, folder in ((ctx.metrics_file(name), "metrics"), (ctx.paths_file(name), "paths"), (picture, "plots")):
         client.log_artifact(run_id, str(file), folder)

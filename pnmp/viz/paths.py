@@ -1,5 +1,5 @@
-"""Planned paths drawn over the scene: 2-D top view (obstacles from the clearance) or 3-D boxes;
-scenes of higher dimension are drawn in the plane of their first two coordinates."""
+"""Planned paths drawn over the scene: 2-D top view (obstacles from the clearance) or 3-D boxes; scenes of
+higher dimension in the plane of their first two coordinates; for an arm, its motion (``pnmp.viz.arm``)."""
 
 from __future__ import annotations
 
@@ -16,7 +16,7 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 from pnmp.scenes import Scene
 
 
-def _box_faces(c: np.ndarray, h: np.ndarray) -> list[np.ndarray]:
+def box_faces(c: np.ndarray, h: np.ndarray) -> list[np.ndarray]:
     corners = np.array(list(itertools.product(*[(-1, 1)] * 3))) * h + c
     faces = []
     for axis in range(3):
@@ -33,7 +33,7 @@ def scene_axes(fig: Figure, scene: Scene, env: int, position: tuple[int, int, in
         ax = fig.add_subplot(*position, projection="3d")
         e = scene.envs[env]
         for c, h in zip(getattr(e, "centers", ()), getattr(e, "halves", ())):
-            ax.add_collection3d(Poly3DCollection(_box_faces(c, h), facecolor="0.6", edgecolor="0.3", alpha=0.25))
+            ax.add_collection3d(Poly3DCollection(box_faces(c, h), facecolor="0.6", edgecolor="0.3", alpha=0.25))
         ax.set(xlim=(-0.5, 0.5), ylim=(-0.5, 0.5), zlim=(-0.5, 0.5))
         return ax
     ax = fig.add_subplot(*position)
@@ -61,3 +61,12 @@ def paths_figure(scene: Scene, env: int, paths: list[np.ndarray], success: list[
         draw_path(ax, path, "tab:green" if ok else "tab:red", dims=min(scene.dim, 3 if scene.dim == 3 else 2))
     ax.set_title(f"{scene.name} env {env}: {title}")
     return fig
+
+
+def path_picture(scene: Scene, env: int, paths: list[np.ndarray], success: list[bool], title: str = "") -> Figure:
+    """The picture of planned paths that suits the scene: the arm's motion for an arm, else the paths."""
+    if scene.robot is not None:
+        from pnmp.viz.arm import arm_motion_figure
+
+        return arm_motion_figure(scene, env, paths, success, title)
+    return paths_figure(scene, env, paths, success, title)
