@@ -17,7 +17,8 @@ def run(ctx: StageContext) -> None:
     cfg = ctx.run.data
     with stage_run(ctx, "sample", method="data") as (client, run_id):
         t0 = time.perf_counter()
-        parts = [sample_pairs_env(ctx.scene, e, cfg.pairs_per_env, cfg.seed, cfg.band_fraction, cfg.candidate_batch)
+        parts = [sample_pairs_env(ctx.scene, e, cfg.pairs_per_env, cfg.seed, cfg.band_fraction,
+                                 cfg.candidate_batch, cfg.goal_min_distance)
                  for e in track(range(len(ctx.scene.envs)), description=f"sampling {ctx.scene.name}")]
         arrays = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
         write_npz(ctx.pairs_file, **arrays)

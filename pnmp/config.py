@@ -76,6 +76,7 @@ class SceneConfig(Strict):
     d_max: float = Field(0.1, gt=0)
     d_min: float | None = Field(None, gt=0)
     planner: PlannerSpec = PlannerSpec()
+    plan_view_z: float | None = Field(None, ge=-0.5, le=0.5)  # 3-D: draw paths over the cut at this height
     presets: dict[str, dict[str, Any]] = {}
 
     @model_validator(mode="after")
@@ -99,6 +100,7 @@ class DataConfig(Strict):
     pairs_per_env: int = Field(ge=1)
     seed: int = 0
     band_fraction: float = Field(1.0, ge=0, le=1)
+    goal_min_distance: float | None = None  # redraw goals with d(goal) <= this (e.g. deep in a building's shell)
     candidate_batch: int = Field(200_000, ge=1000)
 
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
 from pnmp.scenes import Scene
@@ -28,8 +30,10 @@ def sample_starts(scene: Scene, env: int, n: int, rng: np.random.Generator,
     return np.concatenate([band, _uniform(rng, n - n_band, scene.dim)])
 
 
-def sample_goals(starts: np.ndarray, rng: np.random.Generator) -> np.ndarray:
-    """Goals along a random ray from each start, at a length uniform in (0, diagonal), kept inside the box."""
+def sample_goals(starts: np.ndarray, rng: np.random.Generator,
+                 accept: Callable[[np.ndarray], np.ndarray] | None = None) -> np.ndarray:
+    """Goals along a random ray from each start, at a length uniform in (0, diagonal), kept inside the box
+    (and where ``accept`` holds, when given)."""
     dim = starts.shape[1]
     goals = np.empty_like(starts)
     todo = np.arange(len(starts))
@@ -39,19 +43,26 @@ def sample_goals(starts: np.ndarray, rng: np.random.Generator) -> np.ndarray:
         u /= np.linalg.norm(u, axis=1, keepdims=True)
         cand = starts[todo] + u * rng.uniform(0, max_len, size=(len(todo), 1))
         ok = np.all(np.abs(cand) <= 0.5, axis=1)
+        if accept is not None:
+            ok[ok] = accept(cand[ok])
         goals[todo[ok]] = cand[ok]
         todo = todo[~ok]
     return goals
 
 
 def sample_pairs_env(scene: Scene, env: int, n: int, seed: int, band_fraction: float = 1.0,
-                     batch: int = 200_000) -> dict[str, np.ndarray]:
-    """Pairs for environment ``env``, drawn from the seed sequence (seed, env)."""
+                     batch: int = 200_000, goal_min_distance: float | None = None) -> dict[str, np.ndarray]:
+    """Pairs for environment ``env``, drawn from the seed sequence (seed, env); with ``goal_min_distance``,
+    only goals with d(goal) > goal_min_distance are kept (a building's solid surroundings are skipped)."""
     rng = np.random.default_rng([seed, env])
     starts = sample_starts(scene, env, n, rng, band_fraction, batch)
+    accept = None
+    if goal_min_distance is not None:
+        def accept(q: np.ndarray) -> np.ndarray:
+            return scene.envs[env].signed_distance(q) > goal_min_distance
     return {
         "starts": starts.astype(np.float32),
-        "goals": sample_goals(starts, rng).astype(np.float32),
+        "goals": sample_goals(starts, rng, accept).astype(np.float32),
         "env": np.full(n, env, dtype=np.int64),
     }
 
