@@ -58,6 +58,25 @@ class GeneratorSpec(Strict):
     params: dict[str, Any] = {}
 
 
+class MeshSpec(Strict):
+    """A user's triangle mesh (OBJ, PLY, STL, GLB), path relative to the scene file. Inside a watertight
+    mesh is solid; an open one (a scan) is signed by the ``inside`` test. ``grid`` nodes per axis."""
+
+    path: str
+    inside: Literal["winding", "parity"] = "winding"
+    squash_axes: bool = False
+    grid: int = Field(128, ge=8, le=512)
+
+
+class PointsSpec(Strict):
+    """A user's point cloud (PLY, XYZ, NPY): distance to the nearest point minus ``radius`` (no inside)."""
+
+    path: str
+    radius: float = Field(0.0, ge=0)
+    squash_axes: bool = False
+    grid: int = Field(128, ge=8, le=512)
+
+
 class PlannerSpec(Strict):
     """Bidirectional gradient planner: q <- q - beta S^2 grad T, until |q_s - q_g| < d_g."""
 
@@ -73,6 +92,8 @@ class SceneConfig(Strict):
     dim: Literal[2, 3]
     obstacles: list[BoxSpec] | None = None
     generator: GeneratorSpec | None = None
+    mesh: MeshSpec | None = None
+    points: PointsSpec | None = None
     d_max: float = Field(0.1, gt=0)
     d_min: float | None = Field(None, gt=0)
     planner: PlannerSpec = PlannerSpec()
@@ -81,8 +102,11 @@ class SceneConfig(Strict):
 
     @model_validator(mode="after")
     def _check(self) -> SceneConfig:
-        if (self.obstacles is None) == (self.generator is None):
-            raise ValueError("give exactly one of 'obstacles' or 'generator'")
+        sources = [self.obstacles, self.generator, self.mesh, self.points]
+        if sum(s is not None for s in sources) != 1:
+            raise ValueError("give exactly one of 'obstacles', 'generator', 'mesh' or 'points'")
+        if (self.mesh or self.points) and self.dim != 3:
+            raise ValueError(f"a mesh or point cloud scene has dim 3, got {self.dim}")
         if self.d_min is not None and self.d_min >= self.d_max:
             raise ValueError(f"d_min ({self.d_min}) must be below d_max ({self.d_max})")
         return self

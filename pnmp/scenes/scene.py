@@ -9,6 +9,7 @@ import numpy as np
 
 from pnmp.config import SceneConfig, load_scene_config
 from pnmp.errors import PnmpError
+from pnmp.geometry.environment import mesh_environment, points_environment
 from pnmp.scenes.environment import BoxEnvironment, Environment
 from pnmp.scenes.generators import generate
 
@@ -94,6 +95,10 @@ def _explicit_env(config: SceneConfig, path: Path) -> BoxEnvironment:
 def build_scene(config: SceneConfig, path: Path) -> Scene:
     if config.generator is not None:
         envs = tuple(generate(config.generator, config.dim, f"{path}: generator"))
+    elif config.mesh is not None:
+        envs = (mesh_environment(config.mesh, path.parent),)
+    elif config.points is not None:
+        envs = (points_environment(config.points, path.parent),)
     else:
         envs = (_explicit_env(config, path),)
     return Scene(config=config, envs=envs, source=path)

@@ -1,0 +1,1 @@
+"""Distance back ends for scenes given as geometry: a user's triangle mesh or point cloud."""

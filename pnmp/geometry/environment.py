@@ -1,0 +1,83 @@
+"""A user's mesh or point cloud as an environment: a precomputed distance grid for sampling and labels,
+and the surface distance with an inside test for the exact clearance.
+
+Sign: inside a watertight mesh is solid (negative), by ray parity. An open mesh (a scan) gets its unsigned
+distance, negated where the chosen inside test (``winding`` number or ray ``parity``) says inside. A point
+cloud has no inside: its distance is the unsigned distance to the points minus ``radius``.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import warnings
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from pnmp.atomic import write_npz
+from pnmp.config import MeshSpec, PointsSpec
+from pnmp.geometry.grid import DistanceGrid
+from pnmp.geometry.loading import load_mesh, load_points, normalisation
+from pnmp.geometry.surface import SurfaceDistance, inside_test
+
+CACHE_DIR = ".pnmp-cache"
+
+
+@dataclass(frozen=True)
+class MeshEnvironment:
+    grid: DistanceGrid
+    exact: Callable[[np.ndarray], np.ndarray]
+
+    def signed_distance(self, q: np.ndarray) -> np.ndarray:
+        """Trilinear interpolation of the precomputed grid (fast: for sampling and labels)."""
+        return self.grid(q)
+
+    def clearance(self, q: np.ndarray) -> np.ndarray:
+        """Exact distance to the surface near it (sample distance further away), with the inside test."""
+        return self.exact(np.asarray(q, np.float64))
+
+
+def _signed(surface: SurfaceDistance, inside: Callable[[np.ndarray], np.ndarray] | None, radius: float):
+    def fn(q: np.ndarray) -> np.ndarray:
+        d = surface(q) - radius
+        if inside is not None:
+            d = np.where(inside(q), -d, d)
+        return d
+    return fn
+
+
+def _cached_grid(source: Path, spec: MeshSpec | PointsSpec, fn, cache_root: Path) -> DistanceGrid:
+    """The grid of ``fn``, cached in ``<scene dir>/.pnmp-cache/`` under a hash of the file and the spec."""
+    key = hashlib.sha256(source.read_bytes() + json.dumps(spec.model_dump(), sort_keys=True).encode()).hexdigest()
+    path = cache_root / CACHE_DIR / f"{source.stem}-{key[:16]}.npz"
+    if path.is_file():
+        with np.load(path) as f:
+            return DistanceGrid(f["values"])
+    grid = DistanceGrid.build(fn, spec.grid)
+    write_npz(path, values=grid.values)
+    return grid
+
+
+def mesh_environment(spec: MeshSpec, scene_dir: Path) -> MeshEnvironment:
+    path = scene_dir / spec.path
+    mesh = load_mesh(path)
+    centre, scale = normalisation(path, np.asarray(mesh.vertices), spec.squash_axes)
+    mesh.vertices = (np.asarray(mesh.vertices) - centre) * scale
+    method = "parity" if mesh.is_watertight else spec.inside
+    if not mesh.is_watertight:
+        warnings.warn(f"{path}: the mesh is not watertight: unsigned distance, inside by {method}", stacklevel=2)
+    spacing = 0.5 / (spec.grid - 1)
+    surface = SurfaceDistance.of_mesh(mesh, spacing, refine=4 * spacing)
+    exact = _signed(surface, inside_test(mesh, method), 0.0)
+    return MeshEnvironment(_cached_grid(path, spec, exact, scene_dir), exact)
+
+
+def points_environment(spec: PointsSpec, scene_dir: Path) -> MeshEnvironment:
+    path = scene_dir / spec.path
+    points = load_points(path)
+    centre, scale = normalisation(path, points, spec.squash_axes)
+    exact = _signed(SurfaceDistance.of_points((points - centre) * scale), None, spec.radius)
+    return MeshEnvironment(_cached_grid(path, spec, exact, scene_dir), exact)
