@@ -9,6 +9,7 @@ stages:
         - conf/scenes/${item}.yaml
         - conf/presets/${preset}.yaml
         - pnmp/scenes
+        - pnmp/geometry
         - pnmp/data/sampling.py
         - pipelines/sample.py
       outs:
