@@ -73,8 +73,8 @@ def _furnish(plan: FloorPlan, rng: np.random.Generator, per_room: int, door: flo
                 flo = lo + rng.uniform(0, 1, 2) * (extent - size)
                 flo[1 - along] = lo[1 - along] if rng.random() < 0.5 else hi[1 - along] - size[1 - along]
                 fhi = flo + size
-                near = np.clip(np.array(plan.doors).reshape(-1, 2), flo, fhi) if plan.doors else np.zeros((0, 2))
-                if all(np.linalg.norm(n - d) > door for n, d in zip(near, plan.doors)):
+                doors = np.array(plan.doors).reshape(-1, 2)
+                if np.all(np.linalg.norm(np.clip(doors, flo, fhi) - doors, axis=1) > door):
                     height = rng.uniform(0.4, 0.9 * plan.size[2])
                     plan.boxes.append((np.array([*flo, 0.0]), np.array([*fhi, height])))
                     break
