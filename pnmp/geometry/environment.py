@@ -24,6 +24,7 @@ from pnmp.geometry.loading import load_mesh, load_points, normalisation
 from pnmp.geometry.surface import SurfaceDistance, inside_test
 
 CACHE_DIR = ".pnmp-cache"
+GRID_VERSION = 1   # part of the cache key: raise it when the way grids are computed changes
 
 
 @dataclass(frozen=True)
@@ -50,8 +51,10 @@ def _signed(surface: SurfaceDistance, inside: Callable[[np.ndarray], np.ndarray]
 
 
 def _cached_grid(source: Path, spec: MeshSpec | PointsSpec, fn, cache_root: Path) -> DistanceGrid:
-    """The grid of ``fn``, cached in ``<scene dir>/.pnmp-cache/`` under a hash of the file and the spec."""
-    key = hashlib.sha256(source.read_bytes() + json.dumps(spec.model_dump(), sort_keys=True).encode()).hexdigest()
+    """The grid of ``fn``, cached in ``<scene dir>/.pnmp-cache/`` under a hash of the file, the spec and
+    GRID_VERSION."""
+    settings = json.dumps({"spec": spec.model_dump(), "version": GRID_VERSION}, sort_keys=True)
+    key = hashlib.sha256(source.read_bytes() + settings.encode()).hexdigest()
     path = cache_root / CACHE_DIR / f"{source.stem}-{key[:16]}.npz"
     if path.is_file():
         with np.load(path) as f:
