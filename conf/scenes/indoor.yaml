@@ -18,7 +18,7 @@ presets:   # goals deeper than d_max inside the solid surroundings are redrawn: 
   cpu:     # as C3D's cpu overrides (Fourier std 0.5 in 3-D), 500 queries per environment
     data: {goal_min_distance: -0.041666667}
     model: {fourier_std: 0.5}
-    train: {epochs: 100, steps_per_epoch: 10, alpha: {period_epochs: 56}}   # alpha reaches 0.9 at epoch 90
+    train: {epochs: 80, steps_per_epoch: 10, alpha: {period_epochs: 56}}   # alpha 0.86 at the end
     evaluate: {queries_per_env: 500}
   smoke:
     data: {goal_min_distance: -0.041666667}
