@@ -1,1 +1,2 @@
-"""Distance back ends for robots among obstacles: exact (python-fcl) and a fast batched approximation."""
+"""Distance back ends: exact robot-scene distance (python-fcl) and its fast batched approximation for
+arms; a user's triangle mesh or point cloud for point scenes."""

@@ -11,7 +11,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from pnmp.scenes import Scene
-from pnmp.viz.paths import draw_path, scene_axes
+from pnmp.viz.paths import draw_path, path_dims, scene_axes
 
 
 def sr_vs_time_figure(rows: list[dict], scene_name: str) -> Figure:
@@ -36,10 +36,11 @@ def all_paths_figure(scene: Scene, env: int, queries: list[int], paths: dict[str
     rows = int(np.ceil(n / cols))
     fig = plt.figure(figsize=(5 * cols, 5 * rows), constrained_layout=True)
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    dims = 3 if scene.dim == 3 else 2
+    dims = path_dims(scene, env)
     handles = {}
     for k, q in enumerate(queries):
-        ax = scene_axes(fig, scene, env, (rows, cols, k + 1))
+        shown = [p for by_query in paths.values() if (p := by_query.get(q, (None, False))[0]) is not None]
+        ax = scene_axes(fig, scene, env, (rows, cols, k + 1), shown)
         failed = []
         for m, (name, by_query) in enumerate(paths.items()):
             path, ok = by_query.get(q, (None, False))

@@ -1,5 +1,6 @@
-"""Planned paths drawn over the scene: 2-D top view (obstacles from the clearance) or 3-D boxes; scenes of
-higher dimension in the plane of their first two coordinates; for an arm, its motion (``pnmp.viz.arm``)."""
+"""Planned paths drawn over the scene: a top view (obstacles from the clearance; 3-D scenes cut at a
+height) or 3-D boxes; scenes of higher dimension in the plane of their first two coordinates; for an arm,
+its motion (``pnmp.viz.arm``)."""
 
 from __future__ import annotations
 
@@ -27,21 +28,62 @@ def box_faces(c: np.ndarray, h: np.ndarray) -> list[np.ndarray]:
     return faces
 
 
-def scene_axes(fig: Figure, scene: Scene, env: int, position: tuple[int, int, int] = (1, 1, 1)):
-    """An axes with the environment drawn: filled obstacles in 2-D, translucent boxes in 3-D."""
-    if scene.dim == 3:
+def _clearance_grid(scene: Scene, env: int, z: float | None, resolution: int = 241):
+    xs = np.linspace(-0.5, 0.5, resolution)
+    gx, gy = np.meshgrid(xs, xs, indexing="xy")
+    pts = np.stack([gx.ravel(), gy.ravel()], 1)
+    if z is not None:
+        pts = np.concatenate([pts, np.full((len(pts), 1), z)], 1)
+    return gx, gy, scene.clearance(env, pts).reshape(gx.shape)
+
+
+def _fill_obstacles(ax, gx, gy, d, colour: str) -> None:
+    if d.min() < 0:
+        ax.contourf(gx, gy, d, levels=[d.min() - 1.0, 0.0], colors=[colour])
+
+
+def draw_top_view(ax, scene: Scene, env: int, z: float | None, heights: np.ndarray | None = None) -> None:
+    """Obstacles seen from above: dark where they cut the plane at height ``z`` (2-D: the scene itself),
+    light where they occupy some of ``heights`` (e.g. furniture below the cut, along the paths)."""
+    if heights is not None and len(heights):
+        gx, gy, d = _clearance_grid(scene, env, float(heights[0]))
+        for h in heights[1:]:
+            d = np.minimum(d, _clearance_grid(scene, env, float(h))[2])
+        _fill_obstacles(ax, gx, gy, d, "0.75")
+    _fill_obstacles(ax, *_clearance_grid(scene, env, z), "0.35")
+    ax.set(aspect="equal", xlim=(-0.5, 0.5), ylim=(-0.5, 0.5))
+
+
+def top_view(scene: Scene, env: int) -> bool:
+    """2-D scenes, and 3-D scenes with ``plan_view_z`` or without boxes to draw, are seen from above."""
+    return scene.dim == 2 or (scene.dim == 3 and (scene.config.plan_view_z is not None
+                                                  or not hasattr(scene.envs[env], "centers")))
+
+
+def path_dims(scene: Scene, env: int) -> int:
+    """How many coordinates of a path a picture shows."""
+    return 3 if scene.dim == 3 and not top_view(scene, env) else 2
+
+
+def scene_axes(fig: Figure, scene: Scene, env: int, position: tuple[int, int, int] = (1, 1, 1),
+               paths: list[np.ndarray] = ()):
+    """An axes with the environment drawn: a top view (3-D: the cut at ``plan_view_z``, default 0, over the
+    obstacles at the paths' heights), translucent boxes in 3-D, or bare axes for higher dimensions."""
+    if path_dims(scene, env) == 3:
         ax = fig.add_subplot(*position, projection="3d")
         e = scene.envs[env]
-        for c, h in zip(getattr(e, "centers", ()), getattr(e, "halves", ())):
+        for c, h in zip(e.centers, e.halves):
             ax.add_collection3d(Poly3DCollection(box_faces(c, h), facecolor="0.6", edgecolor="0.3", alpha=0.25))
         ax.set(xlim=(-0.5, 0.5), ylim=(-0.5, 0.5), zlim=(-0.5, 0.5))
         return ax
     ax = fig.add_subplot(*position)
-    if scene.dim == 2:
-        xs = np.linspace(-0.5, 0.5, 241)
-        gx, gy = np.meshgrid(xs, xs, indexing="xy")
-        d = scene.clearance(env, np.stack([gx.ravel(), gy.ravel()], 1)).reshape(gx.shape)
-        ax.contourf(gx, gy, d, levels=[d.min() - 1.0, 0.0], colors=["0.35"])
+    if top_view(scene, env):
+        z, heights = None, None
+        if scene.dim == 3:
+            z = scene.config.plan_view_z if scene.config.plan_view_z is not None else 0.0
+            zs = np.concatenate([p[:, 2] for p in paths]) if len(paths) else np.array([z])
+            heights = np.linspace(zs.min(), zs.max(), 7)
+        draw_top_view(ax, scene, env, z, heights)
     ax.set(aspect="equal", xlim=(-0.5, 0.5), ylim=(-0.5, 0.5))
     return ax
 
@@ -55,11 +97,15 @@ def draw_path(ax, path: np.ndarray, color: str, label: str | None = None, dims: 
 
 def paths_figure(scene: Scene, env: int, paths: list[np.ndarray], success: list[bool], title: str = "") -> Figure:
     """Paths of one environment, green where the success check passed and red where it failed."""
-    fig = plt.figure(figsize=(7, 7) if scene.dim == 3 else (6, 6))
-    ax = scene_axes(fig, scene, env)
+    dims = path_dims(scene, env)
+    fig = plt.figure(figsize=(7, 7) if dims == 3 else (6, 6))
+    ax = scene_axes(fig, scene, env, paths=paths)
     for path, ok in zip(paths, success):
-        draw_path(ax, path, "tab:green" if ok else "tab:red", dims=min(scene.dim, 3 if scene.dim == 3 else 2))
-    ax.set_title(f"{scene.name} env {env}: {title}")
+        draw_path(ax, path, "tab:green" if ok else "tab:red", dims=dims)
+    cut = ""
+    if scene.dim == 3 and top_view(scene, env):
+        cut = f" (top view, cut at z = {scene.config.plan_view_z or 0.0:.2f})"
+    ax.set_title(f"{scene.name} env {env}{cut}: {title}")
     return fig
 
 
