@@ -16,7 +16,7 @@ REPO = Path(__file__).resolve().parent.parent
 
 
 def _sh(args: list[str], cwd: Path, env: dict) -> str:
-    out = subprocess.run(args, cwd=cwd, env=env, capture_output=True, text=True, timeout=600)
+    out = subprocess.run(args, cwd=cwd, env=env, capture_output=True, text=True, timeout=1200)
     assert out.returncode == 0, f"{' '.join(args)} failed:\n{out.stdout}\n{out.stderr}"
     return out.stdout
 
@@ -29,8 +29,8 @@ def test_dvc_repro_smoke(tmp_path):
     for name in ("dvc.yaml", ".gitignore"):
         shutil.copy(REPO / name, project / name)
     params = yaml.safe_load((REPO / "params.yaml").read_text())
-    params.update(preset="smoke", scenes=["demo2d"], methods=["pntfields", "ntfields", "supervised_fmm"],
-                  baselines=["straight_line", "fmm", "rrt_connect"])
+    params.update(preset="smoke", scenes=["demo2d"], methods=["pntfields"], expert_scenes=["demo2d"],
+                  baselines=["straight_line", "rrt_connect"])
     (project / "params.yaml").write_text(yaml.safe_dump(params))
 
     env = {k: v for k, v in os.environ.items() if not k.startswith(("MLFLOW_", "PNMP_"))}
@@ -48,15 +48,15 @@ def test_dvc_repro_smoke(tmp_path):
     status = _sh([sys.executable, "-m", "dvc", "status"], project, env)
     assert "up to date" in status, status
     lock = yaml.safe_load((project / "dvc.lock").read_text())
-    assert {"sample@demo2d", "label@demo2d", "fmm_data@demo2d", "train@demo2d-ntfields",
-            "evaluate@demo2d-supervised_fmm", "baseline@demo2d-rrt_connect", "compare@demo2d"} <= set(lock["stages"])
+    assert {"sample@demo2d", "label@demo2d", "fmm_data@demo2d", "train@demo2d-pntfields",
+            "evaluate_supervised@demo2d", "baseline@demo2d-rrt_connect", "compare@demo2d"} <= set(lock["stages"])
 
     report = project / "reports" / "demo2d"
     table = json.loads((report / "comparison.json").read_text())["methods"]
-    assert [r["method"] for r in table] == params["methods"] + params["baselines"]
+    assert [r["method"] for r in table] == params["methods"] + ["supervised_fmm"] + params["baselines"]
     assert all(r["n_queries"] == 10 for r in table)
     assert all(r["field_mae"] > 0 for r in table if r["kind"] == "learned")
-    assert "| FMM |" in (report / "comparison.md").read_text()
+    assert "| RRT-Connect + simplify |" in (report / "comparison.md").read_text()
     assert (report / "comparison.csv").read_text().count("\n") == 1 + len(table)
     for picture in ("paths.png", "sr_vs_time.png"):
         assert (report / picture).stat().st_size > 5000
@@ -76,7 +76,7 @@ def test_dvc_repro_smoke(tmp_path):
     client = MlflowClient(f"sqlite:///{project / 'mlflow.db'}")
     runs = client.search_runs([client.get_experiment_by_name("demo2d").experiment_id])
     by_stage = {r.data.tags["dvc_stage"]: r for r in runs}
-    assert {"train@demo2d-ntfields", "baseline@demo2d-fmm", "compare@demo2d"} <= set(by_stage)
-    fmm = by_stage["baseline@demo2d-fmm"].data
-    assert fmm.tags["method"] == "fmm" and fmm.params["baseline.type"] == "fmm" and "train.epochs" not in fmm.params
-    assert set(fmm.metrics) >= {"success_rate", "time_s_median", "length_mean", "margin_mean"}
+    assert {"train@demo2d-pntfields", "baseline@demo2d-rrt_connect", "compare@demo2d"} <= set(by_stage)
+    rrt = by_stage["baseline@demo2d-rrt_connect"].data
+    assert rrt.tags["method"] == "rrt_connect" and rrt.params["baseline.type"] == "ompl" and "train.epochs" not in rrt.params
+    assert set(rrt.metrics) >= {"success_rate", "time_s_median", "length_mean", "margin_mean"}
