@@ -9,6 +9,8 @@ stages:
         - conf/scenes/${item}.yaml
         - conf/presets/${preset}.yaml
         - pnmp/scenes
+        - pnmp/robots
+        - pnmp/geometry
         - pnmp/data/sampling.py
         - pipelines/sample.py
       outs:
@@ -24,6 +26,9 @@ stages:
       deps:
         - data/${item}/pairs.npz
         - conf/scenes/${item}.yaml
+        - pnmp/scenes
+        - pnmp/robots
+        - pnmp/geometry
         - pnmp/data/labels.py
         - pipelines/label.py
       outs:
@@ -32,7 +37,7 @@ stages:
         - metrics/${item}/label.json:
             cache: false
   fmm_data:
-    foreach: ${scenes}
+    foreach: ${expert_scenes}
     do:
       cmd: pnmp fmm-data --scene ${item} --preset ${preset}
       params: [preset]
@@ -40,6 +45,8 @@ stages:
         - conf/scenes/${item}.yaml
         - conf/presets/${preset}.yaml
         - conf/baselines/fmm.yaml
+        - pnmp/scenes
+        - pnmp/geometry
         - pnmp/baselines/fmm.py
         - pnmp/data/fmm_pairs.py
         - pipelines/fmm_data.py
@@ -57,7 +64,6 @@ stages:
     deps:
       - data/${item.scene}/pairs.npz
       - data/${item.scene}/labels.npz
-      - data/${item.scene}/fmm_pairs.npz
       - conf/presets/${preset}.yaml
       - conf/methods/${item.method}.yaml
       - conf/scenes/${item.scene}.yaml
@@ -67,6 +73,22 @@ stages:
       - pipelines/train.py
     outs:
       - models/${item.scene}/${item.method}/model.pt
+  train_supervised:
+    foreach: ${expert_scenes}
+    do:
+      cmd: pnmp train --scene ${item} --preset ${preset} --method supervised_fmm
+      params: [preset]
+      deps:
+        - data/${item}/fmm_pairs.npz
+        - conf/presets/${preset}.yaml
+        - conf/methods/supervised_fmm.yaml
+        - conf/scenes/${item}.yaml
+        - pnmp/model
+        - pnmp/training
+        - pnmp/data/datamodule.py
+        - pipelines/train.py
+      outs:
+        - models/${item}/supervised_fmm/model.pt
   evaluate:
     matrix:
       scene: ${scenes}
@@ -78,7 +100,11 @@ stages:
       - conf/scenes/${item.scene}.yaml
       - conf/presets/${preset}.yaml
       - conf/baselines/fmm.yaml
+      - pnmp/scenes
+      - pnmp/robots
+      - pnmp/geometry
       - pnmp/planning
+      - pnmp/viz
       - pnmp/baselines/fmm.py
       - pipelines/evaluate.py
     metrics:
@@ -90,6 +116,31 @@ stages:
     plots:
       - plots/${item.scene}/${item.method}_paths.png:
           cache: false
+  evaluate_supervised:
+    foreach: ${expert_scenes}
+    do:
+      cmd: pnmp evaluate --scene ${item} --preset ${preset} --method supervised_fmm
+      params: [preset]
+      deps:
+        - models/${item}/supervised_fmm/model.pt
+        - conf/scenes/${item}.yaml
+        - conf/presets/${preset}.yaml
+        - conf/baselines/fmm.yaml
+        - pnmp/scenes
+        - pnmp/geometry
+        - pnmp/planning
+        - pnmp/viz
+        - pnmp/baselines/fmm.py
+        - pipelines/evaluate.py
+      metrics:
+        - metrics/${item}/supervised_fmm.json:
+            cache: false
+      outs:
+        - paths/${item}/supervised_fmm.npz:
+            cache: false
+      plots:
+        - plots/${item}/supervised_fmm_paths.png:
+            cache: false
   baseline:
     matrix:
       scene: ${scenes}
@@ -100,6 +151,9 @@ stages:
       - conf/scenes/${item.scene}.yaml
       - conf/presets/${preset}.yaml
       - conf/baselines/${item.baseline}.yaml
+      - pnmp/scenes
+      - pnmp/robots
+      - pnmp/geometry
       - pnmp/baselines
       - pnmp/planning
       - pipelines/baseline.py
@@ -110,7 +164,7 @@ stages:
     foreach: ${scenes}
     do:
       cmd: pnmp compare --scene ${item} --preset ${preset}
-      params: [methods, baselines]
+      params: [methods, expert_scenes, baselines]
       deps:
         - metrics/${item}
         - paths/${item}

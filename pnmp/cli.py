@@ -105,12 +105,13 @@ def fmm_data(scene: Scene, preset: Preset = "cpu", set: Sets = None) -> None:
 @app.command()
 @user_errors
 def compare(scene: Scene, preset: Preset = "cpu",
-            methods: Annotated[Optional[list[str]], typer.Option("--method", "-m", help="Rows, in order (default: params.yaml's methods and baselines).")] = None) -> None:
+            methods: Annotated[Optional[list[str]], typer.Option("--method", "-m", help="Rows, in order (default: params.yaml's methods, supervised_fmm on expert_scenes, baselines).")] = None) -> None:
     """Side-by-side table (Markdown, CSV, JSON), SR-against-time plot and every method's paths; logged to MLflow."""
     from pipelines import compare as stage
     from pipelines.context import pipeline_rows
 
-    stage.run(_context(scene, preset, "pntfields", None), methods or pipeline_rows())
+    ctx = _context(scene, preset, "pntfields", None)
+    stage.run(ctx, methods or pipeline_rows(ctx.scene.name))
 
 
 def _point(text: str, option: str) -> list[float]:

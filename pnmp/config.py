@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, ValidationInfo, field_validator, model_validator
 
 from pnmp.errors import PnmpError
 
@@ -58,6 +58,25 @@ class GeneratorSpec(Strict):
     params: dict[str, Any] = {}
 
 
+class MeshSpec(Strict):
+    """A user's triangle mesh (OBJ, PLY, STL, GLB), path relative to the scene file. Inside a watertight
+    mesh is solid; an open one (a scan) is signed by the ``inside`` test. ``grid`` nodes per axis."""
+
+    path: str
+    inside: Literal["winding", "parity"] = "winding"
+    squash_axes: bool = False
+    grid: int = Field(128, ge=8, le=512)
+
+
+class PointsSpec(Strict):
+    """A user's point cloud (PLY, XYZ, NPY): distance to the nearest point minus ``radius`` (no inside)."""
+
+    path: str
+    radius: float = Field(0.0, ge=0)
+    squash_axes: bool = False
+    grid: int = Field(128, ge=8, le=512)
+
+
 class PlannerSpec(Strict):
     """Bidirectional gradient planner: q <- q - beta S^2 grad T, until |q_s - q_g| < d_g."""
 
@@ -66,22 +85,54 @@ class PlannerSpec(Strict):
     max_iters: int = Field(400, ge=1)
 
 
+class RobotSpec(Strict):
+    """A serial arm from a URDF: a packaged model (``airo-models:ur5e``) or a path to a URDF file.
+
+    Its joint space, normalised to [-0.5, 0.5]^dof, is the scene's C-space; the obstacles live in its
+    world frame (metres), with the URDF root placed at ``base_xyz`` / ``base_rpy``."""
+
+    urdf: str
+    end_link: str = "tool0"
+    base_xyz: list[float] = Field([0.0, 0.0, 0.0], min_length=3, max_length=3)
+    base_rpy: list[float] = Field([0.0, 0.0, 0.0], min_length=3, max_length=3)
+    surface_points: int = Field(640, ge=8)           # points on all links for the fast distance
+    sphere_tolerance: float = Field(0.015, gt=0)      # metres: self-collision spheres' excess over the links
+    allowed_collisions: list[tuple[str, str]] = []   # link pairs never checked (besides adjacent ones)
+    sdf_resolution: float = Field(0.01, gt=0)        # metres, the grid of the scene's signed distance
+    path_step_rad: float = Field(0.01, gt=0)         # largest joint motion between success checks
+
+
 class SceneConfig(Strict):
-    """A scene family: one or more environments in the workspace [-0.5, 0.5]^dim."""
+    """A scene family: one or more environments in the configuration space [-0.5, 0.5]^dim. Without a
+    robot the configuration is a point of the workspace (dim 2 or 3); with one, dim is its number of joints."""
 
     name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$")
-    dim: Literal[2, 3]
+    robot: RobotSpec | None = None
+    dim: int
     obstacles: list[BoxSpec] | None = None
     generator: GeneratorSpec | None = None
+    mesh: MeshSpec | None = None
+    points: PointsSpec | None = None
     d_max: float = Field(0.1, gt=0)
     d_min: float | None = Field(None, gt=0)
     planner: PlannerSpec = PlannerSpec()
+    plan_view_z: float | None = Field(None, ge=-0.5, le=0.5)  # 3-D: draw paths over the cut at this height
     presets: dict[str, dict[str, Any]] = {}
+
+    @field_validator("dim")
+    @classmethod
+    def _dim(cls, v: int, info: ValidationInfo) -> int:
+        if info.data.get("robot") is None and v not in (2, 3):
+            raise ValueError("a scene without a robot has dim 2 or 3 (with one, its number of joints)")
+        return v
 
     @model_validator(mode="after")
     def _check(self) -> SceneConfig:
-        if (self.obstacles is None) == (self.generator is None):
-            raise ValueError("give exactly one of 'obstacles' or 'generator'")
+        sources = [self.obstacles, self.generator, self.mesh, self.points]
+        if sum(s is not None for s in sources) != 1:
+            raise ValueError("give exactly one of 'obstacles', 'generator', 'mesh' or 'points'")
+        if (self.mesh or self.points) and self.dim != 3:
+            raise ValueError(f"a mesh or point cloud scene has dim 3, got {self.dim}")
         if self.d_min is not None and self.d_min >= self.d_max:
             raise ValueError(f"d_min ({self.d_min}) must be below d_max ({self.d_max})")
         return self
@@ -99,6 +150,7 @@ class DataConfig(Strict):
     pairs_per_env: int = Field(ge=1)
     seed: int = 0
     band_fraction: float = Field(1.0, ge=0, le=1)
+    goal_min_distance: float | None = None  # redraw goals with d(goal) <= this (e.g. deep in a building's shell)
     candidate_batch: int = Field(200_000, ge=1000)
 
 

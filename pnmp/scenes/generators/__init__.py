@@ -1,6 +1,7 @@
 """Seeded scene generators. Each module here registers itself with ``@register("name")``.
 
-A generator maps (params, dim, rng) to one environment (see ``pnmp.scenes.environment``); a new
+A generator maps (params, dim, rng) to one environment (see ``pnmp.scenes.environment``), and may also take
+``index``, the environment's number in the family; a new
 generator is one new module in this package plus a scene config that names it.
 """
 
@@ -25,8 +26,13 @@ register = _GENERATORS.register
 def generate(spec: GeneratorSpec, dim: int, where: str) -> list[Environment]:
     """Environments ``0..n_envs-1`` of a generator; environment i uses the seed sequence (seed, i)."""
     fn = _GENERATORS.get(spec.type, f"{where}.type")
-    accepted = set(inspect.signature(fn).parameters) - {"dim", "rng"}
+    signature = set(inspect.signature(fn).parameters)
+    accepted = signature - {"dim", "rng", "index"}
     unknown = sorted(set(spec.params) - accepted)
     if unknown:
         raise PnmpError(f"{where}.params.{unknown[0]}: unknown parameter (known: {', '.join(sorted(accepted))})")
-    return [fn(dim=dim, rng=np.random.default_rng([spec.seed, i]), **spec.params) for i in range(spec.n_envs)]
+    envs = []
+    for i in range(spec.n_envs):
+        extra = {"index": i} if "index" in signature else {}
+        envs.append(fn(dim=dim, rng=np.random.default_rng([spec.seed, i]), **extra, **spec.params))
+    return envs

@@ -1,0 +1,30 @@
+# A UR5e (airo-models ships its URDF and collision meshes) reaching into two seeded cabinets with thin
+# shelves, the second with a closed door over half its front. The C-space is the arm's six joints,
+# theta = 2 pi x for x in [-0.5, 0.5]^6; distances are in metres.
+name: manipulator
+dim: 6
+robot:
+  urdf: airo-models:ur5e        # or a path to any URDF
+  end_link: tool0
+  surface_points: 640           # on all links, for the fast labelling distance
+  allowed_collisions:           # as the UR5e's MoveIt SRDF: wrist 2 always lies between these two
+    - [wrist_1_link, wrist_3_link]
+  sdf_resolution: 0.005         # metres, the grid of the cabinet's signed distance
+  path_step_rad: 0.01           # the success check tests paths every 0.01 rad of any joint
+d_max: 0.041666666666666664     # 1/24 m, as in the paper; d_min = d_max / 10
+generator:
+  type: cabinet
+  seed: 0
+  n_envs: 2
+  params: {doors: [false, true], shelves: [2, 3]}
+planner: {beta: 0.02, d_g: 0.04, max_iters: 500}
+presets:
+  smoke:
+    data: {candidate_batch: 20000}
+    train: {field_images_every: 100}   # one picture, at the end: a 6-D slice with fcl outlines takes seconds
+    evaluate: {queries_per_env: 4, single_query_samples: 1, plot_queries: 2}
+  cpu:   # 0.6M pair evaluations; half the starts in the band, half anywhere (most of C-space is far from it)
+    data: {pairs_per_env: 50000, band_fraction: 0.5, candidate_batch: 50000}
+    model: {fourier_std: 0.5}   # as c3d: a larger std starts with a Laplacian term far too large
+    train: {epochs: 60, steps_per_epoch: 5, alpha: {period_epochs: 21}, field_images_every: 30}
+    evaluate: {queries_per_env: 100}
