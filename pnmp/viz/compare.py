@@ -48,8 +48,7 @@ def all_paths_figure(scene: Scene, env: int, queries: list[int], paths: dict[str
                 failed.append(labels[name])
             if path is None:
                 continue
-            draw_path(ax, path, colors[m % len(colors)], labels[name], dims)
-            ax.lines[-3].set_linestyle("-" if ok else ":")
+            draw_path(ax, path, colors[m % len(colors)], labels[name], dims, "-" if ok else ":")
             handles.setdefault(labels[name], Line2D([], [], color=colors[m % len(colors)]))
         ax.set_title(f"query {q}: {len(failed)} of {len(paths)} methods failed", fontsize=9)
     fig.legend(list(handles.values()), list(handles), loc="outside lower center", ncol=min(5, len(handles)), fontsize=8)

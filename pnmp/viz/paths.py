@@ -88,9 +88,10 @@ def scene_axes(fig: Figure, scene: Scene, env: int, position: tuple[int, int, in
     return ax
 
 
-def draw_path(ax, path: np.ndarray, color: str, label: str | None = None, dims: int = 3) -> None:
+def draw_path(ax, path: np.ndarray, color: str, label: str | None = None, dims: int = 3,
+              linestyle: str = "-") -> None:
     coords = path[:, :dims].T
-    ax.plot(*coords, color=color, lw=1.5, label=label)
+    ax.plot(*coords, color=color, lw=1.5, label=label, linestyle=linestyle)
     ax.plot(*coords[:, :1], "o", color=color, ms=4)
     ax.plot(*coords[:, -1:], "s", color=color, ms=4)
 
