@@ -78,3 +78,11 @@ def test_unknown_baseline_params_are_one_line_errors(wall_scene):
     with pytest.raises(PnmpError, match="unknown baseline 'nope'"):
         make_baseline("nope", {}, "x.yaml")
     assert BaselineConfig(name="x", type="fmm").params == {}
+
+
+def test_motion_states_are_tested_coarse_to_fine():
+    from pnmp.baselines.ompl_planners import coarse_to_fine
+
+    order = coarse_to_fine(7)
+    assert order.tolist() == [4, 2, 6, 1, 3, 5, 7]
+    assert sorted(coarse_to_fine(100).tolist()) == list(range(1, 101))

@@ -7,7 +7,10 @@ it first solves with an infinite cost threshold (so it stops at the first soluti
 same tree with threshold 0 for the rest of the budget. PRM* grows one roadmap per environment for
 ``roadmap_time`` seconds and answers all that environment's queries on it (``clearQuery`` between
 queries; the roadmap keeps growing while it searches). OMPL's Python wheel does not bind LazyPRM*.
-Motions are checked at the success check's step (``scene.path_resolution``) unless ``resolution`` is set.
+Motions are checked by :class:`BatchedMotionValidator` at the success check's step (``scene.path_resolution``
+in ``scene.path_norm``) unless ``motion_step`` is set: the states along a motion are tested in batches,
+coarse to fine, stopping at the first collision (for the arm, one batched FK per batch instead of one per
+state).
 """
 
 from __future__ import annotations
@@ -22,6 +25,7 @@ from pydantic import BaseModel, ConfigDict, Field
 from rich.progress import Progress
 
 from pnmp.baselines import BaselineResult, register
+from pnmp.planning.metrics import densify
 from pnmp.scenes import Scene, load_scene
 
 _WORKER: dict = {}
@@ -37,6 +41,28 @@ def _init_worker(scene_source: str, seed: int, counter) -> None:
     ou.RNG.setSeed(seed + index)
     _WORKER.clear()
     _WORKER["scene"] = load_scene(scene_source)
+
+
+def coarse_to_fine(n: int) -> np.ndarray:
+    """The indices 1..n ordered by the largest power of two dividing them, descending (the midpoint first,
+    then the quarter points, ...), each once: how a motion's states are tested to find a collision early."""
+    i = np.arange(1, n + 1)
+    return i[np.argsort(-(i & -i), kind="stable")]
+
+
+def _motion_validator(ob, si, scene: Scene, env: int, step: float, batch: int = 32):
+    """An ``ob.MotionValidator`` whose motions are free when every state ``densify`` puts on them is."""
+
+    class BatchedMotionValidator(ob.MotionValidator):
+        def checkMotion(self, s1, s2, *last_valid) -> bool:
+            if last_valid:
+                raise NotImplementedError("checkMotion with lastValid is not used by RRT*, RRT-Connect or PRM*")
+            ends = np.array([[s1[i] for i in range(scene.dim)], [s2[i] for i in range(scene.dim)]])
+            states = densify(ends, step, scene.path_norm)
+            order = coarse_to_fine(len(states) - 1)
+            return all(scene.is_free(env, states[order[k : k + batch]]).all() for k in range(0, len(order), batch))
+
+    return BatchedMotionValidator(si)
 
 
 class _EnvPlanner:
@@ -55,8 +81,8 @@ class _EnvPlanner:
         dim = scene.dim
         self.setup.setStateValidityChecker(lambda s: scene.is_valid(env, np.array([s[i] for i in range(dim)])))
         si = self.setup.getSpaceInformation()
-        extent = self.space.getMaximumExtent()
-        si.setStateValidityCheckingResolution(params.resolution or scene.path_resolution / extent)
+        self.validator = _motion_validator(ob, si, scene, env, params.motion_step or scene.path_resolution)
+        si.setMotionValidator(self.validator)
         self.planner = getattr(og, params.planner)(si)
         if params.range is not None and hasattr(self.planner, "setRange"):
             self.planner.setRange(params.range)
@@ -120,7 +146,7 @@ class OmplParams(BaseModel):
     simplify: bool = False
     stop_at_first_solution: bool = False
     roadmap_time: float = Field(1.0, ge=0)
-    resolution: float | None = Field(None, gt=0, lt=1)   # None: the success check's step / extent
+    motion_step: float | None = Field(None, gt=0)   # between checked states; None: the success check's step
     range: float | None = Field(None, gt=0)
     workers: int = Field(2, ge=1)
     chunk: int = Field(25, ge=1)

@@ -40,6 +40,9 @@ class MeshEnvironment:
         """Exact distance to the surface near it (sample distance further away), with the inside test."""
         return self.exact(np.asarray(q, np.float64))
 
+    def is_free(self, q: np.ndarray) -> np.ndarray:
+        return self.clearance(q) > 0
+
 
 def _signed(surface: SurfaceDistance, inside: Callable[[np.ndarray], np.ndarray] | None, radius: float):
     def fn(q: np.ndarray) -> np.ndarray:

@@ -79,7 +79,21 @@ class FclArmChecker:
             out[i] = min(d, 0.0) if d > 0 and self._self_collides() else d
         return out
 
+    def _poses(self, q: np.ndarray) -> dict[str, np.ndarray]:
+        return {k: v.double().numpy() for k, v in self.arm.link_poses(q).items()}
+
     def clearance(self, q: np.ndarray) -> np.ndarray:
         """Clearance (metres) of normalised configurations ``q`` (N, dof)."""
-        poses = {k: v.double().numpy() for k, v in self.arm.link_poses(q).items()}
-        return self.clearance_of_poses(poses)
+        return self.clearance_of_poses(self._poses(q))
+
+    def is_free(self, q: np.ndarray) -> np.ndarray:
+        """Whether each configuration is out of collision, (N,) bool: fcl's collision test (no distance),
+        several times cheaper than :meth:`clearance` (for the planners' validity checks)."""
+        poses = self._poses(q)
+        out = np.empty(len(q), bool)
+        for i in range(len(q)):
+            self._place(poses, i)
+            data = fcl.CollisionData(fcl.CollisionRequest(), fcl.CollisionResult())
+            self.robot.collide(self.scene, data, fcl.defaultCollisionCallback)
+            out[i] = not data.result.is_collision and not self._self_collides()
+        return out

@@ -59,3 +59,6 @@ class ArmEnvironment:
 
     def clearance(self, q: np.ndarray) -> np.ndarray:
         return self.exact.clearance(np.asarray(q, dtype=np.float64))
+
+    def is_free(self, q: np.ndarray) -> np.ndarray:
+        return self.exact.is_free(np.asarray(q, dtype=np.float64))

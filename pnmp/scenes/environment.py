@@ -23,6 +23,9 @@ class Environment(Protocol):
     def clearance(self, q: np.ndarray) -> np.ndarray:
         """Exact clearance of configurations ``q`` (N, dim), negative (or zero) in collision."""
 
+    def is_free(self, q: np.ndarray) -> np.ndarray:
+        """Exact ``clearance(q) > 0``, (N,) bool, by the cheapest exact test the environment has."""
+
 
 @dataclass(frozen=True)
 class BoxEnvironment:
@@ -36,3 +39,6 @@ class BoxEnvironment:
 
     def clearance(self, q: np.ndarray) -> np.ndarray:
         return box_signed_distance(q, self.centers, self.halves)
+
+    def is_free(self, q: np.ndarray) -> np.ndarray:
+        return self.clearance(q) > 0

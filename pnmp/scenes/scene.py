@@ -72,10 +72,18 @@ class Scene:
         """Exact clearance of ``points`` in environment ``env`` (what the success check uses)."""
         return self.envs[env].clearance(np.asarray(points, dtype=np.float64))
 
+    def is_free(self, env: int, points: np.ndarray) -> np.ndarray:
+        """Which configurations (N, dim) are inside the workspace and out of collision, (N,) bool."""
+        points = np.asarray(points, dtype=np.float64)
+        inside = self.in_workspace(points)
+        free = np.zeros(len(points), bool)
+        if inside.any():
+            free[inside] = self.envs[env].is_free(points[inside])
+        return free
+
     def is_valid(self, env: int, point: np.ndarray) -> bool:
         """One configuration inside the workspace and out of collision, as a Python bool (for OMPL)."""
-        point = np.asarray(point, dtype=np.float64)[None]
-        return bool(self.in_workspace(point)[0] and self.clearance(env, point)[0] > 0)
+        return bool(self.is_free(env, np.asarray(point, dtype=np.float64)[None])[0])
 
     def check_point(self, env: int, point: np.ndarray, field: str) -> None:
         """Raise a one-line error when ``point`` is not a free configuration of environment ``env``."""
