@@ -160,6 +160,12 @@ stages:
     metrics:
       - metrics/${item.scene}/${item.baseline}.json:
           cache: false
+    outs:
+      - paths/${item.scene}/${item.baseline}.npz:
+          cache: false
+    plots:
+      - plots/${item.scene}/${item.baseline}_paths.png:
+          cache: false
   compare:
     foreach: ${scenes}
     do:

@@ -21,7 +21,6 @@ from pnmp.training.module import TimeFieldModule
 from pnmp.viz.fields import field_figure
 
 LAST = "last.ckpt"
-RUN_ID_FILE = "mlflow_run_id"
 
 
 def build_module(ctx: StageContext) -> TimeFieldModule:
@@ -46,11 +45,12 @@ def run(ctx: StageContext, resume: bool = False) -> None:
     arrays = training_arrays(ctx)
     ckpt_dir = ctx.checkpoint_dir
     last = ckpt_dir / LAST
+    run_id_file = ckpt_dir.with_name(f"{ckpt_dir.name}.mlflow_run_id")   # beside the directory Lightning owns
     run_id = None
     if resume:
         if not last.is_file():
             raise PnmpError(f"{last}: no checkpoint to resume from (train without --resume first)")
-        run_id = (ckpt_dir / RUN_ID_FILE).read_text().strip() if (ckpt_dir / RUN_ID_FILE).is_file() else None
+        run_id = run_id_file.read_text().strip() if run_id_file.is_file() else None
     elif ckpt_dir.exists():
         for stale in ckpt_dir.glob("*.ckpt"):
             stale.unlink()
@@ -59,7 +59,7 @@ def run(ctx: StageContext, resume: bool = False) -> None:
     data = PairDataModule(arrays, cfg.batch_size, cfg.steps_per_epoch, cfg.seed)
     with stage_run(ctx, "train", run_id=run_id) as (client, run_id):
         ckpt_dir.mkdir(parents=True, exist_ok=True)
-        (ckpt_dir / RUN_ID_FILE).write_text(run_id)
+        run_id_file.write_text(run_id)
         logger = MLFlowLogger(tracking_uri=tracking_uri(), run_id=run_id, experiment_name=ctx.scene.name)
         callbacks = training_callbacks(
             cfg.alpha, cfg.spike, cfg.batch_size * cfg.steps_per_epoch, cfg.field_images_every,

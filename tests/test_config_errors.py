@@ -69,7 +69,7 @@ def test_missing_checkpoint(wall_scene):
 
 @pytest.mark.parametrize(
     "start, needle",
-    [("0.0,-0.2", "inside an obstacle"), ("0.7,0.0", "outside the workspace"), ("0.1", "expected 2 coordinates")],
+    [("0.0,-0.2", "in collision"), ("0.7,0.0", "outside the workspace"), ("0.1", "expected 2 coordinates")],
 )
 def test_plan_rejects_bad_start(wall_scene, start, needle):
     code, out = _run("plan", "--scene", str(wall_scene), "--preset", "smoke", "--start", start, "--goal", "0.3,0.0")
@@ -80,7 +80,7 @@ def test_bad_queries_file(wall_scene, tmp_path):
     queries = tmp_path / "q.json"
     queries.write_text(json.dumps({"starts": [[-0.3, 0.0], [0.0, -0.3]], "goals": [[0.3, 0.0], [0.3, 0.1]]}))
     code, out = _run("evaluate", "--scene", str(wall_scene), "--preset", "smoke", "--queries", str(queries))
-    _assert_one_line_error(code, out, str(queries), "starts.1", "[0.0, -0.3]", "inside an obstacle")
+    _assert_one_line_error(code, out, str(queries), "starts.1", "[0.0, -0.3]", "in collision")
     queries.write_text(json.dumps({"starts": [[-0.3, 0.0]], "goals": [[0.3, 0.0, 0.1]]}))
     code, out = _run("evaluate", "--scene", str(wall_scene), "--preset", "smoke", "--queries", str(queries))
     _assert_one_line_error(code, out, "goals.0", "expected 2 coordinates")

@@ -93,7 +93,7 @@ class Scene:
         if not self.in_workspace(point[None])[0]:
             raise PnmpError(f"{field}: {point.tolist()} is outside the workspace [-0.5, 0.5]^{self.dim}")
         if self.clearance(env, point[None])[0] <= 0:
-            raise PnmpError(f"{field}: {point.tolist()} is inside an obstacle of {self.name} (env {env})")
+            raise PnmpError(f"{field}: {point.tolist()} is in collision in {self.name} (env {env})")
 
 
 def _explicit_env(config: SceneConfig, path: Path, dim: int) -> BoxEnvironment:
