@@ -86,6 +86,17 @@ def test_fcl_validity_on_planted_poses(arm):
     folded_elbow = arm.normalised(np.array([0, 0, 0.95 * PI, 0, 0, 0]))
     assert far.clearance(np.stack([upper_arm_into_base, folded_elbow])).tolist() == [0.0, 0.0]
     assert far.clearance(arm.normalised(np.array([0, -PI / 2, PI / 2, -PI / 2, -PI / 2, 0]))[None])[0] > 7
+    assert box.is_free(np.stack([stretched, turned])).tolist() == [False, True]
+    assert far.is_free(np.stack([upper_arm_into_base, folded_elbow, turned])).tolist() == [False, False, True]
+
+
+def test_collision_test_agrees_with_the_distance(scene):
+    """fcl's boolean test (the planners' validity checker) says free exactly where the clearance is > 0."""
+    q = np.random.default_rng(3).uniform(-0.5, 0.5, size=(300, 6))
+    env = scene.envs[1]
+    free = env.is_free(q)
+    assert 0.1 < free.mean() < 0.9
+    assert np.array_equal(free, env.clearance(q) > 0)
 
 
 def test_label_approximation_error_bound(scene):
