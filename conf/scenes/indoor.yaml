@@ -18,7 +18,9 @@ presets:   # goals deeper than d_max inside the solid surroundings are redrawn: 
   cpu:     # as C3D's cpu overrides (Fourier std 0.5 in 3-D), 500 queries per environment
     data: {goal_min_distance: -0.041666667}
     model: {fourier_std: 0.5}
-    train: {epochs: 80, steps_per_epoch: 10, alpha: {period_epochs: 56}}   # alpha 0.86 at the end
+    # alpha to 1.0, not the preset's 0.9: with the speed 0.9 S* + 0.1 a 0.25 m wall is cheaper to cross
+    # than many detours, and even the exact optimum (FMM on that speed) then fails 12% of the queries
+    train: {epochs: 160, steps_per_epoch: 10, alpha: {period_epochs: 56, final: 1.0}}
     evaluate: {queries_per_env: 500}
   smoke:
     data: {goal_min_distance: -0.041666667}
