@@ -1,5 +1,6 @@
 """Stage ``compare``: every method's metrics on one scene, side by side, as Markdown, CSV and JSON, with a
-success-rate-against-time plot and one figure of every method's paths; all logged to MLflow."""
+success-rate-against-time plot, one figure of every method's paths and, where ``pnmp progress`` has run,
+success rate against training time for every method with a progress file; all logged to MLflow."""
 
 from __future__ import annotations
 
@@ -13,7 +14,7 @@ from pipelines.tracking import stage_run
 from pnmp.atomic import atomic_path, write_json
 from pnmp.errors import PnmpError
 from pnmp.planning.path_store import load_paths
-from pnmp.viz.compare import all_paths_figure, sr_vs_time_figure
+from pnmp.viz.compare import all_paths_figure, sr_vs_time_figure, sr_vs_train_time_figure
 from pnmp.viz.save import save_png
 
 COLUMNS = [  # (key in the metrics, header, scale, format)
@@ -111,6 +112,9 @@ def run(ctx: StageContext, names: list[str]) -> list[dict]:
                 tmp.write_text(text)
         write_json(report / "comparison.json", {"scene": ctx.scene.name, "methods": rows})
         save_png(sr_vs_time_figure(supported, ctx.scene.name), report / "sr_vs_time.png")
+        progress = [_read(path) for path in ctx.progress_files()]
+        if progress:
+            save_png(sr_vs_train_time_figure(progress, ctx.scene.name), report / "sr_vs_train_time.png")
         paths = {r["method"]: load_paths(ctx.paths_file(r["method"])) for r in supported
                  if ctx.paths_file(r["method"]).is_file()}
         queries = shown_queries(paths)

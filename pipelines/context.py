@@ -12,6 +12,8 @@ from pnmp.errors import PnmpError
 from pnmp.scenes import Scene
 from pnmp.scenes.scene import build_scene
 
+PROGRESS_SUFFIX = "_progress.json"
+
 
 @dataclass(frozen=True)
 class StageContext:
@@ -40,6 +42,11 @@ class StageContext:
         return self.root / "checkpoints" / self.scene.name / self.method
 
     @property
+    def snapshot_dir(self) -> Path:
+        """Field snapshots taken during training (``train.snapshot_every_s``), one ``t<seconds>.pt`` each."""
+        return self.checkpoint_dir / "snapshots"
+
+    @property
     def metrics_dir(self) -> Path:
         return self.root / "metrics" / self.scene.name
 
@@ -50,6 +57,14 @@ class StageContext:
     def metrics_file(self, name: str) -> Path:
         """Metrics of a learned method or a baseline, by its name: ``metrics/<scene>/<name>.json``."""
         return self.metrics_dir / f"{name}.json"
+
+    def progress_file(self, name: str) -> Path:
+        """Success rate of a learned method's snapshots against training time: ``metrics/<scene>/<name>_progress.json``."""
+        return self.metrics_dir / f"{name}{PROGRESS_SUFFIX}"
+
+    def progress_files(self) -> list[Path]:
+        """Every method's progress file of this scene, by name."""
+        return sorted(self.metrics_dir.glob(f"*{PROGRESS_SUFFIX}"))
 
     def paths_file(self, name: str) -> Path:
         """The paths of the first plotted queries: ``paths/<scene>/<name>.npz``."""

@@ -13,9 +13,10 @@ from pnmp.atomic import write_json
 from pnmp.baselines import make_baseline
 from pnmp.config import load_baseline_config
 from pnmp.data.sampling import sample_queries
+from pnmp.model import TimeField
 from pnmp.model.checkpoint import load_time_field
 from pnmp.planning.evaluation import Evaluation, evaluate_neural
-from pnmp.planning.field_error import field_error, field_error_supported
+from pnmp.planning.field_error import ReferenceTimes, field_error, field_error_supported, fmm_reference
 from pnmp.planning.path_store import save_paths
 from pnmp.planning.queries import load_queries
 from pnmp.viz.paths import path_picture
@@ -30,15 +31,29 @@ def query_set(ctx: StageContext, queries_file: str | None) -> dict[str, np.ndarr
     return sample_queries(ctx.scene, cfg.queries_per_env, cfg.seed, clearance)
 
 
+def field_reference(ctx: StageContext) -> list[ReferenceTimes] | None:
+    """FMM's times that the field error compares with, or None where FMM cannot grid the scene."""
+    return fmm_reference(ctx.scene, ctx.run.field_error, fmm_grid(ctx)) if field_error_supported(ctx.scene) else None
+
+
+def measure(ctx: StageContext, field: TimeField, queries: dict[str, np.ndarray], single_query_samples: int,
+            reference: list[ReferenceTimes] | None, progress: bool = False) -> tuple[Evaluation, dict[str, float]]:
+    """Plan ``queries`` with ``field`` and judge the paths (``evaluate_neural``), plus the field error
+    ``field_mae`` against ``reference`` when given."""
+    ev = evaluate_neural(ctx.scene, field, queries, ctx.scene.config.planner, single_query_samples, progress)
+    metrics = dict(ev.metrics)
+    if reference is not None:
+        metrics["field_mae"] = field_error(field, reference)
+    return ev, metrics
+
+
 def run(ctx: StageContext, queries_file: str | None = None) -> dict[str, float]:
     queries = query_set(ctx, queries_file)
     field, meta = load_time_field(ctx.model_file, device())
     with stage_run(ctx, "evaluate") as (client, run_id):
-        ev = evaluate_neural(ctx.scene, field, queries, ctx.scene.config.planner, ctx.run.evaluate.single_query_samples,
-                             progress=True)
-        metrics = {**ev.metrics, "train_time_s": float(meta.get("train_time_s", float("nan")))}
-        if queries_file is None and field_error_supported(ctx.scene):
-            metrics["field_mae"] = field_error(ctx.scene, field, ctx.run.field_error, fmm_grid(ctx))
+        reference = field_reference(ctx) if queries_file is None else None
+        ev, metrics = measure(ctx, field, queries, ctx.run.evaluate.single_query_samples, reference, progress=True)
+        metrics["train_time_s"] = float(meta.get("train_time_s", float("nan")))
         metrics_file = ctx.metrics_file(ctx.method)
         write_json(metrics_file, {"scene": ctx.scene.name, "method": ctx.method, "label": ctx.method,
                                   "kind": "learned", "supported": True, "preset": ctx.run.preset,

@@ -18,6 +18,8 @@ from pnmp.errors import PnmpError
 from pnmp.model.checkpoint import save_time_field
 from pnmp.training.callbacks import training_callbacks
 from pnmp.training.module import TimeFieldModule
+from pnmp.training.snapshots import SUFFIX as SNAPSHOT_SUFFIX
+from pnmp.training.snapshots import FieldSnapshots
 from pnmp.viz.fields import field_figure
 
 LAST = "last.ckpt"
@@ -52,7 +54,7 @@ def run(ctx: StageContext, resume: bool = False) -> None:
             raise PnmpError(f"{last}: no checkpoint to resume from (train without --resume first)")
         run_id = (ckpt_dir / RUN_ID_FILE).read_text().strip() if (ckpt_dir / RUN_ID_FILE).is_file() else None
     elif ckpt_dir.exists():
-        for stale in ckpt_dir.glob("*.ckpt"):
+        for stale in [*ckpt_dir.glob("*.ckpt"), *ctx.snapshot_dir.glob(f"*{SNAPSHOT_SUFFIX}")]:
             stale.unlink()
     L.seed_everything(cfg.seed, workers=True, verbose=False)
     module = build_module(ctx)
@@ -61,9 +63,11 @@ def run(ctx: StageContext, resume: bool = False) -> None:
         ckpt_dir.mkdir(parents=True, exist_ok=True)
         (ckpt_dir / RUN_ID_FILE).write_text(run_id)
         logger = MLFlowLogger(tracking_uri=tracking_uri(), run_id=run_id, experiment_name=ctx.scene.name)
+        snapshots = (FieldSnapshots(cfg.snapshot_every_s, ctx.snapshot_dir, model_meta(ctx, run_id))
+                     if cfg.snapshot_every_s is not None else None)
         callbacks = training_callbacks(
             cfg.alpha, cfg.spike, cfg.batch_size * cfg.steps_per_epoch, cfg.field_images_every,
-            functools.partial(field_figure, ctx.scene),
+            functools.partial(field_figure, ctx.scene), snapshots,
         )
         checkpoint = ModelCheckpoint(dirpath=ckpt_dir, filename="epoch{epoch:04d}", save_last=True,
                                      save_top_k=1, every_n_epochs=1)
@@ -80,13 +84,16 @@ def run(ctx: StageContext, resume: bool = False) -> None:
             export(ctx, module, client, run_id, seconds, trainer)
 
 
+def model_meta(ctx: StageContext, run_id: str) -> dict[str, str]:
+    """What a model file or snapshot says about where it comes from."""
+    return {"scene": ctx.scene.name, "method": ctx.method, "preset": ctx.run.preset, "run_id": run_id}
+
+
 def export(ctx: StageContext, module: TimeFieldModule, client, run_id: str, seconds: float, trainer) -> None:
     """Write the model file and log it, the last checkpoint and the final metrics to MLflow."""
     field = module.field.to("cpu").float()
-    save_time_field(ctx.model_file, field, {
-        "scene": ctx.scene.name, "method": ctx.method, "preset": ctx.run.preset, "run_id": run_id,
-        "epochs": trainer.current_epoch, "train_time_s": seconds,
-    })
+    save_time_field(ctx.model_file, field, {**model_meta(ctx, run_id), "epochs": trainer.current_epoch,
+                                            "train_time_s": seconds})
     client.log_artifact(run_id, str(ctx.model_file), "checkpoints")
     last = Path(ctx.checkpoint_dir) / LAST
     if last.is_file():

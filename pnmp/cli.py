@@ -19,7 +19,7 @@ import typer
 from pnmp.errors import PnmpError
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
-                  help="Physics-informed neural motion planning (P-NTFields): sample, label, train, evaluate, baseline, compare, plan.")
+                  help="Physics-informed neural motion planning (P-NTFields): sample, label, train, evaluate, progress, baseline, compare, plan.")
 
 Scene = Annotated[str, typer.Option("--scene", "-s", help="Scene name in conf/scenes, or a path to a scene YAML.")]
 Preset = Annotated[str, typer.Option("--preset", "-p", help="smoke | cpu | paper (conf/presets).")]
@@ -81,6 +81,15 @@ def evaluate(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields",
     from pipelines import evaluate as stage
 
     stage.run(_context(scene, preset, method, set), str(queries) if queries else None)
+
+
+@app.command()
+@user_errors
+def progress(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None) -> None:
+    """Evaluate every training snapshot on the held-out queries; write metrics/<scene>/<method>_progress.json (SR against training time)."""
+    from pipelines import progress as stage
+
+    stage.run(_context(scene, preset, method, set))
 
 
 @app.command()

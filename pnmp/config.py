@@ -197,6 +197,7 @@ class TrainConfig(Strict):
     spike: SpikeConfig = SpikeConfig()
     viscosity_scale: float = Field(1.0, ge=0)
     field_images_every: int = Field(10, ge=1)
+    snapshot_every_s: float | None = Field(None, gt=0)   # field snapshots for SR against training time (`pnmp progress`)
     accelerator: str = "auto"
     devices: int | str = 1
     strategy: str = "auto"

@@ -1,4 +1,4 @@
-"""Shared fixtures: an isolated MLflow store and output root per test, and a tiny 2-D scene file."""
+"""Shared fixtures: an isolated MLflow store and output root per test, a tiny 2-D scene file and a tiny training run."""
 
 from __future__ import annotations
 
@@ -26,6 +26,36 @@ obstacles:
   - {type: box, center: [0.0, -0.25], size: [0.12, 0.5]}   # a wall with a door at the top (y > 0)
 planner: {beta: 0.03, d_g: 0.05, max_iters: 300}
 """
+
+
+def _tiny_training(epochs: int, **train):
+    """A 2-D field of 8 Fourier features on 512 random labelled pairs, 3 steps of 64 per epoch:
+    (module, data module, train config), with ``train`` overriding the train config."""
+    import numpy as np
+
+    from pnmp.config import AlphaConfig, MethodConfig, ModelConfig, TrainConfig
+    from pnmp.data.datamodule import PairDataModule
+    from pnmp.training.module import TimeFieldModule
+
+    rng = np.random.default_rng(0)
+    n = 512
+    arrays = {"starts": rng.uniform(-0.5, 0.5, (n, 2)).astype(np.float32),
+              "goals": rng.uniform(-0.5, 0.5, (n, 2)).astype(np.float32),
+              "env": np.zeros(n, np.int64),
+              "speed_start": rng.uniform(0.1, 1, n).astype(np.float32),
+              "speed_goal": rng.uniform(0.1, 1, n).astype(np.float32)}
+    cfg = TrainConfig(**{"epochs": epochs, "steps_per_epoch": 3, "batch_size": 64, "lr_decay_fraction": 0,
+                         "alpha": AlphaConfig(period_epochs=2), **train})
+    module = TimeFieldModule(2, 1, ModelConfig(fourier_features=8, encoder_width=16, encoder_blocks=1,
+                                               generator_blocks=1).model_dump(),
+                             MethodConfig(name="t").model_dump(), cfg.model_dump())
+    return module, PairDataModule(arrays, cfg.batch_size, cfg.steps_per_epoch, 0), cfg
+
+
+@pytest.fixture
+def tiny_training():
+    """The factory :func:`_tiny_training` of a tiny training run."""
+    return _tiny_training
 
 
 @pytest.fixture

@@ -8,10 +8,8 @@ import pytest
 import torch
 from lightning.pytorch.callbacks import Callback, ModelCheckpoint
 
-from pnmp.config import AlphaConfig, SpikeConfig, TrainConfig, ModelConfig, MethodConfig
-from pnmp.data.datamodule import PairDataModule
+from pnmp.config import AlphaConfig, SpikeConfig
 from pnmp.training.callbacks import AlphaScheduler, ReshuffleOnSpike, training_callbacks
-from pnmp.training.module import TimeFieldModule
 from pnmp.training.schedules import paper_alpha
 
 
@@ -28,22 +26,6 @@ def test_paper_alpha_schedule():
     steps = np.diff([paper_alpha(e, cfg) for e in (2000, 4000, 6000, 8000)])
     assert steps[0] > steps[1] > 0 and steps[1] == pytest.approx(steps[2])  # slower after each period
     assert paper_alpha(123, AlphaConfig(schedule="constant", final=1.0)) == 1.0
-
-
-def _tiny(epochs: int, **train):
-    rng = np.random.default_rng(0)
-    n = 512
-    arrays = {"starts": rng.uniform(-0.5, 0.5, (n, 2)).astype(np.float32),
-              "goals": rng.uniform(-0.5, 0.5, (n, 2)).astype(np.float32),
-              "env": np.zeros(n, np.int64),
-              "speed_start": rng.uniform(0.1, 1, n).astype(np.float32),
-              "speed_goal": rng.uniform(0.1, 1, n).astype(np.float32)}
-    cfg = TrainConfig(epochs=epochs, steps_per_epoch=3, batch_size=64, lr_decay_fraction=0,
-                      alpha=AlphaConfig(period_epochs=2), **train)
-    module = TimeFieldModule(2, 1, ModelConfig(fourier_features=8, encoder_width=16, encoder_blocks=1,
-                                               generator_blocks=1).model_dump(),
-                             MethodConfig(name="t").model_dump(), cfg.model_dump())
-    return module, PairDataModule(arrays, cfg.batch_size, cfg.steps_per_epoch, 0), cfg
 
 
 def _trainer(epochs, callbacks, **kw):
@@ -83,8 +65,8 @@ class AfterGuard(Callback):
         self.records.append((trainer.current_epoch, pl_module.epoch_rejected, restored, pl_module.alpha))
 
 
-def test_planted_spike_is_rolled_back_and_retried():
-    module, data, cfg = _tiny(5)
+def test_planted_spike_is_rolled_back_and_retried(tiny_training):
+    module, data, cfg = tiny_training(5)
     guard, alpha = ReshuffleOnSpike(SpikeConfig(eta=1.5, max_retries=3)), AlphaScheduler(cfg.alpha)
     plant = PlantSpike(at=2)
     after = AfterGuard(plant)
@@ -99,8 +81,8 @@ def test_planted_spike_is_rolled_back_and_retried():
     assert alpha.epochs_done == 5
 
 
-def test_nan_loss_is_rolled_back():
-    module, data, cfg = _tiny(3)
+def test_nan_loss_is_rolled_back(tiny_training):
+    module, data, cfg = tiny_training(3)
     guard = ReshuffleOnSpike(SpikeConfig(max_retries=1))
 
     class Poison(Callback):
@@ -128,17 +110,17 @@ def _callbacks(cfg):
     return training_callbacks(cfg.alpha, cfg.spike, 192, 100, draw=None)
 
 
-def test_interrupted_training_resumes_where_it_stopped(tmp_path):
-    module, data, cfg = _tiny(5)
+def test_interrupted_training_resumes_where_it_stopped(tmp_path, tiny_training):
+    module, data, cfg = tiny_training(5)
     reference_cbs = _callbacks(cfg)
     _trainer(5, reference_cbs).fit(module, datamodule=data)
     reference = {k: v.clone() for k, v in module.state_dict().items()}
 
     ckpt = ModelCheckpoint(dirpath=tmp_path, save_last=True, save_top_k=1, every_n_epochs=1)
-    module, data, cfg = _tiny(5)
+    module, data, cfg = tiny_training(5)
     with pytest.raises(RuntimeError, match="killed"):
         _trainer(5, [Interrupt(3), *_callbacks(cfg), ckpt]).fit(module, datamodule=data)
-    module, data, cfg = _tiny(5)
+    module, data, cfg = tiny_training(5)
     resumed_cbs = _callbacks(cfg)
     trainer = _trainer(5, [*resumed_cbs, ModelCheckpoint(dirpath=tmp_path, save_last=True, save_top_k=1)])
     trainer.fit(module, datamodule=data, ckpt_path=str(tmp_path / "last.ckpt"))

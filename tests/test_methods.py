@@ -10,7 +10,7 @@ from pnmp.config import FieldErrorConfig, ModelConfig, SupervisedConfig
 from pnmp.data.fmm_pairs import fmm_pairs
 from pnmp.model.losses import ntfields_loss, pntfields_loss, supervised_time_loss
 from pnmp.model.network import PerEnvironmentField, TimeField
-from pnmp.planning.field_error import field_error
+from pnmp.planning.field_error import field_error, fmm_reference
 from pnmp.scenes import load_scene
 
 EMPTY = "name: empty\ndim: 2\nd_max: 0.1\nobstacles: []\n"
@@ -70,9 +70,11 @@ def test_field_error_of_the_exact_field_is_the_grid_error(tmp_path):
     path.write_text(EMPTY)
     scene = load_scene(str(path))
     cfg = FieldErrorConfig(sources_per_env=3, points_per_source=500)
-    assert field_error(scene, _Distance(), cfg, 129) < 0.01
+    reference = fmm_reference(scene, cfg, 129)
+    assert len(reference) == 3 and all(len(r.points) == 500 for r in reference)
+    assert field_error(_Distance(), reference) < 0.01
     wrong = TimeField(2, 1, ModelConfig(fourier_features=8, encoder_width=16, encoder_blocks=1, generator_blocks=1))
-    assert field_error(scene, wrong, cfg, 129) > 0.05
+    assert field_error(wrong, reference) > 0.05
     pairs = fmm_pairs(scene, SupervisedConfig(sources_per_env=2, pairs_per_source=100), 129)
     dist = np.linalg.norm(pairs["goals"] - pairs["starts"], axis=1)
     assert np.abs(pairs["time"] - dist).max() < 0.02 and len(pairs["time"]) > 150

@@ -15,6 +15,6 @@ generator:
   params: {cells: 4, wall: 0.04, outer_wall: true}
 planner: {beta: 0.015, d_g: 0.025, max_iters: 600}   # steps of 0.3 d_max, as demo2d's
 presets:
-  cpu:   # eight environments share one model: C3D's longer epochs
-    train: {epochs: 160, steps_per_epoch: 10, alpha: {period_epochs: 56}}
+  cpu:   # eight environments share one model: C3D's longer epochs; a field snapshot every 2 minutes
+    train: {epochs: 160, steps_per_epoch: 10, alpha: {period_epochs: 56}, snapshot_every_s: 120}
     evaluate: {queries_per_env: 50}

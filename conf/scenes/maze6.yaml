@@ -13,6 +13,6 @@ generator:
   params: {cells: 6, wall: 0.04, outer_wall: true}
 planner: {beta: 0.01, d_g: 0.015, max_iters: 1000}   # steps of 0.3 d_max, as demo2d's
 presets:
-  cpu:   # eight environments share one model: C3D's longer epochs
-    train: {epochs: 160, steps_per_epoch: 10, alpha: {period_epochs: 56}}
+  cpu:   # eight environments share one model: C3D's longer epochs; a field snapshot every 2 minutes
+    train: {epochs: 160, steps_per_epoch: 10, alpha: {period_epochs: 56}, snapshot_every_s: 120}
     evaluate: {queries_per_env: 50}

@@ -7,6 +7,8 @@ with the network's T = |node - source| / tau.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import torch
 
@@ -29,9 +31,20 @@ def network_times(field: TimeField, env: int, source: np.ndarray, points: np.nda
     return ((xg - xs).norm(dim=1) / field(xs, xg, e)).cpu().numpy()
 
 
-def field_error(scene: Scene, field: TimeField, cfg: FieldErrorConfig, grid: int) -> float:
+@dataclass(frozen=True)
+class ReferenceTimes:
+    """FMM's travel times from one source to sampled free grid nodes of one environment."""
+
+    env: int
+    source: np.ndarray
+    points: np.ndarray
+    times: np.ndarray
+
+
+def fmm_reference(scene: Scene, cfg: FieldErrorConfig, grid: int) -> list[ReferenceTimes]:
+    """The seeded sources, nodes and FMM times the error compares with (the same for every field)."""
     nodes = grid_points(grid, scene.dim)
-    errors = []
+    out = []
     for env in range(len(scene.envs)):
         rng = np.random.default_rng([cfg.seed, env])
         clearance = scene.clearance(env, nodes)
@@ -41,5 +54,11 @@ def field_error(scene: Scene, field: TimeField, cfg: FieldErrorConfig, grid: int
         for source in sources:
             t_fmm = travel_time(speed, source).ravel()
             pick = rng.choice(free, min(cfg.points_per_source, len(free)), replace=False)
-            errors.append(np.abs(network_times(field, env, source, nodes[pick]) - t_fmm[pick]))
+            out.append(ReferenceTimes(env, source, nodes[pick], t_fmm[pick]))
+    return out
+
+
+def field_error(field: TimeField, reference: list[ReferenceTimes]) -> float:
+    """Mean |T - T_FMM| over every reference point (see :func:`fmm_reference`)."""
+    errors = [np.abs(network_times(field, r.env, r.source, r.points) - r.times) for r in reference]
     return float(np.mean(np.concatenate(errors)))

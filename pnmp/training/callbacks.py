@@ -1,7 +1,8 @@
 """Lightning callbacks: the alpha schedule, the loss-spike guard, field images and per-epoch metrics.
 
 Order matters and :func:`training_callbacks` fixes it: the guard decides at epoch end whether the epoch
-stands, the scheduler advances only on an epoch that stands, then images and metrics are logged; Lightning
+stands, the scheduler advances only on an epoch that stands, then images and metrics are logged, then the
+field snapshots (``pnmp.training.snapshots``) are written, outside the epoch's measured time; Lightning
 runs ModelCheckpoint after all of them, so a checkpoint never holds a rejected epoch.
 """
 
@@ -20,6 +21,7 @@ from lightning.pytorch.loggers import MLFlowLogger
 
 from pnmp.config import AlphaConfig, SpikeConfig
 from pnmp.training.schedules import paper_alpha
+from pnmp.training.snapshots import FieldSnapshots
 
 
 class ReshuffleOnSpike(Callback):
@@ -155,6 +157,7 @@ class EpochMetrics(Callback):
 
 
 def training_callbacks(alpha: AlphaConfig, spike: SpikeConfig, pairs_per_epoch: int,
-                       images_every: int, draw) -> list[Callback]:
-    return [ReshuffleOnSpike(spike), AlphaScheduler(alpha), FieldImages(images_every, draw),
-            EpochMetrics(pairs_per_epoch)]
+                       images_every: int, draw, snapshots: FieldSnapshots | None = None) -> list[Callback]:
+    callbacks = [ReshuffleOnSpike(spike), AlphaScheduler(alpha), FieldImages(images_every, draw),
+                 EpochMetrics(pairs_per_epoch)]
+    return [*callbacks, snapshots] if snapshots is not None else callbacks

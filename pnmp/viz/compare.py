@@ -28,6 +28,30 @@ def sr_vs_time_figure(rows: list[dict], scene_name: str) -> Figure:
     return fig
 
 
+def sr_vs_train_time_figure(progress: list[dict], scene_name: str) -> Figure:
+    """One line per method through its training snapshots at (training wall-clock time, success rate); a
+    second panel with the field error against FMM where the snapshots have one. The dotted line is the
+    straight line's success rate on the same queries."""
+    with_error = any("field_mae" in row for p in progress for row in p["snapshots"])
+    fig, axes = plt.subplots(1, 2 if with_error else 1, figsize=(12 if with_error else 7, 4.5), squeeze=False,
+                             constrained_layout=True)
+    axes[0, 0].axhline(progress[0]["straight_line_success_rate"], color="grey", ls=":", label="straight line")
+    for p in progress:
+        minutes = [row["train_time_s"] / 60 for row in p["snapshots"]]
+        axes[0, 0].plot(minutes, [row["success_rate"] for row in p["snapshots"]], marker="o", label=p["label"])
+        if with_error:
+            axes[0, 1].plot(minutes, [row.get("field_mae", np.nan) for row in p["snapshots"]], marker="o", label=p["label"])
+    axes[0, 0].set(xlabel="training time (min)", ylabel="success rate", ylim=(-0.02, 1.05),
+                   title=f"{scene_name}: success rate against training time")
+    if with_error:
+        axes[0, 1].set(xlabel="training time (min)", ylabel="mean |T - T_FMM|", yscale="log",
+                       title=f"{scene_name}: travel-time error against training time")
+    for ax in axes[0]:
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=8)
+    return fig
+
+
 def all_paths_figure(scene: Scene, env: int, queries: list[int], paths: dict[str, dict[int, tuple]],
                      labels: dict[str, str]) -> Figure:
     """One panel per query; in each, every method's path in its own colour (dotted where it failed)."""

@@ -1,0 +1,61 @@
+"""Stage ``progress``: success rate against training wall-clock time, from the field snapshots that
+training writes every ``train.snapshot_every_s`` seconds (``pnmp.training.snapshots``).
+
+Every snapshot is measured by the evaluate stage's own :func:`pipelines.evaluate.measure` on the same
+held-out queries and the same FMM reference for the field error; per-query latency is the batched time
+(single-query timing is the evaluate stage's job). Rows go to ``metrics/<scene>/<method>_progress.json``
+and to MLflow as ``<metric>_vs_train_s`` at step = training seconds, in a ``<method>/progress`` run.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from rich.progress import track
+
+from pipelines.context import StageContext, device
+from pipelines.evaluate import field_reference, measure, query_set
+from pipelines.tracking import log_metrics, stage_run
+from pnmp.atomic import write_json
+from pnmp.errors import PnmpError
+from pnmp.model.checkpoint import load_time_field
+from pnmp.training.snapshots import SUFFIX
+
+SNAPSHOT_KEYS = ("train_time_s", "epochs", "global_step", "alpha")
+METRIC_KEYS = ("success_rate", "field_mae", "length_mean", "margin_mean", "reached_rate", "time_s_batched_per_query")
+LOGGED = ("success_rate", "field_mae", "length_mean")
+
+
+def snapshots(ctx: StageContext) -> list[Path]:
+    """The scene's and method's snapshot files, in order of training time; a one-line error when none."""
+    files = sorted(ctx.snapshot_dir.glob(f"t*{SUFFIX}"))
+    if not files:
+        raise PnmpError(f"{ctx.snapshot_dir}: no field snapshots (train with --set train.snapshot_every_s=SECONDS "
+                        f"or a preset that sets it)")
+    return files
+
+
+def run(ctx: StageContext) -> list[dict[str, float]]:
+    files = snapshots(ctx)
+    queries = query_set(ctx, None)
+    reference = field_reference(ctx)
+    rows = []
+    with stage_run(ctx, "progress") as (client, run_id):
+        for path in track(files, description=f"evaluating {len(files)} snapshots of {ctx.method}"):
+            field, meta = load_time_field(path, device())
+            ev, metrics = measure(ctx, field, queries, 0, reference)
+            row = {"snapshot": path.name, **{k: meta[k] for k in SNAPSHOT_KEYS},
+                   **{k: metrics[k] for k in METRIC_KEYS if k in metrics}}
+            rows.append(row)
+            step = int(round(row["train_time_s"]))
+            log_metrics(client, run_id, {f"{k}_vs_train_s": row[k] for k in LOGGED if k in row}, step=step)
+        out = ctx.progress_file(ctx.method)
+        write_json(out, {"scene": ctx.scene.name, "method": ctx.method, "label": ctx.method,
+                         "preset": ctx.run.preset, "n_queries": len(queries["env"]),
+                         "straight_line_success_rate": ev.metrics["straight_line_success_rate"], "snapshots": rows})
+        client.log_artifact(run_id, str(out), "metrics")
+    best = max(rows, key=lambda r: r["success_rate"])
+    print(f"wrote {out}: {len(rows)} snapshots, success rate {rows[0]['success_rate']:.3f} at "
+          f"{rows[0]['train_time_s']:.0f} s to {rows[-1]['success_rate']:.3f} at {rows[-1]['train_time_s']:.0f} s "
+          f"(best {best['success_rate']:.3f} at {best['train_time_s']:.0f} s)")
+    return rows
