@@ -160,6 +160,27 @@ stages:
     metrics:
       - metrics/${item.scene}/${item.baseline}.json:
           cache: false
+  progress:
+    matrix:
+      scene: ${progress_scenes}
+      method: ${methods}
+    cmd: pnmp progress --scene ${item.scene} --preset ${preset} --method ${item.method}
+    params: [preset]
+    deps:
+      - models/${item.scene}/${item.method}/model.pt
+      - checkpoints/${item.scene}/${item.method}/snapshots
+      - conf/scenes/${item.scene}.yaml
+      - conf/presets/${preset}.yaml
+      - conf/baselines/fmm.yaml
+      - pnmp/scenes
+      - pnmp/geometry
+      - pnmp/planning
+      - pnmp/baselines/fmm.py
+      - pipelines/evaluate.py
+      - pipelines/progress.py
+    metrics:
+      - metrics/${item.scene}/${item.method}_progress.json:
+          cache: false
   compare:
     foreach: ${scenes}
     do:

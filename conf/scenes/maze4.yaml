@@ -3,7 +3,8 @@
 # speed saturates in the middle of each corridor.
 # d_min is d_max / 50, not the paper's d_max / 10: inside a wall the speed is d_min / d_max, not zero, and
 # with d_max / 10 crossing a thin wall costs less time than a long detour, so the S*-optimal path goes
-# through walls (FMM's success rate on these queries: 0.64 with 0.02 walls and d_max / 10, 1.00 here).
+# through walls (FMM's success rate: 0.64 on 80 queries with 0.02 walls and d_max / 10, 0.97 on the cpu
+# preset's 400 with 0.03 walls and d_max / 50, 1.00 on them here).
 name: maze4
 dim: 2
 d_max: 0.05
@@ -18,3 +19,5 @@ presets:
   cpu:   # eight environments share one model: C3D's longer epochs; a field snapshot every 2 minutes
     train: {epochs: 160, steps_per_epoch: 10, alpha: {period_epochs: 56}, snapshot_every_s: 120}
     evaluate: {queries_per_env: 50}
+  smoke:
+    train: {snapshot_every_s: 1}
