@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import functools
-import time
 from pathlib import Path
 
 import lightning as L
@@ -17,6 +16,7 @@ from pnmp.data.datamodule import PairDataModule
 from pnmp.errors import PnmpError
 from pnmp.model.checkpoint import save_time_field
 from pnmp.training.callbacks import training_callbacks
+from pnmp.training.clock import TrainingClock
 from pnmp.training.module import TimeFieldModule
 from pnmp.training.snapshots import SUFFIX as SNAPSHOT_SUFFIX
 from pnmp.training.snapshots import FieldSnapshots
@@ -63,11 +63,12 @@ def run(ctx: StageContext, resume: bool = False) -> None:
         ckpt_dir.mkdir(parents=True, exist_ok=True)
         run_id_file.write_text(run_id)
         logger = MLFlowLogger(tracking_uri=tracking_uri(), run_id=run_id, experiment_name=ctx.scene.name)
-        snapshots = (FieldSnapshots(cfg.snapshot_every_s, ctx.snapshot_dir, model_meta(ctx, run_id))
+        clock = TrainingClock()
+        snapshots = (FieldSnapshots(cfg.snapshot_every_s, ctx.snapshot_dir, model_meta(ctx, run_id), clock)
                      if cfg.snapshot_every_s is not None else None)
         callbacks = training_callbacks(
             cfg.alpha, cfg.spike, cfg.batch_size * cfg.steps_per_epoch, cfg.field_images_every,
-            functools.partial(field_figure, ctx.scene), snapshots,
+            functools.partial(field_figure, ctx.scene), clock, snapshots,
         )
         checkpoint = ModelCheckpoint(dirpath=ckpt_dir, filename="epoch{epoch:04d}", save_last=True,
                                      save_top_k=1, every_n_epochs=1)
@@ -77,11 +78,9 @@ def run(ctx: StageContext, resume: bool = False) -> None:
             use_distributed_sampler=False, enable_model_summary=False, num_sanity_val_steps=0,
             log_every_n_steps=max(1, cfg.steps_per_epoch), deterministic=False,
         )
-        t0 = time.perf_counter()
         trainer.fit(module, datamodule=data, ckpt_path=str(last) if resume else None)
-        seconds = time.perf_counter() - t0
-        if trainer.is_global_zero:
-            export(ctx, module, client, run_id, seconds, trainer)
+        if trainer.is_global_zero:   # training seconds of all fits of this run, snapshot writing excluded
+            export(ctx, module, client, run_id, clock.seconds(), trainer)
 
 
 def model_meta(ctx: StageContext, run_id: str) -> dict[str, str]:

@@ -10,6 +10,7 @@ from lightning.pytorch.callbacks import Callback, ModelCheckpoint
 
 from pnmp.config import AlphaConfig, SpikeConfig
 from pnmp.training.callbacks import AlphaScheduler, ReshuffleOnSpike, training_callbacks
+from pnmp.training.clock import TrainingClock
 from pnmp.training.schedules import paper_alpha
 
 
@@ -106,8 +107,8 @@ class Interrupt(Callback):
             raise RuntimeError("killed")
 
 
-def _callbacks(cfg):
-    return training_callbacks(cfg.alpha, cfg.spike, 192, 100, draw=None)
+def _callbacks(cfg, clock=None):
+    return training_callbacks(cfg.alpha, cfg.spike, 192, 100, draw=None, clock=clock)
 
 
 def test_interrupted_training_resumes_where_it_stopped(tmp_path, tiny_training):
@@ -119,11 +120,14 @@ def test_interrupted_training_resumes_where_it_stopped(tmp_path, tiny_training):
     ckpt = ModelCheckpoint(dirpath=tmp_path, save_last=True, save_top_k=1, every_n_epochs=1)
     module, data, cfg = tiny_training(5)
     with pytest.raises(RuntimeError, match="killed"):
-        _trainer(5, [Interrupt(3), *_callbacks(cfg), ckpt]).fit(module, datamodule=data)
+        _trainer(5, [Interrupt(3), *_callbacks(cfg, TrainingClock()), ckpt]).fit(module, datamodule=data)
+    saved_seconds = torch.load(tmp_path / "last.ckpt", weights_only=False)["callbacks"]["TrainingClock"]["train_seconds"]
     module, data, cfg = tiny_training(5)
-    resumed_cbs = _callbacks(cfg)
+    clock = TrainingClock()
+    resumed_cbs = _callbacks(cfg, clock)
     trainer = _trainer(5, [*resumed_cbs, ModelCheckpoint(dirpath=tmp_path, save_last=True, save_top_k=1)])
     trainer.fit(module, datamodule=data, ckpt_path=str(tmp_path / "last.ckpt"))
-    assert resumed_cbs[1].epochs_done == reference_cbs[1].epochs_done == 5
+    assert resumed_cbs[2].epochs_done == reference_cbs[1].epochs_done == 5
+    assert saved_seconds > 0 and clock.before == saved_seconds < clock.seconds()   # the clock went on counting
     for k, v in module.state_dict().items():
         torch.testing.assert_close(v, reference[k], rtol=1e-5, atol=1e-6)

@@ -16,6 +16,7 @@ from pnmp.cli import app
 from pnmp.config import SpikeConfig
 from pnmp.model.checkpoint import load_time_field
 from pnmp.training.callbacks import training_callbacks
+from pnmp.training.clock import TrainingClock
 from pnmp.training.snapshots import FieldSnapshots
 
 
@@ -45,9 +46,10 @@ def test_snapshots_follow_the_training_clock_without_their_own_time(tmp_path, mo
 
     monkeypatch.setattr(snapshots_module, "save_time_field", slow_save)
     module, data, cfg = tiny_training(5, spike=SpikeConfig(max_retries=0))   # 3 steps: epochs end at 3, 6, ... 15 s
-    snaps = FieldSnapshots(4.0, tmp_path / "snapshots", {"scene": "t"}, clock=clock)
-    callbacks = training_callbacks(cfg.alpha, cfg.spike, 192, 1000, None, snaps)
-    assert callbacks[-1] is snaps                               # after the guard, the scheduler and the metrics
+    training_clock = TrainingClock(clock)
+    snaps = FieldSnapshots(4.0, tmp_path / "snapshots", {"scene": "t"}, training_clock)
+    callbacks = training_callbacks(cfg.alpha, cfg.spike, 192, 1000, None, training_clock, snaps)
+    assert callbacks[0] is training_clock and callbacks[-1] is snaps   # snapshots after guard, scheduler, metrics
     trainer = L.Trainer(max_epochs=5, accelerator="cpu", logger=False, enable_progress_bar=False,
                         enable_model_summary=False, use_distributed_sampler=False, enable_checkpointing=False,
                         callbacks=[OneSecondPerBatch(clock), *callbacks])
@@ -63,9 +65,12 @@ def test_snapshots_follow_the_training_clock_without_their_own_time(tmp_path, mo
     for key, value in module.field.state_dict().items():
         assert torch.equal(final.state_dict()[key], value)
 
-    resumed = FieldSnapshots(4.0, tmp_path / "snapshots", {}, clock=clock)
-    resumed.load_state_dict(snaps.state_dict())                 # a resumed run continues the clock
-    assert resumed.train_seconds() == 15.0 and resumed.next_due == 16.0
+    assert training_clock.seconds() == 15.0
+    resumed_clock = TrainingClock(clock)
+    resumed_clock.load_state_dict(training_clock.state_dict())  # a resumed run continues the clock
+    resumed = FieldSnapshots(4.0, tmp_path / "snapshots", {}, resumed_clock)
+    resumed.load_state_dict(snaps.state_dict())
+    assert resumed_clock.seconds() == 15.0 and resumed.next_due == 16.0
 
 
 def test_snapshots_are_off_by_default_and_validated():

@@ -21,6 +21,7 @@ from lightning.pytorch.loggers import MLFlowLogger
 
 from pnmp.config import AlphaConfig, SpikeConfig
 from pnmp.training.schedules import paper_alpha
+from pnmp.training.clock import TrainingClock
 from pnmp.training.snapshots import FieldSnapshots
 
 
@@ -156,8 +157,9 @@ class EpochMetrics(Callback):
             trainer.logger.log_metrics(metrics, step=trainer.current_epoch)
 
 
-def training_callbacks(alpha: AlphaConfig, spike: SpikeConfig, pairs_per_epoch: int,
-                       images_every: int, draw, snapshots: FieldSnapshots | None = None) -> list[Callback]:
+def training_callbacks(alpha: AlphaConfig, spike: SpikeConfig, pairs_per_epoch: int, images_every: int, draw,
+                       clock: TrainingClock | None = None, snapshots: FieldSnapshots | None = None) -> list[Callback]:
+    """The callbacks in their order: clock, guard, scheduler, images, metrics, snapshots."""
     callbacks = [ReshuffleOnSpike(spike), AlphaScheduler(alpha), FieldImages(images_every, draw),
                  EpochMetrics(pairs_per_epoch)]
-    return [*callbacks, snapshots] if snapshots is not None else callbacks
+    return [*([clock] if clock else []), *callbacks, *([snapshots] if snapshots else [])]

@@ -1,7 +1,7 @@
 """Snapshots of the time field every ``every_s`` seconds of training wall-clock time (for SR against time).
 
-The training clock starts when training starts, stops while a snapshot is written, and carries over a
-resume. A snapshot due at t = k every_s is written at the first epoch end with training time >= t (after the
+Time is read from the :class:`~pnmp.training.clock.TrainingClock` (paused while a snapshot is written,
+carried over a resume). A snapshot due at t = k every_s is written at the first epoch end with training time >= t (after the
 spike guard's decision, so it never holds a rejected epoch), and one more at the end of training; each is
 ``<directory>/t<seconds>.pt`` in the model-file format (``pnmp.model.checkpoint``), written atomically,
 with its training time, epochs, optimizer steps and alpha in its meta.
@@ -10,8 +10,6 @@ with its training time, epochs, optimizer steps and alpha in its meta.
 from __future__ import annotations
 
 import math
-import time
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -19,6 +17,7 @@ import lightning as L
 from lightning.pytorch.callbacks import Callback
 
 from pnmp.model.checkpoint import save_time_field
+from pnmp.training.clock import TrainingClock
 
 SUFFIX = ".pt"
 
@@ -31,27 +30,14 @@ def snapshot_name(train_seconds: float) -> str:
 class FieldSnapshots(Callback):
     """Write the field to ``directory`` every ``every_s`` training seconds by ``clock`` and at the end."""
 
-    def __init__(self, every_s: float, directory: str | Path, meta: dict[str, Any],
-                 clock: Callable[[], float] = time.perf_counter):
+    def __init__(self, every_s: float, directory: str | Path, meta: dict[str, Any], clock: TrainingClock):
         self.every_s, self.directory, self.meta, self.clock = every_s, Path(directory), meta, clock
-        self.before = 0.0            # training seconds of earlier fits (a resumed run)
         self.next_due = every_s
         self.saved: list[Path] = []
-        self._started: float | None = None
-        self._excluded = 0.0         # seconds spent writing snapshots in this fit
         self._saved_step: int | None = None
 
-    def train_seconds(self) -> float:
-        """Training wall-clock seconds so far, snapshot writing excluded."""
-        if self._started is None:
-            return self.before
-        return self.before + self.clock() - self._started - self._excluded
-
-    def on_train_start(self, trainer: L.Trainer, pl_module: L.LightningModule) -> None:
-        self._started, self._excluded = self.clock(), 0.0
-
     def on_train_epoch_end(self, trainer: L.Trainer, pl_module: L.LightningModule) -> None:
-        if self.train_seconds() >= self.next_due:
+        if self.clock.seconds() >= self.next_due:
             self._save(trainer, pl_module, trainer.current_epoch + 1)
 
     def on_train_end(self, trainer: L.Trainer, pl_module: L.LightningModule) -> None:
@@ -60,21 +46,20 @@ class FieldSnapshots(Callback):
 
     def _save(self, trainer: L.Trainer, pl_module: L.LightningModule, epochs: int) -> None:
         """Write the field with ``epochs`` epochs run (rejected ones included) and book the time it took."""
-        seconds = self.train_seconds()
-        t0 = self.clock()
-        if trainer.is_global_zero:
-            path = self.directory / snapshot_name(seconds)
-            save_time_field(path, pl_module.field, {
-                **self.meta, "train_time_s": seconds, "epochs": epochs,
-                "global_step": trainer.global_step, "alpha": float(pl_module.alpha),
-            })
-            self.saved.append(path)
+        seconds = self.clock.seconds()
+        with self.clock.paused():
+            if trainer.is_global_zero:
+                path = self.directory / snapshot_name(seconds)
+                save_time_field(path, pl_module.field, {
+                    **self.meta, "train_time_s": seconds, "epochs": epochs,
+                    "global_step": trainer.global_step, "alpha": float(pl_module.alpha),
+                })
+                self.saved.append(path)
         self._saved_step = trainer.global_step
         self.next_due = (math.floor(seconds / self.every_s) + 1) * self.every_s   # missed intervals skipped
-        self._excluded += self.clock() - t0
 
     def state_dict(self) -> dict[str, Any]:
-        return {"train_seconds": self.train_seconds(), "next_due": self.next_due}
+        return {"next_due": self.next_due}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
-        self.before, self.next_due = state["train_seconds"], state["next_due"]
+        self.next_due = state["next_due"]

@@ -1,0 +1,47 @@
+"""The training clock: wall-clock seconds spent training, carried over a resume.
+
+It runs from ``on_train_start``; time inside :meth:`TrainingClock.paused` (writing snapshots) is left
+out; its reading is saved in Lightning's checkpoints, so a run resumed from one goes on counting where
+the interrupted run stopped.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from typing import Any
+
+import lightning as L
+from lightning.pytorch.callbacks import Callback
+
+
+class TrainingClock(Callback):
+    def __init__(self, now: Callable[[], float] = time.perf_counter):
+        self.now = now
+        self.before = 0.0            # training seconds of earlier fits (a resumed run)
+        self._started: float | None = None
+        self._excluded = 0.0         # seconds paused in this fit
+
+    def seconds(self) -> float:
+        """Training seconds so far: earlier fits + (now - start - paused) of this one."""
+        if self._started is None:
+            return self.before
+        return self.before + self.now() - self._started - self._excluded
+
+    @contextmanager
+    def paused(self) -> Iterator[None]:
+        t0 = self.now()
+        try:
+            yield
+        finally:
+            self._excluded += self.now() - t0
+
+    def on_train_start(self, trainer: L.Trainer, pl_module: L.LightningModule) -> None:
+        self._started, self._excluded = self.now(), 0.0
+
+    def state_dict(self) -> dict[str, Any]:
+        return {"train_seconds": self.seconds()}
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        self.before = state["train_seconds"]
