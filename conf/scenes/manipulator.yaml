@@ -23,9 +23,10 @@ presets:
     data: {candidate_batch: 20000}
     train: {field_images_every: 100}   # one picture, at the end: a 6-D slice with fcl outlines takes seconds
     evaluate: {queries_per_env: 4, single_query_samples: 1, plot_queries: 2}
-  cpu:   # 2M pair evaluations; half the starts in the band, half anywhere (most of C-space is far from it)
+  cpu:   # 3.2M pair evaluations; half the starts in the band, half anywhere (most of C-space is far from it)
     data: {pairs_per_env: 50000, band_fraction: 0.5, candidate_batch: 50000}
     model: {fourier_std: 0.5}   # as c3d: a larger std starts with a Laplacian term far too large
-    # alpha reaches its cap 0.9 at epoch 112; 0.6M evaluations (60 epochs) left the field nearly uniform
-    train: {epochs: 200, steps_per_epoch: 5, alpha: {period_epochs: 70}, field_images_every: 50}
+    # alpha reaches its cap 0.9 at epoch 180. Measured (1 thread, another job on the second core): 60 epochs
+    # SR 0.685 in 592 s, 200 epochs 0.71 in 1283 s, 320 epochs 0.72 in 1788 s (straight line 0.62)
+    train: {epochs: 320, steps_per_epoch: 5, alpha: {period_epochs: 112}, field_images_every: 80}
     evaluate: {queries_per_env: 100}
