@@ -7,7 +7,7 @@ from pathlib import Path
 
 import torch
 
-from pnmp.config import RunConfig, load_run_config, load_scene_config, read_yaml
+from pnmp.config import PlannerSpec, RunConfig, load_run_config, load_scene_config, planner_spec, read_yaml
 from pnmp.errors import PnmpError
 from pnmp.scenes import Scene
 from pnmp.scenes.scene import build_scene
@@ -24,6 +24,11 @@ class StageContext:
     @property
     def method(self) -> str:
         return self.run.method.name
+
+    @property
+    def planner(self) -> PlannerSpec:
+        """The scene's planner with this run's ``evaluate.planner`` changes."""
+        return planner_spec(self.scene.config, self.scene.source, self.run)
 
     @property
     def pairs_file(self) -> Path:

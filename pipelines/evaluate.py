@@ -40,7 +40,7 @@ def measure(ctx: StageContext, field: TimeField, queries: dict[str, np.ndarray],
             reference: list[ReferenceTimes] | None, progress: bool = False) -> tuple[Evaluation, dict[str, float]]:
     """Plan ``queries`` with ``field`` and judge the paths (``evaluate_neural``), plus the field error
     ``field_mae`` against ``reference`` when given."""
-    ev = evaluate_neural(ctx.scene, field, queries, ctx.scene.config.planner, single_query_samples, progress)
+    ev = evaluate_neural(ctx.scene, field, queries, ctx.planner, single_query_samples, progress)
     metrics = dict(ev.metrics)
     if reference is not None:
         metrics["field_mae"] = field_error(field, reference)

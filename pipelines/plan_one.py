@@ -11,7 +11,7 @@ from pipelines.context import StageContext, device
 from pnmp.errors import PnmpError
 from pnmp.model.checkpoint import load_time_field
 from pnmp.planning.metrics import check_path
-from pnmp.planning.planner import plan
+from pnmp.planning.evaluation import plan_queries
 from pnmp.viz.paths import path_picture
 from pnmp.viz.save import save_png
 
@@ -23,9 +23,8 @@ def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot
     ctx.scene.check_point(env, s, "--start")
     ctx.scene.check_point(env, g, "--goal")
     field, _ = load_time_field(ctx.model_file, device())
-    p = ctx.scene.config.planner
     t0 = time.perf_counter()
-    result = plan(field, s[None], g[None], np.array([env]), p.beta, p.d_g, p.max_iters)
+    result = plan_queries(ctx.scene, field, s[None], g[None], np.array([env]), ctx.planner)
     seconds = time.perf_counter() - t0
     path = result.paths[0] if result.reached[0] else None
     check = check_path(ctx.scene, env, path, s, g)

@@ -40,8 +40,7 @@ def test_mesh_scene_plans_through_the_doorway(tmp_path):
     start, goal = np.array([-0.25, -0.3, 0.0]), np.array([0.25, -0.3, 0.0])
     assert not check_path(ctx.scene, 0, np.stack([start, goal]), start, goal).success
     field, _ = load_time_field(ctx.model_file, device())
-    p = ctx.scene.config.planner
-    result = plan(field, start[None], goal[None], np.array([0]), p.beta, p.d_g, p.max_iters)
+    result = plan(field, start[None], goal[None], np.array([0]), ctx.planner)
     path = result.paths[0]
     check = check_path(ctx.scene, 0, path if result.reached[0] else None, start, goal)
     assert check.success, check.reason

@@ -10,8 +10,8 @@ from rich.progress import track
 
 from pnmp.config import PlannerSpec
 from pnmp.model import TimeField
-from pnmp.planning.metrics import PathCheck, check_path
-from pnmp.planning.planner import plan
+from pnmp.planning.metrics import PathCheck, check_path, segments_free
+from pnmp.planning.planner import PlanResult, plan
 from pnmp.scenes import Scene
 
 
@@ -46,20 +46,27 @@ def summarise(checks: list[PathCheck], env: np.ndarray, times: np.ndarray | None
     return out
 
 
+def plan_queries(scene: Scene, field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarray,
+                 spec: PlannerSpec) -> PlanResult:
+    """The gradient planner on ``scene``; a ``checked`` planner tests its joining segments by the success
+    check's own rule (``segments_free``)."""
+    test = (lambda a, b, e: segments_free(scene, e, a, b)) if spec.checked else None
+    return plan(field, starts, goals, env, spec, test)
+
+
 def evaluate_neural(scene: Scene, field: TimeField, queries: dict[str, np.ndarray], planner: PlannerSpec,
                     single_query_samples: int, progress: bool = False) -> Evaluation:
     """Batched planning of every query (time per query = wall time / Q), then ``single_query_samples``
     queries planned one at a time for the latency a single user sees."""
     starts, goals, env = queries["starts"], queries["goals"], queries["env"]
-    args = dict(beta=planner.beta, d_g=planner.d_g, max_iters=planner.max_iters)
     t0 = time.perf_counter()
-    result = plan(field, starts, goals, env, **args)
+    result = plan_queries(scene, field, starts, goals, env, planner)
     batched = (time.perf_counter() - t0) / len(starts)
     single = []
     singles = range(min(single_query_samples, len(starts)))
     for i in track(singles, description="single-query timing", disable=not progress):
         t0 = time.perf_counter()
-        plan(field, starts[i : i + 1], goals[i : i + 1], env[i : i + 1], **args)
+        plan_queries(scene, field, starts[i : i + 1], goals[i : i + 1], env[i : i + 1], planner)
         single.append(time.perf_counter() - t0)
     paths = [p if r else None for p, r in zip(result.paths, result.reached)]
     checks = judge(scene, queries, paths)
@@ -70,6 +77,7 @@ def evaluate_neural(scene: Scene, field: TimeField, queries: dict[str, np.ndarra
         "time_s_batched_per_query": batched,
         "reached_rate": float(result.reached.mean()),
         "iterations_mean": float(result.iterations.mean()),
+        "restarts_mean": float(result.restarts.mean()),
     })
     straight = summarise(judge(scene, queries, [np.stack([s, g]) for s, g in zip(starts, goals)]), env)
     metrics["straight_line_success_rate"] = straight["success_rate"]

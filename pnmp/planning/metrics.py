@@ -18,6 +18,29 @@ def densify(path: np.ndarray, resolution: float, norm: float = 2) -> np.ndarray:
     return np.concatenate([*parts, path[-1:]])
 
 
+def segments_free(scene: Scene, env: np.ndarray, a: np.ndarray, b: np.ndarray, coarse: int = 16) -> np.ndarray:
+    """Whether each straight segment a_i -> b_i (in environment env_i) would pass the success check: every
+    point at the scene's path resolution free. Collisions are first looked for ``coarse`` times more
+    sparsely, so a blocked segment usually costs few tests."""
+    free = np.ones(len(a), bool)
+    for resolution in (coarse * scene.path_resolution, scene.path_resolution):
+        idx = np.flatnonzero(free)
+        if not len(idx):
+            break
+        seg = b[idx] - a[idx]
+        n = np.maximum(1, np.ceil(np.linalg.norm(seg, ord=scene.path_norm, axis=1) / resolution)).astype(int) + 1
+        owner = np.repeat(np.arange(len(idx)), n)
+        first = np.cumsum(n) - n
+        t = (np.arange(len(owner)) - first[owner]) / (n[owner] - 1)
+        pts = a[idx][owner] + t[:, None] * seg[owner]
+        ok = np.empty(len(pts), bool)
+        for e in np.unique(env[idx]):
+            sel = env[idx][owner] == e
+            ok[sel] = scene.is_free(int(e), pts[sel])
+        free[idx] = np.bincount(owner, weights=~ok, minlength=len(idx)) == 0
+    return free
+
+
 @dataclass
 class PathCheck:
     success: bool
