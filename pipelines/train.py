@@ -13,6 +13,7 @@ from pipelines.context import StageContext
 from pipelines.label import load_npz
 from pipelines.tracking import log_metrics, stage_run, tracking_uri
 from pnmp.data.datamodule import PairDataModule
+from pnmp.data.labels import SpeedOracle
 from pnmp.errors import PnmpError
 from pnmp.model.checkpoint import save_time_field
 from pnmp.training.callbacks import training_callbacks
@@ -27,7 +28,7 @@ LAST = "last.ckpt"
 
 def build_module(ctx: StageContext) -> TimeFieldModule:
     return TimeFieldModule(ctx.scene.dim, len(ctx.scene.envs), ctx.run.model.model_dump(),
-                           ctx.run.method.model_dump(), ctx.run.train.model_dump())
+                           ctx.run.method.model_dump(), ctx.run.train.model_dump(), SpeedOracle(ctx.scene))
 
 
 def data_stages(ctx: StageContext) -> list[str]:
@@ -63,7 +64,7 @@ def run(ctx: StageContext, resume: bool = False) -> None:
         ckpt_dir.mkdir(parents=True, exist_ok=True)
         run_id_file.write_text(run_id)
         logger = MLFlowLogger(tracking_uri=tracking_uri(), run_id=run_id, experiment_name=ctx.scene.name)
-        clock = TrainingClock()
+        clock = TrainingClock(budget_s=cfg.time_budget_s)
         snapshots = (FieldSnapshots(cfg.snapshot_every_s, ctx.snapshot_dir, model_meta(ctx, run_id), clock)
                      if cfg.snapshot_every_s is not None else None)
         callbacks = training_callbacks(

@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, ValidationInfo, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, ValidationError, ValidationInfo, field_validator, model_validator
 
 from pnmp.errors import PnmpError
 
@@ -78,11 +78,24 @@ class PointsSpec(Strict):
 
 
 class PlannerSpec(Strict):
-    """Bidirectional gradient planner: q <- q - beta S^2 grad T, until |q_s - q_g| < d_g."""
+    """Bidirectional gradient planner: q <- q - beta S^2 grad T, until |q_s - q_g| < d_g
+    (``pnmp.planning.planner``). ``checked``: join the ends only by a free segment, and every
+    ``connect_every`` iterations (0: never) as soon as one is; ``stall_window`` iterations (0: off)
+    without the ends closing by beta restart them by a jump of ``stall_jump`` steps."""
 
     beta: float = Field(0.03, gt=0)
     d_g: float = Field(0.06, gt=0)
     max_iters: int = Field(400, ge=1)
+    checked: bool = False
+    connect_every: int = Field(0, ge=0)
+    stall_window: int = Field(0, ge=0)
+    stall_jump: float = Field(5.0, gt=0)
+
+    @model_validator(mode="after")
+    def _line_of_sight(self) -> PlannerSpec:
+        if self.connect_every and not self.checked:
+            raise ValueError(f"connect_every ({self.connect_every}) needs checked: true (it joins by checked segments)")
+        return self
 
 
 class RobotSpec(Strict):
@@ -157,6 +170,7 @@ class DataConfig(Strict):
 class ModelConfig(Strict):
     fourier_features: int = Field(128, ge=1)
     fourier_std: float = Field(0.5, gt=0)
+    fourier_scales: list[PositiveFloat] = Field([1.0], min_length=1)   # column j's std is fourier_std x scales[j mod len]
     encoder_width: int = Field(128, ge=1)
     encoder_blocks: int = Field(2, ge=0)
     generator_blocks: int = Field(3, ge=0)
@@ -168,9 +182,11 @@ class ModelConfig(Strict):
 
 
 class AlphaConfig(Strict):
-    """The paper's progressive speed schedule, with its epoch scale compressed to ``period_epochs``."""
+    """The paper's progressive speed schedule, with its epoch scale compressed to ``period_epochs``, and how
+    alpha blends the ground-truth speed with free space (``pnmp.training.schedules.scheduled_speed``)."""
 
     schedule: Literal["paper", "constant"] = "paper"
+    blend: Literal["linear", "geometric"] = "linear"   # S_alpha = alpha S* + 1 - alpha (paper), or S*^alpha
     start: float = Field(0.5, gt=0)
     final: float = Field(1.07, gt=0)
     period_epochs: float = Field(4000, gt=0)
@@ -198,6 +214,7 @@ class TrainConfig(Strict):
     viscosity_scale: float = Field(1.0, ge=0)
     field_images_every: int = Field(10, ge=1)
     snapshot_every_s: float | None = Field(None, gt=0)   # field snapshots for SR against training time (`pnmp progress`)
+    time_budget_s: float | None = Field(None, gt=0)      # stop at the first epoch end past this many training seconds
     accelerator: str = "auto"
     devices: int | str = 1
     strategy: str = "auto"
@@ -211,14 +228,28 @@ class EvalConfig(Strict):
     clearance: float | None = Field(None, ge=0)
     single_query_samples: int = Field(20, ge=0)
     plot_queries: int = Field(12, ge=0)
+    planner: dict[str, Any] = {}   # this run's changes to the scene's planner (PlannerSpec keys)
+
+
+class BellmanConfig(Strict):
+    """The temporal-difference term (``pnmp.model.bellman``): its weight against the Eikonal loss, the step
+    r in configuration-space units, the random directions tried besides -grad T, and the pieces of each
+    step at which the speed is read."""
+
+    weight: float = Field(1.0, gt=0)
+    step: float = Field(0.1, gt=0)
+    directions: int = Field(4, ge=0)
+    pieces: int = Field(8, ge=1)
 
 
 class MethodConfig(Strict):
-    """A training method: the loss and the viscosity eps (the schedule and model it needs are overrides)."""
+    """A training method: the loss, the viscosity eps and an optional Bellman term (the schedule and model
+    it needs are overrides)."""
 
     name: str
     loss: Literal["pntfields", "ntfields", "supervised_fmm"] = "pntfields"
     viscosity: float = Field(1e-3, ge=0)
+    bellman: BellmanConfig | None = None
     description: str = ""
 
 
@@ -237,6 +268,14 @@ class FieldErrorConfig(Strict):
     sources_per_env: int = Field(8, ge=1)
     points_per_source: int = Field(2000, ge=1)
     seed: int = 7
+
+
+def planner_spec(scene: SceneConfig, scene_path: Path, run: RunConfig) -> PlannerSpec:
+    """The scene's planner with the run's ``evaluate.planner`` changes, validated."""
+    try:
+        return PlannerSpec.model_validate({**scene.planner.model_dump(), **run.evaluate.planner})
+    except ValidationError as exc:
+        raise validation_error(f"{scene_path} planner with evaluate.planner {run.evaluate.planner}", exc) from None
 
 
 class RunConfig(Strict):

@@ -131,3 +131,12 @@ def test_interrupted_training_resumes_where_it_stopped(tmp_path, tiny_training):
     assert saved_seconds > 0 and clock.before == saved_seconds < clock.seconds()   # the clock went on counting
     for k, v in module.state_dict().items():
         torch.testing.assert_close(v, reference[k], rtol=1e-5, atol=1e-6)
+
+
+def test_training_stops_at_its_time_budget(tiny_training):
+    ticks = iter(range(0, 10_000, 10))      # a clock that advances 10 s per reading
+    clock = TrainingClock(lambda: float(next(ticks)), budget_s=25.0)
+    module, data, cfg = tiny_training(50)
+    trainer = _trainer(50, _callbacks(cfg, clock))
+    trainer.fit(module, datamodule=data)
+    assert 0 < trainer.current_epoch < 50 and clock.seconds() >= 25

@@ -5,12 +5,15 @@ from __future__ import annotations
 from torch import Tensor
 
 
+def ratio_penalty(r: Tensor) -> Tensor:
+    """r + 1/r - 2 for a ratio r = prediction / target: zero exactly at r = 1, alike for r and 1/r."""
+    return r + 1 / r - 2
+
+
 def pntfields_loss(inv_s: Tensor, inv_g: Tensor, target_s: Tensor, target_g: Tensor) -> Tensor:
     """Per pair: S*/S + S/S* at both ends, minus 4 (zero exactly when S = S*); with 1/S predicted,
-    S*/S = S* (1/S) and S/S* = 1 / (S* (1/S))."""
-    r_s = target_s * inv_s
-    r_g = target_g * inv_g
-    return r_s + 1 / r_s + r_g + 1 / r_g - 4
+    S*/S = S* (1/S)."""
+    return ratio_penalty(target_s * inv_s) + ratio_penalty(target_g * inv_g)
 
 
 def ntfields_loss(inv_s: Tensor, inv_g: Tensor, target_s: Tensor, target_g: Tensor) -> Tensor:

@@ -2,7 +2,7 @@
 
 It runs from ``on_train_start``; time inside :meth:`TrainingClock.paused` (writing snapshots) is left
 out; its reading is saved in Lightning's checkpoints, so a run resumed from one goes on counting where
-the interrupted run stopped.
+the interrupted run stopped. With a ``budget_s``, training stops at the first epoch end past it.
 """
 
 from __future__ import annotations
@@ -17,8 +17,8 @@ from lightning.pytorch.callbacks import Callback
 
 
 class TrainingClock(Callback):
-    def __init__(self, now: Callable[[], float] = time.perf_counter):
-        self.now = now
+    def __init__(self, now: Callable[[], float] = time.perf_counter, budget_s: float | None = None):
+        self.now, self.budget_s = now, budget_s
         self.before = 0.0            # training seconds of earlier fits (a resumed run)
         self._started: float | None = None
         self._excluded = 0.0         # seconds paused in this fit
@@ -39,6 +39,10 @@ class TrainingClock(Callback):
 
     def on_train_start(self, trainer: L.Trainer, pl_module: L.LightningModule) -> None:
         self._started, self._excluded = self.now(), 0.0
+
+    def on_train_epoch_end(self, trainer: L.Trainer, pl_module: L.LightningModule) -> None:
+        if self.budget_s is not None and self.seconds() >= self.budget_s:
+            trainer.should_stop = True
 
     def state_dict(self) -> dict[str, Any]:
         return {"train_seconds": self.seconds()}

@@ -8,9 +8,12 @@ import lightning as L
 import torch
 
 from pnmp.config import MethodConfig, ModelConfig, TrainConfig
+from pnmp.model.bellman import Speed, bellman_target
 from pnmp.model.network import build_field
-from pnmp.model.eikonal import inverse_speeds
-from pnmp.model.losses import LOSSES, supervised_time_loss
+from pnmp.model.eikonal import inverse_speeds, travel_time_gradients
+from pnmp.model.losses import LOSSES, ratio_penalty, supervised_time_loss
+from pnmp.errors import PnmpError
+from pnmp.training.schedules import scheduled_speed
 
 
 def lr_factor(epoch: int, train: TrainConfig) -> float:
@@ -24,18 +27,24 @@ def lr_factor(epoch: int, train: TrainConfig) -> float:
 
 class TimeFieldModule(L.LightningModule):
     """Trains ``TimeField`` so that its speed 1/|grad T| (+ eps lap tau) matches S*_alpha at both ends,
-    where S*_alpha = alpha S* + 1 - alpha (the progressive schedule; alpha is set by AlphaScheduler) and
-    eps = method viscosity x train.viscosity_scale (presets that compress the schedule raise the scale)."""
+    where S*_alpha = alpha S* + 1 - alpha or S*^alpha (the progressive schedule; alpha is set by AlphaScheduler) and
+    eps = method viscosity x train.viscosity_scale (presets that compress the schedule raise the scale).
+    A method with a ``bellman`` term adds weight x (rho + 1/rho - 2) at both ends, rho = T / T_Bellman
+    (``pnmp.model.bellman``), which reads S* at new points through ``speed`` (S* of points in their env)."""
 
-    def __init__(self, dim: int, n_envs: int, model: dict[str, Any], method: dict[str, Any], train: dict[str, Any]):
+    def __init__(self, dim: int, n_envs: int, model: dict[str, Any], method: dict[str, Any], train: dict[str, Any],
+                 speed: Speed | None = None):
         super().__init__()
-        self.save_hyperparameters()
+        self.save_hyperparameters(ignore=["speed"])
+        self.speed = speed
         self.model_cfg = ModelConfig(**model)
         self.method_cfg = MethodConfig(**method)
         self.train_cfg = TrainConfig(**train)
         self.field = build_field(dim, n_envs, self.model_cfg)
         self.loss_fn = LOSSES.get(self.method_cfg.loss)
         self.viscosity = self.method_cfg.viscosity * self.train_cfg.viscosity_scale
+        if self.method_cfg.bellman is not None and speed is None:
+            raise PnmpError(f"method {self.method_cfg.name}: its bellman term needs the scene's speed")
         self.alpha = 1.0
         self.epoch_rejected = False
         self.epoch_metrics: dict[str, float] = {}
@@ -56,13 +65,33 @@ class TimeFieldModule(L.LightningModule):
             eps = self.viscosity
             jet = self.field.tau_jet(xs, xg, env, order=2 if eps > 0 else 1)
             inv_s, inv_g = inverse_speeds(jet, xs, xg, eps)
-            a = self.alpha
-            target_s = a * batch["speed_start"] + 1 - a
-            target_g = a * batch["speed_goal"] + 1 - a
+            target_s, target_g = (self.scheduled(batch[k]) for k in ("speed_start", "speed_goal"))
             loss = self.loss_fn(inv_s, inv_g, target_s, target_g).mean()
+            if self.method_cfg.bellman is not None:
+                loss = loss + self.method_cfg.bellman.weight * self.bellman_loss(jet, xs, xg, env)
         self._loss_sum = self._loss_sum + loss.detach()
         self._batches += 1
         return loss
+
+    def scheduled(self, speed: torch.Tensor) -> torch.Tensor:
+        return scheduled_speed(speed, self.alpha, self.train_cfg.alpha.blend)
+
+    def bellman_loss(self, jet, xs: torch.Tensor, xg: torch.Tensor, env: torch.Tensor) -> torch.Tensor:
+        """Mean over pairs of (rho + 1/rho - 2) at both ends, rho = T(xs, xg) / min_q' [c + T(q', other)]."""
+        cfg = self.method_cfg.bellman
+        t, g_s, g_g = travel_time_gradients(jet, xs, xg)
+
+        def scheduled(points: torch.Tensor, e: torch.Tensor) -> torch.Tensor:
+            return self.scheduled(self.speed(points, e))
+
+        def travel_time(q: torch.Tensor, other: torch.Tensor, e: torch.Tensor) -> torch.Tensor:
+            return (other - q).norm(dim=1) / self.field(q, other, e)
+
+        out = 0
+        for q, other, grad in ((xs, xg, g_s), (xg, xs, g_g)):
+            target = bellman_target(travel_time, q, other, env, grad, scheduled, cfg.step, cfg.directions, cfg.pieces)
+            out = out + ratio_penalty(t.clamp_min(1e-6) / target.clamp_min(1e-6))
+        return out.mean()
 
     def epoch_loss(self) -> float:
         """Mean training loss of this epoch over batches (and ranks)."""

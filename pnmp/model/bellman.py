@@ -1,0 +1,55 @@
+"""Temporal-difference (Bellman) targets for the travel time, after TD-NTFields (Ni, Pan & Qureshi, ICLR 2025).
+
+Bellman's principle over a finite step r: T(q, g) = min_{|q' - q| <= r} [c(q, q') + T(q', g)], with the
+segment cost c(q, q') = |q' - q| mean_j 1/S(q + t_j (q' - q)) at the midpoints t_j of ``pieces`` equal
+pieces, S the scheduled ground-truth speed. The min runs over candidate steps: along -grad_q T of the
+current field, along ``directions`` random unit vectors, and straight to g when g is within r (T(g, g) = 0).
+Unlike the Eikonal residual, which sees the speed only where pairs were sampled, the target charges a step
+for every obstacle it crosses, so a field that cuts through a wall is pulled up to the cost of going round.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import torch
+from torch import Tensor
+
+Speed = Callable[[Tensor, Tensor], Tensor]   # (points (N, d), env (N,)) -> scheduled speed (N,)
+
+
+def segment_cost(a: Tensor, b: Tensor, env: Tensor, speed: Speed, pieces: int) -> Tensor:
+    """c(a, b) = |b - a| mean_j 1/S(a + t_j (b - a)), t_j = (j + 1/2) / pieces; a, b (N, d), env (N,)."""
+    t = (torch.arange(pieces, device=a.device, dtype=a.dtype) + 0.5) / pieces
+    pts = a[:, None] + t[None, :, None] * (b - a)[:, None]
+    inv = 1 / speed(pts.reshape(-1, a.shape[1]), env.repeat_interleave(pieces)).reshape(len(a), pieces)
+    return (b - a).norm(dim=1) * inv.mean(1)
+
+
+def candidate_steps(q: Tensor, grad_q: Tensor, step: float, directions: int) -> Tensor:
+    """(N, 1 + directions, d): q moved by ``step`` along -grad_q and along random unit vectors, kept in
+    the box [-0.5, 0.5]^d."""
+    down = -grad_q / grad_q.norm(dim=1, keepdim=True).clamp_min(1e-12)
+    rand = torch.randn(len(q), directions, q.shape[1], device=q.device, dtype=q.dtype)
+    units = torch.cat([down[:, None], rand / rand.norm(dim=2, keepdim=True).clamp_min(1e-12)], 1)
+    return (q[:, None] + step * units).clamp(-0.5, 0.5)
+
+
+@torch.no_grad()
+def bellman_target(travel_time: Callable[[Tensor, Tensor, Tensor], Tensor], q: Tensor, other: Tensor,
+                   env: Tensor, grad_q: Tensor, speed: Speed, step: float, directions: int,
+                   pieces: int) -> Tensor:
+    """min over candidate steps q' of c(q, q') + T(q', other), shape (N,); ``travel_time(a, b, env)`` is
+    the current field's T (no gradient flows into the target)."""
+    n, d = q.shape
+    cand = candidate_steps(q, grad_q, step, directions)
+    k = cand.shape[1]
+    flat = cand.reshape(-1, d)
+    q_rep, other_rep, env_rep = (x.repeat_interleave(k, 0) for x in (q, other, env))
+    total = segment_cost(q_rep, flat, env_rep, speed, pieces) + travel_time(flat, other_rep, env_rep)
+    best = total.reshape(n, k).min(1).values
+    near = (other - q).norm(dim=1) <= step
+    if near.any():
+        direct = segment_cost(q[near], other[near], env[near], speed, pieces)
+        best[near] = torch.minimum(best[near], direct)
+    return best

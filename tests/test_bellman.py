@@ -1,0 +1,126 @@
+"""The Bellman (temporal-difference) term, the geometric speed blend and the checked planner."""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from pnmp.config import MethodConfig, ModelConfig, PlannerSpec, TrainConfig
+from pnmp.model.bellman import bellman_target, segment_cost
+from pnmp.planning.metrics import check_path, segments_free
+from pnmp.planning.planner import plan
+from pnmp.scenes import load_scene
+from pnmp.training.module import TimeFieldModule
+from pnmp.training.schedules import scheduled_speed
+
+
+def euclidean(a: torch.Tensor, b: torch.Tensor, env: torch.Tensor) -> torch.Tensor:
+    return (b - a).norm(dim=1)
+
+
+def free_space(points: torch.Tensor, env: torch.Tensor) -> torch.Tensor:
+    return torch.ones(len(points), dtype=points.dtype)
+
+
+def slab(points: torch.Tensor, env: torch.Tensor) -> torch.Tensor:
+    """Speed 0.02 in the slab 0 < x < 0.04 (a wall), 1 elsewhere."""
+    x = points[:, 0]
+    return torch.where((x > 0) & (x < 0.04), 0.02, 1.0).to(points.dtype)
+
+
+def test_segment_cost_is_the_integral_of_slowness():
+    a = torch.tensor([[-0.5, 0.0]], dtype=torch.float64)
+    b = torch.tensor([[0.5, 0.0]], dtype=torch.float64)
+    linear = lambda p, e: 1.0 + p[:, 0] + 0.5          # S = 1.5 + x on (-0.5, 0.5)
+    exact = np.log(2.0 / 1.0)                          # int_{-0.5}^{0.5} dx / (1.5 + x)
+    assert abs(float(segment_cost(a, b, torch.zeros(1, dtype=torch.long), linear, 64)) - exact) < 1e-4
+
+
+def test_exact_free_space_field_is_its_own_bellman_target():
+    gen = torch.Generator().manual_seed(0)
+    q = torch.rand(200, 2, generator=gen, dtype=torch.float64) * 0.6 - 0.3
+    g = torch.rand(200, 2, generator=gen, dtype=torch.float64) * 0.6 - 0.3
+    grad = (q - g) / (q - g).norm(dim=1, keepdim=True)            # grad_q |q - g|
+    target = bellman_target(euclidean, q, g, torch.zeros(200, dtype=torch.long), grad, free_space, 0.1, 3, 4)
+    assert torch.allclose(target, (g - q).norm(dim=1), atol=1e-9)
+
+
+def test_target_charges_the_wall_a_field_cuts_through():
+    q = torch.tensor([[-0.06, 0.0]], dtype=torch.float64)
+    g = torch.tensor([[0.3, 0.0]], dtype=torch.float64)
+    grad = (q - g) / (q - g).norm(dim=1, keepdim=True)
+    env = torch.zeros(1, dtype=torch.long)
+    target = bellman_target(euclidean, q, g, env, grad, slab, 0.1, 0, 10)
+    # one step of 0.1 along -grad T crosses the whole 0.04 slab at speed 0.02 (4 of its 10 pieces):
+    # 0.06 + 0.04 / 0.02 = 2.06, then the Euclidean 0.26 that remains
+    assert abs(float(target) - (2.06 + 0.26)) < 1e-6
+    assert float(target) > 5 * float((g - q).norm())
+
+
+def test_geometric_blend_keeps_walls_slow_at_every_alpha():
+    s = torch.tensor([0.02, 0.5, 1.0])
+    for blend in ("linear", "geometric"):
+        assert torch.allclose(scheduled_speed(s, 1.0, blend), s)
+        assert torch.allclose(scheduled_speed(s, 0.0, blend), torch.ones(3))
+    assert float(scheduled_speed(s, 0.9, "linear")[0]) > 0.1
+    assert float(scheduled_speed(s, 0.9, "geometric")[0]) < 0.03
+
+
+def test_bellman_method_trains_on_its_scene_speed(tiny_training):
+    module, data, cfg = tiny_training(1)
+    method = MethodConfig(name="td", bellman={"step": 0.1, "directions": 2, "pieces": 4})
+    td = TimeFieldModule(2, 1, module.hparams["model"], method.model_dump(), cfg.model_dump(), speed=slab)
+    td.alpha = 1.0
+    batch = data.dataset[torch.arange(64)]
+    loss = td.training_step(batch, 0)
+    loss.backward()
+    assert torch.isfinite(loss) and loss > module.training_step(batch, 0)   # the Bellman term adds to it
+    assert all(p.grad is not None for p in td.field.parameters())
+
+
+def test_segment_test_agrees_with_the_success_check():
+    scene = load_scene("maze4")
+    rng = np.random.default_rng(3)
+    a, b = rng.uniform(-0.45, 0.45, (300, 2)), rng.uniform(-0.45, 0.45, (300, 2))
+    env = rng.integers(0, len(scene.envs), 300)
+    free = segments_free(scene, env, a, b)
+    expected = [check_path(scene, int(e), np.stack([s, g]), s, g).success for s, g, e in zip(a, b, env)]
+    assert free.tolist() == expected
+    assert 0 < free.sum() < 300
+
+
+class _Still(torch.nn.Module):
+    """tau = 1 and a zero gradient of tau: T = |q_g - q_s|, whose gradient points the ends at each other."""
+
+    def __init__(self):
+        super().__init__()
+        self.w = torch.nn.Parameter(torch.zeros(1))
+
+    def tau_jet(self, xs, xg, env, order=1):
+        from pnmp.model.jets import Jet
+        n = len(xs)
+        return Jet(torch.ones(n, 1) + 0 * self.w, torch.zeros(n, 4, 1))
+
+
+def _joins(result) -> tuple[np.ndarray, np.ndarray]:
+    """The segment by which each reached path joins its two traces."""
+    k = result.iterations[result.reached]
+    paths = [p for p, r in zip(result.paths, result.reached) if r]
+    return np.array([p[i] for p, i in zip(paths, k)]), np.array([p[i + 1] for p, i in zip(paths, k)])
+
+
+def test_checked_planner_joins_only_through_free_segments_and_restarts_stalls():
+    scene = load_scene("maze4")
+    rng = np.random.default_rng(0)
+    a, b = rng.uniform(-0.45, 0.45, (400, 2)), rng.uniform(-0.45, 0.45, (400, 2))
+    blocked = ~segments_free(scene, np.zeros(400, int), a, b)
+    starts, goals, env = a[blocked][:40], b[blocked][:40], np.zeros(40, int)
+    spec = PlannerSpec(beta=0.01, d_g=0.02, max_iters=200)
+    test = lambda s, g, e: segments_free(scene, e, s, g)
+    # T = |q_g - q_s| walks both ends along the blocked straight line; unchecked, some meet inside a wall
+    unchecked = plan(_Still(), starts, goals, env, spec)
+    assert not segments_free(scene, env[unchecked.reached], *_joins(unchecked)).all()
+    checked = plan(_Still(), starts, goals, env, spec.model_copy(update={"checked": True}), test)
+    assert checked.reached.any() and segments_free(scene, env[checked.reached], *_joins(checked)).all()
+    restarting = spec.model_copy(update={"checked": True, "stall_window": 20})
+    assert plan(_Still(), starts, goals, env, restarting, test).restarts.sum() > 0
