@@ -81,7 +81,8 @@ class PlannerSpec(Strict):
     """Bidirectional gradient planner: q <- q - beta S^2 grad T, until |q_s - q_g| < d_g
     (``pnmp.planning.planner``). ``checked``: join the ends only by a free segment, and every
     ``connect_every`` iterations (0: never) as soon as one is; ``stall_window`` iterations (0: off)
-    without the ends closing by beta restart them by a jump of ``stall_jump`` steps."""
+    without the ends closing by beta restart them by a jump of ``stall_jump`` steps; with
+    ``lookahead_directions`` K > 0 each step is the best of K of length beta by c(q, q') + T(q', other)."""
 
     beta: float = Field(0.03, gt=0)
     d_g: float = Field(0.06, gt=0)
@@ -90,6 +91,8 @@ class PlannerSpec(Strict):
     connect_every: int = Field(0, ge=0)
     stall_window: int = Field(0, ge=0)
     stall_jump: float = Field(5.0, gt=0)
+    lookahead_directions: int = Field(0, ge=0)   # > 0: steps by the Bellman rule with the scene's speed
+    lookahead_pieces: int = Field(4, ge=1)
 
     @model_validator(mode="after")
     def _line_of_sight(self) -> PlannerSpec:
@@ -233,12 +236,13 @@ class EvalConfig(Strict):
 
 class BellmanConfig(Strict):
     """The temporal-difference term (``pnmp.model.bellman``): its weight against the Eikonal loss, the step
-    r in configuration-space units, the random directions tried besides -grad T, and the pieces of each
-    step at which the speed is read."""
+    lengths in configuration-space units, the spread directions tried at each, whether -grad T is tried
+    too (``greedy``, needs the Eikonal loss's gradient), and the pieces of a step at which S is read."""
 
     weight: float = Field(1.0, gt=0)
-    step: float = Field(0.1, gt=0)
+    steps: list[PositiveFloat] = Field([0.1], min_length=1)
     directions: int = Field(4, ge=0)
+    greedy: bool = True
     pieces: int = Field(8, ge=1)
 
 
@@ -247,9 +251,17 @@ class MethodConfig(Strict):
     it needs are overrides)."""
 
     name: str
-    loss: Literal["pntfields", "ntfields", "supervised_fmm"] = "pntfields"
+    loss: Literal["pntfields", "ntfields", "supervised_fmm", "bellman"] = "pntfields"
     viscosity: float = Field(1e-3, ge=0)
     bellman: BellmanConfig | None = None
+
+    @model_validator(mode="after")
+    def _bellman(self) -> MethodConfig:
+        if self.loss == "bellman" and self.bellman is None:
+            raise ValueError("loss: bellman needs a bellman: section (its steps and directions)")
+        if self.loss == "bellman" and self.bellman.greedy:
+            raise ValueError("loss: bellman trains no gradient of T: set bellman.greedy: false")
+        return self
     description: str = ""
 
 

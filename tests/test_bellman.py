@@ -41,7 +41,7 @@ def test_exact_free_space_field_is_its_own_bellman_target():
     q = torch.rand(200, 2, generator=gen, dtype=torch.float64) * 0.6 - 0.3
     g = torch.rand(200, 2, generator=gen, dtype=torch.float64) * 0.6 - 0.3
     grad = (q - g) / (q - g).norm(dim=1, keepdim=True)            # grad_q |q - g|
-    target = bellman_target(euclidean, q, g, torch.zeros(200, dtype=torch.long), grad, free_space, 0.1, 3, 4)
+    target = bellman_target(euclidean, q, g, torch.zeros(200, dtype=torch.long), grad, free_space, [0.1], 3, 4)
     assert torch.allclose(target, (g - q).norm(dim=1), atol=1e-9)
 
 
@@ -50,7 +50,7 @@ def test_target_charges_the_wall_a_field_cuts_through():
     g = torch.tensor([[0.3, 0.0]], dtype=torch.float64)
     grad = (q - g) / (q - g).norm(dim=1, keepdim=True)
     env = torch.zeros(1, dtype=torch.long)
-    target = bellman_target(euclidean, q, g, env, grad, slab, 0.1, 0, 10)
+    target = bellman_target(euclidean, q, g, env, grad, slab, [0.1], 0, 10)
     # one step of 0.1 along -grad T crosses the whole 0.04 slab at speed 0.02 (4 of its 10 pieces):
     # 0.06 + 0.04 / 0.02 = 2.06, then the Euclidean 0.26 that remains
     assert abs(float(target) - (2.06 + 0.26)) < 1e-6
@@ -68,7 +68,7 @@ def test_geometric_blend_keeps_walls_slow_at_every_alpha():
 
 def test_bellman_method_trains_on_its_scene_speed(tiny_training):
     module, data, cfg = tiny_training(1)
-    method = MethodConfig(name="td", bellman={"step": 0.1, "directions": 2, "pieces": 4})
+    method = MethodConfig(name="td", bellman={"steps": [0.1], "directions": 2, "pieces": 4})
     td = TimeFieldModule(2, 1, module.hparams["model"], method.model_dump(), cfg.model_dump(), speed=slab)
     td.alpha = 1.0
     batch = data.dataset[torch.arange(64)]

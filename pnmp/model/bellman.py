@@ -1,9 +1,10 @@
 """Temporal-difference (Bellman) targets for the travel time, after TD-NTFields (Ni, Pan & Qureshi, ICLR 2025).
 
-Bellman's principle over a finite step r: T(q, g) = min_{|q' - q| <= r} [c(q, q') + T(q', g)], with the
-segment cost c(q, q') = |q' - q| mean_j 1/S(q + t_j (q' - q)) at the midpoints t_j of ``pieces`` equal
-pieces, S the scheduled ground-truth speed. The min runs over candidate steps: along -grad_q T of the
-current field, along ``directions`` random unit vectors, and straight to g when g is within r (T(g, g) = 0).
+Bellman's principle over finite steps: T(q, g) = min_{q'} [c(q, q') + T(q', g)], with the segment cost
+c(q, q') = |q' - q| mean_j 1/S(q + t_j (q' - q)) at the midpoints t_j of ``pieces`` equal pieces, S the
+scheduled ground-truth speed. The min runs over candidate steps: of each length r in ``steps`` along
+``directions`` unit vectors (evenly spread: randomly rotated +-axes), along -grad_q T of the current field
+(when given, at the first length), and straight to g when g is within the longest step (T(g, g) = 0).
 Unlike the Eikonal residual, which sees the speed only where pairs were sampled, the target charges a step
 for every obstacle it crosses, so a field that cuts through a wall is pulled up to the cost of going round.
 """
@@ -26,29 +27,38 @@ def segment_cost(a: Tensor, b: Tensor, env: Tensor, speed: Speed, pieces: int) -
     return (b - a).norm(dim=1) * inv.mean(1)
 
 
-def candidate_steps(q: Tensor, grad_q: Tensor, step: float, directions: int) -> Tensor:
-    """(N, 1 + directions, d): q moved by ``step`` along -grad_q and along random unit vectors, kept in
-    the box [-0.5, 0.5]^d."""
-    down = -grad_q / grad_q.norm(dim=1, keepdim=True).clamp_min(1e-12)
-    rand = torch.randn(len(q), directions, q.shape[1], device=q.device, dtype=q.dtype)
-    units = torch.cat([down[:, None], rand / rand.norm(dim=2, keepdim=True).clamp_min(1e-12)], 1)
-    return (q[:, None] + step * units).clamp(-0.5, 0.5)
+def spread_directions(n: int, k: int, d: int, like: Tensor) -> Tensor:
+    """(n, k, d) unit vectors: the +-axes of random orthonormal frames (QR of Gaussian matrices), k of them."""
+    frames = -(-k // (2 * d))
+    rot, _ = torch.linalg.qr(torch.randn(n * frames, d, d, device=like.device, dtype=like.dtype))
+    axes = torch.cat([rot, -rot], 2).transpose(1, 2).reshape(n, frames * 2 * d, d)
+    return axes[:, :k]
+
+
+def candidate_steps(q: Tensor, grad_q: Tensor | None, steps: list[float], directions: int) -> Tensor:
+    """(N, K, d): q moved by each length in ``steps`` along ``directions`` spread unit vectors, and by the
+    first length along -grad_q when given, kept in the box [-0.5, 0.5]^d."""
+    n, d = q.shape
+    moves = [r * spread_directions(n, directions, d, q) for r in steps]
+    if grad_q is not None:
+        moves.append(steps[0] * (-grad_q / grad_q.norm(dim=1, keepdim=True).clamp_min(1e-12))[:, None])
+    return (q[:, None] + torch.cat(moves, 1)).clamp(-0.5, 0.5)
 
 
 @torch.no_grad()
 def bellman_target(travel_time: Callable[[Tensor, Tensor, Tensor], Tensor], q: Tensor, other: Tensor,
-                   env: Tensor, grad_q: Tensor, speed: Speed, step: float, directions: int,
+                   env: Tensor, grad_q: Tensor | None, speed: Speed, steps: list[float], directions: int,
                    pieces: int) -> Tensor:
     """min over candidate steps q' of c(q, q') + T(q', other), shape (N,); ``travel_time(a, b, env)`` is
     the current field's T (no gradient flows into the target)."""
     n, d = q.shape
-    cand = candidate_steps(q, grad_q, step, directions)
+    cand = candidate_steps(q, grad_q, steps, directions)
     k = cand.shape[1]
     flat = cand.reshape(-1, d)
     q_rep, other_rep, env_rep = (x.repeat_interleave(k, 0) for x in (q, other, env))
     total = segment_cost(q_rep, flat, env_rep, speed, pieces) + travel_time(flat, other_rep, env_rep)
     best = total.reshape(n, k).min(1).values
-    near = (other - q).norm(dim=1) <= step
+    near = (other - q).norm(dim=1) <= max(steps)
     if near.any():
         direct = segment_cost(q[near], other[near], env[near], speed, pieces)
         best[near] = torch.minimum(best[near], direct)

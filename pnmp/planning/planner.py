@@ -8,7 +8,9 @@ Given the scene's segment test (``segment_free``), two additions of this project
 only when the straight segment between them is free, and every ``connect_every`` iterations they are
 joined as soon as it is (line of sight, at any distance). With ``stall_window``, an end pair whose
 distance has not shrunk by ``beta`` over that many iterations is stalled, and both ends are restarted by
-a random jump of ``stall_jump`` planner steps.
+a random jump of ``stall_jump`` planner steps (a checked planner keeps an end whose jump is not free). With ``lookahead_directions`` = K > 0 and the scene's segment
+cost (``segment_cost(a, b, env)``, the Bellman term's), each end instead takes the best of K spread steps
+of length beta by the Bellman rule: q <- argmin_q' c(q, q') + T(q', other end).
 """
 
 from __future__ import annotations
@@ -21,9 +23,11 @@ import torch
 
 from pnmp.config import PlannerSpec
 from pnmp.model import TimeField
+from pnmp.model.bellman import spread_directions
 from pnmp.model.eikonal import travel_time_gradients
 
 SegmentTest = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]   # (a, b, env) -> (Q,) bool
+SegmentCost = Callable[[torch.Tensor, torch.Tensor, torch.Tensor], torch.Tensor]   # (a, b, env) -> (Q,)
 
 
 @dataclass
@@ -39,6 +43,17 @@ def _step(q: torch.Tensor, grad: torch.Tensor, beta: float) -> torch.Tensor:
     return (q - beta * grad / (grad * grad).sum(1, keepdim=True).clamp_min(1e-12)).clamp(-0.5, 0.5)
 
 
+def _lookahead(field: TimeField, q: torch.Tensor, other: torch.Tensor, env: torch.Tensor, spec: PlannerSpec,
+               cost: SegmentCost) -> torch.Tensor:
+    """The best of ``lookahead_directions`` spread steps of length beta: argmin_q' c(q, q') + T(q', other)."""
+    n, d = q.shape
+    k = spec.lookahead_directions
+    cand = (q[:, None] + spec.beta * spread_directions(n, k, d, q)).clamp(-0.5, 0.5).reshape(-1, d)
+    q_rep, o_rep, e_rep = (x.repeat_interleave(k, 0) for x in (q, other, env))
+    total = cost(q_rep, cand, e_rep) + (o_rep - cand).norm(dim=1) / field(cand, o_rep, e_rep)
+    return cand.reshape(n, k, d)[torch.arange(n), total.reshape(n, k).argmin(1)]
+
+
 def _jump(q: torch.Tensor, length: float, gen: torch.Generator) -> torch.Tensor:
     u = torch.randn(q.shape, generator=gen, dtype=q.dtype).to(q.device)
     return (q + length * u / u.norm(dim=1, keepdim=True).clamp_min(1e-12)).clamp(-0.5, 0.5)
@@ -46,7 +61,8 @@ def _jump(q: torch.Tensor, length: float, gen: torch.Generator) -> torch.Tensor:
 
 @torch.no_grad()
 def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarray, spec: PlannerSpec,
-         segment_free: SegmentTest | None = None, seed: int = 0) -> PlanResult:
+         segment_free: SegmentTest | None = None, segment_cost: SegmentCost | None = None,
+         seed: int = 0) -> PlanResult:
     device = next(field.parameters()).device
     dtype = next(field.parameters()).dtype
     qs = torch.as_tensor(starts, dtype=dtype, device=device).clone()
@@ -81,8 +97,12 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
         if len(active) == 0:
             break
         a_s, a_g = qs[active], qg[active]
-        _, g_s, g_g = travel_time_gradients(field.tau_jet(a_s, a_g, e[active], order=1), a_s, a_g)
-        qs[active], qg[active] = _step(a_s, g_s, spec.beta), _step(a_g, g_g, spec.beta)
+        if spec.lookahead_directions:
+            qs[active] = _lookahead(field, a_s, a_g, e[active], spec, segment_cost)
+            qg[active] = _lookahead(field, a_g, a_s, e[active], spec, segment_cost)
+        else:
+            _, g_s, g_g = travel_time_gradients(field.tau_jet(a_s, a_g, e[active], order=1), a_s, a_g)
+            qs[active], qg[active] = _step(a_s, g_s, spec.beta), _step(a_g, g_g, spec.beta)
         gap = (qs - qg).norm(dim=1)
         if window:
             history.append(gap.clone())
@@ -90,7 +110,13 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
                 stalled = active[history[-window - 1][active] - gap[active] < spec.beta]
                 if len(stalled):
                     length = spec.stall_jump * spec.beta
-                    qs[stalled], qg[stalled] = _jump(qs[stalled], length, gen), _jump(qg[stalled], length, gen)
+                    for q in (qs, qg):
+                        moved = _jump(q[stalled], length, gen)
+                        if segment_free is not None:   # a checked planner jumps only along free segments
+                            ok = segment_free(q[stalled].cpu().numpy(), moved.cpu().numpy(), env[stalled.cpu().numpy()])
+                            blocked = ~torch.as_tensor(ok, device=device)
+                            moved[blocked] = q[stalled][blocked]
+                        q[stalled] = moved
                     restarts[stalled.cpu().numpy()] += 1
                     history[-1][stalled] = (qs[stalled] - qg[stalled]).norm(dim=1)
                     for h in history[-window - 1 : -1]:

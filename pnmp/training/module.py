@@ -61,6 +61,8 @@ class TimeFieldModule(L.LightningModule):
         xs, xg, env = batch["starts"], batch["goals"], batch["env"]
         if self.method_cfg.loss == "supervised_fmm":
             loss = supervised_time_loss(self.field(xs, xg, env), (xg - xs).norm(dim=1) / batch["time"]).mean()
+        elif self.method_cfg.loss == "bellman":
+            loss = self.bellman_loss(self.field.tau_jet(xs, xg, env, order=0), xs, xg, env)
         else:
             eps = self.viscosity
             jet = self.field.tau_jet(xs, xg, env, order=2 if eps > 0 else 1)
@@ -77,21 +79,25 @@ class TimeFieldModule(L.LightningModule):
         return scheduled_speed(speed, self.alpha, self.train_cfg.alpha.blend)
 
     def bellman_loss(self, jet, xs: torch.Tensor, xg: torch.Tensor, env: torch.Tensor) -> torch.Tensor:
-        """Mean over pairs of (rho + 1/rho - 2) at both ends, rho = T(xs, xg) / min_q' [c + T(q', other)]."""
+        """Mean over pairs of rho + 1/rho - 2, rho = T(xs, xg) / min_q' [c(q, q') + T(q', other)], with q
+        one end of the pair drawn at random (T is symmetric, so either end's equation holds)."""
         cfg = self.method_cfg.bellman
-        t, g_s, g_g = travel_time_gradients(jet, xs, xg)
+        if cfg.greedy:
+            t, g_s, g_g = travel_time_gradients(jet, xs, xg)
+        else:
+            t, g_s, g_g = (xg - xs).norm(dim=1) / jet.v[:, 0], None, None
+        at_start = (torch.rand(len(xs), device=xs.device) < 0.5)[:, None]
+        q, other = torch.where(at_start, xs, xg), torch.where(at_start, xg, xs)
+        grad = torch.where(at_start, g_s, g_g) if cfg.greedy else None
 
         def scheduled(points: torch.Tensor, e: torch.Tensor) -> torch.Tensor:
             return self.scheduled(self.speed(points, e))
 
-        def travel_time(q: torch.Tensor, other: torch.Tensor, e: torch.Tensor) -> torch.Tensor:
-            return (other - q).norm(dim=1) / self.field(q, other, e)
+        def travel_time(a: torch.Tensor, b: torch.Tensor, e: torch.Tensor) -> torch.Tensor:
+            return (b - a).norm(dim=1) / self.field(a, b, e)
 
-        out = 0
-        for q, other, grad in ((xs, xg, g_s), (xg, xs, g_g)):
-            target = bellman_target(travel_time, q, other, env, grad, scheduled, cfg.step, cfg.directions, cfg.pieces)
-            out = out + ratio_penalty(t.clamp_min(1e-6) / target.clamp_min(1e-6))
-        return out.mean()
+        target = bellman_target(travel_time, q, other, env, grad, scheduled, cfg.steps, cfg.directions, cfg.pieces)
+        return ratio_penalty(t.clamp_min(1e-6) / target.clamp_min(1e-6)).mean()
 
     def epoch_loss(self) -> float:
         """Mean training loss of this epoch over batches (and ranks)."""
