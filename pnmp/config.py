@@ -237,13 +237,16 @@ class EvalConfig(Strict):
 class BellmanConfig(Strict):
     """The temporal-difference term (``pnmp.model.bellman``): its weight against the Eikonal loss, the step
     lengths in configuration-space units, the spread directions tried at each, whether -grad T is tried
-    too (``greedy``, needs the Eikonal loss's gradient), and the pieces of a step at which S is read."""
+    too (``greedy``, needs the Eikonal loss's gradient), the pieces of a step at which S is read, and the
+    share of pairs whose end q is redrawn uniformly in the box each step (the pairs' starts lie near
+    obstacles; Bellman's equation must hold everywhere, and needs no label at q)."""
 
     weight: float = Field(1.0, gt=0)
     steps: list[PositiveFloat] = Field([0.1], min_length=1)
     directions: int = Field(4, ge=0)
     greedy: bool = True
     pieces: int = Field(8, ge=1)
+    fresh_fraction: float = Field(0.0, ge=0, le=1)   # share of pairs whose end q is redrawn uniformly each step
 
 
 class MethodConfig(Strict):
@@ -259,6 +262,8 @@ class MethodConfig(Strict):
     def _bellman(self) -> MethodConfig:
         if self.loss == "bellman" and self.bellman is None:
             raise ValueError("loss: bellman needs a bellman: section (its steps and directions)")
+        if self.bellman is not None and self.bellman.fresh_fraction and self.loss != "bellman":
+            raise ValueError("bellman.fresh_fraction needs loss: bellman (a fresh start has no speed label)")
         if self.loss == "bellman" and self.bellman.greedy:
             raise ValueError("loss: bellman trains no gradient of T: set bellman.greedy: false")
         return self

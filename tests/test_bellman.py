@@ -124,3 +124,35 @@ def test_checked_planner_joins_only_through_free_segments_and_restarts_stalls():
     assert checked.reached.any() and segments_free(scene, env[checked.reached], *_joins(checked)).all()
     restarting = spec.model_copy(update={"checked": True, "stall_window": 20})
     assert plan(_Still(), starts, goals, env, restarting, test).restarts.sum() > 0
+
+
+def test_value_iteration_method_fits_its_own_targets(tiny_training):
+    """loss: bellman (forward passes only): a few steps on fresh uniform starts lower its loss."""
+    _, data, cfg = tiny_training(1)
+    method = MethodConfig(name="vi", loss="bellman", viscosity=0.0,
+                          bellman={"steps": [0.1, 0.2], "directions": 4, "greedy": False, "pieces": 4,
+                                   "fresh_fraction": 0.5})
+    model = ModelConfig(fourier_features=8, encoder_width=16, encoder_blocks=1, generator_blocks=1)
+    vi = TimeFieldModule(2, 1, model.model_dump(), method.model_dump(), cfg.model_dump(), speed=free_space)
+    opt = torch.optim.Adam(vi.field.parameters(), lr=1e-2)
+    batch = data.dataset[torch.arange(256)]
+    torch.manual_seed(0)
+    losses = []
+    for _ in range(60):
+        opt.zero_grad()
+        loss = vi.training_step(batch, 0)
+        loss.backward()
+        opt.step()
+        losses.append(float(loss))
+    assert np.mean(losses[-10:]) < 0.5 * np.mean(losses[:10])
+
+
+def test_bellman_method_configs_are_checked():
+    import pydantic
+    for bad in ({"loss": "bellman"}, {"loss": "bellman", "bellman": {"greedy": True}},
+                {"loss": "pntfields", "bellman": {"fresh_fraction": 0.5}}):
+        try:
+            MethodConfig(name="x", **bad)
+        except pydantic.ValidationError:
+            continue
+        raise AssertionError(f"accepted {bad}")

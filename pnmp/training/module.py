@@ -61,7 +61,9 @@ class TimeFieldModule(L.LightningModule):
         xs, xg, env = batch["starts"], batch["goals"], batch["env"]
         if self.method_cfg.loss == "supervised_fmm":
             loss = supervised_time_loss(self.field(xs, xg, env), (xg - xs).norm(dim=1) / batch["time"]).mean()
-        elif self.method_cfg.loss == "bellman":
+        elif self.method_cfg.loss == "bellman":   # no labels needed: a share of starts is redrawn uniformly
+            fresh = torch.rand(len(xs), 1, device=xs.device) < self.method_cfg.bellman.fresh_fraction
+            xs = torch.where(fresh, torch.rand_like(xs) - 0.5, xs)
             loss = self.bellman_loss(self.field.tau_jet(xs, xg, env, order=0), xs, xg, env)
         else:
             eps = self.viscosity
