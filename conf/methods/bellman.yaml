@@ -10,4 +10,4 @@ description: Bellman targets on S* (fitted value iteration) + lookahead planner
 overrides:
   train: {alpha: {schedule: constant, final: 1.0}}
   evaluate:
-    planner: {checked: true, connect_every: 5, stall_window: 50, lookahead_directions: 8}
+    planner: {checked: true, connect_every: 5, stall_window: 50, stall_jump: 15, lookahead_directions: 8}

@@ -1,0 +1,68 @@
+"""The planner's levers on trained fields: every learned method's model of a scene planned with each
+planner variant on the evaluate stage's held-out queries, judged by the shared success check.
+
+Variants: the scene's gradient planner; joining by checked segments only; + line-of-sight joins every 5
+iterations; + stall restarts (window 50, jumps of 15 steps); + lookahead steps (the Bellman rule on S*, 8 directions). Writes
+``reports/<scene>/planner_levers.md`` and logs it, with one metric per method and variant, to an MLflow run
+``planner_levers`` in the scene's experiment. Usage:
+python benchmarks/planner_levers.py --scene maze4 -m pntfields -m bellman
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+VARIANTS = {
+    "gradient": {"checked": False, "connect_every": 0, "stall_window": 0, "lookahead_directions": 0},
+    "checked": {"checked": True, "connect_every": 0, "stall_window": 0, "lookahead_directions": 0},
+    "+ line of sight": {"checked": True, "connect_every": 5, "stall_window": 0, "lookahead_directions": 0},
+    "+ stall restarts": {"checked": True, "connect_every": 5, "stall_window": 50, "stall_jump": 15.0,
+                         "lookahead_directions": 0},
+    "+ lookahead": {"checked": True, "connect_every": 5, "stall_window": 50, "stall_jump": 15.0,
+                    "lookahead_directions": 8},
+}
+
+
+def main() -> None:
+    from pipelines.context import device, make_context
+    from pipelines.evaluate import query_set
+    from pipelines.tracking import log_metrics, stage_run
+    from pnmp.atomic import atomic_path
+    from pnmp.model.checkpoint import load_time_field
+    from pnmp.planning.evaluation import evaluate_neural
+
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--scene", default="maze4")
+    parser.add_argument("-m", "--method", action="append", required=True)
+    args = parser.parse_args()
+    ctx = make_context(args.scene)
+    queries = query_set(ctx, None)
+    rows = ["| field | " + " | ".join(VARIANTS) + " |", "|---" * (len(VARIANTS) + 1) + "|"]
+    metrics = {}
+    for method in args.method:
+        mctx = make_context(args.scene, method=method)
+        field, _ = load_time_field(mctx.model_file, device())
+        cells = []
+        for name, change in VARIANTS.items():
+            t0 = time.perf_counter()
+            ev = evaluate_neural(ctx.scene, field, queries, mctx.planner.model_copy(update=change), 0)
+            sr = ev.metrics["success_rate"]
+            cells.append(f"{sr:.3f}")
+            key = name.replace("+ ", "").replace(" ", "_")
+            metrics[f"{method}.{key}.success_rate"] = sr
+            print(f"{method:>12} {name:>18}: SR {sr:.3f} reached {ev.metrics['reached_rate']:.3f} "
+                  f"({time.perf_counter() - t0:.0f} s)", flush=True)
+        rows.append(f"| {method} | " + " | ".join(cells) + " |")
+    out = ctx.report_dir / "planner_levers.md"
+    with atomic_path(out) as tmp:
+        tmp.write_text(f"Planner levers on {args.scene} ({len(queries['env'])} queries), success rate\n\n"
+                       + "\n".join(rows) + "\n")
+    with stage_run(ctx, "planner_levers", method="+".join(args.method)) as (client, run_id):
+        log_metrics(client, run_id, metrics)
+        client.log_artifact(run_id, str(out), "reports")
+    print(f"wrote {out}")
+
+
+if __name__ == "__main__":
+    main()
