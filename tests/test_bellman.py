@@ -101,6 +101,9 @@ class _Still(torch.nn.Module):
         n = len(xs)
         return Jet(torch.ones(n, 1) + 0 * self.w, torch.zeros(n, 4, 1))
 
+    def forward(self, xs, xg, env):
+        return torch.ones(len(xs)) + 0 * self.w
+
 
 def _joins(result) -> tuple[np.ndarray, np.ndarray]:
     """The segment by which each reached path joins its two traces."""
@@ -156,3 +159,17 @@ def test_bellman_method_configs_are_checked():
         except pydantic.ValidationError:
             continue
         raise AssertionError(f"accepted {bad}")
+
+
+def test_lookahead_steps_around_what_the_gradient_walks_into(wall_scene):
+    from pnmp.planning.evaluation import plan_queries
+
+    scene = load_scene(str(wall_scene))
+    start, goal = np.array([[-0.08, -0.3]]), np.array([[0.25, -0.3]])   # the wall spans -0.06 < x < 0.06
+    spec = PlannerSpec(beta=0.03, d_g=0.05, max_iters=1)
+    gradient = plan_queries(scene, _Still(), start, goal, np.zeros(1, int), spec)
+    assert not scene.is_free(0, gradient.paths[0][1:2])[0]        # one step of -grad T lands in the wall
+    lookahead = plan_queries(scene, _Still(), start, goal, np.zeros(1, int),
+                             spec.model_copy(update={"lookahead_directions": 8}))
+    step = lookahead.paths[0][1]
+    assert scene.is_free(0, step[None])[0] and abs(np.linalg.norm(step - start[0]) - 0.03) < 1e-6

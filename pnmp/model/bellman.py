@@ -27,10 +27,11 @@ def segment_cost(a: Tensor, b: Tensor, env: Tensor, speed: Speed, pieces: int) -
     return (b - a).norm(dim=1) * inv.mean(1)
 
 
-def spread_directions(n: int, k: int, d: int, like: Tensor) -> Tensor:
+def spread_directions(n: int, k: int, d: int, like: Tensor, gen: torch.Generator | None = None) -> Tensor:
     """(n, k, d) unit vectors: the +-axes of random orthonormal frames (QR of Gaussian matrices), k of them."""
     frames = -(-k // (2 * d))
-    rot, _ = torch.linalg.qr(torch.randn(n * frames, d, d, device=like.device, dtype=like.dtype))
+    gauss = torch.randn(n * frames, d, d, generator=gen, dtype=like.dtype).to(like.device)
+    rot, _ = torch.linalg.qr(gauss)
     axes = torch.cat([rot, -rot], 2).transpose(1, 2).reshape(n, frames * 2 * d, d)
     return axes[:, :k]
 

@@ -44,19 +44,29 @@ def _step(q: torch.Tensor, grad: torch.Tensor, beta: float) -> torch.Tensor:
 
 
 def _lookahead(field: TimeField, q: torch.Tensor, other: torch.Tensor, env: torch.Tensor, spec: PlannerSpec,
-               cost: SegmentCost) -> torch.Tensor:
+               cost: SegmentCost, gen: torch.Generator) -> torch.Tensor:
     """The best of ``lookahead_directions`` spread steps of length beta: argmin_q' c(q, q') + T(q', other)."""
     n, d = q.shape
     k = spec.lookahead_directions
-    cand = (q[:, None] + spec.beta * spread_directions(n, k, d, q)).clamp(-0.5, 0.5).reshape(-1, d)
+    cand = (q[:, None] + spec.beta * spread_directions(n, k, d, q, gen)).clamp(-0.5, 0.5).reshape(-1, d)
     q_rep, o_rep, e_rep = (x.repeat_interleave(k, 0) for x in (q, other, env))
     total = cost(q_rep, cand, e_rep) + (o_rep - cand).norm(dim=1) / field(cand, o_rep, e_rep)
     return cand.reshape(n, k, d)[torch.arange(n), total.reshape(n, k).argmin(1)]
 
 
-def _jump(q: torch.Tensor, length: float, gen: torch.Generator) -> torch.Tensor:
-    u = torch.randn(q.shape, generator=gen, dtype=q.dtype).to(q.device)
-    return (q + length * u / u.norm(dim=1, keepdim=True).clamp_min(1e-12)).clamp(-0.5, 0.5)
+def _restart(qs: torch.Tensor, qg: torch.Tensor, stalled: torch.Tensor, env: np.ndarray, spec: PlannerSpec,
+             segment_free: SegmentTest | None, gen: torch.Generator) -> None:
+    """Move both ends of the ``stalled`` queries by ``stall_jump`` steps in random directions, in place; a
+    checked planner keeps an end whose jump is not along a free segment."""
+    length = spec.stall_jump * spec.beta
+    for q in (qs, qg):
+        u = torch.randn(len(stalled), q.shape[1], generator=gen, dtype=q.dtype).to(q.device)
+        moved = (q[stalled] + length * u / u.norm(dim=1, keepdim=True).clamp_min(1e-12)).clamp(-0.5, 0.5)
+        if segment_free is not None:
+            ok = segment_free(q[stalled].cpu().numpy(), moved.cpu().numpy(), env[stalled.cpu().numpy()])
+            blocked = ~torch.as_tensor(ok, device=q.device)
+            moved[blocked] = q[stalled][blocked]
+        q[stalled] = moved
 
 
 @torch.no_grad()
@@ -98,8 +108,8 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
             break
         a_s, a_g = qs[active], qg[active]
         if spec.lookahead_directions:
-            qs[active] = _lookahead(field, a_s, a_g, e[active], spec, segment_cost)
-            qg[active] = _lookahead(field, a_g, a_s, e[active], spec, segment_cost)
+            qs[active] = _lookahead(field, a_s, a_g, e[active], spec, segment_cost, gen)
+            qg[active] = _lookahead(field, a_g, a_s, e[active], spec, segment_cost, gen)
         else:
             _, g_s, g_g = travel_time_gradients(field.tau_jet(a_s, a_g, e[active], order=1), a_s, a_g)
             qs[active], qg[active] = _step(a_s, g_s, spec.beta), _step(a_g, g_g, spec.beta)
@@ -109,14 +119,7 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
             if len(history) > window:
                 stalled = active[history[-window - 1][active] - gap[active] < spec.beta]
                 if len(stalled):
-                    length = spec.stall_jump * spec.beta
-                    for q in (qs, qg):
-                        moved = _jump(q[stalled], length, gen)
-                        if segment_free is not None:   # a checked planner jumps only along free segments
-                            ok = segment_free(q[stalled].cpu().numpy(), moved.cpu().numpy(), env[stalled.cpu().numpy()])
-                            blocked = ~torch.as_tensor(ok, device=device)
-                            moved[blocked] = q[stalled][blocked]
-                        q[stalled] = moved
+                    _restart(qs, qg, stalled, env, spec, segment_free, gen)
                     restarts[stalled.cpu().numpy()] += 1
                     history[-1][stalled] = (qs[stalled] - qg[stalled]).norm(dim=1)
                     for h in history[-window - 1 : -1]:
