@@ -29,8 +29,9 @@ class TimeFieldModule(L.LightningModule):
     """Trains ``TimeField`` so that its speed 1/|grad T| (+ eps lap tau) matches S*_alpha at both ends,
     where S*_alpha = alpha S* + 1 - alpha or S*^alpha (the progressive schedule; alpha is set by AlphaScheduler) and
     eps = method viscosity x train.viscosity_scale (presets that compress the schedule raise the scale).
-    A method with a ``bellman`` term adds weight x (rho + 1/rho - 2) at both ends, rho = T / T_Bellman
-    (``pnmp.model.bellman``), which reads S* at new points through ``speed`` (S* of points in their env)."""
+    A method with a ``bellman`` term adds weight x (rho + 1/rho - 2) at one end of each pair, rho =
+    T / T_Bellman (``pnmp.model.bellman``), which reads S* at new points through ``speed`` (S* of points in
+    their env); ``loss: bellman`` trains on that term alone, with forward passes only."""
 
     def __init__(self, dim: int, n_envs: int, model: dict[str, Any], method: dict[str, Any], train: dict[str, Any],
                  speed: Speed | None = None):
