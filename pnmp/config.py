@@ -257,6 +257,7 @@ class MethodConfig(Strict):
     loss: Literal["pntfields", "ntfields", "supervised_fmm", "bellman"] = "pntfields"
     viscosity: float = Field(1e-3, ge=0)
     bellman: BellmanConfig | None = None
+    description: str = ""
 
     @model_validator(mode="after")
     def _bellman(self) -> MethodConfig:
@@ -267,7 +268,6 @@ class MethodConfig(Strict):
         if self.loss == "bellman" and self.bellman.greedy:
             raise ValueError("loss: bellman trains no gradient of T: set bellman.greedy: false")
         return self
-    description: str = ""
 
 
 class SupervisedConfig(Strict):
