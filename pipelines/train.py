@@ -27,8 +27,10 @@ LAST = "last.ckpt"
 
 
 def build_module(ctx: StageContext) -> TimeFieldModule:
+    bellman = ctx.run.method.bellman
+    oracle = SpeedOracle(ctx.scene, bellman.speed_grid if bellman else None)
     return TimeFieldModule(ctx.scene.dim, len(ctx.scene.envs), ctx.run.model.model_dump(),
-                           ctx.run.method.model_dump(), ctx.run.train.model_dump(), SpeedOracle(ctx.scene))
+                           ctx.run.method.model_dump(), ctx.run.train.model_dump(), oracle)
 
 
 def data_stages(ctx: StageContext) -> list[str]:

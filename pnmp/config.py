@@ -237,16 +237,22 @@ class EvalConfig(Strict):
 class BellmanConfig(Strict):
     """The temporal-difference term (``pnmp.model.bellman``): its weight against the Eikonal loss, the step
     lengths in configuration-space units, the spread directions tried at each, whether -grad T is tried
-    too (``greedy``, needs the Eikonal loss's gradient), the pieces of a step at which S is read, and the
+    too (``greedy``, needs the Eikonal loss's gradient), the longest piece of a step at which S is read
+    (in configuration-space units: thinner than the thinnest obstacle with its slow band), the
     share of pairs whose end q is redrawn uniformly in the box each step (the pairs' starts lie near
-    obstacles; Bellman's equation must hold everywhere, and needs no label at q)."""
+    obstacles; Bellman's equation must hold everywhere, and needs no label at q), and how many steps
+    each target is fitted for (``reuse``: a step computes targets for batch / reuse new pairs, whose
+    candidates cost ~20 forward passes each, and fits the last ``reuse`` steps' targets); ``speed_grid``
+    n reads S* from n^dim samples (``pnmp.data.labels.SpeedOracle``) instead of the scene's distance."""
 
     weight: float = Field(1.0, gt=0)
     steps: list[PositiveFloat] = Field([0.1], min_length=1)
     directions: int = Field(4, ge=0)
     greedy: bool = True
-    pieces: int = Field(8, ge=1)
+    piece_length: PositiveFloat = 0.02
     fresh_fraction: float = Field(0.0, ge=0, le=1)   # share of pairs whose end q is redrawn uniformly each step
+    reuse: int = Field(1, ge=1)
+    speed_grid: int | None = Field(None, ge=3)   # S* read from an n^dim grid (point robots, 2-D/3-D)
 
 
 class MethodConfig(Strict):

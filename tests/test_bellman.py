@@ -2,11 +2,16 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
+import pytest
 import torch
 
 from pnmp.config import MethodConfig, ModelConfig, PlannerSpec, TrainConfig
-from pnmp.model.bellman import bellman_target, segment_cost
+from pnmp.data.labels import SpeedOracle
+from pnmp.errors import PnmpError
+from pnmp.model.bellman import bellman_target, pieces_for, segment_cost
 from pnmp.planning.metrics import check_path, segments_free
 from pnmp.planning.planner import plan
 from pnmp.scenes import load_scene
@@ -41,7 +46,7 @@ def test_exact_free_space_field_is_its_own_bellman_target():
     q = torch.rand(200, 2, generator=gen, dtype=torch.float64) * 0.6 - 0.3
     g = torch.rand(200, 2, generator=gen, dtype=torch.float64) * 0.6 - 0.3
     grad = (q - g) / (q - g).norm(dim=1, keepdim=True)            # grad_q |q - g|
-    target = bellman_target(euclidean, q, g, torch.zeros(200, dtype=torch.long), grad, free_space, [0.1], 3, 4)
+    target = bellman_target(euclidean, q, g, torch.zeros(200, dtype=torch.long), grad, free_space, [0.1], 3, 0.025)
     assert torch.allclose(target, (g - q).norm(dim=1), atol=1e-9)
 
 
@@ -50,11 +55,24 @@ def test_target_charges_the_wall_a_field_cuts_through():
     g = torch.tensor([[0.3, 0.0]], dtype=torch.float64)
     grad = (q - g) / (q - g).norm(dim=1, keepdim=True)
     env = torch.zeros(1, dtype=torch.long)
-    target = bellman_target(euclidean, q, g, env, grad, slab, [0.1], 0, 10)
+    target = bellman_target(euclidean, q, g, env, grad, slab, [0.1], 0, 0.01)
     # one step of 0.1 along -grad T crosses the whole 0.04 slab at speed 0.02 (4 of its 10 pieces):
     # 0.06 + 0.04 / 0.02 = 2.06, then the Euclidean 0.26 that remains
     assert abs(float(target) - (2.06 + 0.26)) < 1e-6
     assert float(target) > 5 * float((g - q).norm())
+
+
+def test_long_steps_are_cut_finely_enough_to_see_a_thin_wall():
+    """A 0.3 step across the whole 0.04 slab (exact cost 0.26 + 0.04 / 0.02 = 2.26), at every offset: in
+    pieces of at most 0.02 at least one midpoint is in the wall (cost >= 0.02 x (50 + 14) = 1.28); in 4
+    pieces it can step over it at the free-space price."""
+    offsets = torch.linspace(-0.1, 0.1, 81, dtype=torch.float64)
+    a = torch.stack([offsets - 0.15, torch.zeros_like(offsets)], 1)
+    b = a + torch.tensor([0.3, 0.0], dtype=torch.float64)
+    env = torch.zeros(len(a), dtype=torch.long)
+    fine = segment_cost(a, b, env, slab, pieces_for(0.3, 0.02))
+    assert float(fine.min()) > 1.2
+    assert float(segment_cost(a, b, env, slab, 4).min()) < 0.35
 
 
 def test_geometric_blend_keeps_walls_slow_at_every_alpha():
@@ -68,7 +86,7 @@ def test_geometric_blend_keeps_walls_slow_at_every_alpha():
 
 def test_bellman_method_trains_on_its_scene_speed(tiny_training):
     module, data, cfg = tiny_training(1)
-    method = MethodConfig(name="td", bellman={"steps": [0.1], "directions": 2, "pieces": 4})
+    method = MethodConfig(name="td", bellman={"steps": [0.1], "directions": 2, "piece_length": 0.025})
     td = TimeFieldModule(2, 1, module.hparams["model"], method.model_dump(), cfg.model_dump(), speed=slab)
     td.alpha = 1.0
     batch = data.dataset[torch.arange(64)]
@@ -129,12 +147,14 @@ def test_checked_planner_joins_only_through_free_segments_and_restarts_stalls():
     assert plan(_Still(), starts, goals, env, restarting, test).restarts.sum() > 0
 
 
-def test_value_iteration_method_fits_its_own_targets(tiny_training):
-    """loss: bellman (forward passes only): a few steps on fresh uniform starts lower its loss."""
+@pytest.mark.parametrize("reuse", [1, 4])
+def test_value_iteration_method_fits_its_own_targets(tiny_training, reuse):
+    """loss: bellman (forward passes only): a few steps on fresh uniform starts lower its loss; with
+    ``reuse`` r a step adds targets for a batch / r of the pairs and fits the last r steps' targets."""
     _, data, cfg = tiny_training(1)
     method = MethodConfig(name="vi", loss="bellman", viscosity=0.0,
-                          bellman={"steps": [0.1, 0.2], "directions": 4, "greedy": False, "pieces": 4,
-                                   "fresh_fraction": 0.5})
+                          bellman={"steps": [0.1, 0.2], "directions": 4, "greedy": False, "piece_length": 0.05,
+                                   "fresh_fraction": 0.5, "reuse": reuse})
     model = ModelConfig(fourier_features=8, encoder_width=16, encoder_blocks=1, generator_blocks=1)
     vi = TimeFieldModule(2, 1, model.model_dump(), method.model_dump(), cfg.model_dump(), speed=free_space)
     opt = torch.optim.Adam(vi.field.parameters(), lr=1e-2)
@@ -148,6 +168,7 @@ def test_value_iteration_method_fits_its_own_targets(tiny_training):
         opt.step()
         losses.append(float(loss))
     assert np.mean(losses[-10:]) < 0.5 * np.mean(losses[:10])
+    assert [len(pool[0]) for pool in vi._target_pool] == [256 // reuse] * reuse
 
 
 def test_bellman_method_configs_are_checked():
@@ -173,3 +194,19 @@ def test_lookahead_steps_around_what_the_gradient_walks_into(wall_scene):
                              spec.model_copy(update={"lookahead_directions": 8}))
     step = lookahead.paths[0][1]
     assert scene.is_free(0, step[None])[0] and abs(np.linalg.norm(step - start[0]) - 0.03) < 1e-6
+
+
+def test_speed_grid_reads_the_scene_speed_within_its_bound(wall_scene):
+    """The grid oracle against the exact one at random points: within sqrt(2) h / d_max, and refused for a
+    scene it cannot hold."""
+    scene = load_scene(str(wall_scene))
+    gen = torch.Generator().manual_seed(0)
+    points = torch.rand(4000, 2, generator=gen, dtype=torch.float64) - 0.5
+    env = torch.zeros(len(points), dtype=torch.long)
+    exact = SpeedOracle(scene)(points, env)
+    gridded = SpeedOracle(scene, 129)(points, env)
+    bound = 2**0.5 / 128 / scene.d_max
+    assert float((gridded - exact).abs().max()) <= bound
+    assert float((gridded - exact).abs().mean()) < bound / 10
+    with pytest.raises(PnmpError, match="speed_grid"):
+        SpeedOracle(dataclasses.replace(scene, robot=object()), 9)   # an arm's joint space

@@ -5,7 +5,7 @@
 name: bellman
 loss: bellman
 viscosity: 0.0
-bellman: {steps: [0.1, 0.3], directions: 8, greedy: false, pieces: 4}
+bellman: {steps: [0.1, 0.3], directions: 8, greedy: false, piece_length: 0.02}
 description: Bellman targets on S* (fitted value iteration) + lookahead planner
 overrides:
   train: {alpha: {schedule: constant, final: 1.0}}

@@ -2,5 +2,5 @@
 name: pntfields_td
 loss: pntfields
 viscosity: 1.0e-3
-bellman: {weight: 1.0, steps: [0.1], directions: 2, pieces: 6}
+bellman: {weight: 1.0, steps: [0.1], directions: 2, piece_length: 0.02}
 description: P-NTFields + Bellman term

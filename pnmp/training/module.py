@@ -31,7 +31,8 @@ class TimeFieldModule(L.LightningModule):
     eps = method viscosity x train.viscosity_scale (presets that compress the schedule raise the scale).
     A method with a ``bellman`` term adds weight x (rho + 1/rho - 2) at one end of each pair, rho =
     T / T_Bellman (``pnmp.model.bellman``), which reads S* at new points through ``speed`` (S* of points in
-    their env); ``loss: bellman`` trains on that term alone, with forward passes only."""
+    their env), over a pool of the last ``bellman.reuse`` steps' targets; ``loss: bellman`` trains on that
+    term alone, with forward passes only."""
 
     def __init__(self, dim: int, n_envs: int, model: dict[str, Any], method: dict[str, Any], train: dict[str, Any],
                  speed: Speed | None = None):
@@ -51,6 +52,7 @@ class TimeFieldModule(L.LightningModule):
         self.epoch_metrics: dict[str, float] = {}
         self._loss_sum = torch.zeros(())
         self._batches = 0
+        self._target_pool: list[tuple[torch.Tensor, ...]] = []   # the Bellman targets of the last steps
 
     def on_train_epoch_start(self) -> None:
         self._loss_sum = torch.zeros((), device=self.device)
@@ -65,7 +67,7 @@ class TimeFieldModule(L.LightningModule):
         elif self.method_cfg.loss == "bellman":   # no labels needed: a share of starts is redrawn uniformly
             fresh = torch.rand(len(xs), 1, device=xs.device) < self.method_cfg.bellman.fresh_fraction
             xs = torch.where(fresh, torch.rand_like(xs) - 0.5, xs)
-            loss = self.bellman_loss(self.field.tau_jet(xs, xg, env, order=0), xs, xg, env)
+            loss = self.bellman_loss(xs, xg, env, None)
         else:
             eps = self.viscosity
             jet = self.field.tau_jet(xs, xg, env, order=2 if eps > 0 else 1)
@@ -73,7 +75,8 @@ class TimeFieldModule(L.LightningModule):
             target_s, target_g = (self.scheduled(batch[k]) for k in ("speed_start", "speed_goal"))
             loss = self.loss_fn(inv_s, inv_g, target_s, target_g).mean()
             if self.method_cfg.bellman is not None:
-                loss = loss + self.method_cfg.bellman.weight * self.bellman_loss(jet, xs, xg, env)
+                grads = travel_time_gradients(jet, xs, xg)[1:] if self.method_cfg.bellman.greedy else None
+                loss = loss + self.method_cfg.bellman.weight * self.bellman_loss(xs, xg, env, grads)
         self._loss_sum = self._loss_sum + loss.detach()
         self._batches += 1
         return loss
@@ -81,17 +84,18 @@ class TimeFieldModule(L.LightningModule):
     def scheduled(self, speed: torch.Tensor) -> torch.Tensor:
         return scheduled_speed(speed, self.alpha, self.train_cfg.alpha.blend)
 
-    def bellman_loss(self, jet, xs: torch.Tensor, xg: torch.Tensor, env: torch.Tensor) -> torch.Tensor:
-        """Mean over pairs of rho + 1/rho - 2, rho = T(xs, xg) / min_q' [c(q, q') + T(q', other)], with q
-        one end of the pair drawn at random (T is symmetric, so either end's equation holds)."""
+    def bellman_loss(self, xs: torch.Tensor, xg: torch.Tensor, env: torch.Tensor,
+                     grads: tuple[torch.Tensor, torch.Tensor] | None) -> torch.Tensor:
+        """Mean over the target pool of rho + 1/rho - 2, rho = T(q, other) / min_q' [c(q, q') + T(q', other)].
+        Each step the first B / reuse pairs get new targets, q one end drawn at random (T is symmetric, so
+        either end's equation holds; ``grads`` are grad T at both ends, for the greedy candidate), and the
+        pool keeps the last ``reuse`` steps' targets, so that each is fitted ``reuse`` times."""
         cfg = self.method_cfg.bellman
-        if cfg.greedy:
-            t, g_s, g_g = travel_time_gradients(jet, xs, xg)
-        else:
-            t, g_s, g_g = (xg - xs).norm(dim=1) / jet.v[:, 0], None, None
-        at_start = (torch.rand(len(xs), device=xs.device) < 0.5)[:, None]
+        m = max(1, len(xs) // cfg.reuse)
+        xs, xg, env = xs[:m], xg[:m], env[:m]
+        at_start = (torch.rand(m, device=xs.device) < 0.5)[:, None]
         q, other = torch.where(at_start, xs, xg), torch.where(at_start, xg, xs)
-        grad = torch.where(at_start, g_s, g_g) if cfg.greedy else None
+        grad = None if grads is None else torch.where(at_start, grads[0][:m], grads[1][:m])
 
         def scheduled(points: torch.Tensor, e: torch.Tensor) -> torch.Tensor:
             return self.scheduled(self.speed(points, e))
@@ -99,7 +103,11 @@ class TimeFieldModule(L.LightningModule):
         def travel_time(a: torch.Tensor, b: torch.Tensor, e: torch.Tensor) -> torch.Tensor:
             return (b - a).norm(dim=1) / self.field(a, b, e)
 
-        target = bellman_target(travel_time, q, other, env, grad, scheduled, cfg.steps, cfg.directions, cfg.pieces)
+        target = bellman_target(travel_time, q, other, env, grad, scheduled, cfg.steps, cfg.directions,
+                                cfg.piece_length)
+        self._target_pool = (self._target_pool + [(q, other, env, target)])[-cfg.reuse:]
+        q, other, env, target = (torch.cat(part) for part in zip(*self._target_pool))
+        t = travel_time(q, other, env)
         return ratio_penalty(t.clamp_min(1e-6) / target.clamp_min(1e-6)).mean()
 
     def epoch_loss(self) -> float:
