@@ -242,8 +242,10 @@ class BellmanConfig(Strict):
     share of pairs whose end q is redrawn uniformly in the box each step (the pairs' starts lie near
     obstacles; Bellman's equation must hold everywhere, and needs no label at q), and how many steps
     each target is fitted for (``reuse``: a step computes targets for batch / reuse new pairs, whose
-    candidates cost ~20 forward passes each, and fits the last ``reuse`` steps' targets); ``speed_grid``
-    n reads S* from n^dim samples (``pnmp.data.labels.SpeedOracle``) instead of the scene's distance."""
+    candidates cost ~20 forward passes each, and fits the last ``reuse`` steps' targets); ``horizon``
+    h takes h - 1 greedy steps before the one-step minimum (an h-step return); ``speed_grid``
+    reads S* from a grid of at most that many nodes per environment (``pnmp.data.labels.SpeedOracle``)
+    instead of the scene's distance."""
 
     weight: float = Field(1.0, gt=0)
     steps: list[PositiveFloat] = Field([0.1], min_length=1)
@@ -252,7 +254,8 @@ class BellmanConfig(Strict):
     piece_length: PositiveFloat = 0.02
     fresh_fraction: float = Field(0.0, ge=0, le=1)   # share of pairs whose end q is redrawn uniformly each step
     reuse: int = Field(1, ge=1)
-    speed_grid: int | None = Field(None, ge=3)   # S* read from an n^dim grid (point robots, 2-D/3-D)
+    horizon: int = Field(1, ge=1)
+    speed_grid: int | None = Field(None, ge=9)   # S* read from a grid of this many nodes (point robots)
 
 
 class MethodConfig(Strict):

@@ -62,6 +62,23 @@ def test_target_charges_the_wall_a_field_cuts_through():
     assert float(target) > 5 * float((g - q).norm())
 
 
+def test_a_longer_horizon_charges_the_wall_from_further_away():
+    """From 0.25 before the slab, a Euclidean field's one-step target (steps of 0.1) is the straight 0.55:
+    the wall is out of reach. Four steps reach it (greedy steps slide along it or cross it), so the target
+    rises; in free space every horizon keeps the exact distance (the step towards g is a candidate)."""
+    q = torch.tensor([[-0.25, 0.0]] * 50, dtype=torch.float64)
+    g = torch.tensor([[0.3, 0.0]] * 50, dtype=torch.float64)
+    env = torch.zeros(50, dtype=torch.long)
+    torch.manual_seed(0)
+    one = bellman_target(euclidean, q, g, env, None, slab, [0.1], 8, 0.01, horizon=1)
+    four = bellman_target(euclidean, q, g, env, None, slab, [0.1], 8, 0.01, horizon=4)
+    assert torch.allclose(one, torch.full_like(one, 0.55))
+    assert float(four.min()) > 0.65
+    for horizon in (1, 3, 6):
+        free = bellman_target(euclidean, q, g, env, None, free_space, [0.1, 0.3], 8, 0.01, horizon=horizon)
+        assert torch.allclose(free, torch.full_like(free, 0.55))
+
+
 def test_long_steps_are_cut_finely_enough_to_see_a_thin_wall():
     """A 0.3 step across the whole 0.04 slab (exact cost 0.26 + 0.04 / 0.02 = 2.26), at every offset: in
     pieces of at most 0.02 at least one midpoint is in the wall (cost >= 0.02 x (50 + 14) = 1.28); in 4
@@ -204,9 +221,9 @@ def test_speed_grid_reads_the_scene_speed_within_its_bound(wall_scene):
     points = torch.rand(4000, 2, generator=gen, dtype=torch.float64) - 0.5
     env = torch.zeros(len(points), dtype=torch.long)
     exact = SpeedOracle(scene)(points, env)
-    gridded = SpeedOracle(scene, 129)(points, env)
+    gridded = SpeedOracle(scene, 129**2)(points, env)
     bound = 2**0.5 / 128 / scene.d_max
     assert float((gridded - exact).abs().max()) <= bound
     assert float((gridded - exact).abs().mean()) < bound / 10
     with pytest.raises(PnmpError, match="speed_grid"):
-        SpeedOracle(dataclasses.replace(scene, robot=object()), 9)   # an arm's joint space
+        SpeedOracle(dataclasses.replace(scene, robot=object()), 81)   # an arm's joint space

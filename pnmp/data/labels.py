@@ -29,18 +29,19 @@ def label_pairs(scene: Scene, starts: np.ndarray, goals: np.ndarray, env: np.nda
 class SpeedOracle:
     """S* on tensors, for losses that need the speed at points chosen during training (the Bellman term).
 
-    With ``grid`` = n (a point robot in 2-D or 3-D), S* is sampled once per environment at the n^dim nodes
-    over [-0.5, 0.5]^dim and read back by multilinear interpolation, a convex combination of corner values:
-    S* is 1/d_max-Lipschitz, so the error is at most sqrt(dim) h / d_max, h = 1 / (n - 1)."""
+    With ``grid_nodes`` (a point robot in 2-D or 3-D), S* is sampled once per environment at n^dim <=
+    grid_nodes nodes over [-0.5, 0.5]^dim and read back by multilinear interpolation, a convex combination
+    of corner values: S* is 1/d_max-Lipschitz, so the error is at most sqrt(dim) h / d_max, h = 1 / (n - 1)."""
 
-    def __init__(self, scene: Scene, grid: int | None = None):
+    def __init__(self, scene: Scene, grid_nodes: int | None = None):
         self.scene = scene
         self.grid = None
-        if grid is not None:
+        if grid_nodes is not None:
             if scene.robot is not None or scene.dim not in (2, 3):
-                raise PnmpError(f"scene {scene.name}: bellman.speed_grid ({grid}) needs a point robot in 2-D or "
-                                f"3-D, this one is {scene.dim}-D{' with a robot' if scene.robot else ''}")
-            self.grid = torch.from_numpy(np.stack([speed_grid(scene, e, grid) for e in range(len(scene.envs))]))
+                raise PnmpError(f"scene {scene.name}: bellman.speed_grid ({grid_nodes}) needs a point robot in "
+                                f"2-D or 3-D, this one is {scene.dim}-D{' with a robot' if scene.robot else ''}")
+            n = int(np.floor(grid_nodes ** (1 / scene.dim) + 1e-9))
+            self.grid = torch.from_numpy(np.stack([speed_grid(scene, e, n) for e in range(len(scene.envs))]))
 
     def __call__(self, points: Tensor, env: Tensor) -> Tensor:
         if self.grid is not None:

@@ -4,9 +4,10 @@ Bellman's principle over finite steps: T(q, g) = min_{q'} [c(q, q') + T(q', g)],
 c(q, q') = |q' - q| mean_j 1/S(q + t_j (q' - q)) at the midpoints t_j of equal pieces, S the scheduled
 ground-truth speed. A step of length r has ceil(r / piece_length) pieces, so that no obstacle wider than a
 piece is stepped over unseen (a 0.3 step in 4 pieces can skip a 0.04 wall, and FMM's own T is then no
-fixed point of the equation: 6.6% of maze4's points get targets below 0.9 T_FMM). The min runs over candidate steps: of each length r in ``steps`` along
-``directions`` unit vectors (evenly spread: randomly rotated +-axes), along -grad_q T of the current field
-(when given, at the first length), and straight to g when g is within the longest step (T(g, g) = 0).
+fixed point of the equation: 6.6% of maze4's points get targets below 0.9 T_FMM). The min runs over
+candidate steps: of each length r in ``steps`` towards g and along ``directions`` unit vectors (evenly
+spread: randomly rotated +-axes), along -grad_q T of the field (when given, at the first length), and
+straight to g when g is within the longest step (T(g, g) = 0).
 Unlike the Eikonal residual, which sees the speed only where pairs were sampled, the target charges a step
 for every obstacle it crosses, so a field that cuts through a wall is pulled up to the cost of going round.
 """
@@ -20,6 +21,7 @@ import torch
 from torch import Tensor
 
 Speed = Callable[[Tensor, Tensor], Tensor]   # (points (N, d), env (N,)) -> scheduled speed (N,)
+TravelTime = Callable[[Tensor, Tensor, Tensor], Tensor]   # (a (N, d), b (N, d), env (N,)) -> T(a, b) (N,)
 
 
 def segment_cost(a: Tensor, b: Tensor, env: Tensor, speed: Speed, pieces: int) -> Tensor:
@@ -39,17 +41,23 @@ def spread_directions(n: int, k: int, d: int, like: Tensor, gen: torch.Generator
     return axes[:, :k]
 
 
-def candidate_steps(q: Tensor, grad_q: Tensor | None, steps: list[float], directions: int) -> list[Tensor]:
-    """One (N, K, d) tensor per length in ``steps``: q moved by it along ``directions`` spread unit vectors
-    (and, for the first length, along -grad_q when given), kept in the box [-0.5, 0.5]^d."""
+def unit(v: Tensor) -> Tensor:
+    return v / v.norm(dim=1, keepdim=True).clamp_min(1e-12)
+
+
+def candidate_steps(q: Tensor, other: Tensor, grad_q: Tensor | None, steps: list[float], directions: int,
+                    gen: torch.Generator | None = None) -> list[Tensor]:
+    """One (N, K, d) tensor per length in ``steps``: q moved by it straight towards ``other`` and along
+    ``directions`` spread unit vectors (and, for the first length, along -grad_q when given), kept in the
+    box [-0.5, 0.5]^d."""
     n, d = q.shape
+    toward = unit(other - q)[:, None]
     out = []
     for i, r in enumerate(steps):
-        moves = r * spread_directions(n, directions, d, q)
+        moves = torch.cat([toward, spread_directions(n, directions, d, q, gen)], 1)
         if i == 0 and grad_q is not None:
-            down = -grad_q / grad_q.norm(dim=1, keepdim=True).clamp_min(1e-12)
-            moves = torch.cat([moves, r * down[:, None]], 1)
-        out.append((q[:, None] + moves).clamp(-0.5, 0.5))
+            moves = torch.cat([moves, unit(-grad_q)[:, None]], 1)
+        out.append((q[:, None] + r * moves).clamp(-0.5, 0.5))
     return out
 
 
@@ -57,23 +65,56 @@ def pieces_for(length: float, piece_length: float) -> int:
     return max(1, math.ceil(length / piece_length))
 
 
-@torch.no_grad()
-def bellman_target(travel_time: Callable[[Tensor, Tensor, Tensor], Tensor], q: Tensor, other: Tensor,
-                   env: Tensor, grad_q: Tensor | None, speed: Speed, steps: list[float], directions: int,
-                   piece_length: float) -> Tensor:
-    """min over candidate steps q' of c(q, q') + T(q', other), shape (N,); ``travel_time(a, b, env)`` is
-    the current field's T (no gradient flows into the target)."""
+def best_step(travel_time: TravelTime, q: Tensor, other: Tensor, env: Tensor, grad_q: Tensor | None,
+              speed: Speed, steps: list[float], directions: int, piece_length: float,
+              gen: torch.Generator | None = None) -> tuple[Tensor, Tensor, Tensor, Tensor]:
+    """The candidate q' that minimises c(q, q') + T(q', other): that minimum (N,), its c (N,), q' (N, d) and
+    whether it is the straight join to ``other`` (N,), which wins when other is within the longest step and
+    c(q, other) is below every candidate's total (T(other, other) = 0)."""
     n, d = q.shape
-    best = torch.full((n,), math.inf, dtype=q.dtype, device=q.device)
-    for r, cand in zip(steps, candidate_steps(q, grad_q, steps, directions)):
+    totals, costs, points = [], [], []
+    for r, cand in zip(steps, candidate_steps(q, other, grad_q, steps, directions, gen)):
         k = cand.shape[1]
         flat = cand.reshape(-1, d)
         q_rep, other_rep, env_rep = (x.repeat_interleave(k, 0) for x in (q, other, env))
-        step_cost = segment_cost(q_rep, flat, env_rep, speed, pieces_for(r, piece_length))
-        total = step_cost + travel_time(flat, other_rep, env_rep)
-        best = torch.minimum(best, total.reshape(n, k).min(1).values)
+        cost = segment_cost(q_rep, flat, env_rep, speed, pieces_for(r, piece_length))
+        totals.append((cost + travel_time(flat, other_rep, env_rep)).reshape(n, k))
+        costs.append(cost.reshape(n, k))
+        points.append(cand)
+    total, cost, point = torch.cat(totals, 1), torch.cat(costs, 1), torch.cat(points, 1)
+    best, arg = total.min(1)
+    rows = torch.arange(n, device=q.device)
+    cost, point = cost[rows, arg], point[rows, arg]
+    joined = torch.zeros(n, dtype=torch.bool, device=q.device)
     near = (other - q).norm(dim=1) <= max(steps)
     if near.any():
-        direct = segment_cost(q[near], other[near], env[near], speed, pieces_for(max(steps), piece_length))
-        best[near] = torch.minimum(best[near], direct)
-    return best
+        direct = torch.full_like(best, math.inf)
+        direct[near] = segment_cost(q[near], other[near], env[near], speed, pieces_for(max(steps), piece_length))
+        joined = direct < best
+        best, cost, point = torch.where(joined, direct, best), torch.where(joined, direct, cost), \
+            torch.where(joined[:, None], other, point)
+    return best, cost, point, joined
+
+
+@torch.no_grad()
+def bellman_target(travel_time: TravelTime, q: Tensor, other: Tensor, env: Tensor, grad_q: Tensor | None,
+                   speed: Speed, steps: list[float], directions: int, piece_length: float,
+                   horizon: int = 1) -> Tensor:
+    """The ``horizon``-step target, shape (N,): from q, ``horizon`` - 1 greedy steps q_j -> q_{j+1} =
+    argmin_q' c(q_j, q') + T(q', other), then the one-step minimum, summed with the costs of the steps:
+    sum_{j < h-1} c(q_j, q_{j+1}) + min_q' [c(q_{h-1}, q') + T(q', other)], and the cost so far where a step
+    joins ``other``. h = 1 is Bellman's one-step equation; a longer horizon charges a wall h steps before
+    the field reaches it (an h-step return), so a field that underestimates is pulled up h times as far per
+    fit. ``travel_time(a, b, env)`` is the current field's T (no gradient flows into the target)."""
+    result = torch.zeros(len(q), dtype=q.dtype, device=q.device)
+    spent = torch.zeros_like(result)
+    active = torch.arange(len(q), device=q.device)
+    for j in range(horizon):
+        grad = grad_q[active] if grad_q is not None and j == 0 else None
+        best, cost, point, joined = best_step(travel_time, q, other[active], env[active], grad, speed, steps,
+                                              directions, piece_length)
+        finish = joined | (j == horizon - 1)
+        result[active[finish]] = spent[active[finish]] + best[finish]
+        spent[active] += cost
+        q, active = point[~finish], active[~finish]
+    return result

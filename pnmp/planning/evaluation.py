@@ -11,7 +11,6 @@ from rich.progress import track
 from pnmp.config import PlannerSpec
 from pnmp.data.labels import SpeedOracle
 from pnmp.model import TimeField
-from pnmp.model.bellman import segment_cost
 from pnmp.planning.metrics import PathCheck, check_path, segments_free
 from pnmp.planning.planner import PlanResult, plan
 from pnmp.scenes import Scene
@@ -53,11 +52,8 @@ def plan_queries(scene: Scene, field: TimeField, starts: np.ndarray, goals: np.n
     """The gradient planner on ``scene``; a ``checked`` planner tests its joining segments by the success
     check's own rule (``segments_free``), a lookahead one costs its steps by the scene's speed."""
     test = (lambda a, b, e: segments_free(scene, e, a, b)) if spec.checked else None
-    cost = None
-    if spec.lookahead_directions:
-        oracle = SpeedOracle(scene)
-        cost = lambda a, b, e: segment_cost(a, b, e, oracle, spec.lookahead_pieces)
-    return plan(field, starts, goals, env, spec, test, cost)
+    speed = SpeedOracle(scene) if spec.lookahead_directions else None
+    return plan(field, starts, goals, env, spec, test, speed)
 
 
 def evaluate_neural(scene: Scene, field: TimeField, queries: dict[str, np.ndarray], planner: PlannerSpec,

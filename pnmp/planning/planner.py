@@ -8,9 +8,10 @@ Given the scene's segment test (``segment_free``), two additions of this project
 only when the straight segment between them is free, and every ``connect_every`` iterations they are
 joined as soon as it is (line of sight, at any distance). With ``stall_window``, an end pair whose
 distance has not shrunk by ``beta`` over that many iterations is stalled, and both ends are restarted by
-a random jump of ``stall_jump`` planner steps (a checked planner keeps an end whose jump is not free). With ``lookahead_directions`` = K > 0 and the scene's segment
-cost (``segment_cost(a, b, env)``, the Bellman term's), each end instead takes the best of K spread steps
-of length beta by the Bellman rule: q <- argmin_q' c(q, q') + T(q', other end).
+a random jump of ``stall_jump`` planner steps (a checked planner keeps an end whose jump is not free).
+With ``lookahead_directions`` = K > 0 and the scene's speed (``speed(points, env)``, for the Bellman
+term's segment cost), each end instead takes the best of K spread steps of length beta and the one
+towards the other end by the Bellman rule: q <- argmin_q' c(q, q') + T(q', other end).
 """
 
 from __future__ import annotations
@@ -23,11 +24,10 @@ import torch
 
 from pnmp.config import PlannerSpec
 from pnmp.model import TimeField
-from pnmp.model.bellman import spread_directions
+from pnmp.model.bellman import Speed, best_step
 from pnmp.model.eikonal import travel_time_gradients
 
 SegmentTest = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]   # (a, b, env) -> (Q,) bool
-SegmentCost = Callable[[torch.Tensor, torch.Tensor, torch.Tensor], torch.Tensor]   # (a, b, env) -> (Q,)
 
 
 @dataclass
@@ -44,14 +44,14 @@ def _step(q: torch.Tensor, grad: torch.Tensor, beta: float) -> torch.Tensor:
 
 
 def _lookahead(field: TimeField, q: torch.Tensor, other: torch.Tensor, env: torch.Tensor, spec: PlannerSpec,
-               cost: SegmentCost, gen: torch.Generator) -> torch.Tensor:
-    """The best of ``lookahead_directions`` spread steps of length beta: argmin_q' c(q, q') + T(q', other)."""
-    n, d = q.shape
-    k = spec.lookahead_directions
-    cand = (q[:, None] + spec.beta * spread_directions(n, k, d, q, gen)).clamp(-0.5, 0.5).reshape(-1, d)
-    q_rep, o_rep, e_rep = (x.repeat_interleave(k, 0) for x in (q, other, env))
-    total = cost(q_rep, cand, e_rep) + (o_rep - cand).norm(dim=1) / field(cand, o_rep, e_rep)
-    return cand.reshape(n, k, d)[torch.arange(n), total.reshape(n, k).argmin(1)]
+               speed: Speed, gen: torch.Generator) -> torch.Tensor:
+    """The best step of length beta (in ``lookahead_pieces`` pieces), towards the other end or along one of
+    ``lookahead_directions`` spread directions: argmin_q' c(q, q') + T(q', other) (``best_step``)."""
+    def travel_time(a: torch.Tensor, b: torch.Tensor, e: torch.Tensor) -> torch.Tensor:
+        return (b - a).norm(dim=1) / field(a, b, e)
+
+    return best_step(travel_time, q, other, env, None, speed, [spec.beta], spec.lookahead_directions,
+                     spec.beta / spec.lookahead_pieces, gen)[2]
 
 
 def _restart(qs: torch.Tensor, qg: torch.Tensor, stalled: torch.Tensor, env: np.ndarray, spec: PlannerSpec,
@@ -71,7 +71,7 @@ def _restart(qs: torch.Tensor, qg: torch.Tensor, stalled: torch.Tensor, env: np.
 
 @torch.no_grad()
 def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarray, spec: PlannerSpec,
-         segment_free: SegmentTest | None = None, segment_cost: SegmentCost | None = None,
+         segment_free: SegmentTest | None = None, speed: Speed | None = None,
          seed: int = 0) -> PlanResult:
     device = next(field.parameters()).device
     dtype = next(field.parameters()).dtype
@@ -108,8 +108,8 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
             break
         a_s, a_g = qs[active], qg[active]
         if spec.lookahead_directions:
-            qs[active] = _lookahead(field, a_s, a_g, e[active], spec, segment_cost, gen)
-            qg[active] = _lookahead(field, a_g, a_s, e[active], spec, segment_cost, gen)
+            qs[active] = _lookahead(field, a_s, a_g, e[active], spec, speed, gen)
+            qg[active] = _lookahead(field, a_g, a_s, e[active], spec, speed, gen)
         else:
             _, g_s, g_g = travel_time_gradients(field.tau_jet(a_s, a_g, e[active], order=1), a_s, a_g)
             qs[active], qg[active] = _step(a_s, g_s, spec.beta), _step(a_g, g_g, spec.beta)

@@ -104,7 +104,7 @@ class TimeFieldModule(L.LightningModule):
             return (b - a).norm(dim=1) / self.field(a, b, e)
 
         target = bellman_target(travel_time, q, other, env, grad, scheduled, cfg.steps, cfg.directions,
-                                cfg.piece_length)
+                                cfg.piece_length, cfg.horizon)
         self._target_pool = (self._target_pool + [(q, other, env, target)])[-cfg.reuse:]
         q, other, env, target = (torch.cat(part) for part in zip(*self._target_pool))
         t = travel_time(q, other, env)
