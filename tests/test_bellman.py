@@ -19,8 +19,9 @@ from pnmp.training.module import TimeFieldModule
 from pnmp.training.schedules import scheduled_speed
 
 
-def euclidean(a: torch.Tensor, b: torch.Tensor, env: torch.Tensor) -> torch.Tensor:
-    return (b - a).norm(dim=1)
+def euclidean(cand: torch.Tensor, other: torch.Tensor, env: torch.Tensor) -> torch.Tensor:
+    """T = |other - q'| for candidates (N, K, d)."""
+    return (other[:, None] - cand).norm(dim=2)
 
 
 def free_space(points: torch.Tensor, env: torch.Tensor) -> torch.Tensor:
@@ -139,6 +140,9 @@ class _Still(torch.nn.Module):
     def forward(self, xs, xg, env):
         return torch.ones(len(xs)) + 0 * self.w
 
+    def tau_candidates(self, cand, other, env):
+        return torch.ones(cand.shape[:2]) + 0 * self.w
+
 
 def _joins(result) -> tuple[np.ndarray, np.ndarray]:
     """The segment by which each reached path joins its two traces."""
@@ -227,3 +231,18 @@ def test_speed_grid_reads_the_scene_speed_within_its_bound(wall_scene):
     assert float((gridded - exact).abs().mean()) < bound / 10
     with pytest.raises(PnmpError, match="speed_grid"):
         SpeedOracle(dataclasses.replace(scene, robot=object()), 81)   # an arm's joint space
+
+
+@pytest.mark.parametrize("per_environment", [False, True])
+def test_candidate_times_match_the_field_pair_by_pair(per_environment):
+    """tau_candidates (the other end encoded once per row) equals the field's own tau on the pairs."""
+    from pnmp.model.network import build_field
+
+    cfg = ModelConfig(fourier_features=8, encoder_width=16, encoder_blocks=1, generator_blocks=1,
+                      per_environment=per_environment)
+    field = build_field(2, 3, cfg)
+    gen = torch.Generator().manual_seed(0)
+    cand, other = torch.rand(40, 5, 2, generator=gen) - 0.5, torch.rand(40, 2, generator=gen) - 0.5
+    env = torch.randint(0, 3, (40,), generator=gen)
+    pairwise = field(cand.reshape(-1, 2), other.repeat_interleave(5, 0), env.repeat_interleave(5)).reshape(40, 5)
+    assert torch.allclose(field.tau_candidates(cand, other, env), pairwise, atol=1e-6)

@@ -21,7 +21,8 @@ import torch
 from torch import Tensor
 
 Speed = Callable[[Tensor, Tensor], Tensor]   # (points (N, d), env (N,)) -> scheduled speed (N,)
-TravelTime = Callable[[Tensor, Tensor, Tensor], Tensor]   # (a (N, d), b (N, d), env (N,)) -> T(a, b) (N,)
+# (candidates (N, K, d), other (N, d), env (N,)) -> T(candidate, other) (N, K), the current field's
+CandidateTimes = Callable[[Tensor, Tensor, Tensor], Tensor]
 
 
 def segment_cost(a: Tensor, b: Tensor, env: Tensor, speed: Speed, pieces: int) -> Tensor:
@@ -61,11 +62,16 @@ def candidate_steps(q: Tensor, other: Tensor, grad_q: Tensor | None, steps: list
     return out
 
 
+def candidate_times(field: torch.nn.Module, cand: Tensor, other: Tensor, env: Tensor) -> Tensor:
+    """T(q'_k, other) = |other - q'_k| / tau for a field with ``tau_candidates`` (N, K)."""
+    return (other[:, None] - cand).norm(dim=2) / field.tau_candidates(cand, other, env)
+
+
 def pieces_for(length: float, piece_length: float) -> int:
     return max(1, math.ceil(length / piece_length))
 
 
-def best_step(travel_time: TravelTime, q: Tensor, other: Tensor, env: Tensor, grad_q: Tensor | None,
+def best_step(travel_times: CandidateTimes, q: Tensor, other: Tensor, env: Tensor, grad_q: Tensor | None,
               speed: Speed, steps: list[float], directions: int, piece_length: float,
               gen: torch.Generator | None = None) -> tuple[Tensor, Tensor, Tensor, Tensor]:
     """The candidate q' that minimises c(q, q') + T(q', other): that minimum (N,), its c (N,), q' (N, d) and
@@ -75,11 +81,10 @@ def best_step(travel_time: TravelTime, q: Tensor, other: Tensor, env: Tensor, gr
     totals, costs, points = [], [], []
     for r, cand in zip(steps, candidate_steps(q, other, grad_q, steps, directions, gen)):
         k = cand.shape[1]
-        flat = cand.reshape(-1, d)
-        q_rep, other_rep, env_rep = (x.repeat_interleave(k, 0) for x in (q, other, env))
-        cost = segment_cost(q_rep, flat, env_rep, speed, pieces_for(r, piece_length))
-        totals.append((cost + travel_time(flat, other_rep, env_rep)).reshape(n, k))
-        costs.append(cost.reshape(n, k))
+        q_rep, env_rep = q.repeat_interleave(k, 0), env.repeat_interleave(k)
+        cost = segment_cost(q_rep, cand.reshape(-1, d), env_rep, speed, pieces_for(r, piece_length)).reshape(n, k)
+        totals.append(cost + travel_times(cand, other, env))
+        costs.append(cost)
         points.append(cand)
     total, cost, point = torch.cat(totals, 1), torch.cat(costs, 1), torch.cat(points, 1)
     best, arg = total.min(1)
@@ -97,7 +102,7 @@ def best_step(travel_time: TravelTime, q: Tensor, other: Tensor, env: Tensor, gr
 
 
 @torch.no_grad()
-def bellman_target(travel_time: TravelTime, q: Tensor, other: Tensor, env: Tensor, grad_q: Tensor | None,
+def bellman_target(travel_times: CandidateTimes, q: Tensor, other: Tensor, env: Tensor, grad_q: Tensor | None,
                    speed: Speed, steps: list[float], directions: int, piece_length: float,
                    horizon: int = 1) -> Tensor:
     """The ``horizon``-step target, shape (N,): from q, ``horizon`` - 1 greedy steps q_j -> q_{j+1} =
@@ -105,13 +110,13 @@ def bellman_target(travel_time: TravelTime, q: Tensor, other: Tensor, env: Tenso
     sum_{j < h-1} c(q_j, q_{j+1}) + min_q' [c(q_{h-1}, q') + T(q', other)], and the cost so far where a step
     joins ``other``. h = 1 is Bellman's one-step equation; a longer horizon charges a wall h steps before
     the field reaches it (an h-step return), so a field that underestimates is pulled up h times as far per
-    fit. ``travel_time(a, b, env)`` is the current field's T (no gradient flows into the target)."""
+    fit. ``travel_times`` is the current field's T (no gradient flows into the target)."""
     result = torch.zeros(len(q), dtype=q.dtype, device=q.device)
     spent = torch.zeros_like(result)
     active = torch.arange(len(q), device=q.device)
     for j in range(horizon):
         grad = grad_q[active] if grad_q is not None and j == 0 else None
-        best, cost, point, joined = best_step(travel_time, q, other[active], env[active], grad, speed, steps,
+        best, cost, point, joined = best_step(travel_times, q, other[active], env[active], grad, speed, steps,
                                               directions, piece_length)
         finish = joined | (j == horizon - 1)
         result[active[finish]] = spent[active[finish]] + best[finish]

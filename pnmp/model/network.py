@@ -69,7 +69,18 @@ class TimeField(nn.Module):
         """tau and, to ``order``, its gradient (N, 2d, 1) and start/goal Laplacians (N, 2, 1)."""
         n = xs.shape[0]
         enc = self._encode(torch.cat([xs, xg]), torch.cat([env, env]), order)
-        j = jets.smooth_max_min(*jets.split(enc, n), self.cfg.smooth_scale)
+        return self._generate(*jets.split(enc, n))
+
+    def tau_candidates(self, cand: Tensor, other: Tensor, env: Tensor) -> Tensor:
+        """tau(q'_k, other) for K candidates per row, cand (N, K, d), other (N, d) -> (N, K): the other end
+        is encoded once per row, not once per candidate."""
+        n, k, d = cand.shape
+        enc_cand = self._encode(cand.reshape(-1, d), env.repeat_interleave(k), 0)
+        enc_other = Jet(self._encode(other, env, 0).v.repeat_interleave(k, 0))
+        return self._generate(enc_cand, enc_other).v[:, 0].reshape(n, k)
+
+    def _generate(self, enc_a: Jet, enc_b: Jet) -> Jet:
+        j = jets.smooth_max_min(enc_a, enc_b, self.cfg.smooth_scale)
         beta = self.cfg.softplus_beta
         for block in self.generator_blocks:
             j = block.jet(j, beta)
@@ -104,6 +115,14 @@ class PerEnvironmentField(nn.Module):
 
     def forward(self, xs: Tensor, xg: Tensor, env: Tensor) -> Tensor:
         return self.tau_jet(xs, xg, env, order=0).v[:, 0]
+
+    def tau_candidates(self, cand: Tensor, other: Tensor, env: Tensor) -> Tensor:
+        out = cand.new_empty(cand.shape[:2])
+        for e, member in enumerate(self.members):
+            idx = (env == e).nonzero()[:, 0]
+            if len(idx):
+                out[idx] = member.tau_candidates(cand[idx], other[idx], torch.zeros_like(idx))
+        return out
 
 
 def build_field(dim: int, n_envs: int, cfg: ModelConfig) -> TimeField | PerEnvironmentField:

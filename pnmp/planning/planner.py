@@ -16,6 +16,7 @@ towards the other end by the Bellman rule: q <- argmin_q' c(q, q') + T(q', other
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -24,7 +25,7 @@ import torch
 
 from pnmp.config import PlannerSpec
 from pnmp.model import TimeField
-from pnmp.model.bellman import Speed, best_step
+from pnmp.model.bellman import Speed, best_step, candidate_times
 from pnmp.model.eikonal import travel_time_gradients
 
 SegmentTest = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]   # (a, b, env) -> (Q,) bool
@@ -47,10 +48,7 @@ def _lookahead(field: TimeField, q: torch.Tensor, other: torch.Tensor, env: torc
                speed: Speed, gen: torch.Generator) -> torch.Tensor:
     """The best step of length beta (in ``lookahead_pieces`` pieces), towards the other end or along one of
     ``lookahead_directions`` spread directions: argmin_q' c(q, q') + T(q', other) (``best_step``)."""
-    def travel_time(a: torch.Tensor, b: torch.Tensor, e: torch.Tensor) -> torch.Tensor:
-        return (b - a).norm(dim=1) / field(a, b, e)
-
-    return best_step(travel_time, q, other, env, None, speed, [spec.beta], spec.lookahead_directions,
+    return best_step(functools.partial(candidate_times, field), q, other, env, None, speed, [spec.beta], spec.lookahead_directions,
                      spec.beta / spec.lookahead_pieces, gen)[2]
 
 

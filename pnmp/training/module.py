@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import functools
 from typing import Any
 
 import lightning as L
 import torch
 
 from pnmp.config import MethodConfig, ModelConfig, TrainConfig
-from pnmp.model.bellman import Speed, bellman_target
+from pnmp.model.bellman import Speed, bellman_target, candidate_times
 from pnmp.model.network import build_field
 from pnmp.model.eikonal import inverse_speeds, travel_time_gradients
 from pnmp.model.losses import LOSSES, ratio_penalty, supervised_time_loss
@@ -100,14 +101,11 @@ class TimeFieldModule(L.LightningModule):
         def scheduled(points: torch.Tensor, e: torch.Tensor) -> torch.Tensor:
             return self.scheduled(self.speed(points, e))
 
-        def travel_time(a: torch.Tensor, b: torch.Tensor, e: torch.Tensor) -> torch.Tensor:
-            return (b - a).norm(dim=1) / self.field(a, b, e)
-
-        target = bellman_target(travel_time, q, other, env, grad, scheduled, cfg.steps, cfg.directions,
+        target = bellman_target(functools.partial(candidate_times, self.field), q, other, env, grad, scheduled, cfg.steps, cfg.directions,
                                 cfg.piece_length, cfg.horizon)
         self._target_pool = (self._target_pool + [(q, other, env, target)])[-cfg.reuse:]
         q, other, env, target = (torch.cat(part) for part in zip(*self._target_pool))
-        t = travel_time(q, other, env)
+        t = (other - q).norm(dim=1) / self.field(q, other, env)
         return ratio_penalty(t.clamp_min(1e-6) / target.clamp_min(1e-6)).mean()
 
     def epoch_loss(self) -> float:
