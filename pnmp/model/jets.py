@@ -63,7 +63,9 @@ def flush_tiny(t: Tensor) -> Tensor:
 
 
 def softplus(j: Jet, beta: float) -> Jet:
-    """Softplus(beta): f' = sigmoid(beta v), f'' = beta f' (1 - f')."""
+    """Softplus(beta): f' = sigmoid(beta v), f'' = beta f' (1 - f'); values only for an order-0 jet."""
+    if j.g is None:   # softplus > 0: one threshold flushes its subnormal tail (see flush_tiny)
+        return Jet(F.threshold(F.softplus(j.v, beta=beta), TINY, 0.0))
     s = flush_tiny(torch.sigmoid(beta * j.v))
     d2 = beta * s * (1 - s) if j.l is not None else None
     return elementwise(j, flush_tiny(F.softplus(j.v, beta=beta)), s, d2)
