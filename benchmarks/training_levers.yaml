@@ -18,3 +18,6 @@ levers:
   - name: + 4-step returns
     method: bellman
     set: {method.bellman.reuse: 16, method.bellman.horizon: 4, method.bellman.speed_grid: 2097152}
+  - name: 8-step returns
+    method: bellman
+    set: {method.bellman.reuse: 16, method.bellman.horizon: 8, method.bellman.speed_grid: 2097152}

@@ -108,9 +108,9 @@ def bellman_target(travel_times: CandidateTimes, q: Tensor, other: Tensor, env: 
     """The ``horizon``-step target, shape (N,): from q, ``horizon`` - 1 greedy steps q_j -> q_{j+1} =
     argmin_q' c(q_j, q') + T(q', other), then the one-step minimum, summed with the costs of the steps:
     sum_{j < h-1} c(q_j, q_{j+1}) + min_q' [c(q_{h-1}, q') + T(q', other)], and the cost so far where a step
-    joins ``other``. h = 1 is Bellman's one-step equation; a longer horizon charges a wall h steps before
-    the field reaches it (an h-step return), so a field that underestimates is pulled up h times as far per
-    fit. ``travel_times`` is the current field's T (no gradient flows into the target)."""
+    joins ``other``. h = 1 is Bellman's one-step equation; a longer horizon (an h-step return) charges a
+    wall from up to h steps away, so a field that underestimates T behind walls is pulled up from further
+    away per fit. ``travel_times`` is the current field's T (no gradient flows into the target)."""
     result = torch.zeros(len(q), dtype=q.dtype, device=q.device)
     spent = torch.zeros_like(result)
     active = torch.arange(len(q), device=q.device)
