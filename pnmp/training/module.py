@@ -101,8 +101,9 @@ class TimeFieldModule(L.LightningModule):
         def scheduled(points: torch.Tensor, e: torch.Tensor) -> torch.Tensor:
             return self.scheduled(self.speed(points, e))
 
-        target = bellman_target(functools.partial(candidate_times, self.field), q, other, env, grad, scheduled, cfg.steps, cfg.directions,
-                                cfg.piece_length, cfg.horizon)
+        times = functools.partial(candidate_times, self.field)
+        target = bellman_target(times, q, other, env, grad, scheduled, cfg.steps, cfg.directions, cfg.piece_length,
+                                cfg.horizon)
         self._target_pool = (self._target_pool + [(q, other, env, target)])[-cfg.reuse:]
         q, other, env, target = (torch.cat(part) for part in zip(*self._target_pool))
         t = (other - q).norm(dim=1) / self.field(q, other, env)
