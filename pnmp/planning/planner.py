@@ -48,7 +48,8 @@ def _lookahead(field: TimeField, q: torch.Tensor, other: torch.Tensor, env: torc
                speed: Speed, gen: torch.Generator) -> torch.Tensor:
     """The best step of length beta (in ``lookahead_pieces`` pieces), towards the other end or along one of
     ``lookahead_directions`` spread directions: argmin_q' c(q, q') + T(q', other) (``best_step``)."""
-    return best_step(functools.partial(candidate_times, field), q, other, env, None, speed, [spec.beta], spec.lookahead_directions,
+    times = functools.partial(candidate_times, field)
+    return best_step(times, q, other, env, None, speed, [spec.beta], spec.lookahead_directions,
                      spec.beta / spec.lookahead_pieces, gen)[2]
 
 
