@@ -82,7 +82,8 @@ class PlannerSpec(Strict):
     (``pnmp.planning.planner``). ``checked``: join the ends only by a free segment, and every
     ``connect_every`` iterations (0: never) as soon as one is; ``stall_window`` iterations (0: off)
     without the ends closing by beta restart them by a jump of ``stall_jump`` steps; with
-    ``lookahead_directions`` K > 0 each step is the best of K of length beta by c(q, q') + T(q', other)."""
+    ``lookahead_directions`` K > 0 each step is the best of K spread steps of length beta and the one
+    towards the other end, by c(q, q') + T(q', other)."""
 
     beta: float = Field(0.03, gt=0)
     d_g: float = Field(0.06, gt=0)
@@ -242,7 +243,7 @@ class BellmanConfig(Strict):
     share of pairs whose end q is redrawn uniformly in the box each step (the pairs' starts lie near
     obstacles; Bellman's equation must hold everywhere, and needs no label at q), and how many steps
     each target is fitted for (``reuse``: a step computes targets for batch / reuse new pairs, whose
-    candidates cost ~20 forward passes each, and fits the last ``reuse`` steps' targets); ``horizon``
+    candidates cost ~18 forward passes per step of the horizon, and fits the last ``reuse`` steps' targets); ``horizon``
     h takes h - 1 greedy steps before the one-step minimum (an h-step return); ``speed_grid``
     reads S* from a grid of at most that many nodes per environment (``pnmp.data.labels.SpeedOracle``)
     instead of the scene's distance."""

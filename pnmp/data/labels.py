@@ -58,8 +58,9 @@ class SpeedOracle:
         frac = u - base
         flat = self.grid.reshape(-1)
         out = torch.zeros(len(points), device=points.device, dtype=flat.dtype)
+        first = env.to(points.device) * n**d   # the environment's block of the flattened grids
         for corner in itertools.product((0, 1), repeat=d):
-            index = env.to(points.device) * n**d
+            index = first
             weight = torch.ones_like(out)
             for axis, c in enumerate(corner):
                 index = index + (base[:, axis] + c) * n ** (d - 1 - axis)
