@@ -1,4 +1,5 @@
-# Every stage is `pnmp <stage>`: the same code as a single run from the command line.
+# Every stage is `pnmp <stage>`: the same code as a single run from the command line. Code dependencies
+# are the library and the application as wholes (pnmp/, pipelines/), so no import can be missed.
 stages:
   sample:
     foreach: ${scenes}
@@ -8,11 +9,8 @@ stages:
       deps:
         - conf/scenes/${item}.yaml
         - conf/presets/${preset}.yaml
-        - pnmp/scenes
-        - pnmp/robots
-        - pnmp/geometry
-        - pnmp/data/sampling.py
-        - pipelines/sample.py
+        - pnmp
+        - pipelines
       outs:
         - data/${item}/pairs.npz
       metrics:
@@ -26,11 +24,9 @@ stages:
       deps:
         - data/${item}/pairs.npz
         - conf/scenes/${item}.yaml
-        - pnmp/scenes
-        - pnmp/robots
-        - pnmp/geometry
-        - pnmp/data/labels.py
-        - pipelines/label.py
+        - conf/presets/${preset}.yaml
+        - pnmp
+        - pipelines
       outs:
         - data/${item}/labels.npz
       metrics:
@@ -45,11 +41,8 @@ stages:
         - conf/scenes/${item}.yaml
         - conf/presets/${preset}.yaml
         - conf/baselines/fmm.yaml
-        - pnmp/scenes
-        - pnmp/geometry
-        - pnmp/baselines/fmm.py
-        - pnmp/data/fmm_pairs.py
-        - pipelines/fmm_data.py
+        - pnmp
+        - pipelines
       outs:
         - data/${item}/fmm_pairs.npz
       metrics:
@@ -67,28 +60,25 @@ stages:
       - conf/presets/${preset}.yaml
       - conf/methods/${item.method}.yaml
       - conf/scenes/${item.scene}.yaml
-      - pnmp/model
-      - pnmp/training
-      - pnmp/data/datamodule.py
-      - pipelines/train.py
+      - pnmp
+      - pipelines
     outs:
       - models/${item.scene}/${item.method}/model.pt
-  train_supervised:
-    foreach: ${expert_scenes}
-    do:
-      cmd: pnmp train --scene ${item} --preset ${preset} --method supervised_fmm
-      params: [preset]
-      deps:
-        - data/${item}/fmm_pairs.npz
-        - conf/presets/${preset}.yaml
-        - conf/methods/supervised_fmm.yaml
-        - conf/scenes/${item}.yaml
-        - pnmp/model
-        - pnmp/training
-        - pnmp/data/datamodule.py
-        - pipelines/train.py
-      outs:
-        - models/${item}/supervised_fmm/model.pt
+  train_expert:   # the methods that train on FMM's travel times (expert_methods) on the scenes FMM can grid
+    matrix:
+      scene: ${expert_scenes}
+      method: ${expert_methods}
+    cmd: pnmp train --scene ${item.scene} --preset ${preset} --method ${item.method}
+    params: [preset]
+    deps:
+      - data/${item.scene}/fmm_pairs.npz
+      - conf/presets/${preset}.yaml
+      - conf/methods/${item.method}.yaml
+      - conf/scenes/${item.scene}.yaml
+      - pnmp
+      - pipelines
+    outs:
+      - models/${item.scene}/${item.method}/model.pt
   evaluate:
     matrix:
       scene: ${scenes}
@@ -99,14 +89,10 @@ stages:
       - models/${item.scene}/${item.method}/model.pt
       - conf/scenes/${item.scene}.yaml
       - conf/presets/${preset}.yaml
+      - conf/methods/${item.method}.yaml
       - conf/baselines/fmm.yaml
-      - pnmp/scenes
-      - pnmp/robots
-      - pnmp/geometry
-      - pnmp/planning
-      - pnmp/viz
-      - pnmp/baselines/fmm.py
-      - pipelines/evaluate.py
+      - pnmp
+      - pipelines
     metrics:
       - metrics/${item.scene}/${item.method}.json:
           cache: false
@@ -116,31 +102,29 @@ stages:
     plots:
       - plots/${item.scene}/${item.method}_paths.png:
           cache: false
-  evaluate_supervised:
-    foreach: ${expert_scenes}
-    do:
-      cmd: pnmp evaluate --scene ${item} --preset ${preset} --method supervised_fmm
-      params: [preset]
-      deps:
-        - models/${item}/supervised_fmm/model.pt
-        - conf/scenes/${item}.yaml
-        - conf/presets/${preset}.yaml
-        - conf/baselines/fmm.yaml
-        - pnmp/scenes
-        - pnmp/geometry
-        - pnmp/planning
-        - pnmp/viz
-        - pnmp/baselines/fmm.py
-        - pipelines/evaluate.py
-      metrics:
-        - metrics/${item}/supervised_fmm.json:
-            cache: false
-      outs:
-        - paths/${item}/supervised_fmm.npz:
-            cache: false
-      plots:
-        - plots/${item}/supervised_fmm_paths.png:
-            cache: false
+  evaluate_expert:
+    matrix:
+      scene: ${expert_scenes}
+      method: ${expert_methods}
+    cmd: pnmp evaluate --scene ${item.scene} --preset ${preset} --method ${item.method}
+    params: [preset]
+    deps:
+      - models/${item.scene}/${item.method}/model.pt
+      - conf/scenes/${item.scene}.yaml
+      - conf/presets/${preset}.yaml
+      - conf/methods/${item.method}.yaml
+      - conf/baselines/fmm.yaml
+      - pnmp
+      - pipelines
+    metrics:
+      - metrics/${item.scene}/${item.method}.json:
+          cache: false
+    outs:
+      - paths/${item.scene}/${item.method}.npz:
+          cache: false
+    plots:
+      - plots/${item.scene}/${item.method}_paths.png:
+          cache: false
   baseline:
     matrix:
       scene: ${scenes}
@@ -151,12 +135,8 @@ stages:
       - conf/scenes/${item.scene}.yaml
       - conf/presets/${preset}.yaml
       - conf/baselines/${item.baseline}.yaml
-      - pnmp/scenes
-      - pnmp/robots
-      - pnmp/geometry
-      - pnmp/baselines
-      - pnmp/planning
-      - pipelines/baseline.py
+      - pnmp
+      - pipelines
     metrics:
       - metrics/${item.scene}/${item.baseline}.json:
           cache: false
@@ -177,13 +157,10 @@ stages:
       - checkpoints/${item.scene}/${item.method}/snapshots
       - conf/scenes/${item.scene}.yaml
       - conf/presets/${preset}.yaml
+      - conf/methods/${item.method}.yaml
       - conf/baselines/fmm.yaml
-      - pnmp/scenes
-      - pnmp/geometry
-      - pnmp/planning
-      - pnmp/baselines/fmm.py
-      - pipelines/evaluate.py
-      - pipelines/progress.py
+      - pnmp
+      - pipelines
     metrics:
       - metrics/${item.scene}/${item.method}_progress.json:
           cache: false
@@ -191,12 +168,12 @@ stages:
     foreach: ${scenes}
     do:
       cmd: pnmp compare --scene ${item} --preset ${preset}
-      params: [methods, expert_scenes, baselines]
+      params: [methods, expert_scenes, expert_methods, baselines]
       deps:
         - metrics/${item}
         - paths/${item}
-        - pnmp/viz/compare.py
-        - pipelines/compare.py
+        - pnmp
+        - pipelines
       outs:
         - reports/${item}:
             cache: false

@@ -25,9 +25,9 @@ VARIANTS = {
 
 
 def main() -> None:
-    from pipelines.context import device, make_context
-    from pipelines.evaluate import query_set
-    from pipelines.tracking import log_metrics, stage_run
+    from pnmp_app.context import device, make_context
+    from pnmp_app.evaluate import query_set
+    from pnmp_app.tracking import log_metrics, stage_run
     from pnmp.atomic import atomic_path
     from pnmp.model.checkpoint import load_time_field
     from pnmp.planning.evaluation import evaluate_neural

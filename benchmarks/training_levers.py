@@ -61,8 +61,8 @@ def table(scene: str, rows: list[tuple[str, dict]]) -> str:
 
 
 def main() -> None:
-    from pipelines.context import make_context
-    from pipelines.tracking import log_metrics, stage_run
+    from pnmp_app.context import make_context
+    from pnmp_app.tracking import log_metrics, stage_run
     from pnmp.atomic import atomic_path
     from pnmp.viz.compare import sr_vs_train_time_figure
     from pnmp.viz.save import save_png

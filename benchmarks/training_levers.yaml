@@ -8,16 +8,16 @@ snapshot_every_s: 240
 levers:
   - name: pieces of 0.02
     method: bellman
-    set: {method.bellman.reuse: 1, method.bellman.horizon: 1}
+    set: {method.reuse: 1, method.horizon: 1}
   - name: + targets reused 4 times
     method: bellman
-    set: {method.bellman.reuse: 4, method.bellman.horizon: 1}
+    set: {method.reuse: 4, method.horizon: 1}
   - name: + reused 16 times, S* grid
     method: bellman
-    set: {method.bellman.reuse: 16, method.bellman.horizon: 1, method.bellman.speed_grid: 2097152}
+    set: {method.reuse: 16, method.horizon: 1, method.speed_grid: 2097152}
   - name: + 4-step returns
     method: bellman
-    set: {method.bellman.reuse: 16, method.bellman.horizon: 4, method.bellman.speed_grid: 2097152}
+    set: {method.reuse: 16, method.horizon: 4, method.speed_grid: 2097152}
   - name: 8-step returns
     method: bellman
-    set: {method.bellman.reuse: 16, method.bellman.horizon: 8, method.bellman.speed_grid: 2097152}
+    set: {method.reuse: 16, method.horizon: 8, method.speed_grid: 2097152}

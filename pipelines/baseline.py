@@ -3,12 +3,12 @@ by the same success check; metrics, the plotted paths and a picture, logged to M
 
 from __future__ import annotations
 
-from pipelines.context import StageContext
-from pipelines.evaluate import query_set, save_results
-from pipelines.tracking import log_metrics, stage_run
+from pnmp_app.context import StageContext
+from pnmp_app.evaluate import query_set, save_results
+from pnmp_app.tracking import log_metrics, stage_run
 from pnmp.atomic import write_json
 from pnmp.baselines import make_baseline
-from pnmp.config import load_baseline_config
+from pnmp_app.conf import load_baseline_config
 from pnmp.planning.evaluation import Evaluation, judge, summarise
 
 

@@ -9,8 +9,8 @@ import io
 import json
 import math
 
-from pipelines.context import StageContext
-from pipelines.tracking import stage_run
+from pnmp_app.context import StageContext
+from pnmp_app.tracking import stage_run
 from pnmp.atomic import atomic_path, write_json
 from pnmp.errors import PnmpError
 from pnmp.planning.path_store import load_paths

@@ -1,4 +1,4 @@
-"""What every stage needs: the scene, the resolved run config, the file layout and the device."""
+"""What every stage needs: the scene, the resolved run config, the project's file layout and the device."""
 
 from __future__ import annotations
 
@@ -7,10 +7,10 @@ from pathlib import Path
 
 import torch
 
-from pnmp.config import PlannerSpec, RunConfig, load_run_config, load_scene_config, planner_spec, read_yaml
+from pnmp.config import PlannerSpec, RunConfig, planner_spec, read_yaml
 from pnmp.errors import PnmpError
-from pnmp.scenes import Scene
-from pnmp.scenes.scene import build_scene
+from pnmp.scenes import Scene, build_scene
+from pnmp_app.conf import load_run_config, load_scene_config
 
 PROGRESS_SUFFIX = "_progress.json"
 
@@ -23,6 +23,9 @@ class StageContext:
 
     @property
     def method(self) -> str:
+        """The learned method's name (a one-line error for a stage run without ``--method``)."""
+        if self.run.method is None:
+            raise PnmpError("--method: this stage needs a learned method (conf/methods)")
         return self.run.method.name
 
     @property
@@ -77,27 +80,36 @@ class StageContext:
 
     @property
     def fmm_pairs_file(self) -> Path:
-        """Expert data for ``supervised_fmm``: FMM travel times of sampled pairs."""
+        """Expert data (``fmm_data`` stage): FMM travel times of sampled pairs."""
         return self.root / "data" / self.scene.name / "fmm_pairs.npz"
+
+    def data_file(self, stage: str) -> Path:
+        """The file a data stage writes (what a learned method's ``data_stages`` name)."""
+        return {"sample": self.pairs_file, "label": self.labels_file, "fmm_data": self.fmm_pairs_file}[stage]
 
     @property
     def report_dir(self) -> Path:
         return self.root / "reports" / self.scene.name
 
 
-def make_context(scene: str, preset: str = "cpu", method: str = "pntfields", overrides: list[str] = (),
+CACHE_DIR = ".pnmp-cache"   # under the project root: distance grids of meshes and point clouds
+
+
+def make_context(scene: str, preset: str = "cpu", method: str | None = None, overrides: list[str] = (),
                  root: str | Path = ".") -> StageContext:
-    """Load and validate everything a stage needs; bad input raises a one-line PnmpError."""
+    """Load and validate everything a stage needs (``method`` None: a stage that trains nothing); bad input
+    raises a one-line PnmpError."""
     scene_cfg, path = load_scene_config(scene)
     run = load_run_config(scene_cfg, path, preset, method, list(overrides))
-    return StageContext(scene=build_scene(scene_cfg, path), run=run, root=Path(root))
+    root = Path(root)
+    return StageContext(scene=build_scene(scene_cfg, path, root / CACHE_DIR), run=run, root=root)
 
 
 def pipeline_rows(scene: str, params_file: str | Path = "params.yaml") -> list[str]:
-    """The comparison's rows for ``scene``: ``methods``, ``supervised_fmm`` when the scene is one of the
+    """The comparison's rows for ``scene``: ``methods``, the ``expert_methods`` when the scene is one of the
     ``expert_scenes``, then ``baselines``, from the pipeline's params file."""
     params = read_yaml(Path(params_file))
-    expert = ["supervised_fmm"] if scene in params.get("expert_scenes", []) else []
+    expert = params.get("expert_methods", []) if scene in params.get("expert_scenes", []) else []
     rows = [*params.get("methods", []), *expert, *params.get("baselines", [])]
     if not rows or not all(isinstance(r, str) for r in rows):
         raise PnmpError(f"{params_file}: methods, baselines: expected lists of config names, got {rows!r}")

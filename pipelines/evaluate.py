@@ -6,12 +6,12 @@ from pathlib import Path
 
 import numpy as np
 
-from pipelines.context import StageContext, device
-from pipelines.tracking import log_metrics, stage_run
-from pipelines.train import data_stages
+from pnmp_app.context import StageContext, device
+from pnmp_app.tracking import log_metrics, stage_run
+from pnmp_app.train import data_stages
 from pnmp.atomic import write_json
 from pnmp.baselines import make_baseline
-from pnmp.config import load_baseline_config
+from pnmp_app.conf import load_baseline_config
 from pnmp.data.sampling import sample_queries
 from pnmp.model import TimeField
 from pnmp.model.checkpoint import load_time_field
@@ -55,7 +55,7 @@ def run(ctx: StageContext, queries_file: str | None = None) -> dict[str, float]:
         ev, metrics = measure(ctx, field, queries, ctx.run.evaluate.single_query_samples, reference, progress=True)
         metrics["train_time_s"] = float(meta.get("train_time_s", float("nan")))
         metrics_file = ctx.metrics_file(ctx.method)
-        write_json(metrics_file, {"scene": ctx.scene.name, "method": ctx.method, "label": ctx.method,
+        write_json(metrics_file, {"scene": ctx.scene.name, "method": ctx.method, "label": ctx.run.method.label or ctx.method,
                                   "kind": "learned", "supported": True, "preset": ctx.run.preset,
                                   "data_stages": data_stages(ctx),
                                   "queries": queries_file or "held-out", **metrics})

@@ -1,12 +1,12 @@
-"""Stage ``fmm_data``: expert travel times for the supervised baseline, and the time they cost."""
+"""Stage ``fmm_data``: expert FMM travel times for the methods that train on them, and the time they cost."""
 
 from __future__ import annotations
 
 import time
 
-from pipelines.context import StageContext
-from pipelines.evaluate import fmm_grid
-from pipelines.tracking import log_metrics, stage_run
+from pnmp_app.context import StageContext
+from pnmp_app.evaluate import fmm_grid
+from pnmp_app.tracking import log_metrics, stage_run
 from pnmp.atomic import write_json, write_npz
 from pnmp.data.fmm_pairs import fmm_pairs
 from pnmp.errors import PnmpError

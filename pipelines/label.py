@@ -6,8 +6,8 @@ import time
 
 import numpy as np
 
-from pipelines.context import StageContext
-from pipelines.tracking import log_metrics, stage_run
+from pnmp_app.context import StageContext
+from pnmp_app.tracking import log_metrics, stage_run
 from pnmp.atomic import write_json, write_npz
 from pnmp.data.labels import label_pairs
 from pnmp.errors import PnmpError

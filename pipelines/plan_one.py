@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from pipelines.context import StageContext, device
+from pnmp_app.context import StageContext, device
 from pnmp.errors import PnmpError
 from pnmp.model.checkpoint import load_time_field
 from pnmp.planning.metrics import check_path

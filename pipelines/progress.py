@@ -13,9 +13,9 @@ from pathlib import Path
 
 from rich.progress import track
 
-from pipelines.context import StageContext, device
-from pipelines.evaluate import field_reference, measure, query_set
-from pipelines.tracking import log_metrics, stage_run
+from pnmp_app.context import StageContext, device
+from pnmp_app.evaluate import field_reference, measure, query_set
+from pnmp_app.tracking import log_metrics, stage_run
 from pnmp.atomic import write_json
 from pnmp.errors import PnmpError
 from pnmp.model.checkpoint import load_time_field
@@ -50,7 +50,7 @@ def run(ctx: StageContext) -> list[dict[str, float]]:
             step = int(round(row["train_time_s"]))
             log_metrics(client, run_id, {f"{k}_vs_train_s": row[k] for k in LOGGED if k in row}, step=step)
         out = ctx.progress_file(ctx.method)
-        write_json(out, {"scene": ctx.scene.name, "method": ctx.method, "label": ctx.method,
+        write_json(out, {"scene": ctx.scene.name, "method": ctx.method, "label": ctx.run.method.label or ctx.method,
                          "preset": ctx.run.preset, "n_queries": len(queries["env"]),
                          "straight_line_success_rate": ev.metrics["straight_line_success_rate"], "snapshots": rows})
         client.log_artifact(run_id, str(out), "metrics")

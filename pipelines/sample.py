@@ -7,8 +7,8 @@ import time
 import numpy as np
 from rich.progress import track
 
-from pipelines.context import StageContext
-from pipelines.tracking import log_metrics, stage_run
+from pnmp_app.context import StageContext
+from pnmp_app.tracking import log_metrics, stage_run
 from pnmp.atomic import write_json, write_npz
 from pnmp.data.sampling import sample_pairs_env
 

@@ -18,7 +18,7 @@ os.environ.setdefault("MLFLOW_DISABLE_TELEMETRY", "true")
 import mlflow  # noqa: E402
 from mlflow.tracking import MlflowClient  # noqa: E402
 
-from pipelines.context import StageContext
+from pnmp_app.context import StageContext
 
 DEFAULT_TRACKING_URI = "sqlite:///mlflow.db"
 

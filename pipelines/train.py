@@ -1,51 +1,72 @@
-"""Stage ``train``: progressive P-NTFields training with Lightning, logged to MLflow, resumable."""
+"""Stage ``train``: a learned method trained with Lightning from the run config, logged to MLflow, resumable.
+
+:func:`run` builds everything from the context (method, field, data, callbacks, Trainer), fits, writes the
+model file and returns a :class:`TrainResult` with the metrics and the objects, as lightning-hydra-template's
+``train(cfg)`` does.
+"""
 
 from __future__ import annotations
 
 import functools
+from dataclasses import dataclass
 from pathlib import Path
 
 import lightning as L
-from lightning.pytorch.callbacks import ModelCheckpoint
+from lightning.pytorch.callbacks import Callback, ModelCheckpoint
 from lightning.pytorch.loggers import MLFlowLogger
 
-from pipelines.context import StageContext
-from pipelines.label import load_npz
-from pipelines.tracking import log_metrics, stage_run, tracking_uri
 from pnmp.data.datamodule import PairDataModule
-from pnmp.data.labels import SpeedOracle
 from pnmp.errors import PnmpError
+from pnmp.methods import LearnedMethod, make_method, method_type
 from pnmp.model.checkpoint import save_time_field
-from pnmp.training.callbacks import training_callbacks
+from pnmp.model.network import build_field
+from pnmp.training.callbacks import FieldImages, training_callbacks
 from pnmp.training.clock import TrainingClock
 from pnmp.training.module import TimeFieldModule
 from pnmp.training.snapshots import SUFFIX as SNAPSHOT_SUFFIX
 from pnmp.training.snapshots import FieldSnapshots
 from pnmp.viz.fields import field_figure
+from pnmp_app.context import StageContext
+from pnmp_app.label import load_npz
+from pnmp_app.tracking import log_metrics, stage_run, tracking_uri
 
 LAST = "last.ckpt"
 
 
-def build_module(ctx: StageContext) -> TimeFieldModule:
-    bellman = ctx.run.method.bellman
-    oracle = SpeedOracle(ctx.scene, bellman.speed_grid if bellman else None)
-    return TimeFieldModule(ctx.scene.dim, len(ctx.scene.envs), ctx.run.model.model_dump(),
-                           ctx.run.method.model_dump(), ctx.run.train.model_dump(), oracle)
+@dataclass
+class TrainResult:
+    metrics: dict[str, float]
+    module: TimeFieldModule
+    trainer: L.Trainer
+    model_file: Path | None   # None on ranks other than 0
+
+
+def build_method(ctx: StageContext) -> LearnedMethod:
+    return make_method(ctx.run.method, ctx.run.train, ctx.scene)
 
 
 def data_stages(ctx: StageContext) -> list[str]:
     """The stages whose output the method trains on (their time is the method's data-generation time)."""
-    return ["fmm_data"] if ctx.run.method.loss == "supervised_fmm" else ["sample", "label"]
+    return list(method_type(ctx.run.method.type, f"method {ctx.method}: type").data_stages)
 
 
 def training_arrays(ctx: StageContext) -> dict:
-    """Pairs with their speed labels, or, for the supervised method, FMM-labelled pairs."""
-    if data_stages(ctx) == ["fmm_data"]:
-        return load_npz(ctx.fmm_pairs_file, "FMM-labelled pairs (`pnmp fmm-data`)")
-    return {**load_npz(ctx.pairs_file, "pairs"), **load_npz(ctx.labels_file, "labels")}
+    """The outputs of the method's data stages, merged (pairs with speed labels, or FMM-labelled pairs)."""
+    arrays: dict = {}
+    for stage in data_stages(ctx):
+        arrays.update(load_npz(ctx.data_file(stage), f"the output of `pnmp {stage.replace('_', '-')}`"))
+    return arrays
 
 
-def run(ctx: StageContext, resume: bool = False) -> None:
+def trainer_options(ctx: StageContext) -> dict:
+    """Lightning Trainer keywords from ``train``: devices, nodes, strategy, precision and any ``train.trainer``."""
+    cfg = ctx.run.train
+    return {"max_epochs": cfg.epochs, "accelerator": cfg.accelerator, "devices": cfg.devices,
+            "num_nodes": cfg.num_nodes, "strategy": cfg.strategy, "precision": cfg.precision, **cfg.trainer}
+
+
+def run(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ()) -> TrainResult:
+    """Train ``ctx``'s method on its scene; ``callbacks`` run before the project's own (e.g. a test's)."""
     cfg = ctx.run.train
     arrays = training_arrays(ctx)
     ckpt_dir = ctx.checkpoint_dir
@@ -60,7 +81,8 @@ def run(ctx: StageContext, resume: bool = False) -> None:
         for stale in [*ckpt_dir.glob("*.ckpt"), *ctx.snapshot_dir.glob(f"*{SNAPSHOT_SUFFIX}")]:
             stale.unlink()
     L.seed_everything(cfg.seed, workers=True, verbose=False)
-    module = build_module(ctx)
+    field = build_field(ctx.scene.dim, len(ctx.scene.envs), ctx.run.model)
+    module = TimeFieldModule(field, build_method(ctx), cfg)
     data = PairDataModule(arrays, cfg.batch_size, cfg.steps_per_epoch, cfg.seed)
     with stage_run(ctx, "train", run_id=run_id) as (client, run_id):
         ckpt_dir.mkdir(parents=True, exist_ok=True)
@@ -69,21 +91,23 @@ def run(ctx: StageContext, resume: bool = False) -> None:
         clock = TrainingClock(budget_s=cfg.time_budget_s)
         snapshots = (FieldSnapshots(cfg.snapshot_every_s, ctx.snapshot_dir, model_meta(ctx, run_id), clock)
                      if cfg.snapshot_every_s is not None else None)
-        callbacks = training_callbacks(
-            cfg.alpha, cfg.spike, cfg.batch_size * cfg.steps_per_epoch, cfg.field_images_every,
-            functools.partial(field_figure, ctx.scene), clock, snapshots,
-        )
+        images = FieldImages(cfg.field_images_every, functools.partial(field_figure, ctx.scene),
+                             functools.partial(client.log_figure, run_id))
+        own = training_callbacks(cfg.alpha, cfg.spike, cfg.batch_size * cfg.steps_per_epoch, images, clock, snapshots)
         checkpoint = ModelCheckpoint(dirpath=ckpt_dir, filename="epoch{epoch:04d}", save_last=True,
                                      save_top_k=1, every_n_epochs=1)
         trainer = L.Trainer(
-            max_epochs=cfg.epochs, accelerator=cfg.accelerator, devices=cfg.devices, strategy=cfg.strategy,
-            precision=cfg.precision, logger=logger, callbacks=[*callbacks, checkpoint],
+            **trainer_options(ctx), logger=logger, callbacks=[*callbacks, *own, checkpoint],
             use_distributed_sampler=False, enable_model_summary=False, num_sanity_val_steps=0,
             log_every_n_steps=max(1, cfg.steps_per_epoch), deterministic=False,
         )
         trainer.fit(module, datamodule=data, ckpt_path=str(last) if resume else None)
+        metrics = {"train_time_s": clock.seconds(), "n_parameters": float(sum(p.numel() for p in field.parameters())),
+                   **module.epoch_metrics}
+        model_file = None
         if trainer.is_global_zero:   # training seconds of all fits of this run, snapshot writing excluded
-            export(ctx, module, client, run_id, clock.seconds(), trainer)
+            model_file = export(ctx, module, client, run_id, metrics, trainer)
+    return TrainResult(metrics, module, trainer, model_file)
 
 
 def model_meta(ctx: StageContext, run_id: str) -> dict[str, str]:
@@ -91,15 +115,16 @@ def model_meta(ctx: StageContext, run_id: str) -> dict[str, str]:
     return {"scene": ctx.scene.name, "method": ctx.method, "preset": ctx.run.preset, "run_id": run_id}
 
 
-def export(ctx: StageContext, module: TimeFieldModule, client, run_id: str, seconds: float, trainer) -> None:
+def export(ctx: StageContext, module: TimeFieldModule, client, run_id: str, metrics: dict[str, float],
+           trainer: L.Trainer) -> Path:
     """Write the model file and log it, the last checkpoint and the final metrics to MLflow."""
     field = module.field.to("cpu").float()
     save_time_field(ctx.model_file, field, {**model_meta(ctx, run_id), "epochs": trainer.current_epoch,
-                                            "train_time_s": seconds})
+                                            "train_time_s": metrics["train_time_s"]})
     client.log_artifact(run_id, str(ctx.model_file), "checkpoints")
     last = Path(ctx.checkpoint_dir) / LAST
     if last.is_file():
         client.log_artifact(run_id, str(last), "checkpoints")
-    n_params = sum(p.numel() for p in field.parameters())
-    log_metrics(client, run_id, {"train_time_s": seconds, "n_parameters": n_params})
-    print(f"wrote {ctx.model_file} ({n_params} parameters) after {seconds:.0f} s")
+    log_metrics(client, run_id, {k: metrics[k] for k in ("train_time_s", "n_parameters")})
+    print(f"wrote {ctx.model_file} ({int(metrics['n_parameters'])} parameters) after {metrics['train_time_s']:.0f} s")
+    return ctx.model_file

@@ -1,32 +1,22 @@
-"""Configuration as data: YAML files in ``conf/`` validated by pydantic, with errors that name file and key.
+"""The configuration schema: pydantic models of scenes, runs, methods and baselines, with errors that name
+the file and the key.
 
-A run's configuration is layered: the preset (``conf/presets/<preset>.yaml``), then the method
-(``conf/methods/<method>.yaml``), then the scene's own per-preset overrides (``presets.<preset>`` in the
-scene file), then ``--set key=value`` overrides. Every leaf remembers which layer set it, so a bad value is
-reported against the file that holds it.
+The library reads no configuration folder: its callers (``pnmp_app.conf``) find the files, layer them and
+hand over validated objects. A learned method's section is validated by its registered type's own model
+(``pnmp.methods``), a subclass of :class:`MethodConfig`.
 """
 
 from __future__ import annotations
 
-import copy
-import os
 from pathlib import Path
 from typing import Any, Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, ValidationError, ValidationInfo, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Field, SerializeAsAny, ValidationError, ValidationInfo, field_validator, model_validator
 
 from pnmp.errors import PnmpError
 
-def conf_dir() -> Path:
-    """``$PNMP_CONF_DIR``, else ``./conf`` of the project the command runs in, else the one beside the package."""
-    if os.environ.get("PNMP_CONF_DIR"):
-        return Path(os.environ["PNMP_CONF_DIR"])
-    local = Path.cwd() / "conf"
-    return local if (local / "presets").is_dir() else Path(__file__).resolve().parent.parent / "conf"
-
-
-
+NAME_PATTERN = r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$"   # names that become file names: no leading dot or dash
 
 
 class Strict(BaseModel):
@@ -123,7 +113,7 @@ class SceneConfig(Strict):
     """A scene family: one or more environments in the configuration space [-0.5, 0.5]^dim. Without a
     robot the configuration is a point of the workspace (dim 2 or 3); with one, dim is its number of joints."""
 
-    name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$")
+    name: str = Field(pattern=NAME_PATTERN)
     robot: RobotSpec | None = None
     dim: int
     obstacles: list[BoxSpec] | None = None
@@ -174,7 +164,6 @@ class DataConfig(Strict):
 class ModelConfig(Strict):
     fourier_features: int = Field(128, ge=1)
     fourier_std: float = Field(0.5, gt=0)
-    fourier_scales: list[PositiveFloat] = Field([1.0], min_length=1)   # column j's std is fourier_std x scales[j mod len]
     encoder_width: int = Field(128, ge=1)
     encoder_blocks: int = Field(2, ge=0)
     generator_blocks: int = Field(3, ge=0)
@@ -186,11 +175,10 @@ class ModelConfig(Strict):
 
 
 class AlphaConfig(Strict):
-    """The paper's progressive speed schedule, with its epoch scale compressed to ``period_epochs``, and how
-    alpha blends the ground-truth speed with free space (``pnmp.training.schedules.scheduled_speed``)."""
+    """The paper's progressive speed schedule, with its epoch scale compressed to ``period_epochs``; the
+    speed trained to is S_alpha = alpha S* + 1 - alpha (``pnmp.training.schedules.scheduled_speed``)."""
 
     schedule: Literal["paper", "constant"] = "paper"
-    blend: Literal["linear", "geometric"] = "linear"   # S_alpha = alpha S* + 1 - alpha (paper), or S*^alpha
     start: float = Field(0.5, gt=0)
     final: float = Field(1.07, gt=0)
     period_epochs: float = Field(4000, gt=0)
@@ -219,10 +207,12 @@ class TrainConfig(Strict):
     field_images_every: int = Field(10, ge=1)
     snapshot_every_s: float | None = Field(None, gt=0)   # field snapshots for SR against training time (`pnmp progress`)
     time_budget_s: float | None = Field(None, gt=0)      # stop at the first epoch end past this many training seconds
-    accelerator: str = "auto"
-    devices: int | str = 1
-    strategy: str = "auto"
+    accelerator: str = "auto"      # Lightning's Trainer options: cpu, gpu, auto
+    devices: int | str = 1         # per node: 2, "auto", ...
+    num_nodes: int = Field(1, ge=1)
+    strategy: str = "auto"         # ddp for several devices or nodes
     precision: str = "32-true"
+    trainer: dict[str, Any] = {}   # any other lightning.Trainer keyword (e.g. gradient_clip_val)
     seed: int = 0
 
 
@@ -235,49 +225,15 @@ class EvalConfig(Strict):
     planner: dict[str, Any] = {}   # this run's changes to the scene's planner (PlannerSpec keys)
 
 
-class BellmanConfig(Strict):
-    """The temporal-difference term (``pnmp.model.bellman``): its weight against the Eikonal loss, the step
-    lengths in configuration-space units, the spread directions tried at each, whether -grad T is tried
-    too (``greedy``, needs the Eikonal loss's gradient), the longest piece of a step at which S is read
-    (in configuration-space units: thinner than the thinnest obstacle with its slow band), the
-    share of pairs whose end q is redrawn uniformly in the box each step (the pairs' starts lie near
-    obstacles; Bellman's equation must hold everywhere, and needs no label at q), and how many steps
-    each target is fitted for (``reuse``: a step computes targets for batch / reuse new pairs, whose
-    candidates cost ~18 forward passes per step of the horizon, and fits the last ``reuse`` steps' targets); ``horizon``
-    h takes h - 1 greedy steps before the one-step minimum (an h-step return); ``speed_grid``
-    reads S* from a grid of at most that many nodes per environment (``pnmp.data.labels.SpeedOracle``)
-    instead of the scene's distance."""
-
-    weight: float = Field(1.0, gt=0)
-    steps: list[PositiveFloat] = Field([0.1], min_length=1)
-    directions: int = Field(4, ge=0)
-    greedy: bool = True
-    piece_length: PositiveFloat = 0.02
-    fresh_fraction: float = Field(0.0, ge=0, le=1)   # share of pairs whose end q is redrawn uniformly each step
-    reuse: int = Field(1, ge=1)
-    horizon: int = Field(1, ge=1)
-    speed_grid: int | None = Field(None, ge=9)   # S* read from a grid of this many nodes (point robots)
-
-
 class MethodConfig(Strict):
-    """A training method: the loss, the viscosity eps and an optional Bellman term (the schedule and model
-    it needs are overrides)."""
+    """A learned method's section: its name, its registered ``type`` (``pnmp.methods``), the label its rows
+    show, and the planner changes it evaluates with (``PlannerSpec`` keys over the scene's planner). Each
+    type adds its own fields in a subclass."""
 
-    name: str
-    loss: Literal["pntfields", "ntfields", "supervised_fmm", "bellman"] = "pntfields"
-    viscosity: float = Field(1e-3, ge=0)
-    bellman: BellmanConfig | None = None
-    description: str = ""
-
-    @model_validator(mode="after")
-    def _bellman(self) -> MethodConfig:
-        if self.loss == "bellman" and self.bellman is None:
-            raise ValueError("loss: bellman needs a bellman: section (its steps and directions)")
-        if self.bellman is not None and self.bellman.fresh_fraction and self.loss != "bellman":
-            raise ValueError("bellman.fresh_fraction needs loss: bellman (a fresh start has no speed label)")
-        if self.loss == "bellman" and self.bellman.greedy:
-            raise ValueError("loss: bellman trains no gradient of T: set bellman.greedy: false")
-        return self
+    name: str = Field(pattern=NAME_PATTERN)
+    type: str
+    label: str = ""
+    planner: dict[str, Any] = {}
 
 
 class SupervisedConfig(Strict):
@@ -298,16 +254,17 @@ class FieldErrorConfig(Strict):
 
 
 def planner_spec(scene: SceneConfig, scene_path: Path, run: RunConfig) -> PlannerSpec:
-    """The scene's planner with the run's ``evaluate.planner`` changes, validated."""
+    """The scene's planner with the method's ``planner`` and then the run's ``evaluate.planner`` changes."""
+    changes = {**(run.method.planner if run.method else {}), **run.evaluate.planner}
     try:
-        return PlannerSpec.model_validate({**scene.planner.model_dump(), **run.evaluate.planner})
+        return PlannerSpec.model_validate({**scene.planner.model_dump(), **changes})
     except ValidationError as exc:
-        raise validation_error(f"{scene_path} planner with evaluate.planner {run.evaluate.planner}", exc) from None
+        raise validation_error(f"{scene_path} planner with {changes}", exc) from None
 
 
 class RunConfig(Strict):
     preset: str
-    method: MethodConfig
+    method: SerializeAsAny[MethodConfig] | None = None   # None for stages that train nothing
     data: DataConfig
     model: ModelConfig = ModelConfig()
     train: TrainConfig
@@ -341,126 +298,16 @@ def _describe(err: dict[str, Any]) -> tuple[str, str]:
     return key, f"{msg} (got {err['input']!r})" if err["type"] != "missing" else msg
 
 
-def validation_error(source: str, exc: ValidationError) -> PnmpError:
-    """The first pydantic error as one line: ``source: key: message (got value)``."""
+def validation_error(source: str, exc: ValidationError, prefix: str = "") -> PnmpError:
+    """The first pydantic error as one line: ``source: prefix + key: message (got value)``."""
     key, msg = _describe(exc.errors()[0])
-    return PnmpError(f"{source}: {key}: {msg}")
-
-
-def resolve_scene_path(scene: str) -> Path:
-    """A scene is a name of a file in ``conf/scenes`` or a path to a user's YAML file."""
-    as_path = Path(scene)
-    if as_path.suffix in (".yaml", ".yml") or as_path.exists():
-        return as_path
-    path = conf_dir() / "scenes" / f"{scene}.yaml"
-    if not path.exists():
-        known = ", ".join(sorted(p.stem for p in (conf_dir() / "scenes").glob("*.yaml")))
-        raise PnmpError(f"--scene: unknown scene {scene!r} (known: {known}; or give a path to a YAML file)")
-    return path
-
-
-def load_scene_config(scene: str) -> tuple[SceneConfig, Path]:
-    path = resolve_scene_path(scene)
-    try:
-        return SceneConfig.model_validate(read_yaml(path)), path
-    except ValidationError as exc:
-        raise validation_error(str(path), exc) from None
-
-
-def _merge(base: dict, layer: dict, source: str, sources: dict, prefix: tuple = ()) -> None:
-    """Deep-merge ``layer`` into ``base``, recording in ``sources`` which file set each key path."""
-    for key, value in layer.items():
-        path = (*prefix, key)
-        if isinstance(value, dict) and isinstance(base.get(key), dict):
-            _merge(base[key], value, source, sources, path)
-        else:
-            base[key] = copy.deepcopy(value)
-        sources[path] = source
-
-
-def parse_override(text: str) -> tuple[list[str], Any]:
-    """``train.epochs=10`` -> (["train", "epochs"], 10); the value is parsed as YAML."""
-    if "=" not in text:
-        raise PnmpError(f"--set: expected key=value, got {text!r}")
-    key, raw = text.split("=", 1)
-    if not key.strip():
-        raise PnmpError(f"--set: empty key in {text!r}")
-    try:
-        value = yaml.safe_load(raw)
-    except yaml.YAMLError:
-        value = raw
-    return key.strip().split("."), value
-
-
-def _nest(keys: list[str], value: Any) -> dict:
-    out: Any = value
-    for k in reversed(keys):
-        out = {k: out}
-    return out
-
-
-def load_run_config(
-    scene: SceneConfig, scene_path: Path, preset: str, method: str, overrides: list[str] = ()
-) -> RunConfig:
-    """Resolve preset <- method <- scene overrides <- --set, and validate with errors naming their file."""
-    merged: dict[str, Any] = {}
-    sources: dict[tuple, str] = {}
-    preset_path = conf_dir() / "presets" / f"{preset}.yaml"
-    if not preset_path.exists():
-        raise PnmpError(f"--preset: unknown preset {preset!r} (known: {_names('presets')})")
-    method_path = conf_dir() / "methods" / f"{method}.yaml"
-    if not method_path.exists():
-        raise PnmpError(f"--method: unknown method {method!r} (known: {_names('methods')})")
-    _merge(merged, read_yaml(preset_path), _shown(preset_path), sources)
-    method_layer = read_yaml(method_path)
-    method_overrides = method_layer.pop("overrides", {}) or {}
-    _merge(merged, {"method": method_layer}, _shown(method_path), sources)
-    _merge(merged, method_overrides, _shown(method_path), sources)
-    _merge(merged, scene.presets.get(preset, {}), f"{scene_path} (presets.{preset})", sources)
-    for text in overrides:
-        keys, value = parse_override(text)
-        _merge(merged, _nest(keys, value), f"--set {text}", sources)
-    merged["preset"] = preset
-    try:
-        return RunConfig.model_validate(merged)
-    except ValidationError as exc:
-        loc = tuple(exc.errors()[0]["loc"])
-        source = next((sources[loc[:n]] for n in range(len(loc), 0, -1) if loc[:n] in sources), str(preset_path))
-        raise validation_error(source, exc) from None
+    return PnmpError(f"{source}: {prefix}{key}: {msg}")
 
 
 class BaselineConfig(Strict):
     """``conf/baselines/<name>.yaml``: a registered baseline type and its parameters."""
 
-    name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$")
+    name: str = Field(pattern=NAME_PATTERN)
     type: str
     label: str = ""
     params: dict[str, Any] = {}
-    description: str = ""
-
-
-def load_baseline_config(name: str, run: RunConfig) -> tuple[BaselineConfig, str]:
-    """The baseline's file with the preset's ``baselines.<name>`` params merged over it; returns the config
-    and a description of where its params came from (for error messages)."""
-    path = conf_dir() / "baselines" / f"{name}.yaml"
-    if not path.exists():
-        raise PnmpError(f"--baseline: unknown baseline {name!r} (known: {_names('baselines')})")
-    try:
-        cfg = BaselineConfig.model_validate(read_yaml(path))
-    except ValidationError as exc:
-        raise validation_error(_shown(path), exc) from None
-    overrides = run.baselines.get(name, {})
-    source = _shown(path) + (f" with presets/{run.preset}.yaml baselines.{name}" if overrides else "")
-    return cfg.model_copy(update={"params": {**cfg.params, **overrides}}), source
-
-
-def _shown(path: Path) -> str:
-    """A config path as the user would type it: relative to the working directory when inside it."""
-    try:
-        return str(path.resolve().relative_to(Path.cwd().resolve()))
-    except ValueError:
-        return str(path)
-
-
-def _names(folder: str) -> str:
-    return ", ".join(sorted(p.stem for p in (conf_dir() / folder).glob("*.yaml")))

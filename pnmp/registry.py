@@ -1,10 +1,13 @@
-"""Named plug-ins of one kind (scene generators, baselines): each is a module of a package that registers
-its function or class with ``@register("name")``; the package's modules are imported on first lookup, so a
-new plug-in is one new file."""
+"""Named plug-ins of one kind (scene generators, baselines, learned methods): each is a module of a package
+that registers its function or class with ``@register("name")``; the package's modules are imported on
+first lookup, so a new plug-in is one new file. Plug-ins from other installed packages come in through the
+entry-point group given (``[project.entry-points."pnmp.methods"] name = "module:Class"``), as in
+nerfstudio's method registry."""
 
 from __future__ import annotations
 
 import importlib
+import importlib.metadata
 import pkgutil
 from typing import Any, Callable
 
@@ -12,9 +15,10 @@ from pnmp.errors import PnmpError
 
 
 class Registry:
-    def __init__(self, kind: str, package: str):
-        self.kind, self.package = kind, package
+    def __init__(self, kind: str, package: str, entry_points: str | None = None):
+        self.kind, self.package, self.entry_points = kind, package, entry_points
         self._items: dict[str, Any] = {}
+        self._loaded = False
 
     def register(self, name: str) -> Callable[[Any], Any]:
         def deco(obj: Any) -> Any:
@@ -23,11 +27,26 @@ class Registry:
 
         return deco
 
-    def get(self, name: str, where: str) -> Any:
-        """The plug-in ``name``, or a one-line error at ``where`` listing the known ones."""
+    def _load(self) -> None:
         pkg = importlib.import_module(self.package)
         for mod in pkgutil.iter_modules(pkg.__path__):
             importlib.import_module(f"{self.package}.{mod.name}")
+        if self.entry_points and not self._loaded:
+            for ep in importlib.metadata.entry_points(group=self.entry_points):
+                try:
+                    self._items.setdefault(ep.name, ep.load())
+                except Exception as exc:   # a broken third-party plug-in must not hide the others
+                    raise PnmpError(f"entry point {ep.name} = {ep.value} ({self.entry_points}): cannot be loaded: "
+                                    f"{type(exc).__name__}: {exc}") from None
+        self._loaded = True
+
+    def names(self) -> list[str]:
+        self._load()
+        return sorted(self._items)
+
+    def get(self, name: str, where: str) -> Any:
+        """The plug-in ``name``, or a one-line error at ``where`` listing the known ones."""
+        self._load()
         if name not in self._items:
             raise PnmpError(f"{where}: unknown {self.kind} {name!r} (known: {', '.join(sorted(self._items))})")
         return self._items[name]

@@ -33,8 +33,10 @@ def _tiny_training(epochs: int, **train):
     (module, data module, train config), with ``train`` overriding the train config."""
     import numpy as np
 
-    from pnmp.config import AlphaConfig, MethodConfig, ModelConfig, TrainConfig
+    from pnmp.config import AlphaConfig, ModelConfig, TrainConfig
     from pnmp.data.datamodule import PairDataModule
+    from pnmp.methods.pntfields import PNTFields
+    from pnmp.model.network import TimeField
     from pnmp.training.module import TimeFieldModule
 
     rng = np.random.default_rng(0)
@@ -46,9 +48,8 @@ def _tiny_training(epochs: int, **train):
               "speed_goal": rng.uniform(0.1, 1, n).astype(np.float32)}
     cfg = TrainConfig(**{"epochs": epochs, "steps_per_epoch": 3, "batch_size": 64, "lr_decay_fraction": 0,
                          "alpha": AlphaConfig(period_epochs=2), **train})
-    module = TimeFieldModule(2, 1, ModelConfig(fourier_features=8, encoder_width=16, encoder_blocks=1,
-                                               generator_blocks=1).model_dump(),
-                             MethodConfig(name="t").model_dump(), cfg.model_dump())
+    field = TimeField(2, 1, ModelConfig(fourier_features=8, encoder_width=16, encoder_blocks=1, generator_blocks=1))
+    module = TimeFieldModule(field, PNTFields(PNTFields.Config(name="t", type="pntfields"), cfg, None), cfg)
     return module, PairDataModule(arrays, cfg.batch_size, cfg.steps_per_epoch, 0), cfg
 
 

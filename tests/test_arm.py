@@ -14,7 +14,7 @@ from pnmp.config import RobotSpec
 from pnmp.geometry.fcl_distance import FclArmChecker
 from pnmp.robots.arm import load_arm
 from pnmp.robots.urdf import origin_matrix, resolve_urdf, strip_undeclared_attributes
-from pnmp.scenes import load_scene
+from pnmp_app.conf import load_scene
 
 PI = math.pi
 UR5E = RobotSpec(urdf="airo-models:ur5e", allowed_collisions=[("wrist_1_link", "wrist_3_link")])

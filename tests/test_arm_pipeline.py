@@ -7,8 +7,8 @@ import json
 from mlflow.tracking import MlflowClient
 from typer.testing import CliRunner
 
-from pipelines.tracking import tracking_uri
-from pnmp.cli import app
+from pnmp_app.tracking import tracking_uri
+from pnmp_app.cli import app
 
 
 def test_manipulator_stages_run_end_to_end(tmp_path):

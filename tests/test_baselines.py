@@ -9,9 +9,10 @@ import numpy as np
 import pytest
 
 from pnmp.baselines import make_baseline
-from pnmp.config import BaselineConfig, load_baseline_config, load_run_config, load_scene_config
+from pnmp.config import BaselineConfig
+from pnmp_app.conf import load_baseline_config, load_run_config, load_scene_config
 from pnmp.planning.evaluation import judge
-from pnmp.scenes import load_scene
+from pnmp_app.conf import load_scene
 
 # The goal at (0.3, 0.3) is walled in on all four sides: no planner may reach it.
 ENCLOSED = """\

@@ -1,4 +1,4 @@
-"""The Bellman (temporal-difference) term, the geometric speed blend and the checked planner."""
+"""The Bellman operator, the `bellman` method that fits its targets, and the checked and lookahead planners."""
 
 from __future__ import annotations
 
@@ -8,15 +8,16 @@ import numpy as np
 import pytest
 import torch
 
-from pnmp.config import MethodConfig, ModelConfig, PlannerSpec, TrainConfig
+from pnmp.config import ModelConfig, PlannerSpec
 from pnmp.data.labels import SpeedOracle
 from pnmp.errors import PnmpError
 from pnmp.model.bellman import bellman_target, pieces_for, segment_cost
 from pnmp.planning.metrics import check_path, segments_free
 from pnmp.planning.planner import plan
-from pnmp.scenes import load_scene
+from pnmp.methods.bellman import Bellman
+from pnmp.model.network import TimeField
 from pnmp.training.module import TimeFieldModule
-from pnmp.training.schedules import scheduled_speed
+from pnmp_app.conf import load_scene
 
 
 def euclidean(cand: torch.Tensor, other: torch.Tensor, env: torch.Tensor) -> torch.Tensor:
@@ -46,18 +47,16 @@ def test_exact_free_space_field_is_its_own_bellman_target():
     gen = torch.Generator().manual_seed(0)
     q = torch.rand(200, 2, generator=gen, dtype=torch.float64) * 0.6 - 0.3
     g = torch.rand(200, 2, generator=gen, dtype=torch.float64) * 0.6 - 0.3
-    grad = (q - g) / (q - g).norm(dim=1, keepdim=True)            # grad_q |q - g|
-    target = bellman_target(euclidean, q, g, torch.zeros(200, dtype=torch.long), grad, free_space, [0.1], 3, 0.025)
+    target = bellman_target(euclidean, q, g, torch.zeros(200, dtype=torch.long), free_space, [0.1], 3, 0.025)
     assert torch.allclose(target, (g - q).norm(dim=1), atol=1e-9)
 
 
 def test_target_charges_the_wall_a_field_cuts_through():
     q = torch.tensor([[-0.06, 0.0]], dtype=torch.float64)
     g = torch.tensor([[0.3, 0.0]], dtype=torch.float64)
-    grad = (q - g) / (q - g).norm(dim=1, keepdim=True)
     env = torch.zeros(1, dtype=torch.long)
-    target = bellman_target(euclidean, q, g, env, grad, slab, [0.1], 0, 0.01)
-    # one step of 0.1 along -grad T crosses the whole 0.04 slab at speed 0.02 (4 of its 10 pieces):
+    target = bellman_target(euclidean, q, g, env, slab, [0.1], 0, 0.01)
+    # one step of 0.1 towards g crosses the whole 0.04 slab at speed 0.02 (4 of its 10 pieces):
     # 0.06 + 0.04 / 0.02 = 2.06, then the Euclidean 0.26 that remains
     assert abs(float(target) - (2.06 + 0.26)) < 1e-6
     assert float(target) > 5 * float((g - q).norm())
@@ -71,12 +70,12 @@ def test_a_longer_horizon_charges_the_wall_from_further_away():
     g = torch.tensor([[0.3, 0.0]] * 50, dtype=torch.float64)
     env = torch.zeros(50, dtype=torch.long)
     torch.manual_seed(0)
-    one = bellman_target(euclidean, q, g, env, None, slab, [0.1], 8, 0.01, horizon=1)
-    four = bellman_target(euclidean, q, g, env, None, slab, [0.1], 8, 0.01, horizon=4)
+    one = bellman_target(euclidean, q, g, env, slab, [0.1], 8, 0.01, horizon=1)
+    four = bellman_target(euclidean, q, g, env, slab, [0.1], 8, 0.01, horizon=4)
     assert torch.allclose(one, torch.full_like(one, 0.55))
     assert float(four.min()) > 0.65
     for horizon in (1, 3, 6):
-        free = bellman_target(euclidean, q, g, env, None, free_space, [0.1, 0.3], 8, 0.01, horizon=horizon)
+        free = bellman_target(euclidean, q, g, env, free_space, [0.1, 0.3], 8, 0.01, horizon=horizon)
         assert torch.allclose(free, torch.full_like(free, 0.55))
 
 
@@ -91,27 +90,6 @@ def test_long_steps_are_cut_finely_enough_to_see_a_thin_wall():
     fine = segment_cost(a, b, env, slab, pieces_for(0.3, 0.02))
     assert float(fine.min()) > 1.2
     assert float(segment_cost(a, b, env, slab, 4).min()) < 0.35
-
-
-def test_geometric_blend_keeps_walls_slow_at_every_alpha():
-    s = torch.tensor([0.02, 0.5, 1.0])
-    for blend in ("linear", "geometric"):
-        assert torch.allclose(scheduled_speed(s, 1.0, blend), s)
-        assert torch.allclose(scheduled_speed(s, 0.0, blend), torch.ones(3))
-    assert float(scheduled_speed(s, 0.9, "linear")[0]) > 0.1
-    assert float(scheduled_speed(s, 0.9, "geometric")[0]) < 0.03
-
-
-def test_bellman_method_trains_on_its_scene_speed(tiny_training):
-    module, data, cfg = tiny_training(1)
-    method = MethodConfig(name="td", bellman={"steps": [0.1], "directions": 2, "piece_length": 0.025})
-    td = TimeFieldModule(2, 1, module.hparams["model"], method.model_dump(), cfg.model_dump(), speed=slab)
-    td.alpha = 1.0
-    batch = data.dataset[torch.arange(64)]
-    loss = td.training_step(batch, 0)
-    loss.backward()
-    assert torch.isfinite(loss) and loss > module.training_step(batch, 0)   # the Bellman term adds to it
-    assert all(p.grad is not None for p in td.field.parameters())
 
 
 def test_segment_test_agrees_with_the_success_check():
@@ -168,16 +146,19 @@ def test_checked_planner_joins_only_through_free_segments_and_restarts_stalls():
     assert plan(_Still(), starts, goals, env, restarting, test).restarts.sum() > 0
 
 
+EMPTY = "name: empty\ndim: 2\nd_max: 0.1\nobstacles: []\n"
+
+
 @pytest.mark.parametrize("reuse", [1, 4])
-def test_value_iteration_method_fits_its_own_targets(tiny_training, reuse):
-    """loss: bellman (forward passes only): a few steps on fresh uniform starts lower its loss; with
+def test_value_iteration_method_fits_its_own_targets(tmp_path, tiny_training, reuse):
+    """The bellman method (forward passes only) in an empty scene: a few steps lower its loss; with
     ``reuse`` r a step adds targets for a batch / r of the pairs and fits the last r steps' targets."""
     _, data, cfg = tiny_training(1)
-    method = MethodConfig(name="vi", loss="bellman", viscosity=0.0,
-                          bellman={"steps": [0.1, 0.2], "directions": 4, "greedy": False, "piece_length": 0.05,
-                                   "fresh_fraction": 0.5, "reuse": reuse})
+    (tmp_path / "empty.yaml").write_text(EMPTY)
+    method = Bellman(Bellman.Config(name="vi", type="bellman", steps=[0.1, 0.2], directions=4, piece_length=0.05,
+                                    reuse=reuse), cfg, load_scene(str(tmp_path / "empty.yaml")))
     model = ModelConfig(fourier_features=8, encoder_width=16, encoder_blocks=1, generator_blocks=1)
-    vi = TimeFieldModule(2, 1, model.model_dump(), method.model_dump(), cfg.model_dump(), speed=free_space)
+    vi = TimeFieldModule(TimeField(2, 1, model), method, cfg)
     opt = torch.optim.Adam(vi.field.parameters(), lr=1e-2)
     batch = data.dataset[torch.arange(256)]
     torch.manual_seed(0)
@@ -189,18 +170,16 @@ def test_value_iteration_method_fits_its_own_targets(tiny_training, reuse):
         opt.step()
         losses.append(float(loss))
     assert np.mean(losses[-10:]) < 0.5 * np.mean(losses[:10])
-    assert [len(pool[0]) for pool in vi._target_pool] == [256 // reuse] * reuse
+    assert [len(pool[0]) for pool in method.pool] == [256 // reuse] * reuse
 
 
 def test_bellman_method_configs_are_checked():
+    """Bad values and the options that were removed (greedy, fresh_fraction, weight) are refused."""
     import pydantic
-    for bad in ({"loss": "bellman"}, {"loss": "bellman", "bellman": {"greedy": True}},
-                {"loss": "pntfields", "bellman": {"fresh_fraction": 0.5}}):
-        try:
-            MethodConfig(name="x", **bad)
-        except pydantic.ValidationError:
-            continue
-        raise AssertionError(f"accepted {bad}")
+    for bad in ({"greedy": True}, {"fresh_fraction": 0.5}, {"weight": 1.0}, {"steps": []}, {"reuse": 0},
+                {"horizon": 0}, {"speed_grid": 4}):
+        with pytest.raises(pydantic.ValidationError):
+            Bellman.Config(name="x", type="bellman", **bad)
 
 
 def test_lookahead_steps_around_what_the_gradient_walks_into(wall_scene):

@@ -108,7 +108,7 @@ class Interrupt(Callback):
 
 
 def _callbacks(cfg, clock=None):
-    return training_callbacks(cfg.alpha, cfg.spike, 192, 100, draw=None, clock=clock)
+    return training_callbacks(cfg.alpha, cfg.spike, 192, clock=clock)
 
 
 def test_interrupted_training_resumes_where_it_stopped(tmp_path, tiny_training):

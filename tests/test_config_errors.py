@@ -7,7 +7,7 @@ import json
 import pytest
 from typer.testing import CliRunner
 
-from pnmp.cli import app
+from pnmp_app.cli import app
 
 runner = CliRunner()
 

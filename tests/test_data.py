@@ -7,7 +7,7 @@ import numpy as np
 from pnmp.atomic import write_npz
 from pnmp.data.labels import label_pairs
 from pnmp.data.sampling import sample_pairs_env, sample_queries
-from pnmp.scenes import load_scene
+from pnmp_app.conf import load_scene
 
 
 def test_same_seed_same_bytes(tmp_path):

@@ -10,10 +10,10 @@ import trimesh
 from scipy import ndimage
 from typer.testing import CliRunner
 
-from pnmp.cli import app
+from pnmp_app.cli import app
 from pnmp.scenes.boxes import box_signed_distance
 from pnmp.scenes.generators.floor_plan import floor_plan_layout, to_environment
-from pnmp.scenes.scene import load_scene
+from pnmp_app.conf import load_scene
 
 # Two 3 m rooms: end walls at x = 0 and 3 m, a 0.36 m divider at x = 1.5 m with a 0.9 m full-height door.
 ROOMS = [((0, 0, 0), (0.2, 3, 3)), ((2.8, 0, 0), (3, 3, 3)),

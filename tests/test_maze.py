@@ -11,7 +11,7 @@ from pnmp.baselines import make_baseline
 from pnmp.config import GeneratorSpec
 from pnmp.errors import PnmpError
 from pnmp.planning.metrics import check_path
-from pnmp.scenes import load_scene
+from pnmp_app.conf import load_scene
 from pnmp.scenes.generators import generate
 from pnmp.scenes.generators.maze import cell_centers
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import trimesh
 
-from pipelines import label, sample, train
-from pipelines.context import make_context, device
+from pnmp_app import label, sample, train
+from pnmp_app.context import make_context, device
 from pnmp.model.checkpoint import load_time_field
 from pnmp.planning.metrics import check_path
 from pnmp.planning.planner import plan

@@ -8,10 +8,12 @@ import torch
 from pnmp.baselines.fmm import travel_time
 from pnmp.config import FieldErrorConfig, ModelConfig, SupervisedConfig
 from pnmp.data.fmm_pairs import fmm_pairs
-from pnmp.model.losses import ntfields_loss, pntfields_loss, supervised_time_loss
+from pnmp.methods.ntfields import ntfields_loss
+from pnmp.methods.pntfields import pntfields_loss
+from pnmp.methods.supervised_fmm import supervised_time_loss
 from pnmp.model.network import PerEnvironmentField, TimeField
 from pnmp.planning.field_error import field_error, fmm_reference
-from pnmp.scenes import load_scene
+from pnmp_app.conf import load_scene
 
 EMPTY = "name: empty\ndim: 2\nd_max: 0.1\nobstacles: []\n"
 
@@ -78,10 +80,3 @@ def test_field_error_of_the_exact_field_is_the_grid_error(tmp_path):
     pairs = fmm_pairs(scene, SupervisedConfig(sources_per_env=2, pairs_per_source=100), 129)
     dist = np.linalg.norm(pairs["goals"] - pairs["starts"], axis=1)
     assert np.abs(pairs["time"] - dist).max() < 0.02 and len(pairs["time"]) > 150
-
-
-def test_multi_scale_fourier_columns_cycle_through_the_scales():
-    cfg = ModelConfig(fourier_features=4000, fourier_std=2.0, fourier_scales=[1.0, 4.0], encoder_width=8,
-                      encoder_blocks=0, generator_blocks=0)
-    b = TimeField(2, 1, cfg).fourier_b[0]
-    assert abs(float(b[:, 0::2].std()) - 2.0) < 0.1 and abs(float(b[:, 1::2].std()) - 8.0) < 0.4

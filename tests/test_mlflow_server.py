@@ -13,8 +13,8 @@ import urllib.request
 
 import pytest
 
-from pipelines import label, sample, train
-from pipelines.context import make_context
+from pnmp_app import label, sample, train
+from pnmp_app.context import make_context
 from pnmp.model.checkpoint import load_time_field
 
 

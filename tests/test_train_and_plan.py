@@ -7,9 +7,9 @@ import json
 import numpy as np
 from typer.testing import CliRunner
 
-from pipelines import evaluate, label, sample, train
-from pipelines.context import make_context
-from pnmp.cli import app
+from pnmp_app import evaluate, label, sample, train
+from pnmp_app.context import make_context
+from pnmp_app.cli import app
 from pnmp.planning.metrics import check_path
 
 # The cpu preset, shortened: about a minute and a half on two cores.

@@ -1,5 +1,5 @@
+# OMPL RRT-Connect, then OMPL's path simplifier within the remaining time.
 name: rrt_connect
 type: ompl
 label: RRT-Connect + simplify
-description: OMPL RRT-Connect, then OMPL's path simplifier within the remaining time.
 params: {planner: RRTConnect, simplify: true, time_limit: 5.0}

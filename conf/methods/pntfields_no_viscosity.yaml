@@ -1,5 +1,5 @@
 # Ablation: P-NTFields without the Laplacian (viscosity) term.
 name: pntfields_no_viscosity
-loss: pntfields
+type: pntfields
+label: P-NTFields without viscosity
 viscosity: 0.0
-description: P-NTFields ablation without viscosity

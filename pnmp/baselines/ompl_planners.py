@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import multiprocessing as mp
 import time
+from pathlib import Path
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from typing import Literal
 
@@ -26,12 +27,12 @@ from rich.progress import Progress
 
 from pnmp.baselines import BaselineResult, register
 from pnmp.planning.metrics import densify
-from pnmp.scenes import Scene, load_scene
+from pnmp.scenes import Scene, load_scene_file
 
 _WORKER: dict = {}
 
 
-def _init_worker(scene_source: str, seed: int, counter) -> None:
+def _init_worker(scene_source: str, cache_dir: str | None, seed: int, counter) -> None:
     from ompl import util as ou
 
     ou.setLogLevel(ou.LOG_ERROR)
@@ -40,7 +41,7 @@ def _init_worker(scene_source: str, seed: int, counter) -> None:
         counter.value += 1
     ou.RNG.setSeed(seed + index)
     _WORKER.clear()
-    _WORKER["scene"] = load_scene(scene_source)
+    _WORKER["scene"] = load_scene_file(Path(scene_source), Path(cache_dir) if cache_dir else None)
 
 
 def coarse_to_fine(n: int) -> np.ndarray:
@@ -173,7 +174,8 @@ class Ompl:
         ctx = mp.get_context("spawn")
         counter = ctx.Value("i", 0)
         with ProcessPoolExecutor(params.workers, mp_context=ctx, initializer=_init_worker,
-                                 initargs=(str(scene.source), params.seed, counter)) as pool, \
+                                 initargs=(str(scene.source), scene.cache_dir and str(scene.cache_dir),
+                                           params.seed, counter)) as pool, \
                 Progress(disable=not progress) as bar:
             job = bar.add_task(f"OMPL {params.planner}", total=n)
             futures = [pool.submit(_run_task, e, idx, queries["starts"][idx], queries["goals"][idx],

@@ -23,7 +23,6 @@ from pnmp.geometry.grid import DistanceGrid
 from pnmp.geometry.loading import load_mesh, load_points, normalisation
 from pnmp.geometry.surface import SurfaceDistance, inside_test
 
-CACHE_DIR = ".pnmp-cache"
 GRID_VERSION = 1   # part of the cache key: raise it when the way grids are computed changes
 
 
@@ -53,21 +52,22 @@ def _signed(surface: SurfaceDistance, inside: Callable[[np.ndarray], np.ndarray]
     return fn
 
 
-def _cached_grid(source: Path, spec: MeshSpec | PointsSpec, fn, cache_root: Path) -> DistanceGrid:
-    """The grid of ``fn``, cached in ``<scene dir>/.pnmp-cache/`` under a hash of the file, the spec and
+def _cached_grid(source: Path, spec: MeshSpec | PointsSpec, fn, cache_dir: Path | None) -> DistanceGrid:
+    """The grid of ``fn``, cached in ``cache_dir`` (when given) under a hash of the file, the spec and
     GRID_VERSION."""
     settings = json.dumps({"spec": spec.model_dump(), "version": GRID_VERSION}, sort_keys=True)
     key = hashlib.sha256(source.read_bytes() + settings.encode()).hexdigest()
-    path = cache_root / CACHE_DIR / f"{source.stem}-{key[:16]}.npz"
-    if path.is_file():
+    path = cache_dir / f"{source.stem}-{key[:16]}.npz" if cache_dir is not None else None
+    if path is not None and path.is_file():
         with np.load(path) as f:
             return DistanceGrid(f["values"])
     grid = DistanceGrid.build(fn, spec.grid)
-    write_npz(path, values=grid.values)
+    if path is not None:
+        write_npz(path, values=grid.values)
     return grid
 
 
-def mesh_environment(spec: MeshSpec, scene_dir: Path) -> MeshEnvironment:
+def mesh_environment(spec: MeshSpec, scene_dir: Path, cache_dir: Path | None = None) -> MeshEnvironment:
     path = scene_dir / spec.path
     mesh = load_mesh(path)
     centre, scale = normalisation(path, np.asarray(mesh.vertices), spec.squash_axes)
@@ -78,12 +78,12 @@ def mesh_environment(spec: MeshSpec, scene_dir: Path) -> MeshEnvironment:
     spacing = 0.5 / (spec.grid - 1)
     surface = SurfaceDistance.of_mesh(mesh, spacing, refine=4 * spacing)
     exact = _signed(surface, inside_test(mesh, method), 0.0)
-    return MeshEnvironment(_cached_grid(path, spec, exact, scene_dir), exact)
+    return MeshEnvironment(_cached_grid(path, spec, exact, cache_dir), exact)
 
 
-def points_environment(spec: PointsSpec, scene_dir: Path) -> MeshEnvironment:
+def points_environment(spec: PointsSpec, scene_dir: Path, cache_dir: Path | None = None) -> MeshEnvironment:
     path = scene_dir / spec.path
     points = load_points(path)
     centre, scale = normalisation(path, points, spec.squash_axes)
     exact = _signed(SurfaceDistance.of_points((points - centre) * scale), None, spec.radius)
-    return MeshEnvironment(_cached_grid(path, spec, exact, scene_dir), exact)
+    return MeshEnvironment(_cached_grid(path, spec, exact, cache_dir), exact)

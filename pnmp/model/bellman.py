@@ -6,8 +6,7 @@ ground-truth speed. A step of length r has ceil(r / piece_length) pieces, so tha
 piece is stepped over unseen (a 0.3 step in 4 pieces can skip a 0.04 wall, and FMM's own T is then no
 fixed point of the equation: 6.6% of maze4's points get targets below 0.9 T_FMM). The min runs over
 candidate steps: of each length r in ``steps`` towards g and along ``directions`` unit vectors (evenly
-spread: randomly rotated +-axes), along -grad_q T of the field (when given, at the first length), and
-straight to g when g is within the longest step (T(g, g) = 0).
+spread: randomly rotated +-axes), and straight to g when g is within the longest step (T(g, g) = 0).
 Unlike the Eikonal residual, which sees the speed only where pairs were sampled, the target charges a step
 for every obstacle it crosses, so a field that cuts through a wall is pulled up to the cost of going round.
 """
@@ -46,18 +45,16 @@ def unit(v: Tensor) -> Tensor:
     return v / v.norm(dim=1, keepdim=True).clamp_min(1e-12)
 
 
-def candidate_steps(q: Tensor, other: Tensor, grad_q: Tensor | None, steps: list[float], directions: int,
+def candidate_steps(q: Tensor, other: Tensor, steps: list[float], directions: int,
                     gen: torch.Generator | None = None) -> list[Tensor]:
     """One (N, K, d) tensor per length in ``steps``: q moved by it straight towards ``other`` and along
-    ``directions`` spread unit vectors (and, for the first length, along -grad_q when given), kept in the
+    ``directions`` spread unit vectors, kept in the
     box [-0.5, 0.5]^d."""
     n, d = q.shape
     toward = unit(other - q)[:, None]
     out = []
-    for i, r in enumerate(steps):
+    for r in steps:
         moves = torch.cat([toward, spread_directions(n, directions, d, q, gen)], 1)
-        if i == 0 and grad_q is not None:
-            moves = torch.cat([moves, unit(-grad_q)[:, None]], 1)
         out.append((q[:, None] + r * moves).clamp(-0.5, 0.5))
     return out
 
@@ -71,15 +68,14 @@ def pieces_for(length: float, piece_length: float) -> int:
     return max(1, math.ceil(length / piece_length))
 
 
-def best_step(travel_times: CandidateTimes, q: Tensor, other: Tensor, env: Tensor, grad_q: Tensor | None,
-              speed: Speed, steps: list[float], directions: int, piece_length: float,
-              gen: torch.Generator | None = None) -> tuple[Tensor, Tensor, Tensor, Tensor]:
+def best_step(travel_times: CandidateTimes, q: Tensor, other: Tensor, env: Tensor, speed: Speed,
+              steps: list[float], directions: int, piece_length: float, gen: torch.Generator | None = None) -> tuple[Tensor, Tensor, Tensor, Tensor]:
     """The candidate q' that minimises c(q, q') + T(q', other): that minimum (N,), its c (N,), q' (N, d) and
     whether it is the straight join to ``other`` (N,), which wins when other is within the longest step and
     c(q, other) is below every candidate's total (T(other, other) = 0)."""
     n, d = q.shape
     totals, costs, points = [], [], []
-    for r, cand in zip(steps, candidate_steps(q, other, grad_q, steps, directions, gen)):
+    for r, cand in zip(steps, candidate_steps(q, other, steps, directions, gen)):
         k = cand.shape[1]
         q_rep, env_rep = q.repeat_interleave(k, 0), env.repeat_interleave(k)
         cost = segment_cost(q_rep, cand.reshape(-1, d), env_rep, speed, pieces_for(r, piece_length)).reshape(n, k)
@@ -102,9 +98,8 @@ def best_step(travel_times: CandidateTimes, q: Tensor, other: Tensor, env: Tenso
 
 
 @torch.no_grad()
-def bellman_target(travel_times: CandidateTimes, q: Tensor, other: Tensor, env: Tensor, grad_q: Tensor | None,
-                   speed: Speed, steps: list[float], directions: int, piece_length: float,
-                   horizon: int = 1) -> Tensor:
+def bellman_target(travel_times: CandidateTimes, q: Tensor, other: Tensor, env: Tensor, speed: Speed,
+                   steps: list[float], directions: int, piece_length: float, horizon: int = 1) -> Tensor:
     """The ``horizon``-step target, shape (N,): from q, ``horizon`` - 1 greedy steps q_j -> q_{j+1} =
     argmin_q' c(q_j, q') + T(q', other), then the one-step minimum, summed with the costs of the steps:
     sum_{j < h-1} c(q_j, q_{j+1}) + min_q' [c(q_{h-1}, q') + T(q', other)], and the cost so far where a step
@@ -115,8 +110,7 @@ def bellman_target(travel_times: CandidateTimes, q: Tensor, other: Tensor, env: 
     spent = torch.zeros_like(result)
     active = torch.arange(len(q), device=q.device)
     for j in range(horizon):
-        grad = grad_q[active] if grad_q is not None and j == 0 else None
-        best, cost, point, joined = best_step(travel_times, q, other[active], env[active], grad, speed, steps,
+        best, cost, point, joined = best_step(travel_times, q, other[active], env[active], speed, steps,
                                               directions, piece_length)
         finish = joined | (j == horizon - 1)
         result[active[finish]] = spent[active[finish]] + best[finish]

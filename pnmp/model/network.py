@@ -1,9 +1,7 @@
 """The P-NTFields time-field network.
 
 Each point q is encoded as Fourier features [sin, cos](2 pi q B_e), with B_e a fixed (d x m) matrix per
-environment e (the environment's code, stored in the model's buffers) whose column j is N(0, (std s_j)^2),
-s_j cycling through ``fourier_scales`` (one scale by default; several give multi-scale features), then by an
-encoder MLP with residual blocks. The two encodings are combined symmetrically as
+environment e (the environment's code, stored in the model's buffers) with entries N(0, std^2), then by an encoder MLP with residual blocks. The two encodings are combined symmetrically as
 [smax(f_s, f_g), smin(f_s, f_g)], so tau(q_s, q_g) = tau(q_g, q_s), and a generator MLP maps them to
 tau = sigmoid(0.1 y) in (0, 1). The travel time is T(q_s, q_g) = |q_g - q_s| / tau.
 """
@@ -39,8 +37,7 @@ class TimeField(nn.Module):
         self.dim, self.n_envs, self.cfg = dim, n_envs, cfg
         w, m = cfg.encoder_width, cfg.fourier_features
         gen = torch.Generator().manual_seed(cfg.seed)
-        scales = torch.tensor(cfg.fourier_scales).repeat(-(-m // len(cfg.fourier_scales)))[:m]
-        self.register_buffer("fourier_b", torch.randn(n_envs, dim, m, generator=gen) * cfg.fourier_std * scales)
+        self.register_buffer("fourier_b", torch.randn(n_envs, dim, m, generator=gen) * cfg.fourier_std)
         self.encoder_in = nn.Linear(2 * m, w)
         self.encoder_blocks = nn.ModuleList(ResidualBlock(w) for _ in range(cfg.encoder_blocks))
         self.encoder_out = nn.Linear(w, w)

@@ -49,7 +49,7 @@ def _lookahead(field: TimeField, q: torch.Tensor, other: torch.Tensor, env: torc
     """The best step of length beta (in ``lookahead_pieces`` pieces), towards the other end or along one of
     ``lookahead_directions`` spread directions: argmin_q' c(q, q') + T(q', other) (``best_step``)."""
     times = functools.partial(candidate_times, field)
-    return best_step(times, q, other, env, None, speed, [spec.beta], spec.lookahead_directions,
+    return best_step(times, q, other, env, speed, [spec.beta], spec.lookahead_directions,
                      spec.beta / spec.lookahead_pieces, gen)[2]
 
 

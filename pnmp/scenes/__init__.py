@@ -1,6 +1,6 @@
 """Scenes: a family of environments in the workspace [-0.5, 0.5]^dim, each offering a fast and an exact clearance."""
 
 from pnmp.scenes.environment import BoxEnvironment, Environment
-from pnmp.scenes.scene import Scene, load_scene
+from pnmp.scenes.scene import Scene, build_scene, load_scene_file
 
-__all__ = ["BoxEnvironment", "Environment", "Scene", "load_scene"]
+__all__ = ["BoxEnvironment", "Environment", "Scene", "build_scene", "load_scene_file"]

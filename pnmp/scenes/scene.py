@@ -7,8 +7,9 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
+from pydantic import ValidationError
 
-from pnmp.config import SceneConfig, load_scene_config
+from pnmp.config import SceneConfig, read_yaml, validation_error
 from pnmp.errors import PnmpError
 from pnmp.geometry.environment import mesh_environment, points_environment
 from pnmp.scenes.environment import BoxEnvironment, Environment
@@ -27,8 +28,9 @@ class Scene:
 
     config: SceneConfig
     envs: tuple[Environment, ...]
-    source: Path
+    source: Path                    # the scene file (relative paths in it are relative to its folder)
     robot: SerialArm | None = None
+    cache_dir: Path | None = None   # where grids of meshes and point clouds are cached
 
     @property
     def name(self) -> str:
@@ -114,19 +116,20 @@ def _explicit_env(config: SceneConfig, path: Path, dim: int) -> BoxEnvironment:
     return BoxEnvironment(np.array(centers, float).reshape(-1, dim), np.array(halves, float).reshape(-1, dim))
 
 
-def build_scene(config: SceneConfig, path: Path) -> Scene:
-    """The environments of a scene; with ``robot:``, its boxes (a 3-D world, metres) around the arm."""
+def build_scene(config: SceneConfig, path: Path, cache_dir: Path | None = None) -> Scene:
+    """The environments of a scene read from ``path``; with ``robot:``, its boxes (a 3-D world, metres)
+    around the arm. Distance grids of meshes and point clouds are cached in ``cache_dir`` when given."""
     dim = 3 if config.robot is not None else config.dim
     if config.generator is not None:
         envs = tuple(generate(config.generator, dim, f"{path}: generator"))
     elif config.mesh is not None:
-        envs = (mesh_environment(config.mesh, path.parent),)
+        envs = (mesh_environment(config.mesh, path.parent, cache_dir),)
     elif config.points is not None:
-        envs = (points_environment(config.points, path.parent),)
+        envs = (points_environment(config.points, path.parent, cache_dir),)
     else:
         envs = (_explicit_env(config, path, dim),)
     if config.robot is None:
-        return Scene(config=config, envs=envs, source=path)
+        return Scene(config=config, envs=envs, source=path, cache_dir=cache_dir)
     from pnmp.geometry.link_points import LinkGeometry   # the arm's stack (torch, fcl) only when needed
     from pnmp.robots.arm import load_arm
     from pnmp.scenes.arm import ArmEnvironment
@@ -136,10 +139,13 @@ def build_scene(config: SceneConfig, path: Path) -> Scene:
         raise PnmpError(f"{path}: dim: the robot has {arm.dof} joints, got dim {config.dim}")
     links = LinkGeometry.build(arm, config.robot.surface_points, config.robot.sphere_tolerance)
     envs = tuple(ArmEnvironment.build(arm, e, links, config.robot, config.d_max) for e in envs)
-    return Scene(config=config, envs=envs, source=path, robot=arm)
+    return Scene(config=config, envs=envs, source=path, robot=arm, cache_dir=cache_dir)
 
 
-def load_scene(scene: str) -> Scene:
-    """Load a scene by name (``conf/scenes/<name>.yaml``) or from a user's YAML path."""
-    config, path = load_scene_config(scene)
-    return build_scene(config, path)
+def load_scene_file(path: Path, cache_dir: Path | None = None) -> Scene:
+    """A scene from its YAML file (validated; errors name the file and the key)."""
+    try:
+        config = SceneConfig.model_validate(read_yaml(path))
+    except ValidationError as exc:
+        raise validation_error(str(path), exc) from None
+    return build_scene(config, path, cache_dir)

@@ -14,10 +14,13 @@ import time
 import warnings
 from typing import Any
 
+from collections.abc import Callable
+
 import lightning as L
 import matplotlib.pyplot as plt
 from lightning.pytorch.callbacks import Callback
-from lightning.pytorch.loggers import MLFlowLogger
+from matplotlib.figure import Figure
+from torch import nn
 
 from pnmp.config import AlphaConfig, SpikeConfig
 from pnmp.training.schedules import paper_alpha
@@ -119,21 +122,25 @@ class AlphaScheduler(Callback):
         self.epochs_done = state["epochs_done"]
 
 
-class FieldImages(Callback):
-    """Every ``every`` epochs (and at the last), log a picture of the speed and time fields to MLflow."""
+Draw = Callable[[nn.Module, str], Figure]       # (field, title) -> a picture of it
+LogFigure = Callable[[Figure, str], None]      # (figure, artifact name) -> stored by the caller's tracker
 
-    def __init__(self, every: int, draw):
-        self.every, self.draw = every, draw
+
+class FieldImages(Callback):
+    """Every ``every`` epochs (and at the last), draw the speed and time fields and hand the picture to
+    ``log_figure`` as ``fields/epoch_<epoch>.png`` (on rank 0)."""
+
+    def __init__(self, every: int, draw: Draw, log_figure: LogFigure):
+        self.every, self.draw, self.log_figure = every, draw, log_figure
 
     def on_train_epoch_end(self, trainer: L.Trainer, pl_module: L.LightningModule) -> None:
         epoch = trainer.current_epoch + 1
         last = epoch >= trainer.fit_loop.max_epochs
         if not (epoch % self.every == 0 or last) or not trainer.is_global_zero:
             return
-        if isinstance(trainer.logger, MLFlowLogger):
-            fig = self.draw(pl_module.field, f"epoch {epoch}, alpha {pl_module.alpha:.3f}")
-            trainer.logger.experiment.log_figure(trainer.logger.run_id, fig, f"fields/epoch_{epoch:04d}.png")
-            plt.close(fig)
+        fig = self.draw(pl_module.field, f"epoch {epoch}, alpha {pl_module.alpha:.3f}")
+        self.log_figure(fig, f"fields/epoch_{epoch:04d}.png")
+        plt.close(fig)
 
 
 class EpochMetrics(Callback):
@@ -157,9 +164,9 @@ class EpochMetrics(Callback):
             trainer.logger.log_metrics(metrics, step=trainer.current_epoch)
 
 
-def training_callbacks(alpha: AlphaConfig, spike: SpikeConfig, pairs_per_epoch: int, images_every: int, draw,
+def training_callbacks(alpha: AlphaConfig, spike: SpikeConfig, pairs_per_epoch: int, images: FieldImages | None = None,
                        clock: TrainingClock | None = None, snapshots: FieldSnapshots | None = None) -> list[Callback]:
     """The callbacks in their order: clock, guard, scheduler, images, metrics, snapshots."""
-    callbacks = [ReshuffleOnSpike(spike), AlphaScheduler(alpha), FieldImages(images_every, draw),
+    callbacks = [ReshuffleOnSpike(spike), AlphaScheduler(alpha), *([images] if images else []),
                  EpochMetrics(pairs_per_epoch)]
     return [*([clock] if clock else []), *callbacks, *([snapshots] if snapshots else [])]

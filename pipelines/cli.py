@@ -23,7 +23,7 @@ app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_
 
 Scene = Annotated[str, typer.Option("--scene", "-s", help="Scene name in conf/scenes, or a path to a scene YAML.")]
 Preset = Annotated[str, typer.Option("--preset", "-p", help="smoke | cpu | paper (conf/presets).")]
-Method = Annotated[str, typer.Option("--method", "-m", help="Method config in conf/methods.")]
+Method = Annotated[str, typer.Option("--method", "-m", help="Method config in conf/methods, or a path to a method YAML.")]
 Sets = Annotated[Optional[list[str]], typer.Option("--set", help="Override a config key: --set train.epochs=10.")]
 
 
@@ -39,28 +39,28 @@ def user_errors(fn):
     return wrapper
 
 
-def _context(scene: str, preset: str, method: str, sets: list[str] | None):
-    from pipelines.context import make_context
+def _context(scene: str, preset: str, method: str | None, sets: list[str] | None):
+    from pnmp_app.context import make_context
 
     return make_context(scene, preset, method, sets or [])
 
 
 @app.command()
 @user_errors
-def sample(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None) -> None:
+def sample(scene: Scene, preset: Preset = "cpu", set: Sets = None) -> None:
     """Sample start/goal training pairs for every environment of a scene."""
-    from pipelines import sample as stage
+    from pnmp_app import sample as stage
 
-    stage.run(_context(scene, preset, method, set))
+    stage.run(_context(scene, preset, None, set))
 
 
 @app.command()
 @user_errors
-def label(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None) -> None:
+def label(scene: Scene, preset: Preset = "cpu", set: Sets = None) -> None:
     """Label the pairs with the ground-truth speed S* = clip(d, d_min, d_max) / d_max."""
-    from pipelines import label as stage
+    from pnmp_app import label as stage
 
-    stage.run(_context(scene, preset, method, set))
+    stage.run(_context(scene, preset, None, set))
 
 
 @app.command()
@@ -68,7 +68,7 @@ def label(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", se
 def train(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None,
           resume: Annotated[bool, typer.Option(help="Resume from the last checkpoint of this scene and method.")] = False) -> None:
     """Train the time field (Lightning; progress bar, MLflow logging, checkpoints)."""
-    from pipelines import train as stage
+    from pnmp_app import train as stage
 
     stage.run(_context(scene, preset, method, set), resume=resume)
 
@@ -78,7 +78,7 @@ def train(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", se
 def evaluate(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None,
              queries: Annotated[Optional[Path], typer.Option(help='JSON {"starts": [[...]], "goals": [[...]]}.')] = None) -> None:
     """Plan held-out (or given) queries; write metrics/<scene>/<method>.json and log to MLflow."""
-    from pipelines import evaluate as stage
+    from pnmp_app import evaluate as stage
 
     stage.run(_context(scene, preset, method, set), str(queries) if queries else None)
 
@@ -87,7 +87,7 @@ def evaluate(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields",
 @user_errors
 def progress(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None) -> None:
     """Evaluate every training snapshot on the held-out queries; write metrics/<scene>/<method>_progress.json (SR against training time)."""
-    from pipelines import progress as stage
+    from pnmp_app import progress as stage
 
     stage.run(_context(scene, preset, method, set))
 
@@ -97,18 +97,18 @@ def progress(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields",
 def baseline(scene: Scene, name: Annotated[str, typer.Option("--baseline", "-b", help="Baseline config in conf/baselines.")],
              preset: Preset = "cpu", set: Sets = None) -> None:
     """Run one classical baseline on the held-out queries; write metrics/<scene>/<baseline>.json."""
-    from pipelines import baseline as stage
+    from pnmp_app import baseline as stage
 
-    stage.run(_context(scene, preset, "pntfields", set), name)
+    stage.run(_context(scene, preset, None, set), name)
 
 
 @app.command("fmm-data")
 @user_errors
 def fmm_data(scene: Scene, preset: Preset = "cpu", set: Sets = None) -> None:
-    """Expert FMM travel times for the supervised_fmm method (and the time they cost)."""
-    from pipelines import fmm_data as stage
+    """Expert FMM travel times for methods that train on them, such as supervised_fmm (and the time they cost)."""
+    from pnmp_app import fmm_data as stage
 
-    stage.run(_context(scene, preset, "supervised_fmm", set))
+    stage.run(_context(scene, preset, None, set))
 
 
 @app.command()
@@ -116,10 +116,10 @@ def fmm_data(scene: Scene, preset: Preset = "cpu", set: Sets = None) -> None:
 def compare(scene: Scene, preset: Preset = "cpu",
             methods: Annotated[Optional[list[str]], typer.Option("--method", "-m", help="Rows, in order (default: params.yaml's methods, supervised_fmm on expert_scenes, baselines).")] = None) -> None:
     """Side-by-side table (Markdown, CSV, JSON), SR-against-time plot and every method's paths; logged to MLflow."""
-    from pipelines import compare as stage
-    from pipelines.context import pipeline_rows
+    from pnmp_app import compare as stage
+    from pnmp_app.context import pipeline_rows
 
-    ctx = _context(scene, preset, "pntfields", None)
+    ctx = _context(scene, preset, None, None)
     stage.run(ctx, methods or pipeline_rows(ctx.scene.name))
 
 
@@ -138,7 +138,7 @@ def plan(scene: Scene, start: Annotated[str, typer.Option(help="Start, e.g. '-0.
          preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None,
          plot: Annotated[Optional[Path], typer.Option(help="Save a picture of the path (PNG).")] = None) -> None:
     """Plan one query with the trained model; print the path and its metrics as JSON."""
-    from pipelines import plan_one
+    from pnmp_app import plan_one
 
     result = plan_one.run(_context(scene, preset, method, set), _point(start, "--start"), _point(goal, "--goal"),
                           env, plot)
@@ -148,7 +148,7 @@ def plan(scene: Scene, start: Annotated[str, typer.Option(help="Start, e.g. '-0.
 @app.command()
 def ui(port: Annotated[int, typer.Option(help="Port of the MLflow UI.")] = 5000) -> None:
     """Open the MLflow UI on the project's tracking store (sqlite:///mlflow.db unless MLFLOW_TRACKING_URI)."""
-    from pipelines.tracking import tracking_uri
+    from pnmp_app.tracking import tracking_uri
 
     cmd = [sys.executable, "-m", "mlflow", "ui", "--backend-store-uri", tracking_uri(), "--port", str(port)]
     raise typer.Exit(subprocess.call(cmd, env=os.environ.copy()))

@@ -1,0 +1,171 @@
+"""The project's configuration folder: where scene, preset, method and baseline files are found, and how a
+run's configuration is layered from them.
+
+A run's configuration is, in order: the preset (``conf/presets/<preset>.yaml``), then the method
+(``conf/methods/<method>.yaml`` or a path to a method YAML), then the scene's own per-preset overrides
+(``presets.<preset>`` in the scene file), then ``--set key=value`` overrides. Every leaf remembers which
+layer set it, so a bad value is reported against the file that holds it.
+"""
+
+from __future__ import annotations
+
+import copy
+import os
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import ValidationError
+
+from pnmp.config import BaselineConfig, MethodConfig, RunConfig, SceneConfig, read_yaml, validation_error
+from pnmp.errors import PnmpError
+from pnmp.methods import method_type
+from pnmp.scenes import Scene
+from pnmp.scenes.scene import build_scene
+
+
+def conf_dir() -> Path:
+    """``$PNMP_CONF_DIR``, else ``./conf`` of the project the command runs in, else the one beside the package."""
+    if os.environ.get("PNMP_CONF_DIR"):
+        return Path(os.environ["PNMP_CONF_DIR"])
+    local = Path.cwd() / "conf"
+    return local if (local / "presets").is_dir() else Path(__file__).resolve().parent.parent / "conf"
+
+
+def names(folder: str) -> list[str]:
+    """The config names in ``conf/<folder>``."""
+    return sorted(p.stem for p in (conf_dir() / folder).glob("*.yaml"))
+
+
+def config_file(folder: str, name: str, option: str) -> Path:
+    """``conf/<folder>/<name>.yaml``, or ``name`` itself when it is a path to a YAML file; a one-line error
+    naming ``option`` and the known names otherwise."""
+    as_path = Path(name)
+    if as_path.suffix in (".yaml", ".yml"):
+        if not as_path.is_file():
+            raise PnmpError(f"{option}: {name}: file not found")
+        return as_path
+    path = conf_dir() / folder / f"{name}.yaml"
+    if not path.is_file():
+        raise PnmpError(f"{option}: unknown {folder[:-1]} {name!r} (known: {', '.join(names(folder))}; "
+                        f"or give a path to a YAML file)")
+    return path
+
+
+def load_scene_config(scene: str) -> tuple[SceneConfig, Path]:
+    path = config_file("scenes", scene, "--scene")
+    try:
+        return SceneConfig.model_validate(read_yaml(path)), path
+    except ValidationError as exc:
+        raise validation_error(str(path), exc) from None
+
+
+def load_scene(scene: str, cache_dir: Path | None = None) -> Scene:
+    """A scene by name (``conf/scenes/<name>.yaml``) or from a user's YAML path; grids of meshes and point
+    clouds are cached in ``cache_dir``."""
+    config, path = load_scene_config(scene)
+    return build_scene(config, path, cache_dir)
+
+
+def _merge(base: dict, layer: dict, source: str, sources: dict, prefix: tuple = ()) -> None:
+    """Deep-merge ``layer`` into ``base``, recording in ``sources`` which file set each key path."""
+    for key, value in layer.items():
+        path = (*prefix, key)
+        if isinstance(value, dict) and isinstance(base.get(key), dict):
+            _merge(base[key], value, source, sources, path)
+        else:
+            base[key] = copy.deepcopy(value)
+        sources[path] = source
+
+
+def parse_override(text: str) -> tuple[list[str], Any]:
+    """``train.epochs=10`` -> (["train", "epochs"], 10); the value is parsed as YAML."""
+    if "=" not in text:
+        raise PnmpError(f"--set: expected key=value, got {text!r}")
+    key, raw = text.split("=", 1)
+    if not key.strip():
+        raise PnmpError(f"--set: empty key in {text!r}")
+    try:
+        value = yaml.safe_load(raw)
+    except yaml.YAMLError:
+        value = raw
+    return key.strip().split("."), value
+
+
+def _nest(keys: list[str], value: Any) -> dict:
+    out: Any = value
+    for k in reversed(keys):
+        out = {k: out}
+    return out
+
+
+def _source(sources: dict[tuple, str], loc: tuple, default: str) -> str:
+    """The layer that set the longest prefix of ``loc``."""
+    return next((sources[loc[:n]] for n in range(len(loc), 0, -1) if loc[:n] in sources), default)
+
+
+def _method(section: dict[str, Any], sources: dict[tuple, str], default: str) -> MethodConfig:
+    """The method section validated by its registered type's config model."""
+    kind = section.get("type")
+    where = _source(sources, ("method", "type"), default)
+    if not isinstance(kind, str):
+        raise PnmpError(f"{where}: method.type: expected the name of a registered method type, got {kind!r}")
+    cls = method_type(kind, f"{where}: method.type")
+    try:
+        return cls.Config.model_validate(section)
+    except ValidationError as exc:
+        loc = ("method", *exc.errors()[0]["loc"])
+        raise validation_error(_source(sources, loc, default), exc, prefix="method.") from None
+
+
+def load_run_config(scene: SceneConfig, scene_path: Path, preset: str, method: str | None,
+                    overrides: list[str] = ()) -> RunConfig:
+    """Resolve preset <- method <- scene overrides <- --set, and validate with errors naming their file.
+    Without a method (stages that train nothing) the method layer is left out."""
+    merged: dict[str, Any] = {}
+    sources: dict[tuple, str] = {}
+    preset_path = conf_dir() / "presets" / f"{preset}.yaml"
+    if not preset_path.exists():
+        raise PnmpError(f"--preset: unknown preset {preset!r} (known: {', '.join(names('presets'))})")
+    _merge(merged, read_yaml(preset_path), shown(preset_path), sources)
+    if method is not None:
+        method_path = config_file("methods", method, "--method")
+        method_layer = read_yaml(method_path)
+        method_overrides = method_layer.pop("overrides", {}) or {}
+        _merge(merged, {"method": method_layer}, shown(method_path), sources)
+        _merge(merged, method_overrides, shown(method_path), sources)
+    _merge(merged, scene.presets.get(preset, {}), f"{scene_path} (presets.{preset})", sources)
+    for text in overrides:
+        keys, value = parse_override(text)
+        _merge(merged, _nest(keys, value), f"--set {text}", sources)
+    merged["preset"] = preset
+    if isinstance(merged.get("method"), dict):
+        merged["method"] = _method(merged["method"], sources, shown(preset_path))
+    try:
+        return RunConfig.model_validate(merged)
+    except ValidationError as exc:
+        loc = tuple(exc.errors()[0]["loc"])
+        raise validation_error(_source(sources, loc, str(preset_path)), exc) from None
+
+
+def load_baseline_config(name: str, run: RunConfig) -> tuple[BaselineConfig, str]:
+    """The baseline's file with the preset's ``baselines.<name>`` params merged over it; returns the config
+    and a description of where its params came from (for error messages)."""
+    path = conf_dir() / "baselines" / f"{name}.yaml"
+    if not path.exists():
+        raise PnmpError(f"--baseline: unknown baseline {name!r} (known: {', '.join(names('baselines'))})")
+    try:
+        cfg = BaselineConfig.model_validate(read_yaml(path))
+    except ValidationError as exc:
+        raise validation_error(shown(path), exc) from None
+    overrides = run.baselines.get(name, {})
+    source = shown(path) + (f" with presets/{run.preset}.yaml baselines.{name}" if overrides else "")
+    return cfg.model_copy(update={"params": {**cfg.params, **overrides}}), source
+
+
+def shown(path: Path) -> str:
+    """A config path as the user would type it: relative to the working directory when inside it."""
+    try:
+        return str(path.resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return str(path)

@@ -1,0 +1,66 @@
+"""Fitted value iteration on S* (this project's ``bellman`` method): the time field regressed on its own
+Bellman targets, after TD-NTFields (Ni, Pan & Qureshi, ICLR 2025), with no Eikonal residual and so no
+derivatives of the network in training.
+
+Each step draws one end q of the first B / reuse pairs of the batch (T is symmetric, so either end's
+equation holds) and computes the ``horizon``-step target T_B(q, other) of ``pnmp.model.bellman`` with the
+segment cost read from the scheduled S*; the loss is the mean of rho + 1/rho - 2, rho = T / T_B, over a
+pool of the last ``reuse`` steps' targets, so that each target is fitted ``reuse`` times. Its YAML gives
+it the lookahead planner, which steps by the same rule.
+"""
+
+from __future__ import annotations
+
+import functools
+
+import torch
+from pydantic import Field, PositiveFloat
+from torch import Tensor, nn
+
+from pnmp.config import MethodConfig, TrainConfig
+from pnmp.data.labels import SpeedOracle
+from pnmp.methods import Batch, LearnedMethod, ratio_penalty, register, scheduled_speed
+from pnmp.model.bellman import bellman_target, candidate_times
+from pnmp.scenes import Scene
+
+
+@register("bellman")
+class Bellman(LearnedMethod):
+    class Config(MethodConfig):
+        """``steps``: step lengths in configuration-space units; ``directions``: spread unit vectors tried
+        at each length (besides the step towards the other end); ``piece_length``: the longest piece of a
+        step at which S is read (thinner than the thinnest obstacle with its slow band); ``reuse``: how
+        many steps each target is fitted for; ``horizon``: h - 1 greedy steps before the one-step minimum
+        (an h-step return); ``speed_grid``: read S* from a grid of at most this many nodes per environment
+        (point robots in 2-D or 3-D) instead of the scene's distance."""
+
+        steps: list[PositiveFloat] = Field([0.1], min_length=1)
+        directions: int = Field(4, ge=0)
+        piece_length: PositiveFloat = 0.02
+        reuse: int = Field(1, ge=1)
+        horizon: int = Field(1, ge=1)
+        speed_grid: int | None = Field(None, ge=9)
+
+    def __init__(self, cfg: Config, train: TrainConfig, scene: Scene):
+        super().__init__(cfg, train, scene)
+        self.speed = SpeedOracle(scene, cfg.speed_grid)
+        self.pool: list[tuple[Tensor, ...]] = []   # the targets of the last ``reuse`` steps
+
+    def loss(self, field: nn.Module, batch: Batch, alpha: float) -> Tensor:
+        cfg = self.cfg
+        xs, xg, env = batch["starts"], batch["goals"], batch["env"]
+        m = max(1, len(xs) // cfg.reuse)
+        xs, xg, env = xs[:m], xg[:m], env[:m]
+        at_start = (torch.rand(m, device=xs.device) < 0.5)[:, None]
+        q, other = torch.where(at_start, xs, xg), torch.where(at_start, xg, xs)
+
+        def speed(points: Tensor, e: Tensor) -> Tensor:
+            return scheduled_speed(self.speed(points, e), alpha)
+
+        times = functools.partial(candidate_times, field)
+        target = bellman_target(times, q, other, env, speed, cfg.steps, cfg.directions, cfg.piece_length,
+                                cfg.horizon)
+        self.pool = (self.pool + [(q, other, env, target)])[-cfg.reuse:]
+        q, other, env, target = (torch.cat(part) for part in zip(*self.pool))
+        t = (other - q).norm(dim=1) / field(q, other, env)
+        return ratio_penalty(t.clamp_min(1e-6) / target.clamp_min(1e-6)).mean()
