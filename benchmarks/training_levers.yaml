@@ -1,7 +1,8 @@
-# Issue 6's training levers for `bellman` on maze4 (benchmarks/training_levers.py): each lever trains for
-# budget_s with a snapshot every snapshot_every_s, then `pnmp progress` plans the snapshots on the evaluate
-# stage's held-out queries. `set` holds `pnmp train --set` changes on the cpu preset and conf/methods/<method>.yaml;
-# every lever names the keys that differ between levers, so a row does not depend on the method's defaults.
+# Training levers for `bellman` on maze4 (benchmarks/training_levers.py; results in
+# docs/results.md#training-levers): each lever trains for budget_s with a snapshot every snapshot_every_s,
+# then `pnmp progress` plans the snapshots on the evaluate stage's held-out queries. `set` holds
+# `pnmp train --set` changes on the cpu preset and conf/methods/<method>.yaml; every lever names the keys
+# that differ between levers, so a row does not depend on the method's defaults.
 scene: maze4
 budget_s: 1200
 snapshot_every_s: 240

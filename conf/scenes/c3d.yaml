@@ -11,6 +11,7 @@ generator:
 planner: {beta: 0.03, d_g: 0.06, max_iters: 400}
 presets:
   cpu:   # eight environments share one model: more pairs per epoch, 100 queries per environment
-    model: {fourier_std: 0.5}   # in 3-D, std 1.0 starts with a Laplacian term 100x too large
+    # in 3-D a larger std starts with a Laplacian term far too large (docs/results.md#how-the-cpu-preset-was-chosen)
+    model: {fourier_std: 0.5}
     train: {epochs: 160, steps_per_epoch: 10, alpha: {period_epochs: 56}}
     evaluate: {queries_per_env: 100}

@@ -18,9 +18,8 @@ presets:   # goals deeper than d_max inside the solid surroundings are redrawn: 
   cpu:     # as C3D's cpu overrides (Fourier std 0.5 in 3-D), 500 queries per environment
     data: {goal_min_distance: -0.041666667}
     model: {fourier_std: 0.5}
-    # alpha stays at the preset's cap 0.9, although with the speed 0.9 S* + 0.1 a 0.25 m wall is cheaper
-    # to cross than many detours (even FMM on that speed fails 5 of 40 queries; on S* none): with alpha
-    # ramped to 1.0 the loss spiked from alpha 0.92 on (0.12 -> 1.15, 14 rollbacks) and SR fell to 0.458
+    # alpha stays at the preset's cap 0.9 (why: docs/results.md#indoor-floor-plans), although with the
+    # speed 0.9 S* + 0.1 a 0.25 m wall is cheaper to cross than many detours
     train: {epochs: 160, steps_per_epoch: 10, alpha: {period_epochs: 56}}
     evaluate: {queries_per_env: 500}
   smoke:

@@ -26,7 +26,6 @@ presets:
   cpu:   # 3.2M pair evaluations; half the starts in the band, half anywhere (most of C-space is far from it)
     data: {pairs_per_env: 50000, band_fraction: 0.5, candidate_batch: 50000}
     model: {fourier_std: 0.5}   # as c3d: a larger std starts with a Laplacian term far too large
-    # alpha reaches its cap 0.9 at epoch 180. Measured (1 thread, another job on the second core): 60 epochs
-    # SR 0.685 in 592 s, 200 epochs 0.71 in 1283 s, 320 epochs 0.72 in 1788 s (straight line 0.62)
+    # alpha reaches its cap 0.9 at epoch 180 (SR against the number of epochs: docs/results.md#the-arm-ur5e)
     train: {epochs: 320, steps_per_epoch: 5, alpha: {period_epochs: 112}, field_images_every: 80}
     evaluate: {queries_per_env: 100}

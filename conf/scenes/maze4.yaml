@@ -3,8 +3,7 @@
 # speed saturates in the middle of each corridor.
 # d_min is d_max / 50, not the paper's d_max / 10: inside a wall the speed is d_min / d_max, not zero, and
 # with d_max / 10 crossing a thin wall costs less time than a long detour, so the S*-optimal path goes
-# through walls (FMM's success rate: 0.64 on 80 queries with 0.02 walls and d_max / 10, 0.97 on the cpu
-# preset's 400 with 0.03 walls and d_max / 50, 1.00 on them here).
+# through walls (FMM on these settings: docs/results.md#fmm-and-the-straight-line-on-the-mazes).
 name: maze4
 dim: 2
 d_max: 0.05

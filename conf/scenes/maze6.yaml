@@ -1,8 +1,8 @@
 # Perfect 6 x 6 mazes (pnmp/scenes/generators/maze.py): 8 seeded environments, one model for all.
 # Cells are 1/6 wide, walls 0.04 thick, so every corridor is 0.127 wide; d_max is under half of it.
 # d_min is d_max / 100: detours here are longer than in maze4, and with a weaker d_min the S*-optimal path
-# crosses walls instead (inside a wall the speed is d_min / d_max; FMM's success rate 0.975 on 200 queries
-# with d_max / 50, 1.00 on the cpu preset's 400 here).
+# crosses walls instead (inside a wall the speed is d_min / d_max; FMM on these settings:
+# docs/results.md#fmm-and-the-straight-line-on-the-mazes).
 name: maze6
 dim: 2
 d_max: 0.03
