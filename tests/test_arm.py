@@ -111,6 +111,7 @@ def test_label_approximation_error_bound(scene):
     err = np.minimum(approx[free], cap) - np.minimum(exact[free], cap)
     assert free.sum() > 200
     assert err.min() >= -eps and err.max() <= env.links.spacing + eps
-    assert np.percentile(err, 95) < 0.006                       # measured: 0.003 m
+    # both bounds leave a margin over the measured values (docs/results.md#labelling-and-distance-benchmarks)
+    assert np.percentile(err, 95) < 0.006
     agree = (env.signed_distance(q) > 0) == free
-    assert agree.mean() > 0.93                                  # measured: 0.96
+    assert agree.mean() > 0.93

@@ -22,7 +22,7 @@ d_max: 0.1
 mesh: {path: rooms.obj, grid: 48}
 planner: {beta: 0.03, d_g: 0.05, max_iters: 300}
 """
-TINY = [   # a small network (32 features, width 32): a few minutes on two cores
+TINY = [   # a small network (32 features, width 32), so that the test stays short
     "data.pairs_per_env=40000", "train.epochs=70", "train.steps_per_epoch=4", "train.batch_size=1000",
     "train.alpha.period_epochs=23", "train.field_images_every=1000", "model.fourier_std=0.5",
     "model.fourier_features=32", "model.encoder_width=32", "model.encoder_blocks=1", "model.generator_blocks=2",

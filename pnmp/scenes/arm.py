@@ -27,7 +27,8 @@ class ArmEnvironment:
     links: LinkGeometry
     grid: SdfGrid
     exact: FclArmChecker
-    chunk: int = 32768   # pytorch-kinematics is 3x faster per configuration at 32k than at 8k
+    chunk: int = 32768   # configurations per batched FK call: pytorch-kinematics is faster per configuration
+                         # in large chunks (docs/results.md#labelling-and-distance-benchmarks)
 
     @classmethod
     def build(cls, arm: SerialArm, boxes: BoxEnvironment, links: LinkGeometry, spec: RobotSpec,
