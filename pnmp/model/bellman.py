@@ -3,8 +3,8 @@
 Bellman's principle over finite steps: T(q, g) = min_{q'} [c(q, q') + T(q', g)], with the segment cost
 c(q, q') = |q' - q| mean_j 1/S(q + t_j (q' - q)) at the midpoints t_j of equal pieces, S the scheduled
 ground-truth speed. A step of length r has ceil(r / piece_length) pieces, so that no obstacle wider than a
-piece is stepped over unseen (a 0.3 step in 4 pieces can skip a 0.04 wall, and FMM's own T is then no
-fixed point of the equation: 6.6% of maze4's points get targets below 0.9 T_FMM). The min runs over
+piece is stepped over unseen (with too few pieces a step skips a thin wall, and the exact T is no fixed
+point of the equation). The min runs over
 candidate steps: of each length r in ``steps`` towards g and along ``directions`` unit vectors (evenly
 spread: randomly rotated +-axes), and straight to g when g is within the longest step (T(g, g) = 0).
 Unlike the Eikonal residual, which sees the speed only where pairs were sampled, the target charges a step

@@ -1,0 +1,77 @@
+"""A new learned method is one module plus one YAML: a toy method added to a copy of the package (and one
+from another distribution, through the ``pnmp.methods`` entry-point group) trains and evaluates through
+the CLI without touching any other file."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+from typer.testing import CliRunner
+
+from pnmp_app.cli import app
+
+REPO = Path(__file__).resolve().parent.parent
+
+TOY_MODULE = '''"""A toy method: tau regressed on the scheduled speed at the start (scaled)."""
+
+from pydantic import Field
+
+from pnmp.config import MethodConfig
+from pnmp.methods import LearnedMethod, register, scheduled_speed
+
+
+@register("toy")
+class Toy(LearnedMethod):
+    class Config(MethodConfig):
+        scale: float = Field(1.0, gt=0)
+
+    def loss(self, field, batch, alpha):
+        tau = field(batch["starts"], batch["goals"], batch["env"])
+        return ((tau - self.cfg.scale * scheduled_speed(batch["speed_start"], alpha)) ** 2).mean()
+'''
+
+
+def _pnmp(args: list[str], cwd: Path, env: dict) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "pnmp_app.cli", *args], cwd=cwd, env=env, capture_output=True,
+                          text=True, timeout=300)
+
+
+def test_a_new_method_is_one_module_plus_one_yaml(tmp_path, wall_scene):
+    code = tmp_path / "code"
+    shutil.copytree(REPO / "pnmp", code / "pnmp", ignore=shutil.ignore_patterns("__pycache__"))
+    (code / "pnmp" / "methods" / "toy.py").write_text(TOY_MODULE)
+    plugin = tmp_path / "plugin"   # the same class from another distribution, by entry point
+    (plugin / "toy_plugin-0.1.dist-info").mkdir(parents=True)
+    (plugin / "toy_plugin-0.1.dist-info" / "METADATA").write_text("Metadata-Version: 2.1\nName: toy-plugin\nVersion: 0.1\n")
+    (plugin / "toy_plugin-0.1.dist-info" / "entry_points.txt").write_text("[pnmp.methods]\ntoy_ep = toy_plugin:Toy\n")
+    (plugin / "toy_plugin.py").write_text(TOY_MODULE.replace('@register("toy")\n', "").replace(", register", ""))
+    conf = tmp_path / "conf"
+    shutil.copytree(REPO / "conf", conf)
+    (conf / "methods" / "toy.yaml").write_text("name: toy\ntype: toy\nlabel: toy method\nscale: 0.5\n")
+    (tmp_path / "toy_ep.yaml").write_text("name: toy_ep\ntype: toy_ep\n")
+
+    runner = CliRunner()
+    for stage in ("sample", "label"):
+        assert runner.invoke(app, [stage, "--scene", str(wall_scene), "--preset", "smoke"]).exit_code == 0
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(code), str(plugin)]), "PNMP_CONF_DIR": str(conf)}
+    for method, name in (("toy", "toy"), (str(tmp_path / "toy_ep.yaml"), "toy_ep")):
+        for stage in ("train", "evaluate"):
+            out = _pnmp([stage, "--scene", str(wall_scene), "--preset", "smoke", "--method", method], tmp_path, env)
+            assert out.returncode == 0, out.stderr[-3000:]
+        metrics = json.loads((tmp_path / "metrics" / "wall" / f"{name}.json").read_text())
+        assert metrics["n_queries"] == 10 and metrics["kind"] == "learned"
+    assert json.loads((tmp_path / "metrics" / "wall" / "toy.json").read_text())["label"] == "toy method"
+
+    bad = _pnmp(["train", "--scene", str(wall_scene), "--preset", "smoke", "--method", "toy", "--set",
+                 "method.scale=-1"], tmp_path, env)
+    assert bad.returncode == 2 and bad.stderr.strip().splitlines() == [
+        "error: --set method.scale=-1: method.scale: Input should be greater than 0 (got -1)"]
+    # the installed package knows no toy type: the registry names the ones it has
+    unknown = runner.invoke(app, ["train", "--scene", str(wall_scene), "--preset", "smoke", "--method",
+                                  str(conf / "methods" / "toy.yaml")])
+    assert unknown.exit_code == 2 and "unknown method type 'toy'" in unknown.output and "bellman" in unknown.output
