@@ -47,7 +47,8 @@ def build_method(ctx: StageContext) -> LearnedMethod:
 
 def data_stages(ctx: StageContext) -> list[str]:
     """The stages whose output the method trains on (their time is the method's data-generation time)."""
-    return list(method_type(ctx.run.method.type, f"method {ctx.method}: type").data_stages)
+    where = f"method {ctx.method}: type"   # a one-line error for a context without a method
+    return list(method_type(ctx.run.method.type, where).data_stages)
 
 
 def training_arrays(ctx: StageContext) -> dict:

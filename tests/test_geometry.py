@@ -106,7 +106,7 @@ def test_geometry_source_is_exactly_one(tmp_path):
 # ------------------------------------------------------------------------------------------ distances
 def test_watertight_mesh_matches_the_analytic_distance(tmp_path):
     rooms_mesh().export(tmp_path / "rooms.ply")
-    scene = load_scene(write_scene(tmp_path, "mesh: {path: rooms.ply, grid: 64}"))
+    scene = load_scene(write_scene(tmp_path, "mesh: {path: rooms.ply, grid: 64}"), tmp_path / "cache")
     q = np.random.default_rng(0).uniform(-0.5, 0.5, (20_000, 3))
     truth, env = rooms_truth(q), scene.envs[0]
     exact = env.clearance(q)
@@ -115,7 +115,7 @@ def test_watertight_mesh_matches_the_analytic_distance(tmp_path):
     assert np.abs(exact - truth).max() < 0.01                        # sample distance further away
     spacing = 1 / 63
     assert np.abs(env.signed_distance(q) - truth).max() <= spacing / 2 + 1e-3   # trilinear grid
-    assert list((tmp_path / ".pnmp-cache").glob("rooms-*.npz"))      # the grid is cached beside the scene
+    assert list((tmp_path / "cache").glob("rooms-*.npz"))            # the grid is cached where the caller says
 
 
 def test_open_mesh_warns_and_uses_the_chosen_inside_test(tmp_path):
@@ -134,11 +134,11 @@ def test_open_mesh_warns_and_uses_the_chosen_inside_test(tmp_path):
 def test_point_cloud_distance_is_to_the_points_minus_radius(tmp_path):
     pts = np.random.default_rng(1).uniform(-1, 1, (500, 3)) * [2.0, 1.0, 1.0]
     np.savetxt(tmp_path / "cloud.xyz", pts)
-    scene = load_scene(write_scene(tmp_path, "points: {path: cloud.xyz, radius: 0.02, grid: 32}"))
+    scene = load_scene(write_scene(tmp_path, "points: {path: cloud.xyz, radius: 0.02, grid: 32}"), tmp_path / "cache")
     centre, scale = (pts.min(0) + pts.max(0)) / 2, 1 / (pts.max(0) - pts.min(0)).max()
     q = np.random.default_rng(2).uniform(-0.5, 0.5, (200, 3))
     truth = np.linalg.norm(q[:, None] - (pts - centre)[None] * scale, axis=-1).min(1) - 0.02
     np.testing.assert_allclose(scene.clearance(0, q), truth, atol=1e-9)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        load_scene(write_scene(tmp_path, "points: {path: cloud.xyz, radius: 0.02, grid: 32}"))  # cached
+        load_scene(write_scene(tmp_path, "points: {path: cloud.xyz, radius: 0.02, grid: 32}"), tmp_path / "cache")

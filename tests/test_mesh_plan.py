@@ -33,7 +33,7 @@ def test_mesh_scene_plans_through_the_doorway(tmp_path):
     mesh = trimesh.util.concatenate([trimesh.creation.box(bounds=np.array(b, float)) for b in ROOMS])
     mesh.export(tmp_path / "rooms.obj")
     (tmp_path / "rooms.yaml").write_text(SCENE)
-    ctx = make_context(str(tmp_path / "rooms.yaml"), "cpu", overrides=TINY, root=tmp_path)
+    ctx = make_context(str(tmp_path / "rooms.yaml"), "cpu", "pntfields", TINY, root=tmp_path)
     for stage in (sample, label, train):
         stage.run(ctx)
 

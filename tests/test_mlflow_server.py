@@ -64,7 +64,7 @@ def mlflow_server(tmp_path):
 
 def test_training_run_is_readable_through_the_server(mlflow_server, wall_scene, tmp_path, monkeypatch):
     monkeypatch.setenv("MLFLOW_TRACKING_URI", mlflow_server)
-    ctx = make_context(str(wall_scene), "smoke", root=tmp_path / "out")
+    ctx = make_context(str(wall_scene), "smoke", "pntfields", root=tmp_path / "out")
     for stage in (sample, label, train):
         stage.run(ctx)
 

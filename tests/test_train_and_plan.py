@@ -21,7 +21,7 @@ TINY = [
 
 
 def test_trained_model_plans_around_the_wall(wall_scene, tmp_path):
-    ctx = make_context(str(wall_scene), "cpu", overrides=TINY, root=tmp_path)
+    ctx = make_context(str(wall_scene), "cpu", "pntfields", TINY, root=tmp_path)
     for stage in (sample, label, train):
         stage.run(ctx)
 
