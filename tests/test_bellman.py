@@ -12,6 +12,7 @@ from pnmp.config import MethodConfig, ModelConfig, PlannerSpec, TrainConfig
 from pnmp.data.labels import SpeedOracle
 from pnmp.errors import PnmpError
 from pnmp.model.bellman import bellman_target, pieces_for, segment_cost
+from pnmp.model.network import TravelTimes
 from pnmp.planning.metrics import check_path, segments_free
 from pnmp.planning.planner import plan
 from pnmp.scenes import load_scene
@@ -125,7 +126,7 @@ def test_segment_test_agrees_with_the_success_check():
     assert 0 < free.sum() < 300
 
 
-class _Still(torch.nn.Module):
+class _Still(TravelTimes, torch.nn.Module):
     """tau = 1 and a zero gradient of tau: T = |q_g - q_s|, whose gradient points the ends at each other."""
 
     def __init__(self):

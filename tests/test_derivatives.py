@@ -43,7 +43,7 @@ def test_travel_time_gradient_matches_finite_differences():
     _, g_s, g_g = travel_time_gradients(model.tau_jet(xs, xg, env, order=1), xs, xg)
 
     def time(a, b):
-        return ((b - a).norm(dim=1) / model(a, b, env)).item()
+        return model.travel_time(a, b, env).item()
 
     h = 1e-6
     for k in range(2):

@@ -9,7 +9,7 @@ from pnmp.baselines.fmm import travel_time
 from pnmp.config import FieldErrorConfig, ModelConfig, SupervisedConfig
 from pnmp.data.fmm_pairs import fmm_pairs
 from pnmp.model.losses import ntfields_loss, pntfields_loss, supervised_time_loss
-from pnmp.model.network import PerEnvironmentField, TimeField
+from pnmp.model.network import PerEnvironmentField, TimeField, TravelTimes
 from pnmp.planning.field_error import field_error, fmm_reference
 from pnmp.scenes import load_scene
 
@@ -54,7 +54,7 @@ def test_fmm_travel_time_in_free_space_is_the_distance():
     assert np.allclose(halved, 2 * t, rtol=1e-6, atol=1e-9)
 
 
-class _Distance(torch.nn.Module):
+class _Distance(TravelTimes, torch.nn.Module):
     """tau = 1 everywhere, i.e. T = |q_g - q_s|: the exact field of an empty scene."""
 
     def __init__(self):

@@ -63,8 +63,9 @@ def candidate_steps(q: Tensor, other: Tensor, grad_q: Tensor | None, steps: list
 
 
 def candidate_times(field: torch.nn.Module, cand: Tensor, other: Tensor, env: Tensor) -> Tensor:
-    """T(q'_k, other) = |other - q'_k| / tau for a field with ``tau_candidates`` (N, K)."""
-    return (other[:, None] - cand).norm(dim=2) / field.tau_candidates(cand, other, env)
+    """The field's ``travel_time_candidates`` (N, K); kept for pnmp/training/module.py, which can pass
+    ``field.travel_time_candidates`` itself."""
+    return field.travel_time_candidates(cand, other, env)
 
 
 def pieces_for(length: float, piece_length: float) -> int:

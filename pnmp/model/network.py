@@ -33,7 +33,24 @@ class ResidualBlock(nn.Module):
         return jets.softplus(jets.add(jets.linear(h, self.outer), j), beta)
 
 
-class TimeField(nn.Module):
+def travel_time_from_tau(a: Tensor, b: Tensor, tau: Tensor) -> Tensor:
+    """T(a, b) = |b - a| / tau over the last axis (a and b broadcast against each other)."""
+    return (b - a).norm(dim=-1) / tau
+
+
+class TravelTimes:
+    """T from a field's tau (its forward) and ``tau_candidates``, for TimeField and PerEnvironmentField."""
+
+    def travel_time(self, xs: Tensor, xg: Tensor, env: Tensor) -> Tensor:
+        """T(q_s, q_g) = |q_g - q_s| / tau(q_s, q_g), shape (N,)."""
+        return travel_time_from_tau(xs, xg, self(xs, xg, env))
+
+    def travel_time_candidates(self, cand: Tensor, other: Tensor, env: Tensor) -> Tensor:
+        """T(q'_k, other) = |other - q'_k| / tau(q'_k, other) for candidates (N, K, d), other (N, d) -> (N, K)."""
+        return travel_time_from_tau(cand, other[:, None], self.tau_candidates(cand, other, env))
+
+
+class TimeField(TravelTimes, nn.Module):
     def __init__(self, dim: int, n_envs: int, cfg: ModelConfig):
         super().__init__()
         self.dim, self.n_envs, self.cfg = dim, n_envs, cfg
@@ -92,7 +109,7 @@ class TimeField(nn.Module):
         return self.tau_jet(xs, xg, env, order=0).v[:, 0]
 
 
-class PerEnvironmentField(nn.Module):
+class PerEnvironmentField(TravelTimes, nn.Module):
     """One TimeField per environment, as NTFields trains one model per scene: environment e is answered by
     member e (seeded ``seed + e``). Trained together, the members share nothing: each one's gradient comes
     from its own environment's pairs only."""

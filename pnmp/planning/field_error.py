@@ -2,7 +2,7 @@
 
 For ``sources_per_env`` seeded free sources per environment, FMM gives T_FMM(source, node) on the grid;
 the error is mean |T(source, node) - T_FMM(source, node)| over ``points_per_source`` random free nodes,
-with the network's T = |node - source| / tau.
+with the network's T = |node - source| / tau (``TimeField.travel_time``).
 """
 
 from __future__ import annotations
@@ -28,7 +28,7 @@ def network_times(field: TimeField, env: int, source: np.ndarray, points: np.nda
     xg = torch.as_tensor(points, dtype=torch.float32, device=device)
     xs = torch.as_tensor(source, dtype=torch.float32, device=device).expand_as(xg).contiguous()
     e = torch.full((len(xg),), env, dtype=torch.long, device=device)
-    return ((xg - xs).norm(dim=1) / field(xs, xg, e)).cpu().numpy()
+    return field.travel_time(xs, xg, e).cpu().numpy()
 
 
 @dataclass(frozen=True)

@@ -16,7 +16,6 @@ towards the other end by the Bellman rule: q <- argmin_q' c(q, q') + T(q', other
 
 from __future__ import annotations
 
-import functools
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -25,7 +24,7 @@ import torch
 
 from pnmp.config import PlannerSpec
 from pnmp.model import TimeField
-from pnmp.model.bellman import Speed, best_step, candidate_times
+from pnmp.model.bellman import Speed, best_step
 from pnmp.model.eikonal import travel_time_gradients
 
 SegmentTest = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]   # (a, b, env) -> (Q,) bool
@@ -48,9 +47,8 @@ def _lookahead(field: TimeField, q: torch.Tensor, other: torch.Tensor, env: torc
                speed: Speed, gen: torch.Generator) -> torch.Tensor:
     """The best step of length beta (in ``lookahead_pieces`` pieces), towards the other end or along one of
     ``lookahead_directions`` spread directions: argmin_q' c(q, q') + T(q', other) (``best_step``)."""
-    times = functools.partial(candidate_times, field)
-    return best_step(times, q, other, env, None, speed, [spec.beta], spec.lookahead_directions,
-                     spec.beta / spec.lookahead_pieces, gen)[2]
+    return best_step(field.travel_time_candidates, q, other, env, None, speed, [spec.beta],
+                     spec.lookahead_directions, spec.beta / spec.lookahead_pieces, gen)[2]
 
 
 def _restart(qs: torch.Tensor, qg: torch.Tensor, stalled: torch.Tensor, env: np.ndarray, spec: PlannerSpec,

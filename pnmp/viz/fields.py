@@ -12,6 +12,7 @@ from matplotlib.figure import Figure
 
 from pnmp.model import TimeField
 from pnmp.model.eikonal import inverse_speeds
+from pnmp.model.network import travel_time_from_tau
 from pnmp.scenes import Scene
 
 
@@ -53,7 +54,7 @@ def predicted_fields(field: TimeField, env: int, source: np.ndarray, points: np.
         e = torch.full((len(xg),), env, dtype=torch.long, device=device)
         jet = field.tau_jet(xs, xg, e, order=1)
         _, inv_g = inverse_speeds(jet, xs, xg, 0.0)
-        times.append(((xg - xs).norm(dim=1) / jet.v[:, 0]).cpu().numpy())
+        times.append(travel_time_from_tau(xs, xg, jet.v[:, 0]).cpu().numpy())
         speeds.append((1 / inv_g).cpu().numpy())
     return np.concatenate(times), np.concatenate(speeds)
 
