@@ -9,13 +9,13 @@ import pytest
 import torch
 
 from pnmp.config import MethodConfig, ModelConfig, PlannerSpec, TrainConfig
-from pnmp.data.labels import SpeedOracle
 from pnmp.errors import PnmpError
 from pnmp.model.bellman import bellman_target, pieces_for, segment_cost
 from pnmp.model.network import TravelTimes
 from pnmp.planning.metrics import check_path, segments_free
 from pnmp.planning.planner import plan
 from pnmp.scenes import load_scene
+from pnmp.scenes.speed import SpeedOracle
 from pnmp.training.module import TimeFieldModule
 from pnmp.training.schedules import scheduled_speed
 

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from pnmp.baselines.fmm import travel_time
 from pnmp.config import FieldErrorConfig, ModelConfig, SupervisedConfig
 from pnmp.data.fmm_pairs import fmm_pairs
+from pnmp.grid import Grid
 from pnmp.model.losses import ntfields_loss, pntfields_loss, supervised_time_loss
 from pnmp.model.network import PerEnvironmentField, TimeField, TravelTimes
 from pnmp.planning.field_error import field_error, fmm_reference
@@ -45,12 +45,13 @@ def test_per_environment_members_answer_their_own_environment_only():
 
 
 def test_fmm_travel_time_in_free_space_is_the_distance():
-    speed = np.ones((129, 129))
+    grid = Grid.cube(129, 2)
+    speed = np.ones(grid.shape)
     source = np.array([-0.2, 0.1])
-    t = travel_time(speed, source)
-    nodes = np.stack(np.meshgrid(*[np.linspace(-0.5, 0.5, 129)] * 2, indexing="ij"), -1)
+    t = grid.travel_time(speed, source)
+    nodes = grid.nodes().reshape(129, 129, 2)
     assert np.abs(t - np.linalg.norm(nodes - source, axis=-1)).max() < 0.02
-    halved = travel_time(speed * 0.5, source)
+    halved = grid.travel_time(speed * 0.5, source)
     assert np.allclose(halved, 2 * t, rtol=1e-6, atol=1e-9)
 
 

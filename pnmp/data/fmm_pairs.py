@@ -9,23 +9,26 @@ from __future__ import annotations
 import numpy as np
 from rich.progress import Progress
 
-from pnmp.baselines.fmm import grid_points, speed_grid, travel_time
 from pnmp.config import SupervisedConfig
+from pnmp.grid import Grid
 from pnmp.scenes import Scene
+from pnmp.scenes.speed import speed_grid
 
 
 def fmm_pairs(scene: Scene, cfg: SupervisedConfig, grid: int, progress: bool = False) -> dict[str, np.ndarray]:
-    nodes = grid_points(grid, scene.dim)
+    """The pairs, their environments and FMM times on a ``grid``^dim grid over [-0.5, 0.5]^dim."""
+    cube = Grid.cube(grid, scene.dim)
+    nodes = cube.nodes()
     out: dict[str, list[np.ndarray]] = {"starts": [], "goals": [], "env": [], "time": []}
     with Progress(disable=not progress) as bar:
         job = bar.add_task(f"FMM labels on a {grid}^{scene.dim} grid", total=len(scene.envs) * cfg.sources_per_env)
         for env in range(len(scene.envs)):
             rng = np.random.default_rng([cfg.seed, env])
             free = np.flatnonzero(scene.clearance(env, nodes) > scene.d_min)
-            speed = speed_grid(scene, env, grid)
+            speed = speed_grid(scene, env, cube)
             for source in nodes[rng.choice(free, cfg.sources_per_env)]:
                 goals = rng.choice(free, cfg.pairs_per_source)
-                t = travel_time(speed, source).ravel()[goals]
+                t = cube.travel_time(speed, source).ravel()[goals]
                 keep = t > 0
                 out["starts"].append(np.repeat(source[None], keep.sum(), 0))
                 out["goals"].append(nodes[goals[keep]])

@@ -9,11 +9,11 @@ import numpy as np
 from rich.progress import track
 
 from pnmp.config import PlannerSpec
-from pnmp.data.labels import SpeedOracle
 from pnmp.model import TimeField
 from pnmp.planning.metrics import PathCheck, check_path, segments_free
 from pnmp.planning.planner import PlanResult, plan
 from pnmp.scenes import Scene
+from pnmp.scenes.speed import SpeedOracle
 
 
 @dataclass

@@ -12,10 +12,11 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from pnmp.baselines.fmm import grid_points, speed_grid, travel_time
 from pnmp.config import FieldErrorConfig
+from pnmp.grid import Grid
 from pnmp.model import TimeField
 from pnmp.scenes import Scene
+from pnmp.scenes.speed import speed_grid
 
 
 def field_error_supported(scene: Scene) -> bool:
@@ -43,16 +44,17 @@ class ReferenceTimes:
 
 def fmm_reference(scene: Scene, cfg: FieldErrorConfig, grid: int) -> list[ReferenceTimes]:
     """The seeded sources, nodes and FMM times the error compares with (the same for every field)."""
-    nodes = grid_points(grid, scene.dim)
+    cube = Grid.cube(grid, scene.dim)
+    nodes = cube.nodes()
     out = []
     for env in range(len(scene.envs)):
         rng = np.random.default_rng([cfg.seed, env])
         clearance = scene.clearance(env, nodes)
         free = np.flatnonzero(clearance > 0)
         sources = nodes[rng.choice(np.flatnonzero(clearance >= scene.d_max), cfg.sources_per_env)]
-        speed = speed_grid(scene, env, grid)
+        speed = speed_grid(scene, env, cube)
         for source in sources:
-            t_fmm = travel_time(speed, source).ravel()
+            t_fmm = cube.travel_time(speed, source).ravel()
             pick = rng.choice(free, min(cfg.points_per_source, len(free)), replace=False)
             out.append(ReferenceTimes(env, source, nodes[pick], t_fmm[pick]))
     return out

@@ -10,6 +10,7 @@ import numpy as np
 import torch
 from matplotlib.figure import Figure
 
+from pnmp.grid import Grid
 from pnmp.model import TimeField
 from pnmp.model.eikonal import inverse_speeds
 from pnmp.model.network import travel_time_from_tau
@@ -36,7 +37,7 @@ def free_source(scene: Scene, env: int, near: tuple[float, ...] | None = None) -
     """A deterministic free point with clearance, near ``near`` (default: the (-0.3, ..., -0.3) corner),
     from a grid of at most 19 (and about 20,000 in all) values per axis."""
     n = min(19, int(round(20_000 ** (1 / scene.dim))))
-    grid = np.stack(np.meshgrid(*[np.linspace(-0.45, 0.45, n)] * scene.dim, indexing="ij"), -1).reshape(-1, scene.dim)
+    grid = Grid((-0.45,) * scene.dim, (0.45,) * scene.dim, (n,) * scene.dim).nodes()
     grid = grid[scene.envs[env].signed_distance(grid) >= scene.d_max]
     target = np.asarray(near if near is not None else [-0.3] * scene.dim)
     return grid[np.argmin(np.linalg.norm(grid - target, axis=1))]

@@ -1,0 +1,51 @@
+"""The ground-truth speed S*(q) = clip(d(q), d_min, d_max) / d_max of a scene: at points of several
+environments, on a grid's nodes, and on tensors (for points chosen during training and planning)."""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+from torch import Tensor
+
+from pnmp.errors import PnmpError
+from pnmp.grid import Grid
+from pnmp.scenes.scene import Scene
+
+
+def speeds(scene: Scene, points: np.ndarray, env: np.ndarray) -> np.ndarray:
+    """S* of ``points`` (N, dim), each in its environment ``env`` (N,), as float32."""
+    out = np.empty(len(points), np.float32)
+    for e in np.unique(env):
+        sel = env == e
+        out[sel] = scene.speed(int(e), points[sel])
+    return out
+
+
+def speed_grid(scene: Scene, env: int, grid: Grid) -> np.ndarray:
+    """S* of environment ``env`` at the grid's nodes, float64 of the grid's shape."""
+    return grid.sample(lambda q: scene.speed(env, q))
+
+
+class SpeedOracle:
+    """S* on tensors, for losses that need the speed at points chosen during training (the Bellman term).
+
+    With ``grid_nodes`` (a point robot in 2-D or 3-D), S* is sampled once per environment at n^dim <=
+    grid_nodes nodes over [-0.5, 0.5]^dim and read back multilinearly (``Grid.read_torch``): S* is
+    1/d_max-Lipschitz, so the error is at most sqrt(dim) h / (2 d_max), h = 1 / (n - 1)."""
+
+    def __init__(self, scene: Scene, grid_nodes: int | None = None):
+        self.scene = scene
+        self.grid = self.values = None
+        if grid_nodes is not None:
+            if scene.robot is not None or scene.dim not in (2, 3):
+                raise PnmpError(f"scene {scene.name}: bellman.speed_grid ({grid_nodes}) needs a point robot in "
+                                f"2-D or 3-D, this one is {scene.dim}-D{' with a robot' if scene.robot else ''}")
+            self.grid = Grid.cube(int(np.floor(grid_nodes ** (1 / scene.dim) + 1e-9)), scene.dim)
+            self.values = torch.from_numpy(np.stack([speed_grid(scene, e, self.grid) for e in range(len(scene.envs))]))
+
+    def __call__(self, points: Tensor, env: Tensor) -> Tensor:
+        if self.grid is not None:
+            self.values = self.values.to(points.device)
+            return self.grid.read_torch(self.values, points.detach(), env).to(dtype=points.dtype)
+        s = speeds(self.scene, points.detach().cpu().double().numpy(), env.cpu().numpy())
+        return torch.from_numpy(s).to(device=points.device, dtype=points.dtype)
