@@ -19,9 +19,9 @@ import numpy as np
 
 from pnmp.atomic import write_npz
 from pnmp.config import MeshSpec, PointsSpec
-from pnmp.geometry.grid import DistanceGrid
 from pnmp.geometry.loading import load_mesh, load_points, normalisation
 from pnmp.geometry.surface import SurfaceDistance, inside_test
+from pnmp.grid import Grid
 
 CACHE_DIR = ".pnmp-cache"
 GRID_VERSION = 1   # part of the cache key: raise it when the way grids are computed changes
@@ -29,12 +29,14 @@ GRID_VERSION = 1   # part of the cache key: raise it when the way grids are comp
 
 @dataclass(frozen=True)
 class MeshEnvironment:
-    grid: DistanceGrid
+    grid: Grid                 # n^3 nodes over [-0.5, 0.5]^3
+    distances: np.ndarray      # (n, n, n) float32, the signed distance at the grid's nodes
     exact: Callable[[np.ndarray], np.ndarray]
 
     def signed_distance(self, q: np.ndarray) -> np.ndarray:
-        """Trilinear interpolation of the precomputed grid (fast: for sampling and labels)."""
-        return self.grid(q)
+        """Trilinear read of the precomputed grid (fast: for sampling and labels); the distance is
+        1-Lipschitz, so it errs by at most sqrt(3) h / 2 (``Grid.error_bound``), less where it is smooth."""
+        return self.grid.read(self.distances, q)
 
     def clearance(self, q: np.ndarray) -> np.ndarray:
         """Exact distance to the surface near it (sample distance further away), with the inside test."""
@@ -53,18 +55,20 @@ def _signed(surface: SurfaceDistance, inside: Callable[[np.ndarray], np.ndarray]
     return fn
 
 
-def _cached_grid(source: Path, spec: MeshSpec | PointsSpec, fn, cache_root: Path) -> DistanceGrid:
-    """The grid of ``fn``, cached in ``<scene dir>/.pnmp-cache/`` under a hash of the file, the spec and
-    GRID_VERSION."""
+def _gridded(source: Path, spec: MeshSpec | PointsSpec, exact: Callable[[np.ndarray], np.ndarray],
+             cache_root: Path) -> MeshEnvironment:
+    """The environment of ``exact`` with its values on the ``spec.grid``^3 cube grid, cached in
+    ``<scene dir>/.pnmp-cache/`` under a hash of the file, the spec and GRID_VERSION."""
+    grid = Grid.cube(spec.grid, 3)
     settings = json.dumps({"spec": spec.model_dump(), "version": GRID_VERSION}, sort_keys=True)
     key = hashlib.sha256(source.read_bytes() + settings.encode()).hexdigest()
     path = cache_root / CACHE_DIR / f"{source.stem}-{key[:16]}.npz"
     if path.is_file():
         with np.load(path) as f:
-            return DistanceGrid(f["values"])
-    grid = DistanceGrid.build(fn, spec.grid)
-    write_npz(path, values=grid.values)
-    return grid
+            return MeshEnvironment(grid, f["values"], exact)
+    values = grid.sample(exact, np.float32, progress=True, description=f"distance grid {spec.grid}^3")
+    write_npz(path, values=values)
+    return MeshEnvironment(grid, values, exact)
 
 
 def mesh_environment(spec: MeshSpec, scene_dir: Path) -> MeshEnvironment:
@@ -78,7 +82,7 @@ def mesh_environment(spec: MeshSpec, scene_dir: Path) -> MeshEnvironment:
     spacing = 0.5 / (spec.grid - 1)
     surface = SurfaceDistance.of_mesh(mesh, spacing, refine=4 * spacing)
     exact = _signed(surface, inside_test(mesh, method), 0.0)
-    return MeshEnvironment(_cached_grid(path, spec, exact, scene_dir), exact)
+    return _gridded(path, spec, exact, scene_dir)
 
 
 def points_environment(spec: PointsSpec, scene_dir: Path) -> MeshEnvironment:
@@ -86,4 +90,4 @@ def points_environment(spec: PointsSpec, scene_dir: Path) -> MeshEnvironment:
     points = load_points(path)
     centre, scale = normalisation(path, points, spec.squash_axes)
     exact = _signed(SurfaceDistance.of_points((points - centre) * scale), None, spec.radius)
-    return MeshEnvironment(_cached_grid(path, spec, exact, scene_dir), exact)
+    return _gridded(path, spec, exact, scene_dir)
