@@ -1,0 +1,71 @@
+"""The import graph of pnmp's first-level subpackages and modules, from the AST of every import statement
+(function-level ones included), has no cycle."""
+
+from __future__ import annotations
+
+import ast
+from collections.abc import Iterator
+from pathlib import Path
+
+PACKAGE = Path(__file__).resolve().parent.parent / "pnmp"
+
+
+def _imported(path: Path, package: list[str]) -> Iterator[str]:
+    """Absolute names of the modules (and of the names from them) that ``path``, a module of the package
+    ``package`` (its dotted parts), imports."""
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.Import):
+            yield from (alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            base = ".".join([*package[: len(package) - node.level + 1], node.module or ""]) if node.level \
+                else node.module
+            yield from (f"{base.rstrip('.')}.{alias.name}" for alias in node.names)
+
+
+def import_graph(package: Path = PACKAGE) -> dict[str, dict[str, Path]]:
+    """first-level unit -> {unit it imports: one file that does}, units being pnmp's subpackages and
+    top-level modules."""
+    units = {p.stem for p in package.iterdir() if p.suffix == ".py" or (p / "__init__.py").is_file()} - {"__init__"}
+    graph: dict[str, dict[str, Path]] = {u: {} for u in units}
+    for path in sorted(package.rglob("*.py")):
+        inside = path.relative_to(package)
+        unit = inside.parts[0].removesuffix(".py")
+        if unit not in units:
+            continue
+        for name in _imported(path, ["pnmp", *inside.parent.parts]):
+            parts = name.split(".")
+            if parts[0] == "pnmp" and len(parts) > 1 and parts[1] in units and parts[1] != unit:
+                graph[unit].setdefault(parts[1], path.relative_to(package.parent))
+    return graph
+
+
+def find_cycle(graph: dict[str, dict[str, Path]]) -> list[str] | None:
+    """One cycle [a, b, ..., a] by depth-first search, or None."""
+    state: dict[str, str] = {}   # "open" while on the stack, "done" after
+    stack: list[str] = []
+
+    def visit(u: str) -> list[str] | None:
+        state[u] = "open"
+        stack.append(u)
+        for v in sorted(graph[u]):
+            if state.get(v) == "open":
+                return stack[stack.index(v):] + [v]
+            if v not in state and (cycle := visit(v)):
+                return cycle
+        stack.pop()
+        state[u] = "done"
+        return None
+
+    for u in sorted(graph):
+        if u not in state and (cycle := visit(u)):
+            return cycle
+    return None
+
+
+def test_first_level_import_graph_has_no_cycle():
+    graph = import_graph()
+    assert {"planning", "data", "baselines", "grid"} <= graph.keys()
+    assert graph["baselines"], "the graph holds pnmp's imports"
+    cycle = find_cycle(graph)
+    assert cycle is None, "import cycle " + " -> ".join(cycle) + ": " + ", ".join(
+        f"{a} -> {b} in {graph[a][b]}" for a, b in zip(cycle, cycle[1:]))
