@@ -219,15 +219,17 @@ def test_lookahead_steps_around_what_the_gradient_walks_into(wall_scene):
 
 
 def test_speed_grid_reads_the_scene_speed_within_its_bound(wall_scene):
-    """The grid oracle against the exact one at random points: within sqrt(2) h / d_max, and refused for a
-    scene it cannot hold."""
+    """The grid oracle against the exact one at random points: within sqrt(2) h / (2 d_max), and refused for
+    a scene it cannot hold."""
     scene = load_scene(str(wall_scene))
     gen = torch.Generator().manual_seed(0)
     points = torch.rand(4000, 2, generator=gen, dtype=torch.float64) - 0.5
     env = torch.zeros(len(points), dtype=torch.long)
     exact = SpeedOracle(scene)(points, env)
-    gridded = SpeedOracle(scene, 129**2)(points, env)
-    bound = 2**0.5 / 128 / scene.d_max
+    oracle = SpeedOracle(scene, 129**2)
+    gridded = oracle(points, env)
+    bound = oracle.grid.error_bound(1 / scene.d_max)
+    assert bound == pytest.approx(2**0.5 / 128 / scene.d_max / 2)
     assert float((gridded - exact).abs().max()) <= bound
     assert float((gridded - exact).abs().mean()) < bound / 10
     with pytest.raises(PnmpError, match="speed_grid"):
