@@ -11,17 +11,15 @@ it the lookahead planner, which steps by the same rule.
 
 from __future__ import annotations
 
-import functools
-
 import torch
 from pydantic import Field, PositiveFloat
 from torch import Tensor, nn
 
 from pnmp.config import MethodConfig, TrainConfig
-from pnmp.data.labels import SpeedOracle
 from pnmp.methods import Batch, LearnedMethod, ratio_penalty, register, scheduled_speed
-from pnmp.model.bellman import bellman_target, candidate_times
+from pnmp.model.bellman import bellman_target
 from pnmp.scenes import Scene
+from pnmp.scenes.speed import SpeedOracle
 
 
 @register("bellman")
@@ -57,10 +55,9 @@ class Bellman(LearnedMethod):
         def speed(points: Tensor, e: Tensor) -> Tensor:
             return scheduled_speed(self.speed(points, e), alpha)
 
-        times = functools.partial(candidate_times, field)
-        target = bellman_target(times, q, other, env, speed, cfg.steps, cfg.directions, cfg.piece_length,
+        target = bellman_target(field.travel_time_candidates, q, other, env, speed, cfg.steps, cfg.directions, cfg.piece_length,
                                 cfg.horizon)
         self.pool = (self.pool + [(q, other, env, target)])[-cfg.reuse:]
         q, other, env, target = (torch.cat(part) for part in zip(*self.pool))
-        t = (other - q).norm(dim=1) / field(q, other, env)
+        t = field.travel_time(q, other, env)
         return ratio_penalty(t.clamp_min(1e-6) / target.clamp_min(1e-6)).mean()

@@ -59,11 +59,6 @@ def candidate_steps(q: Tensor, other: Tensor, steps: list[float], directions: in
     return out
 
 
-def candidate_times(field: torch.nn.Module, cand: Tensor, other: Tensor, env: Tensor) -> Tensor:
-    """T(q'_k, other) = |other - q'_k| / tau for a field with ``tau_candidates`` (N, K)."""
-    return (other[:, None] - cand).norm(dim=2) / field.tau_candidates(cand, other, env)
-
-
 def pieces_for(length: float, piece_length: float) -> int:
     return max(1, math.ceil(length / piece_length))
 

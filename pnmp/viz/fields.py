@@ -10,8 +10,10 @@ import numpy as np
 import torch
 from matplotlib.figure import Figure
 
+from pnmp.grid import Grid
 from pnmp.model import TimeField
 from pnmp.model.eikonal import inverse_speeds
+from pnmp.model.network import travel_time_from_tau
 from pnmp.scenes import Scene
 
 
@@ -35,7 +37,7 @@ def free_source(scene: Scene, env: int, near: tuple[float, ...] | None = None) -
     """A deterministic free point with clearance, near ``near`` (default: the (-0.3, ..., -0.3) corner),
     from a grid of at most 19 (and about 20,000 in all) values per axis."""
     n = min(19, int(round(20_000 ** (1 / scene.dim))))
-    grid = np.stack(np.meshgrid(*[np.linspace(-0.45, 0.45, n)] * scene.dim, indexing="ij"), -1).reshape(-1, scene.dim)
+    grid = Grid((-0.45,) * scene.dim, (0.45,) * scene.dim, (n,) * scene.dim).nodes()
     grid = grid[scene.envs[env].signed_distance(grid) >= scene.d_max]
     target = np.asarray(near if near is not None else [-0.3] * scene.dim)
     return grid[np.argmin(np.linalg.norm(grid - target, axis=1))]
@@ -53,7 +55,7 @@ def predicted_fields(field: TimeField, env: int, source: np.ndarray, points: np.
         e = torch.full((len(xg),), env, dtype=torch.long, device=device)
         jet = field.tau_jet(xs, xg, e, order=1)
         _, inv_g = inverse_speeds(jet, xs, xg, 0.0)
-        times.append(((xg - xs).norm(dim=1) / jet.v[:, 0]).cpu().numpy())
+        times.append(travel_time_from_tau(xs, xg, jet.v[:, 0]).cpu().numpy())
         speeds.append((1 / inv_g).cpu().numpy())
     return np.concatenate(times), np.concatenate(speeds)
 
