@@ -81,3 +81,24 @@ def test_field_error_of_the_exact_field_is_the_grid_error(tmp_path):
     pairs = fmm_pairs(scene, SupervisedConfig(sources_per_env=2, pairs_per_source=100), 129)
     dist = np.linalg.norm(pairs["goals"] - pairs["starts"], axis=1)
     assert np.abs(pairs["time"] - dist).max() < 0.02 and len(pairs["time"]) > 150
+
+
+def test_model_files_from_before_the_redesign_load_and_multi_scale_ones_are_refused(tmp_path):
+    """Files written with ``model.fourier_scales`` (removed): [1.0] is the same network, anything else is not."""
+    import pytest
+
+    from pnmp.errors import PnmpError
+    from pnmp.model.checkpoint import load_time_field, save_time_field
+
+    field = TimeField(2, 1, ModelConfig(fourier_features=8, encoder_width=16, encoder_blocks=1, generator_blocks=1))
+    save_time_field(tmp_path / "m.pt", field, {})
+    payload = torch.load(tmp_path / "m.pt", weights_only=True)
+    for scales, loads in (([1.0], True), ([1.0, 4.0], False)):
+        payload["model"]["fourier_scales"] = scales
+        torch.save(payload, tmp_path / "old.pt")
+        if loads:
+            old, _ = load_time_field(tmp_path / "old.pt")
+            assert torch.equal(old.fourier_b, field.fourier_b)
+        else:
+            with pytest.raises(PnmpError, match="fourier_scales"):
+                load_time_field(tmp_path / "old.pt")

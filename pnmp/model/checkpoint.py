@@ -39,6 +39,9 @@ def load_time_field(path: str | Path, device: torch.device | str = "cpu") -> tup
         raise PnmpError(f"{path}: not a readable pnmp model file ({type(exc).__name__})") from None
     if not isinstance(payload, dict) or payload.get("format") != FORMAT:
         raise PnmpError(f"{path}: format: expected {FORMAT!r}, got {payload.get('format') if isinstance(payload, dict) else None!r}")
-    field = build_field(payload["dim"], payload["n_envs"], ModelConfig(**payload["model"]))
+    model = dict(payload["model"])
+    if model.pop("fourier_scales", [1.0]) != [1.0]:   # files written before multi-scale features were removed
+        raise PnmpError(f"{path}: model.fourier_scales: multi-scale Fourier features are not supported any more")
+    field = build_field(payload["dim"], payload["n_envs"], ModelConfig(**model))
     field.load_state_dict(payload["state_dict"])
     return field.to(device).eval(), payload["meta"]
