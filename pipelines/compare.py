@@ -12,6 +12,7 @@ import math
 from pnmp_app.context import StageContext
 from pnmp_app.tracking import stage_run
 from pnmp.atomic import atomic_path, write_json
+from pnmp.config import check_name
 from pnmp.errors import PnmpError
 from pnmp.planning.path_store import load_paths
 from pnmp.viz.compare import all_paths_figure, sr_vs_time_figure, sr_vs_train_time_figure
@@ -46,7 +47,7 @@ def collect(ctx: StageContext, names: list[str]) -> list[dict]:
     data = {k: _read(ctx.metrics_file(k)).get(v, math.nan) for k, v in DATA_TIMES.items() if ctx.metrics_file(k).is_file()}
     rows = []
     for name in names:
-        path = ctx.metrics_file(name)
+        path = ctx.metrics_file(check_name(name, "--method"))
         if not path.is_file():
             raise PnmpError(f"{path}: no metrics for {name!r} (run its evaluate or baseline stage first)")
         row = _read(path)

@@ -14,11 +14,11 @@ import os
 from pathlib import Path
 from typing import Any
 
-import yaml
 from pydantic import ValidationError
 
-from pnmp.config import BaselineConfig, MethodConfig, RunConfig, SceneConfig, read_yaml, validation_error
-from pnmp.errors import PnmpError
+from pnmp.config import BaselineConfig, MethodConfig, RunConfig, SceneConfig, check_name, validation_error
+from pnmp.errors import PnmpError, short_repr
+from pnmp.files import is_file, parse_yaml, read_yaml
 from pnmp.methods import method_type
 from pnmp.scenes import Scene
 from pnmp.scenes.scene import build_scene
@@ -42,10 +42,10 @@ def config_file(folder: str, name: str, option: str) -> Path:
     naming ``option`` and the known names otherwise."""
     as_path = Path(name)
     if as_path.suffix in (".yaml", ".yml"):
-        if not as_path.is_file():
-            raise PnmpError(f"{option}: {name}: file not found")
+        if not is_file(as_path):
+            raise PnmpError(f"{option}: {short_repr(name)}: file not found")
         return as_path
-    path = conf_dir() / folder / f"{name}.yaml"
+    path = conf_dir() / folder / f"{check_name(name, option)}.yaml"
     if not path.is_file():
         raise PnmpError(f"{option}: unknown {folder[:-1]} {name!r} (known: {', '.join(names(folder))}; "
                         f"or give a path to a YAML file)")
@@ -81,13 +81,13 @@ def _merge(base: dict, layer: dict, source: str, sources: dict, prefix: tuple = 
 def parse_override(text: str) -> tuple[list[str], Any]:
     """``train.epochs=10`` -> (["train", "epochs"], 10); the value is parsed as YAML."""
     if "=" not in text:
-        raise PnmpError(f"--set: expected key=value, got {text!r}")
+        raise PnmpError(f"--set: expected key=value, got {short_repr(text)}")
     key, raw = text.split("=", 1)
     if not key.strip():
-        raise PnmpError(f"--set: empty key in {text!r}")
+        raise PnmpError(f"--set: empty key in {short_repr(text)}")
     try:
-        value = yaml.safe_load(raw)
-    except yaml.YAMLError:
+        value = parse_yaml(raw, "--set")
+    except PnmpError:   # not YAML: the text itself
         value = raw
     return key.strip().split("."), value
 
@@ -109,7 +109,7 @@ def _method(section: dict[str, Any], sources: dict[tuple, str], default: str) ->
     kind = section.get("type")
     where = _source(sources, ("method", "type"), default)
     if not isinstance(kind, str):
-        raise PnmpError(f"{where}: method.type: expected the name of a registered method type, got {kind!r}")
+        raise PnmpError(f"{where}: method.type: expected the name of a registered method type, got {short_repr(kind)}")
     cls = method_type(kind, f"{where}: method.type")
     try:
         return cls.Config.model_validate(section)
@@ -124,8 +124,8 @@ def load_run_config(scene: SceneConfig, scene_path: Path, preset: str, method: s
     Without a method (stages that train nothing) the method layer is left out."""
     merged: dict[str, Any] = {}
     sources: dict[tuple, str] = {}
-    preset_path = conf_dir() / "presets" / f"{preset}.yaml"
-    if not preset_path.exists():
+    preset_path = conf_dir() / "presets" / f"{check_name(preset, '--preset')}.yaml"
+    if not preset_path.is_file():
         raise PnmpError(f"--preset: unknown preset {preset!r} (known: {', '.join(names('presets'))})")
     _merge(merged, read_yaml(preset_path), shown(preset_path), sources)
     if method is not None:
@@ -151,8 +151,8 @@ def load_run_config(scene: SceneConfig, scene_path: Path, preset: str, method: s
 def load_baseline_config(name: str, run: RunConfig) -> tuple[BaselineConfig, str]:
     """The baseline's file with the preset's ``baselines.<name>`` params merged over it; returns the config
     and a description of where its params came from (for error messages)."""
-    path = conf_dir() / "baselines" / f"{name}.yaml"
-    if not path.exists():
+    path = conf_dir() / "baselines" / f"{check_name(name, '--baseline')}.yaml"
+    if not path.is_file():
         raise PnmpError(f"--baseline: unknown baseline {name!r} (known: {', '.join(names('baselines'))})")
     try:
         cfg = BaselineConfig.model_validate(read_yaml(path))

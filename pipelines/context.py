@@ -2,13 +2,18 @@
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import torch
 
-from pnmp.config import PlannerSpec, RunConfig, planner_spec, read_yaml
+from pnmp.config import PlannerSpec, RunConfig, planner_spec
 from pnmp.errors import PnmpError
+from pnmp.files import read_yaml
+from pnmp.model import TimeField
+from pnmp.model.checkpoint import load_time_field
 from pnmp.scenes import Scene, build_scene
 from pnmp_app.conf import load_run_config, load_scene_config
 
@@ -33,21 +38,30 @@ class StageContext:
         """The scene's planner with this run's ``evaluate.planner`` changes."""
         return planner_spec(self.scene.config, self.scene.source, self.run)
 
+    def _output(self, *parts: str) -> Path:
+        """``root/parts``, or a one-line error when it would lie outside the project root (checked on the
+        path as written, so a folder the user links elsewhere stays usable)."""
+        path = self.root.joinpath(*parts)
+        root = os.path.abspath(self.root)
+        if os.path.commonpath([root, os.path.abspath(path)]) != root:
+            raise PnmpError(f"{path}: outside the project folder {root}; nothing is written there")
+        return path
+
     @property
     def pairs_file(self) -> Path:
-        return self.root / "data" / self.scene.name / "pairs.npz"
+        return self._output("data", self.scene.name, "pairs.npz")
 
     @property
     def labels_file(self) -> Path:
-        return self.root / "data" / self.scene.name / "labels.npz"
+        return self._output("data", self.scene.name, "labels.npz")
 
     @property
     def model_file(self) -> Path:
-        return self.root / "models" / self.scene.name / self.method / "model.pt"
+        return self._output("models", self.scene.name, self.method, "model.pt")
 
     @property
     def checkpoint_dir(self) -> Path:
-        return self.root / "checkpoints" / self.scene.name / self.method
+        return self._output("checkpoints", self.scene.name, self.method)
 
     @property
     def snapshot_dir(self) -> Path:
@@ -56,19 +70,19 @@ class StageContext:
 
     @property
     def metrics_dir(self) -> Path:
-        return self.root / "metrics" / self.scene.name
+        return self._output("metrics", self.scene.name)
 
     @property
     def plots_dir(self) -> Path:
-        return self.root / "plots" / self.scene.name
+        return self._output("plots", self.scene.name)
 
     def metrics_file(self, name: str) -> Path:
         """Metrics of a learned method or a baseline, by its name: ``metrics/<scene>/<name>.json``."""
-        return self.metrics_dir / f"{name}.json"
+        return self._output("metrics", self.scene.name, f"{name}.json")
 
     def progress_file(self, name: str) -> Path:
         """Success rate of a learned method's snapshots against training time: ``metrics/<scene>/<name>_progress.json``."""
-        return self.metrics_dir / f"{name}{PROGRESS_SUFFIX}"
+        return self._output("metrics", self.scene.name, f"{name}{PROGRESS_SUFFIX}")
 
     def progress_files(self) -> list[Path]:
         """Every method's progress file of this scene, by name."""
@@ -76,12 +90,12 @@ class StageContext:
 
     def paths_file(self, name: str) -> Path:
         """The paths of the first plotted queries: ``paths/<scene>/<name>.npz``."""
-        return self.root / "paths" / self.scene.name / f"{name}.npz"
+        return self._output("paths", self.scene.name, f"{name}.npz")
 
     @property
     def fmm_pairs_file(self) -> Path:
         """Expert data (``fmm_data`` stage): FMM travel times of sampled pairs."""
-        return self.root / "data" / self.scene.name / "fmm_pairs.npz"
+        return self._output("data", self.scene.name, "fmm_pairs.npz")
 
     def data_file(self, stage: str) -> Path:
         """The file a data stage writes (what a learned method's ``data_stages`` name)."""
@@ -89,7 +103,7 @@ class StageContext:
 
     @property
     def report_dir(self) -> Path:
-        return self.root / "reports" / self.scene.name
+        return self._output("reports", self.scene.name)
 
 
 CACHE_DIR = ".pnmp-cache"   # under the project root: distance grids of meshes and point clouds
@@ -119,4 +133,17 @@ def pipeline_rows(scene: str, params_file: str | Path = "params.yaml") -> list[s
 def device() -> torch.device:
     """CUDA when present, else CPU."""
     return torch.device("cuda" if torch.cuda.is_available() else "cpu")
+
+
+def trained_field(ctx: StageContext, path: Path | None = None) -> tuple[TimeField, dict[str, Any]]:
+    """The field in ``path`` (default: the method's model file) on :func:`device`, and its metadata; a
+    one-line error when it was trained for another dimension or number of environments than the scene's."""
+    path = path or ctx.model_file
+    field, meta = load_time_field(path, device())
+    scene = ctx.scene
+    if (field.dim, field.n_envs) != (scene.dim, len(scene.envs)):
+        raise PnmpError(f"{path}: a model of {field.dim}-D configurations in {field.n_envs} environment(s), but "
+                        f"scene {scene.name} ({scene.source}) is {scene.dim}-D with {len(scene.envs)} "
+                        f"(train this method on this scene again)")
+    return field, meta
 

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from pnmp_app.context import StageContext, device
+from pnmp_app.context import StageContext, trained_field
 from pnmp_app.tracking import log_metrics, stage_run
 from pnmp_app.train import data_stages
 from pnmp.atomic import write_json
@@ -14,7 +14,6 @@ from pnmp.baselines import make_baseline
 from pnmp_app.conf import load_baseline_config
 from pnmp.data.sampling import sample_queries
 from pnmp.model import TimeField
-from pnmp.model.checkpoint import load_time_field
 from pnmp.planning.evaluation import Evaluation, evaluate_neural
 from pnmp.planning.field_error import ReferenceTimes, field_error, field_error_supported, fmm_reference
 from pnmp.planning.path_store import save_paths
@@ -49,7 +48,7 @@ def measure(ctx: StageContext, field: TimeField, queries: dict[str, np.ndarray],
 
 def run(ctx: StageContext, queries_file: str | None = None) -> dict[str, float]:
     queries = query_set(ctx, queries_file)
-    field, meta = load_time_field(ctx.model_file, device())
+    field, meta = trained_field(ctx)
     with stage_run(ctx, "evaluate") as (client, run_id):
         reference = field_reference(ctx) if queries_file is None else None
         ev, metrics = measure(ctx, field, queries, ctx.run.evaluate.single_query_samples, reference, progress=True)

@@ -13,12 +13,11 @@ from pathlib import Path
 
 from rich.progress import track
 
-from pnmp_app.context import StageContext, device
+from pnmp_app.context import StageContext, trained_field
 from pnmp_app.evaluate import field_reference, measure, query_set
 from pnmp_app.tracking import log_metrics, stage_run
 from pnmp.atomic import write_json
 from pnmp.errors import PnmpError
-from pnmp.model.checkpoint import load_time_field
 from pnmp.training.snapshots import SUFFIX
 
 SNAPSHOT_KEYS = ("train_time_s", "epochs", "global_step", "alpha")
@@ -42,7 +41,7 @@ def run(ctx: StageContext) -> list[dict[str, float]]:
     rows = []
     with stage_run(ctx, "progress") as (client, run_id):
         for path in track(files, description=f"evaluating {len(files)} snapshots of {ctx.method}"):
-            field, meta = load_time_field(path, device())
+            field, meta = trained_field(ctx, path)
             ev, metrics = measure(ctx, field, queries, 0, reference)
             row = {"snapshot": path.name, **{k: meta[k] for k in SNAPSHOT_KEYS},
                    **{k: metrics[k] for k in METRIC_KEYS if k in metrics}}

@@ -8,19 +8,53 @@ hand over validated objects. A learned method's section is validated by its regi
 
 from __future__ import annotations
 
+import math
+import re
 from pathlib import Path
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
-import yaml
-from pydantic import BaseModel, ConfigDict, Field, SerializeAsAny, ValidationError, ValidationInfo, field_validator, model_validator
+from pydantic import (AfterValidator, BaseModel, ConfigDict, Field, SerializeAsAny, ValidationError, ValidationInfo,
+                      field_validator, model_validator)
+from pydantic import Strict as StrictType
 
-from pnmp.errors import PnmpError
+from pnmp.errors import PnmpError, short_repr
 
-NAME_PATTERN = r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$"   # names that become file names: no leading dot or dash
+NAME_PATTERN = r"^[A-Za-z0-9_][A-Za-z0-9_.-]{0,99}$"   # names that become file names: no leading dot or dash
+MAX_BOXES = 1000     # per environment: the box distance costs (points x boxes)
+MAX_ENVS = 1000      # environments of a scene family
+
+
+def check_name(name: str, option: str) -> str:
+    """``name`` when it matches :data:`NAME_PATTERN`, else a one-line error naming ``option``."""
+    if not re.fullmatch(NAME_PATTERN, name):
+        raise PnmpError(f"{option}: {short_repr(name)} is not a name (letters, digits, '_', '.', '-', at most 100, "
+                        f"not starting with '.' or '-')")
+    return name
+
+
+def _nonfinite_key(value: Any, key: str = "") -> str | None:
+    """The key path of the first NaN or infinity in nested dicts and lists, else None."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return key or "(value)"
+    items = value.items() if isinstance(value, dict) else enumerate(value) if isinstance(value, list) else ()
+    return next((k for sub, v in items if (k := _nonfinite_key(v, f"{key}.{sub}" if key else str(sub)))), None)
+
+
+def _finite(value: dict[str, Any]) -> dict[str, Any]:
+    key = _nonfinite_key(value)
+    if key is not None:
+        raise ValueError(f"{key}: expected a finite number")
+    return value
+
+
+FreeForm = Annotated[dict[str, Any], AfterValidator(_finite)]   # keys passed on unvalidated, numbers finite
 
 
 class Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    """Every config model: unknown keys refused, integers only as integers (no ``true``, no ``2.0``),
+    every number finite."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True, allow_inf_nan=False)
 
 
 # ----------------------------------------------------------------------------------------------- scenes
@@ -44,8 +78,8 @@ class GeneratorSpec(Strict):
 
     type: str
     seed: int = 0
-    n_envs: int = Field(1, ge=1)
-    params: dict[str, Any] = {}
+    n_envs: int = Field(1, ge=1, le=MAX_ENVS)
+    params: FreeForm = {}
 
 
 class MeshSpec(Strict):
@@ -92,6 +126,9 @@ class PlannerSpec(Strict):
         return self
 
 
+LinkPair = Annotated[tuple[str, str], StrictType(False)]   # two link names, from a YAML list
+
+
 class RobotSpec(Strict):
     """A serial arm from a URDF: a packaged model (``airo-models:ur5e``) or a path to a URDF file.
 
@@ -104,7 +141,7 @@ class RobotSpec(Strict):
     base_rpy: list[float] = Field([0.0, 0.0, 0.0], min_length=3, max_length=3)
     surface_points: int = Field(640, ge=8)           # points on all links for the fast distance
     sphere_tolerance: float = Field(0.015, gt=0)      # metres: self-collision spheres' excess over the links
-    allowed_collisions: list[tuple[str, str]] = []   # link pairs never checked (besides adjacent ones)
+    allowed_collisions: list[LinkPair] = []          # link pairs never checked (besides adjacent ones)
     sdf_resolution: float = Field(0.01, gt=0)        # metres, the grid of the scene's signed distance
     path_step_rad: float = Field(0.01, gt=0)         # largest joint motion between success checks
 
@@ -116,7 +153,7 @@ class SceneConfig(Strict):
     name: str = Field(pattern=NAME_PATTERN)
     robot: RobotSpec | None = None
     dim: int
-    obstacles: list[BoxSpec] | None = None
+    obstacles: list[BoxSpec] | None = Field(None, max_length=MAX_BOXES)
     generator: GeneratorSpec | None = None
     mesh: MeshSpec | None = None
     points: PointsSpec | None = None
@@ -154,11 +191,11 @@ class SceneConfig(Strict):
 class DataConfig(Strict):
     """Pair sampling: starts kept in the band d_min < d < d_max, goals along a random ray from the start."""
 
-    pairs_per_env: int = Field(ge=1)
+    pairs_per_env: int = Field(ge=1, le=10_000_000)
     seed: int = 0
     band_fraction: float = Field(1.0, ge=0, le=1)
     goal_min_distance: float | None = None  # redraw goals with d(goal) <= this (e.g. deep in a building's shell)
-    candidate_batch: int = Field(200_000, ge=1000)
+    candidate_batch: int = Field(200_000, ge=1000, le=10_000_000)
 
 
 class ModelConfig(Strict):
@@ -212,12 +249,12 @@ class TrainConfig(Strict):
     num_nodes: int = Field(1, ge=1)
     strategy: str = "auto"         # ddp for several devices or nodes
     precision: str = "32-true"
-    trainer: dict[str, Any] = {}   # any other lightning.Trainer keyword (e.g. gradient_clip_val)
+    trainer: FreeForm = {}         # any other lightning.Trainer keyword (e.g. gradient_clip_val)
     seed: int = 0
 
 
 class EvalConfig(Strict):
-    queries_per_env: int = Field(ge=1)
+    queries_per_env: int = Field(ge=1, le=100_000)
     seed: int = 12345
     clearance: float | None = Field(None, ge=0)
     single_query_samples: int = Field(20, ge=0)
@@ -259,7 +296,7 @@ def planner_spec(scene: SceneConfig, scene_path: Path, run: RunConfig) -> Planne
     try:
         return PlannerSpec.model_validate({**scene.planner.model_dump(), **changes})
     except ValidationError as exc:
-        raise validation_error(f"{scene_path} planner with {changes}", exc) from None
+        raise validation_error(f"{scene_path} planner with {short_repr(changes)}", exc) from None
 
 
 class RunConfig(Strict):
@@ -274,28 +311,13 @@ class RunConfig(Strict):
     baselines: dict[str, dict[str, Any]] = {}
 
 
-# ------------------------------------------------------------------------------------------- loading
-def read_yaml(path: Path) -> dict[str, Any]:
-    """Parse a YAML mapping, or raise a one-line PnmpError naming the file."""
-    if not path.is_file():
-        raise PnmpError(f"{path}: file not found")
-    try:
-        data = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" (line {mark.line + 1})" if mark else ""
-        raise PnmpError(f"{path}{where}: not valid YAML: {getattr(exc, 'problem', exc)}") from None
-    if not isinstance(data, dict):
-        raise PnmpError(f"{path}: expected a mapping of keys to values, got {type(data).__name__}")
-    return data
-
-
+# ------------------------------------------------------------------------------------------- errors
 def _describe(err: dict[str, Any]) -> tuple[str, str]:
     key = ".".join(str(p) for p in err["loc"]) or "(top level)"
     msg = err["msg"]
     if err["type"] == "extra_forbidden":
         msg = "unknown key"
-    return key, f"{msg} (got {err['input']!r})" if err["type"] != "missing" else msg
+    return key, f"{msg} (got {short_repr(err['input'])})" if err["type"] != "missing" else msg
 
 
 def validation_error(source: str, exc: ValidationError, prefix: str = "") -> PnmpError:

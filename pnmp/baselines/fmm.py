@@ -11,10 +11,11 @@ from __future__ import annotations
 import time
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
 from rich.progress import track
 
 from pnmp.baselines import BaselineResult, register
+from pnmp.config import Strict
 from pnmp.grid import Grid
 from pnmp.scenes import Scene
 from pnmp.scenes.speed import speed_grid
@@ -43,8 +44,7 @@ def descend(grid: Grid, t: np.ndarray, start: np.ndarray, goal: np.ndarray, step
 
 @register("fmm")
 class FastMarching:
-    class Params(BaseModel):
-        model_config = ConfigDict(extra="forbid")
+    class Params(Strict):
         grid_2d: int = Field(257, ge=9)
         grid_3d: int = Field(97, ge=9)
         step_fraction: float = Field(0.5, gt=0, le=1)

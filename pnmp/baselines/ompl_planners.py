@@ -22,10 +22,11 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from typing import Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
 from rich.progress import Progress
 
 from pnmp.baselines import BaselineResult, register
+from pnmp.config import Strict
 from pnmp.planning.metrics import densify
 from pnmp.scenes import Scene, load_scene_file
 
@@ -140,8 +141,7 @@ def _run_task(env: int, index: np.ndarray, starts: np.ndarray, goals: np.ndarray
     return out, planner.roadmap_time
 
 
-class OmplParams(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+class OmplParams(Strict):
     planner: Literal["RRTstar", "RRTConnect", "PRMstar"]
     time_limit: float = Field(1.0, gt=0)
     simplify: bool = False

@@ -5,16 +5,16 @@ from __future__ import annotations
 import time
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict
 
 from pnmp.baselines import BaselineResult, register
+from pnmp.config import Strict
 from pnmp.scenes import Scene
 
 
 @register("straight_line")
 class StraightLine:
-    class Params(BaseModel):
-        model_config = ConfigDict(extra="forbid")
+    class Params(Strict):
+        """No parameters."""
 
     def supports(self, scene: Scene) -> str | None:
         return None

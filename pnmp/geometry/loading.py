@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
-from pnmp.errors import PnmpError
+from pnmp.errors import PnmpError, one_line
 
 MESH_FORMATS = (".obj", ".ply", ".stl", ".glb")
 POINT_FORMATS = (".ply", ".xyz", ".npy")
@@ -22,17 +22,13 @@ def _check_file(path: Path, formats: tuple[str, ...], what: str) -> None:
         raise PnmpError(f"{path}: {what} file is empty")
 
 
-def _one_line(exc: Exception) -> str:
-    return " ".join(str(exc).split()) or type(exc).__name__
-
-
 def load_mesh(path: Path) -> trimesh.Trimesh:
     """All triangles of the file as one mesh (a GLB scene is flattened), duplicate vertices merged."""
     _check_file(path, MESH_FORMATS, "mesh")
     try:
         mesh = trimesh.load(path, force="mesh", process=True)
     except Exception as exc:  # trimesh raises many kinds of errors for bad files
-        raise PnmpError(f"{path}: cannot read the mesh: {_one_line(exc)}") from None
+        raise PnmpError(f"{path}: cannot read the mesh: {one_line(exc)}") from None
     if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
         raise PnmpError(f"{path}: the file holds no triangles")
     mesh.merge_vertices()
@@ -53,7 +49,7 @@ def load_points(path: Path) -> np.ndarray:
         else:
             points = np.asarray(trimesh.load(path, process=False).vertices)
     except Exception as exc:
-        raise PnmpError(f"{path}: cannot read the point cloud: {_one_line(exc)}") from None
+        raise PnmpError(f"{path}: cannot read the point cloud: {one_line(exc)}") from None
     points = np.asarray(points, dtype=np.float64)
     if points.ndim != 2 or points.shape[1] != 3:
         raise PnmpError(f"{path}: expected points of shape (N, 3), got {points.shape}")

@@ -18,6 +18,7 @@ import torch
 
 from pnmp.config import RobotSpec
 from pnmp.errors import PnmpError
+from pnmp.files import read_text
 from pnmp.robots.urdf import (CollisionShape, collision_shapes, joint_parents, pose_matrix, resolve_urdf,
                               strip_undeclared_attributes)
 
@@ -85,7 +86,7 @@ def _collision_adjacency(links: list[str], parents: dict[str, str]) -> frozenset
 def load_arm(spec: RobotSpec) -> SerialArm:
     """Build the arm of a scene's ``robot:`` block; a bad URDF or link name is a one-line PnmpError."""
     path = resolve_urdf(spec.urdf)
-    text = strip_undeclared_attributes(path.read_text())
+    text = strip_undeclared_attributes(read_text(path, "URDF file"))
     try:
         chain = pk.build_serial_chain_from_urdf(text.encode(), spec.end_link)
     except Exception as exc:  # pytorch-kinematics raises KeyError/ValueError for unknown links

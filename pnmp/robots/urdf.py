@@ -16,7 +16,7 @@ import numpy as np
 import trimesh
 from scipy.spatial.transform import Rotation
 
-from pnmp.errors import PnmpError
+from pnmp.errors import PnmpError, one_line
 
 PACKAGED = {"airo-models": "airo_models"}
 
@@ -98,7 +98,13 @@ def _shape(link: str, element: ET.Element, urdf_dir: Path) -> CollisionShape:
     if child is None:
         raise PnmpError(f"robot.urdf: link {link!r} has a <collision> without geometry")
     if child.tag == "mesh":
-        mesh = trimesh.load(_mesh_path(child.get("filename", ""), urdf_dir), force="mesh")
+        mesh_file = _mesh_path(child.get("filename", ""), urdf_dir)
+        try:
+            mesh = trimesh.load(mesh_file, force="mesh")
+        except Exception as exc:  # trimesh raises many kinds of errors for bad files
+            raise PnmpError(f"robot.urdf: link {link!r}: {mesh_file}: cannot read the collision mesh: {one_line(exc)}") from None
+        if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
+            raise PnmpError(f"robot.urdf: link {link!r}: {mesh_file}: the collision mesh holds no triangles")
         mesh.merge_vertices()
         scale = [float(v) for v in child.get("scale", "1 1 1").split()]
         mesh.apply_scale(scale if len(scale) == 3 else scale * 3)

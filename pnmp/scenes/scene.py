@@ -9,8 +9,9 @@ from typing import TYPE_CHECKING
 import numpy as np
 from pydantic import ValidationError
 
-from pnmp.config import SceneConfig, read_yaml, validation_error
-from pnmp.errors import PnmpError
+from pnmp.config import SceneConfig, validation_error
+from pnmp.errors import PnmpError, short_repr
+from pnmp.files import read_yaml
 from pnmp.geometry.environment import mesh_environment, points_environment
 from pnmp.scenes.environment import BoxEnvironment, Environment
 from pnmp.scenes.generators import generate
@@ -91,7 +92,9 @@ class Scene:
         """Raise a one-line error when ``point`` is not a free configuration of environment ``env``."""
         point = np.asarray(point, dtype=np.float64)
         if point.shape != (self.dim,):
-            raise PnmpError(f"{field}: expected {self.dim} coordinates, got {point.tolist()}")
+            raise PnmpError(f"{field}: expected {self.dim} coordinates, got {short_repr(point.tolist())}")
+        if not np.isfinite(point).all():
+            raise PnmpError(f"{field}: expected finite coordinates, got {point.tolist()}")
         if not self.in_workspace(point[None])[0]:
             raise PnmpError(f"{field}: {point.tolist()} is outside the workspace [-0.5, 0.5]^{self.dim}")
         if self.clearance(env, point[None])[0] <= 0:
@@ -103,7 +106,7 @@ def _explicit_env(config: SceneConfig, path: Path, dim: int) -> BoxEnvironment:
     for i, box in enumerate(config.obstacles or []):
         for key, values in (("center", box.center), ("size", box.size)):
             if len(values) != dim:
-                raise PnmpError(f"{path}: obstacles.{i}.{key}: expected {dim} values in a {dim}-D workspace, got {values}")
+                raise PnmpError(f"{path}: obstacles.{i}.{key}: expected {dim} values in a {dim}-D workspace, got {short_repr(values)}")
         c, h = np.array(box.center, float), np.array(box.size, float) / 2
         bounded = config.robot is None   # a point robot's workspace is its C-space [-0.5, 0.5]^dim
         if bounded and (np.any(c - h < -WORKSPACE_HALF - 1e-9) or np.any(c + h > WORKSPACE_HALF + 1e-9)):

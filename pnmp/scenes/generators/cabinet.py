@@ -3,7 +3,10 @@ over one half of its front. Boxes in the robot's world frame (metres, z up, the 
 
 from __future__ import annotations
 
+from typing import Annotated
+
 import numpy as np
+from pydantic import Field, PositiveFloat
 
 from pnmp.errors import PnmpError
 from pnmp.scenes.environment import BoxEnvironment
@@ -15,15 +18,15 @@ def cabinet(
     dim: int,
     rng: np.random.Generator,
     index: int = 0,
-    doors: tuple[bool, ...] = (False, True),
-    shelves: tuple[int, ...] = (2, 3),
+    doors: Annotated[tuple[bool, ...], Field(min_length=1)] = (False, True),
+    shelves: Annotated[tuple[Annotated[int, Field(ge=0, le=50)], ...], Field(min_length=1)] = (2, 3),
     front: tuple[float, float] = (0.30, 0.38),
     bottom: tuple[float, float] = (-0.15, -0.05),
     lateral: tuple[float, float] = (-0.08, 0.08),
-    width: float = 0.8,
-    depth: float = 0.35,
-    height: float = 0.9,
-    thickness: float = 0.02,
+    width: PositiveFloat = 0.8,
+    depth: PositiveFloat = 0.35,
+    height: PositiveFloat = 0.9,
+    thickness: PositiveFloat = 0.02,
 ) -> BoxEnvironment:
     """Front plane x0 ~ U(front), bottom z0 ~ U(bottom), centre y0 ~ U(lateral); ``shelves`` thin shelves
     (a number drawn from the list) at evenly spaced heights jittered by 10% of a compartment; a closed door

@@ -10,8 +10,10 @@ building's inside. Metres map to [-0.5, 0.5]^3 with one scale for all axes (aspe
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Annotated
 
 import numpy as np
+from pydantic import Field, PositiveFloat
 
 from pnmp.errors import PnmpError
 from pnmp.scenes.environment import BoxEnvironment
@@ -122,9 +124,11 @@ def to_environment(plan: FloorPlan, squash_axes: bool = False) -> BoxEnvironment
 
 
 @register("floor_plan")
-def floor_plan(dim: int, rng: np.random.Generator, size: tuple[float, float, float] = (10.0, 8.0, 2.6),
-               wall: float = 0.25, door: float = 1.0, min_room: float = 2.5, splits: int = 3,
-               furniture_per_room: int = 2, squash_axes: bool = False) -> BoxEnvironment:
+def floor_plan(dim: int, rng: np.random.Generator,
+               size: tuple[PositiveFloat, PositiveFloat, PositiveFloat] = (10.0, 8.0, 2.6),
+               wall: PositiveFloat = 0.25, door: PositiveFloat = 1.0, min_room: PositiveFloat = 2.5,
+               splits: Annotated[int, Field(ge=0, le=8)] = 3,
+               furniture_per_room: Annotated[int, Field(ge=0, le=10)] = 2, squash_axes: bool = False) -> BoxEnvironment:
     """A seeded floor plan (see :func:`floor_plan_layout`) as boxes in [-0.5, 0.5]^3."""
     if dim != 3:
         raise PnmpError(f"floor_plan: floor plans are 3-D scenes, got dim {dim}")

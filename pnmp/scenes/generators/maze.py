@@ -11,8 +11,10 @@ corridor is then c - wall wide, the outer ones included.
 from __future__ import annotations
 
 import itertools
+from typing import Annotated
 
 import numpy as np
+from pydantic import Field
 
 from pnmp.errors import PnmpError
 from pnmp.scenes.environment import BoxEnvironment
@@ -84,14 +86,12 @@ def cell_centers(cells: int) -> np.ndarray:
 
 
 @register("maze")
-def maze(dim: int, rng: np.random.Generator, cells: int = 4, wall: float = 0.02,
+def maze(dim: int, rng: np.random.Generator, cells: Annotated[int, Field(ge=2, le=64)] = 4, wall: float = 0.02,
          outer_wall: bool = True) -> BoxEnvironment:
     """A seeded perfect maze of ``cells`` x ``cells`` cells with walls ``wall`` thick (an outer wall too
     when ``outer_wall``), as boxes in [-0.5, 0.5]^2."""
     if dim != 2:
         raise PnmpError(f"generator maze: builds a 2-D workspace, got dim {dim}")
-    if cells < 2:
-        raise PnmpError(f"generator maze: params.cells: expected at least 2 cells per side, got {cells}")
     if not 0 < wall < 1.0 / cells:
         raise PnmpError(f"generator maze: params.wall: expected a thickness in (0, 1/cells = {1.0 / cells:.4g}), got {wall}")
     lo, hi = wall_boxes(cells, spanning_tree(cells, rng), wall, outer_wall)

@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
-import numpy as np
+from typing import Annotated
 
+import numpy as np
+from pydantic import Field, PositiveFloat
+
+from pnmp.config import MAX_BOXES
 from pnmp.scenes.environment import BoxEnvironment
 from pnmp.scenes.generators import register
 
@@ -12,9 +16,9 @@ from pnmp.scenes.generators import register
 def random_boxes(
     dim: int,
     rng: np.random.Generator,
-    n_boxes: int = 10,
-    sides: tuple[float, ...] = (5.0, 10.0),
-    world_half: float = 20.0,
+    n_boxes: Annotated[int, Field(ge=0, le=MAX_BOXES)] = 10,
+    sides: Annotated[tuple[PositiveFloat, ...], Field(min_length=1)] = (5.0, 10.0),
+    world_half: PositiveFloat = 20.0,
 ) -> BoxEnvironment:
     """``n_boxes`` axis-aligned boxes, each side drawn from ``sides``, centres uniform in
     [-world_half, world_half]^dim, all divided by 2 * world_half to land in [-0.5, 0.5]^dim."""
