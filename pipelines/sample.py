@@ -15,14 +15,14 @@ from pnmp.data.sampling import sample_pairs_env
 
 def run(ctx: StageContext) -> None:
     cfg = ctx.run.data
+    t0 = time.perf_counter()   # sampled before the MLflow run starts: a band it cannot fill leaves no run behind
+    parts = [sample_pairs_env(ctx.scene, e, cfg.pairs_per_env, cfg.seed, cfg.band_fraction,
+                             cfg.candidate_batch, cfg.goal_min_distance)
+             for e in track(range(len(ctx.scene.envs)), description=f"sampling {ctx.scene.name}")]
+    arrays = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
+    seconds = time.perf_counter() - t0
     with stage_run(ctx, "sample", method="data") as (client, run_id):
-        t0 = time.perf_counter()
-        parts = [sample_pairs_env(ctx.scene, e, cfg.pairs_per_env, cfg.seed, cfg.band_fraction,
-                                 cfg.candidate_batch, cfg.goal_min_distance)
-                 for e in track(range(len(ctx.scene.envs)), description=f"sampling {ctx.scene.name}")]
-        arrays = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
         write_npz(ctx.pairs_file, **arrays)
-        seconds = time.perf_counter() - t0
         metrics = {"n_pairs": len(arrays["env"]), "sample_time_s": seconds}
         log_metrics(client, run_id, metrics)
         write_json(ctx.metrics_file("sample"), {"scene": ctx.scene.name, "kind": "data", **metrics})
