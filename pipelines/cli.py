@@ -142,7 +142,7 @@ def plan(scene: Scene, start: Annotated[str, typer.Option(help="Start, e.g. '-0.
 
     result = plan_one.run(_context(scene, preset, method, set), _point(start, "--start"), _point(goal, "--goal"),
                           env, plot)
-    typer.echo(json.dumps(result))
+    typer.echo(json.dumps(result, allow_nan=False))
 
 
 @app.command()

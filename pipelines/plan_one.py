@@ -2,27 +2,42 @@
 
 from __future__ import annotations
 
+import math
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
-from pnmp_app.context import StageContext, device
+from pnmp_app.context import StageContext, trained_field
 from pnmp.errors import PnmpError
-from pnmp.model.checkpoint import load_time_field
 from pnmp.planning.metrics import check_path
 from pnmp.planning.evaluation import plan_queries
 from pnmp.viz.paths import path_picture
 from pnmp.viz.save import save_png
 
 
+def finite_or_null(value: Any) -> Any:
+    """``value`` with every NaN or infinity (nested in lists and dicts) replaced by None, JSON's null."""
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {k: finite_or_null(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [finite_or_null(v) for v in value]
+    return value
+
+
 def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot: Path | None) -> dict:
+    """The query's path and metrics, JSON-ready (a missing length or margin is None)."""
+    if plot is not None and (plot.is_dir() or not plot.parent.is_dir()):
+        raise PnmpError(f"--plot: {plot}: expected a PNG file name in an existing folder")
     if not 0 <= env < len(ctx.scene.envs):
         raise PnmpError(f"--env: {env} is not an environment of {ctx.scene.name} (0..{len(ctx.scene.envs) - 1})")
     s, g = np.asarray(start, float), np.asarray(goal, float)
     ctx.scene.check_point(env, s, "--start")
     ctx.scene.check_point(env, g, "--goal")
-    field, _ = load_time_field(ctx.model_file, device())
+    field, _ = trained_field(ctx)
     t0 = time.perf_counter()
     result = plan_queries(ctx.scene, field, s[None], g[None], np.array([env]), ctx.planner)
     seconds = time.perf_counter() - t0
@@ -31,10 +46,10 @@ def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot
     if plot is not None:
         shown = path if path is not None else result.paths[0]
         save_png(path_picture(ctx.scene, env, [shown], [check.success], f"{ctx.method}: {check.reason}"), plot)
-    return {
+    return finite_or_null({
         "scene": ctx.scene.name, "env": env, "method": ctx.method, "success": check.success,
         "reason": check.reason if result.reached[0] else "planner did not converge",
         "time_s": seconds, "length": check.length, "margin": check.margin,
         "iterations": int(result.iterations[0]),
         "path": (path if path is not None else result.paths[0]).round(6).tolist(),
-    }
+    })
