@@ -6,19 +6,50 @@ as one line and exit with code 2.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import json
 import os
 import subprocess
 import sys
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
+from typer._click import Context
+from typer._click.exceptions import NoArgsIsHelpError, UsageError   # typer 0.29 vendors click as typer._click
+from typer.core import TyperGroup
 
 from pnmp.errors import PnmpError
 
-app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
+
+@contextlib.contextmanager
+def _one_line_usage_errors() -> Iterator[None]:
+    """A command-line usage error (unknown option, missing or malformed value) as one line, exit code 2."""
+    try:
+        yield
+    except NoArgsIsHelpError:
+        raise
+    except UsageError as exc:
+        where = f" (see {exc.ctx.command_path} --help)" if exc.ctx is not None else ""
+        typer.echo(f"error: {' '.join(exc.format_message().split())}{where}", err=True)
+        raise typer.Exit(2) from None
+
+
+class OneLineErrors(TyperGroup):
+    """The command group whose usage errors print as one line, like every other input error."""
+
+    def make_context(self, *args, **kwargs) -> Context:
+        with _one_line_usage_errors():
+            return super().make_context(*args, **kwargs)
+
+    def invoke(self, ctx: Context):
+        with _one_line_usage_errors():
+            return super().invoke(ctx)
+
+
+app = typer.Typer(cls=OneLineErrors, add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
                   help="Physics-informed neural motion planning (P-NTFields): sample, label, train, evaluate, progress, baseline, compare, plan.")
 
 Scene = Annotated[str, typer.Option("--scene", "-s", help="Scene name in conf/scenes, or a path to a scene YAML.")]
