@@ -69,7 +69,7 @@ class BoxSpec(Strict):
     @classmethod
     def _positive(cls, v: list[float]) -> list[float]:
         if any(s <= 0 for s in v):
-            raise ValueError(f"side lengths must be positive, got {v}")
+            raise ValueError("side lengths must be positive")
         return v
 
 
@@ -313,11 +313,13 @@ class RunConfig(Strict):
 
 # ------------------------------------------------------------------------------------------- errors
 def _describe(err: dict[str, Any]) -> tuple[str, str]:
+    """The key and the message of one pydantic error, with the value it got (not for a missing key, nor
+    for a check of the whole model, whose value is the whole file)."""
     key = ".".join(str(p) for p in err["loc"]) or "(top level)"
     msg = err["msg"]
     if err["type"] == "extra_forbidden":
         msg = "unknown key"
-    return key, f"{msg} (got {short_repr(err['input'])})" if err["type"] != "missing" else msg
+    return key, f"{msg} (got {short_repr(err['input'])})" if err["type"] != "missing" and err["loc"] else msg
 
 
 def validation_error(source: str, exc: ValidationError, prefix: str = "") -> PnmpError:

@@ -84,3 +84,31 @@ def test_bad_queries_file(wall_scene, tmp_path):
     queries.write_text(json.dumps({"starts": [[-0.3, 0.0]], "goals": [[0.3, 0.0, 0.1]]}))
     code, out = _run("evaluate", "--scene", str(wall_scene), "--preset", "smoke", "--queries", str(queries))
     _assert_one_line_error(code, out, "goals.0", "expected 2 coordinates")
+
+
+def test_yaml_lists_and_exponent_floats_validate(tmp_path):
+    from pnmp.config import RobotSpec
+    from pnmp.files import read_yaml
+
+    path = tmp_path / "robot.yaml"
+    path.write_text("urdf: airo-models:ur5e\nallowed_collisions: [[wrist_1_link, wrist_3_link]]\nsdf_resolution: 1e-2\n")
+    spec = RobotSpec.model_validate(read_yaml(path))
+    assert spec.allowed_collisions == [("wrist_1_link", "wrist_3_link")] and spec.sdf_resolution == 0.01
+
+
+def test_outputs_outside_the_project_are_refused(wall_scene, tmp_path):
+    from pnmp.errors import PnmpError
+    from pnmp_app.context import make_context
+
+    ctx = make_context(str(wall_scene), "smoke", root=tmp_path / "project")
+    assert ctx.metrics_file("fmm") == tmp_path / "project" / "metrics" / "wall" / "fmm.json"
+    for name in ("../../../x", str(tmp_path / "elsewhere")):
+        with pytest.raises(PnmpError, match="outside the project folder"):
+            ctx.metrics_file(name)
+
+
+def test_plan_output_has_no_nan():
+    from pnmp_app.plan_one import finite_or_null
+
+    out = finite_or_null({"length": float("nan"), "margin": float("inf"), "path": [[0.1, float("nan")]], "env": 0})
+    assert json.dumps(out, allow_nan=False) == '{"length": null, "margin": null, "path": [[0.1, null]], "env": 0}'

@@ -1,12 +1,15 @@
-"""Sampling is seeded to the byte, respects the band and the box, and labels follow S* = clip(d)/d_max."""
+"""Sampling is seeded to the byte, respects the band and the box, gives up with a one-line error when the band or
+the free space cannot be filled, and labels follow S* = clip(d)/d_max."""
 
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from pnmp.atomic import write_npz
 from pnmp.data.labels import label_pairs
 from pnmp.data.sampling import sample_pairs_env, sample_queries
+from pnmp.errors import PnmpError
 from pnmp_app.conf import load_scene
 
 
@@ -50,3 +53,24 @@ def test_box_signed_distance_is_exact():
     np.testing.assert_allclose(box_signed_distance(pts, c, h), [0.5, np.sqrt(0.5), -0.1, -0.5])
     two = box_signed_distance(np.array([[0.0, 2.0]]), np.array([[0.0, 0.0], [0.0, 3.0]]), np.full((2, 2), 0.5))
     np.testing.assert_allclose(two, [0.5])
+
+
+def test_an_empty_scene_samples_pairs_anywhere_but_has_no_band(tmp_path):
+    path = tmp_path / "empty.yaml"
+    path.write_text("name: empty\ndim: 2\nobstacles: []\n")
+    scene = load_scene(str(path))
+    pairs = sample_pairs_env(scene, 0, 500, seed=0, band_fraction=0.0)
+    assert pairs["starts"].shape == (500, 2) and np.all(np.abs(pairs["goals"]) <= 0.5)
+    with pytest.raises(PnmpError, match=r"found 0 of 500 after 1,000,000 candidates .* data\.band_fraction=0"):
+        sample_pairs_env(scene, 0, 500, seed=0)
+    assert sample_queries(scene, 5, seed=0, clearance=0.1)["starts"].shape == (5, 2)
+
+
+def test_a_full_workspace_is_an_error_not_a_hang(tmp_path):
+    path = tmp_path / "full.yaml"
+    path.write_text("name: full\ndim: 2\nobstacles:\n  - {center: [0, 0], size: [1, 1]}\n")
+    scene = load_scene(str(path))
+    with pytest.raises(PnmpError, match="100% in collision"):
+        sample_pairs_env(scene, 0, 100, seed=0)
+    with pytest.raises(PnmpError, match="query ends with clearance >= 0.1: found 0 of 10"):
+        sample_queries(scene, 5, seed=0, clearance=0.1)

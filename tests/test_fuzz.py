@@ -1,0 +1,268 @@
+"""Bad input through the CLI, many kinds at once: every case exits with code 2 and one line on stderr that
+starts with ``error: ``, with no traceback, writes nothing outside its own folder and leaves no MLflow run
+RUNNING. Each case runs in a fresh folder as its working directory, in a pool of two processes (the CLI in
+process, through typer's CliRunner); most fail at validation, a few reach sampling with the smoke preset."""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import sqlite3
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+
+WALL = """\
+name: wall
+dim: 2
+d_max: 0.1
+obstacles:
+  - {type: box, center: [0.0, -0.25], size: [0.12, 0.5]}
+"""
+BOX = "  - {type: box, center: [0.0, 0.0], size: [0.1, 0.1]}\n"
+BOMB = "a: &a [x, x, x, x, x, x, x, x, x]\n" + "".join(
+    f"{chr(98 + i)}: &{chr(98 + i)} [{', '.join(['*' + chr(97 + i)] * 9)}]\n" for i in range(8))
+CUBE_OBJ = "".join(f"v {x} {y} {z}\n" for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)) + "".join(
+    f"f {a} {b} {c}\n" for a, c, b in [(1, 3, 4), (1, 4, 2), (5, 6, 8), (5, 8, 7), (1, 2, 6), (1, 6, 5),
+                                       (3, 7, 8), (3, 8, 4), (1, 5, 7), (1, 7, 3), (2, 4, 8), (2, 8, 6)])
+MODEL_FILE = "models/wall/pntfields/model.pt"
+
+
+@dataclass(frozen=True)
+class Case:
+    """A command line run in a fresh folder holding ``files``; ``needle`` is a piece of the error line."""
+
+    name: str
+    args: tuple[str, ...]
+    needle: str
+    files: dict[str, str | bytes] = field(default_factory=dict)
+
+
+def scene(name: str, body: str, *args: str, needle: str, extra: dict | None = None) -> Case:
+    """``pnmp sample`` (or ``args``) on the scene file ``body``."""
+    command = args or ("sample", "-s", "s.yaml", "-p", "smoke")
+    return Case(name, command, needle, {"s.yaml": body, **(extra or {})})
+
+
+def wall_scene(name: str, *args: str, needle: str, files: dict | None = None) -> Case:
+    """A command on the good wall scene (``wall.yaml``), given as ``args`` after ``-s wall.yaml``."""
+    return Case(name, (args[0], "-s", "wall.yaml", *args[1:]), needle, {"wall.yaml": WALL, **(files or {})})
+
+
+def queries(name: str, body: str | bytes, needle: str) -> Case:
+    return wall_scene(name, "evaluate", "-p", "smoke", "--queries", "q.json", needle=needle, files={"q.json": body})
+
+
+def override(name: str, setting: str, needle: str, stage: str = "sample") -> Case:
+    return wall_scene(name, stage, "-p", "smoke", "--set", setting, needle=needle)
+
+
+def boxes(*lines: str) -> str:
+    return "name: x\ndim: 2\nobstacles:\n" + "".join(f"  - {line}\n" for line in lines)
+
+
+CASES = [
+    # scene files: encoding, YAML itself
+    scene("not utf-8", "name: x\ndim: 2\nobstacles: []\n# caf\xe9\n".encode("latin-1"), needle="not UTF-8"),
+    scene("duplicate key", "name: x\ndim: 2\ndim: 3\nobstacles: []\n", needle="(line 3): not valid YAML: duplicate key 'dim'"),
+    scene("alias bomb", BOMB, needle="aliases expand"),
+    scene("recursive alias", "name: &a [*a]\n", needle="recursive alias"),
+    scene("deep nesting", "name: " + "[" * 20000 + "]" * 20000 + "\n", needle="not valid YAML"),
+    scene("python tag", "name: !!python/object/apply:os.system [ls]\n", needle="constructor"),
+    scene("a list", "- name: x\n", needle="expected a mapping"),
+    scene("empty file", "", needle="expected a mapping"),
+    scene("unknown key", "name: x\ndim: 2\nobstacles: []\ncolour: red\n", needle="colour: unknown key"),
+    # scene files: numbers
+    scene("dim float", "name: x\ndim: 2.0\nobstacles: []\n", needle="dim: Input should be a valid integer"),
+    scene("dim bool", "name: x\ndim: true\nobstacles: []\n", needle="dim: Input should be a valid integer"),
+    scene("dim 4", "name: x\ndim: 4\nobstacles: []\n", needle="dim 2 or 3"),
+    scene("d_max inf", "name: x\ndim: 2\nd_max: .inf\nobstacles: []\n", needle="d_max: Input should be a finite number"),
+    scene("d_max nan", "name: x\ndim: 2\nd_max: .nan\nobstacles: []\n", needle="d_max: Input should be a finite number"),
+    scene("d_max negative", "name: x\ndim: 2\nd_max: -1\nobstacles: []\n", needle="d_max"),
+    scene("d_min above d_max", "name: x\ndim: 2\nd_min: 0.5\nobstacles: []\n", needle="d_min (0.5) must be below"),
+    scene("box centre nan", boxes("{center: [.nan, 0], size: [0.1, 0.1]}"), needle="obstacles.0.center.0: Input should be a finite"),
+    scene("box size inf", boxes("{center: [0, 0], size: [.inf, 0.1]}"), needle="obstacles.0.size.0: Input should be a finite"),
+    scene("box size negative", boxes("{center: [0, 0], size: [-0.1, 0.1]}"), needle="positive"),
+    scene("box outside", boxes("{center: [0.45, 0], size: [0.2, 0.1]}"), needle="outside the workspace"),
+    scene("box 3 values in 2-D", boxes("{center: [0, 0, 0], size: [0.1, 0.1]}"), needle="expected 2 values"),
+    scene("too many boxes", "name: x\ndim: 2\nobstacles:\n" + BOX * 1001, needle="at most 1000 items"),
+    scene("no geometry", "name: x\ndim: 2\n", needle="exactly one of"),
+    scene("two geometries", "name: x\ndim: 2\nobstacles: []\ngenerator: {type: maze}\n", needle="exactly one of"),
+    scene("planner beta inf", WALL + "planner: {beta: .inf}\n", needle="planner.beta: Input should be a finite"),
+    scene("planner max_iters bool", WALL + "planner: {max_iters: true}\n", needle="planner.max_iters"),
+    scene("plan_view_z out of range", WALL + "plan_view_z: 2\n", needle="plan_view_z"),
+    scene("scene preset bad", WALL + "presets: {smoke: {train: {epochs: 0}}}\n", needle="presets.smoke"),
+    # scene files: names that would become paths
+    scene("name dot dot", "name: ..\ndim: 2\nobstacles: []\n", needle="name: String should match pattern"),
+    scene("name dot", "name: .\ndim: 2\nobstacles: []\n", needle="name: String should match pattern"),
+    scene("name traversal", "name: ../../x\ndim: 2\nobstacles: []\n", needle="name: String should match pattern"),
+    scene("name absolute", "name: /tmp/x\ndim: 2\nobstacles: []\n", needle="name: String should match pattern"),
+    scene("name --help", "name: --help\ndim: 2\nobstacles: []\n", needle="name: String should match pattern"),
+    scene("name a number", "name: 12\ndim: 2\nobstacles: []\n", needle="name: Input should be a valid string"),
+    scene("name too long", f"name: {'a' * 300}\ndim: 2\nobstacles: []\n", needle="name: String should match pattern"),
+    # generators
+    scene("n_envs huge", "name: x\ndim: 2\ngenerator: {type: maze, n_envs: 100000000}\n", needle="generator.n_envs: Input should be less than or equal to 1000"),
+    scene("20000 boxes", "name: x\ndim: 3\ngenerator: {type: random_boxes, params: {n_boxes: 20000}}\n", needle="params: n_boxes: Input should be less than or equal to 1000"),
+    scene("n_boxes float", "name: x\ndim: 3\ngenerator: {type: random_boxes, params: {n_boxes: 2.5}}\n", needle="n_boxes: Input should be a valid integer"),
+    scene("world_half nan", "name: x\ndim: 3\ngenerator: {type: random_boxes, params: {world_half: .nan}}\n", needle="world_half: expected a finite number"),
+    scene("sides empty", "name: x\ndim: 3\ngenerator: {type: random_boxes, params: {sides: []}}\n", needle="sides"),
+    scene("unknown generator", "name: x\ndim: 2\ngenerator: {type: nope}\n", needle="unknown generator 'nope'"),
+    scene("unknown generator param", "name: x\ndim: 2\ngenerator: {type: maze, params: {doors: 2}}\n", needle="params.doors: unknown parameter"),
+    scene("maze cells huge", "name: x\ndim: 2\ngenerator: {type: maze, params: {cells: 100000}}\n", needle="cells: Input should be less than or equal to 64"),
+    # meshes and robots
+    scene("mesh missing", "name: x\ndim: 3\nmesh: {path: nowhere.obj, grid: 8}\n", needle="mesh file not found"),
+    scene("mesh not a mesh", "name: x\ndim: 3\nmesh: {path: m.obj, grid: 8}\n", needle="m.obj", extra={"m.obj": "not a mesh\n"}),
+    scene("mesh grid float", "name: x\ndim: 3\nmesh: {path: m.obj, grid: 8.0}\n", needle="mesh.grid: Input should be a valid integer"),
+    scene("urdf missing", "name: x\ndim: 6\nrobot: {urdf: nowhere.urdf}\nobstacles: []\n", needle="robot.urdf"),
+    scene("urdf not utf-8", "name: x\ndim: 6\nrobot: {urdf: r.urdf}\nobstacles: []\n", needle="not UTF-8",
+          extra={"r.urdf": b"<robot name='\xff'></robot>"}),
+    # sampling that cannot fill the band: a one-line error, not a hang
+    scene("obstacles empty", "name: x\ndim: 2\nobstacles: []\n", needle="set data.band_fraction=0"),
+    scene("box fills the workspace", boxes("{center: [0, 0], size: [1, 1]}"), needle="obstacles fill the workspace"),
+    scene("band unreachable", "name: x\ndim: 2\nd_min: 2\nd_max: 3\nobstacles:\n" + BOX, needle="widen the band"),
+    scene("mesh fills the cube", "name: x\ndim: 3\nmesh: {path: cube.obj, grid: 8}\n", needle="100% in collision",
+          extra={"cube.obj": CUBE_OBJ}),
+    override("goals unreachable", "data.goal_min_distance=5", "lower data.goal_min_distance"),
+    # queries files
+    queries("queries not utf-8", b'{"starts": [[0.3, 0.0]], "goals": [[0.3, 0.1]]}\xff', "not UTF-8"),
+    queries("queries not json", "{starts", "not valid JSON"),
+    queries("queries nested deeply", "[" * 100000 + "]" * 100000, "nested too deeply"),
+    queries("queries a list", "[]", "expected an object"),
+    queries("queries unknown key", '{"starts": [[0.3, 0]], "goals": [[0.3, 0.1]], "x": 1}', "x: unknown key"),
+    queries("queries empty", '{"starts": [], "goals": []}', "starts: expected a non-empty list"),
+    queries("queries count mismatch", '{"starts": [[0.3, 0]], "goals": [[0.3, 0.1], [0.3, 0.2]]}', "2 goals for 1 starts"),
+    queries("queries env out of range", '{"starts": [[0.3, 0]], "goals": [[0.3, 0.1]], "env": [3]}', "env: expected 1 environment indices"),
+    queries("queries env bool", '{"starts": [[0.3, 0]], "goals": [[0.3, 0.1]], "env": [true]}', "env: expected 1 environment indices"),
+    queries("queries bool coordinate", '{"starts": [[true, 0]], "goals": [[0.3, 0.1]]}', "starts.0: expected a list of 2 numbers"),
+    queries("queries nan coordinate", '{"starts": [[NaN, 0]], "goals": [[0.3, 0.1]]}', "starts.0: expected finite coordinates"),
+    queries("queries huge integer", '{"starts": [[1' + "0" * 400 + ', 0]], "goals": [[0.3, 0.1]]}', "starts.0: expected a list of 2 numbers"),
+    queries("queries in collision", '{"starts": [[0.0, -0.3]], "goals": [[0.3, 0.1]]}', "in collision"),
+    queries("queries outside", '{"starts": [[0.7, 0.0]], "goals": [[0.3, 0.1]]}', "outside the workspace"),
+    queries("queries 3 coordinates", '{"starts": [[0.3, 0.0, 0.0]], "goals": [[0.3, 0.1]]}', "expected 2 coordinates"),
+    wall_scene("queries missing", "evaluate", "-p", "smoke", "--queries", "nowhere.json", needle="queries file not found"),
+    # config overrides
+    override("lr inf", "train.lr=inf", "train.lr: Input should be a valid number"),
+    override("lr .inf", "train.lr=.inf", "train.lr: Input should be a finite number"),
+    override("epochs bool", "train.epochs=true", "train.epochs: Input should be a valid integer"),
+    override("epochs float", "train.epochs=2.0", "train.epochs: Input should be a valid integer"),
+    override("pairs huge", "data.pairs_per_env=100000000000", "data.pairs_per_env: Input should be less than or equal"),
+    override("trainer nan", "train.trainer.gradient_clip_val=.nan", "train.trainer: Value error, gradient_clip_val: expected a finite number"),
+    override("no equals sign", "train.epochs", "--set: expected key=value"),
+    override("empty key", "=3", "--set: empty key"),
+    override("method name traversal", "method.name=../../x", "method.name: String should match pattern", stage="train"),
+    override("method name absolute", "method.name=/tmp/x", "method.name: String should match pattern", stage="train"),
+    override("method name --help", "method.name=--help", "method.name: String should match pattern", stage="train"),
+    # names on the command line
+    wall_scene("preset traversal", "sample", "-p", "../scenes/demo2d", needle="--preset: '../scenes/demo2d' is not a name"),
+    wall_scene("preset --help", "sample", "-p", "--help", needle="--preset: '--help' is not a name"),
+    wall_scene("preset unknown", "sample", "-p", "huge", needle="unknown preset 'huge'"),
+    Case("scene traversal", ("sample", "-s", "../conf/scenes/demo2d", "-p", "smoke"), "--scene: '../conf/scenes/demo2d' is not a name"),
+    Case("scene --help", ("sample", "-s", "--help"), "--scene: '--help' is not a name"),
+    Case("scene empty", ("sample", "-s", ""), "--scene: '' is not a name"),
+    Case("scene yaml missing", ("sample", "-s", "nowhere.yaml"), "--scene: 'nowhere.yaml': file not found"),
+    wall_scene("method traversal", "train", "-p", "smoke", "-m", "../methods/pntfields", needle="--method: '../methods/pntfields' is not a name"),
+    wall_scene("method file name dot dot", "train", "-p", "smoke", "-m", "m.yaml", needle="method.name: String should match pattern",
+               files={"m.yaml": "name: ..\ntype: pntfields\n"}),
+    wall_scene("method file duplicate key", "train", "-p", "smoke", "-m", "m.yaml", needle="duplicate key 'type'",
+               files={"m.yaml": "name: m\ntype: pntfields\ntype: ntfields\n"}),
+    wall_scene("method file nan", "train", "-p", "smoke", "-m", "m.yaml", needle="method.viscosity: Input should be a finite number",
+               files={"m.yaml": "name: m\ntype: pntfields\nviscosity: .nan\n"}),
+    wall_scene("baseline traversal", "baseline", "-p", "smoke", "-b", "../../x", needle="--baseline: '../../x' is not a name"),
+    wall_scene("baseline --help", "baseline", "-p", "smoke", "-b", "--help", needle="--baseline: '--help' is not a name"),
+    wall_scene("compare traversal", "compare", "-p", "smoke", "-m", "../x", needle="--method: '../x' is not a name"),
+    # other command-line arguments
+    wall_scene("plan start nan", "plan", "-p", "smoke", "--start", "nan,0", "--goal", "0.3,0", needle="--start: expected finite coordinates"),
+    wall_scene("plan start words", "plan", "-p", "smoke", "--start", "a,b", "--goal", "0.3,0", needle="--start: expected numbers"),
+    wall_scene("plan env out of range", "plan", "-p", "smoke", "--start", "0.3,0", "--goal", "0.3,0.1", "--env", "5", needle="--env: 5"),
+    wall_scene("plan plot missing folder", "plan", "-p", "smoke", "--start", "0.3,0", "--goal", "0.3,0.1", "--plot", "missing/p.png",
+               needle="--plot: missing/p.png: expected a PNG file name in an existing folder"),
+    wall_scene("plan env not a number", "plan", "-p", "smoke", "--start", "0.3,0", "--goal", "0.3,0.1", "--env", "x", needle="'--env'"),
+    wall_scene("unknown option", "sample", "--bogus", needle="No such option: --bogus"),
+    Case("unknown command", ("bogus",), "No such command 'bogus'"),
+    Case("missing scene option", ("sample",), "Missing option '--scene'"),
+    wall_scene("evaluate without model", "evaluate", "-p", "smoke", needle="model checkpoint not found"),
+]
+
+
+def _model_cases(tmp_path: Path) -> list[Case]:
+    """A 3-D model where the 2-D wall scene's model belongs."""
+    from pnmp.config import ModelConfig
+    from pnmp.model.checkpoint import save_time_field
+    from pnmp.model.network import TimeField
+
+    tiny = ModelConfig(fourier_features=4, encoder_width=8, encoder_blocks=0, generator_blocks=0)
+    save_time_field(tmp_path / "model.pt", TimeField(3, 1, tiny), {})
+    model = (tmp_path / "model.pt").read_bytes()
+    (tmp_path / "model.pt").unlink()
+    files = {MODEL_FILE: model, "q.json": '{"starts": [[0.3, 0.0]], "goals": [[0.3, 0.1]]}'}
+    return [wall_scene("plan with a 3-D model", "plan", "-p", "smoke", "--start", "0.3,0", "--goal", "0.3,0.1",
+                       needle="a model of 3-D configurations", files=files),
+            wall_scene("evaluate with a 3-D model", "evaluate", "-p", "smoke", "--queries", "q.json",
+                       needle="a model of 3-D configurations", files=files)]
+
+
+def _tree(root: Path) -> dict[str, tuple[int, int]]:
+    """Every file under ``root``: (size, modification time)."""
+    return {str(p.relative_to(root)): (p.stat().st_size, p.stat().st_mtime_ns) for p in root.rglob("*") if p.is_file()}
+
+
+def _run(case: Case, work: str) -> tuple[int, str, str, list[str]]:
+    """In a worker: the case in its folder; (exit code, stderr, the exception if not an exit, MLflow run statuses)."""
+    from typer.testing import CliRunner
+
+    from pnmp_app.cli import app
+
+    os.chdir(work)
+    env = {"PNMP_CONF_DIR": str(REPO / "conf"), "MLFLOW_TRACKING_URI": f"sqlite:///{Path(work) / 'mlflow.db'}"}
+    result = CliRunner().invoke(app, list(case.args), env=env)
+    crash = "" if isinstance(result.exception, SystemExit) or result.exception is None else repr(result.exception)
+    statuses = []
+    if (Path(work) / "mlflow.db").is_file():
+        with sqlite3.connect(Path(work) / "mlflow.db") as db:
+            statuses = [row[0] for row in db.execute("SELECT status FROM runs")]
+    return result.exit_code, result.stderr, crash, statuses
+
+
+def _problems(case: Case, code: int, stderr: str, crash: str, statuses: list[str], folder: Path) -> list[str]:
+    lines = stderr.strip().splitlines()
+    found = []
+    if code != 2 or crash:
+        found.append(f"exit code {code} {crash}")
+    if len(lines) != 1 or not lines[0].startswith("error: ") or "Traceback" in stderr:
+        found.append(f"stderr is not one error line: {stderr[-600:]!r}")
+    elif case.needle not in lines[0]:
+        found.append(f"{case.needle!r} not in {lines[0]!r}")
+    if "RUNNING" in statuses:
+        found.append(f"MLflow runs left {statuses}")
+    if sorted(p.name for p in folder.iterdir()) != ["work"]:
+        found.append(f"wrote beside its folder: {sorted(p.name for p in folder.iterdir())}")
+    return found
+
+
+def test_bad_inputs_get_one_line_errors(tmp_path):
+    cases = CASES + _model_cases(tmp_path)
+    assert len(cases) >= 60 and len({c.name for c in cases}) == len(cases)
+    cases_dir = tmp_path / "cases"
+    folders = []
+    for i, case in enumerate(cases):
+        work = cases_dir / f"{i:03d}" / "work"
+        work.mkdir(parents=True)
+        for name, body in case.files.items():
+            (work / name).parent.mkdir(parents=True, exist_ok=True)
+            (work / name).write_bytes(body if isinstance(body, bytes) else body.encode())
+        folders.append(work.parent)
+    conf, parent, repo = _tree(REPO / "conf"), sorted(os.listdir(tmp_path.parent)), sorted(os.listdir(REPO))
+
+    with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("spawn")) as pool:
+        outcomes = list(pool.map(_run, cases, [str(f / "work") for f in folders]))
+
+    failures = [f"{case.name}: {problem}" for case, outcome, folder in zip(cases, outcomes, folders)
+                for problem in _problems(case, *outcome, folder)]
+    assert not failures, "\n".join(failures)
+    assert sorted(os.listdir(cases_dir)) == sorted(f.name for f in folders)
+    assert sorted(os.listdir(tmp_path)) == ["cases"]
+    assert sorted(os.listdir(tmp_path.parent)) == parent
+    assert sorted(os.listdir(REPO)) == repo
+    assert _tree(REPO / "conf") == conf
