@@ -12,15 +12,8 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parent.parent
+from conftest import REPO, WALL_SCENE as WALL
 
-WALL = """\
-name: wall
-dim: 2
-d_max: 0.1
-obstacles:
-  - {type: box, center: [0.0, -0.25], size: [0.12, 0.5]}
-"""
 BOX = "  - {type: box, center: [0.0, 0.0], size: [0.1, 0.1]}\n"
 BOMB = "a: &a [x, x, x, x, x, x, x, x, x]\n" + "".join(
     f"{chr(98 + i)}: &{chr(98 + i)} [{', '.join(['*' + chr(97 + i)] * 9)}]\n" for i in range(8))
@@ -63,6 +56,9 @@ def boxes(*lines: str) -> str:
     return "name: x\ndim: 2\nobstacles:\n" + "".join(f"  - {line}\n" for line in lines)
 
 
+BOXED = boxes("{center: [0, 0], size: [0.1, 0.1]}")
+
+
 CASES = [
     # scene files: encoding, YAML itself
     scene("not utf-8", "name: x\ndim: 2\nobstacles: []\n# caf\xe9\n".encode("latin-1"), needle="not UTF-8"),
@@ -90,8 +86,8 @@ CASES = [
     scene("too many boxes", "name: x\ndim: 2\nobstacles:\n" + BOX * 1001, needle="at most 1000 items"),
     scene("no geometry", "name: x\ndim: 2\n", needle="exactly one of"),
     scene("two geometries", "name: x\ndim: 2\nobstacles: []\ngenerator: {type: maze}\n", needle="exactly one of"),
-    scene("planner beta inf", WALL + "planner: {beta: .inf}\n", needle="planner.beta: Input should be a finite"),
-    scene("planner max_iters bool", WALL + "planner: {max_iters: true}\n", needle="planner.max_iters"),
+    scene("planner beta inf", BOXED + "planner: {beta: .inf}\n", needle="planner.beta: Input should be a finite"),
+    scene("planner max_iters bool", BOXED + "planner: {max_iters: true}\n", needle="planner.max_iters"),
     scene("plan_view_z out of range", WALL + "plan_view_z: 2\n", needle="plan_view_z"),
     scene("scene preset bad", WALL + "presets: {smoke: {train: {epochs: 0}}}\n", needle="presets.smoke"),
     # scene files: names that would become paths
