@@ -16,10 +16,10 @@ from pnmp.planning.field_error import field_error_supported
 def run(ctx: StageContext) -> None:
     if not field_error_supported(ctx.scene):
         raise PnmpError(f"--scene: {ctx.scene.name} has dimension {ctx.scene.dim}; FMM labels need 2-D or 3-D")
+    t0 = time.perf_counter()   # labelled before the MLflow run starts: a scene with no free node leaves no run behind
+    arrays = fmm_pairs(ctx.scene, ctx.run.supervised, fmm_grid(ctx), progress=True)
+    seconds = time.perf_counter() - t0
     with stage_run(ctx, "fmm_data", method="data") as (client, run_id):
-        t0 = time.perf_counter()
-        arrays = fmm_pairs(ctx.scene, ctx.run.supervised, fmm_grid(ctx), progress=True)
-        seconds = time.perf_counter() - t0
         write_npz(ctx.fmm_pairs_file, **arrays)
         metrics = {"fmm_data_time_s": seconds, "n_pairs": len(arrays["env"])}
         log_metrics(client, run_id, metrics)

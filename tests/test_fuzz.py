@@ -120,6 +120,8 @@ CASES = [
     scene("band unreachable", "name: x\ndim: 2\nd_min: 2\nd_max: 3\nobstacles:\n" + BOX, needle="widen the band"),
     scene("mesh fills the cube", "name: x\ndim: 3\nmesh: {path: cube.obj, grid: 8}\n", needle="100% in collision",
           extra={"cube.obj": CUBE_OBJ}),
+    scene("no free grid node", boxes("{center: [0, 0], size: [1, 1]}"), "fmm-data", "-s", "s.yaml", "-p", "smoke",
+          needle="no grid node with clearance > d_min"),
     override("goals unreachable", "data.goal_min_distance=5", "lower data.goal_min_distance"),
     # queries files
     queries("queries not utf-8", b'{"starts": [[0.3, 0.0]], "goals": [[0.3, 0.1]]}\xff', "not UTF-8"),

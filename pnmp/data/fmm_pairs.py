@@ -10,6 +10,7 @@ import numpy as np
 from rich.progress import Progress
 
 from pnmp.config import SupervisedConfig
+from pnmp.data.sampling import grid_nodes_where
 from pnmp.grid import Grid
 from pnmp.scenes import Scene
 from pnmp.scenes.speed import speed_grid
@@ -24,7 +25,8 @@ def fmm_pairs(scene: Scene, cfg: SupervisedConfig, grid: int, progress: bool = F
         job = bar.add_task(f"FMM labels on a {grid}^{scene.dim} grid", total=len(scene.envs) * cfg.sources_per_env)
         for env in range(len(scene.envs)):
             rng = np.random.default_rng([cfg.seed, env])
-            free = np.flatnonzero(scene.clearance(env, nodes) > scene.d_min)
+            free = grid_nodes_where(scene.clearance(env, nodes) > scene.d_min, scene, env,
+                                    f"with clearance > d_min = {scene.d_min:g}")
             speed = speed_grid(scene, env, cube)
             for source in nodes[rng.choice(free, cfg.sources_per_env)]:
                 goals = rng.choice(free, cfg.pairs_per_source)
