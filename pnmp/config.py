@@ -48,6 +48,7 @@ def _finite(value: dict[str, Any]) -> dict[str, Any]:
 
 
 FreeForm = Annotated[dict[str, Any], AfterValidator(_finite)]   # keys passed on unvalidated, numbers finite
+Seed = Annotated[int, Field(ge=0, lt=2**31)]   # what numpy, torch, Lightning and OMPL all accept
 
 
 class Strict(BaseModel):
@@ -77,7 +78,7 @@ class GeneratorSpec(Strict):
     """A seeded scene generator (a module in ``pnmp/scenes/generators``) and its parameters."""
 
     type: str
-    seed: int = 0
+    seed: Seed = 0
     n_envs: int = Field(1, ge=1, le=MAX_ENVS)
     params: FreeForm = {}
 
@@ -192,23 +193,23 @@ class DataConfig(Strict):
     """Pair sampling: starts kept in the band d_min < d < d_max, goals along a random ray from the start."""
 
     pairs_per_env: int = Field(ge=1, le=10_000_000)
-    seed: int = 0
+    seed: Seed = 0
     band_fraction: float = Field(1.0, ge=0, le=1)
     goal_min_distance: float | None = None  # redraw goals with d(goal) <= this (e.g. deep in a building's shell)
     candidate_batch: int = Field(200_000, ge=1000, le=10_000_000)
 
 
 class ModelConfig(Strict):
-    fourier_features: int = Field(128, ge=1)
+    fourier_features: int = Field(128, ge=1, le=4096)
     fourier_std: float = Field(0.5, gt=0)
-    encoder_width: int = Field(128, ge=1)
-    encoder_blocks: int = Field(2, ge=0)
-    generator_blocks: int = Field(3, ge=0)
+    encoder_width: int = Field(128, ge=1, le=4096)
+    encoder_blocks: int = Field(2, ge=0, le=64)
+    generator_blocks: int = Field(3, ge=0, le=64)
     softplus_beta: float = Field(10.0, gt=0)
     smooth_scale: float = Field(10.0, gt=0)
     tau_scale: float = Field(0.1, gt=0)
     per_environment: bool = False   # one network per environment (NTFields) instead of one for all
-    seed: int = 0
+    seed: Seed = 0
 
 
 class AlphaConfig(Strict):
@@ -233,7 +234,7 @@ class SpikeConfig(Strict):
 class TrainConfig(Strict):
     epochs: int = Field(ge=1)
     steps_per_epoch: int = Field(ge=1)
-    batch_size: int = Field(ge=1)
+    batch_size: int = Field(ge=1, le=1_000_000)
     lr: float = Field(1e-3, gt=0)
     lr_final: float = Field(5e-4, gt=0)
     lr_decay_fraction: float = Field(0.1, ge=0, le=1)
@@ -244,18 +245,26 @@ class TrainConfig(Strict):
     field_images_every: int = Field(10, ge=1)
     snapshot_every_s: float | None = Field(None, gt=0)   # field snapshots for SR against training time (`pnmp progress`)
     time_budget_s: float | None = Field(None, gt=0)      # stop at the first epoch end past this many training seconds
-    accelerator: str = "auto"      # Lightning's Trainer options: cpu, gpu, auto
-    devices: int | str = 1         # per node: 2, "auto", ...
+    accelerator: Literal["auto", "cpu", "gpu", "cuda", "mps", "tpu"] = "auto"   # Lightning's Trainer options
+    devices: int | str = 1         # per node: 2, -1 (all), "auto", "0,1", ...
     num_nodes: int = Field(1, ge=1)
     strategy: str = "auto"         # ddp for several devices or nodes
-    precision: str = "32-true"
+    precision: Literal["16-true", "16-mixed", "bf16-true", "bf16-mixed", "32-true", "64-true", "transformer-engine",
+                       "transformer-engine-float16", "64", "32", "16", "bf16", 64, 32, 16] = "32-true"
     trainer: FreeForm = {}         # any other lightning.Trainer keyword (e.g. gradient_clip_val)
-    seed: int = 0
+    seed: Seed = 0
+
+    @field_validator("devices")
+    @classmethod
+    def _devices(cls, v: int | str) -> int | str:
+        if isinstance(v, int) and not (v >= 1 or v == -1):
+            raise ValueError("a number of devices is at least 1 (or -1: all of them)")
+        return v
 
 
 class EvalConfig(Strict):
     queries_per_env: int = Field(ge=1, le=100_000)
-    seed: int = 12345
+    seed: Seed = 12345
     clearance: float | None = Field(None, ge=0)
     single_query_samples: int = Field(20, ge=0)
     plot_queries: int = Field(12, ge=0)
@@ -279,7 +288,7 @@ class SupervisedConfig(Strict):
 
     sources_per_env: int = Field(64, ge=1)
     pairs_per_source: int = Field(2000, ge=1)
-    seed: int = 0
+    seed: Seed = 0
 
 
 class FieldErrorConfig(Strict):
@@ -287,7 +296,7 @@ class FieldErrorConfig(Strict):
 
     sources_per_env: int = Field(8, ge=1)
     points_per_source: int = Field(2000, ge=1)
-    seed: int = 7
+    seed: Seed = 7
 
 
 def planner_spec(scene: SceneConfig, scene_path: Path, run: RunConfig) -> PlannerSpec:

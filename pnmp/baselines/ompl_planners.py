@@ -26,7 +26,7 @@ from pydantic import Field
 from rich.progress import Progress
 
 from pnmp.baselines import BaselineResult, register
-from pnmp.config import Strict
+from pnmp.config import Seed, Strict
 from pnmp.planning.metrics import densify
 from pnmp.scenes import Scene, load_scene_file
 
@@ -151,7 +151,7 @@ class OmplParams(Strict):
     range: float | None = Field(None, gt=0)
     workers: int = Field(2, ge=1)
     chunk: int = Field(25, ge=1)
-    seed: int = 0
+    seed: Seed = 0
 
 
 @register("ompl")
