@@ -112,13 +112,13 @@ class PlannerSpec(Strict):
 
     beta: float = Field(0.03, gt=0)
     d_g: float = Field(0.06, gt=0)
-    max_iters: int = Field(400, ge=1)
+    max_iters: int = Field(400, ge=1, le=100_000)
     checked: bool = False
     connect_every: int = Field(0, ge=0)
     stall_window: int = Field(0, ge=0)
     stall_jump: float = Field(5.0, gt=0)
-    lookahead_directions: int = Field(0, ge=0)   # > 0: steps by the Bellman rule with the scene's speed
-    lookahead_pieces: int = Field(4, ge=1)
+    lookahead_directions: int = Field(0, ge=0, le=1024)   # > 0: steps by the Bellman rule with the scene's speed
+    lookahead_pieces: int = Field(4, ge=1, le=1024)
 
     @model_validator(mode="after")
     def _line_of_sight(self) -> PlannerSpec:

@@ -88,6 +88,7 @@ CASES = [
     scene("two geometries", "name: x\ndim: 2\nobstacles: []\ngenerator: {type: maze}\n", needle="exactly one of"),
     scene("planner beta inf", BOXED + "planner: {beta: .inf}\n", needle="planner.beta: Input should be a finite"),
     scene("planner max_iters bool", BOXED + "planner: {max_iters: true}\n", needle="planner.max_iters"),
+    scene("planner max_iters huge", BOXED + "planner: {max_iters: 1000000000000}\n", needle="planner.max_iters: Input should be less"),
     scene("plan_view_z out of range", WALL + "plan_view_z: 2\n", needle="plan_view_z"),
     scene("scene preset bad", WALL + "presets: {smoke: {train: {epochs: 0}}}\n", needle="presets.smoke"),
     # scene files: names that would become paths
