@@ -8,19 +8,54 @@ hand over validated objects. A learned method's section is validated by its regi
 
 from __future__ import annotations
 
+import math
+import re
 from pathlib import Path
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
-import yaml
-from pydantic import BaseModel, ConfigDict, Field, SerializeAsAny, ValidationError, ValidationInfo, field_validator, model_validator
+from pydantic import (AfterValidator, BaseModel, ConfigDict, Field, SerializeAsAny, ValidationError, ValidationInfo,
+                      field_validator, model_validator)
+from pydantic import Strict as StrictType
 
-from pnmp.errors import PnmpError
+from pnmp.errors import PnmpError, short_repr
 
-NAME_PATTERN = r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$"   # names that become file names: no leading dot or dash
+NAME_PATTERN = r"^[A-Za-z0-9_][A-Za-z0-9_.-]{0,99}$"   # names that become file names: no leading dot or dash
+MAX_BOXES = 1000     # per environment: the box distance costs (points x boxes)
+MAX_ENVS = 1000      # environments of a scene family
+
+
+def check_name(name: str, option: str) -> str:
+    """``name`` when it matches :data:`NAME_PATTERN`, else a one-line error naming ``option``."""
+    if not re.fullmatch(NAME_PATTERN, name):
+        raise PnmpError(f"{option}: {short_repr(name)} is not a name (letters, digits, '_', '.', '-', at most 100, "
+                        f"not starting with '.' or '-')")
+    return name
+
+
+def _nonfinite_key(value: Any, key: str = "") -> str | None:
+    """The key path of the first NaN or infinity in nested dicts and lists, else None."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return key or "(value)"
+    items = value.items() if isinstance(value, dict) else enumerate(value) if isinstance(value, list) else ()
+    return next((k for sub, v in items if (k := _nonfinite_key(v, f"{key}.{sub}" if key else str(sub)))), None)
+
+
+def _finite(value: dict[str, Any]) -> dict[str, Any]:
+    key = _nonfinite_key(value)
+    if key is not None:
+        raise ValueError(f"{key}: expected a finite number")
+    return value
+
+
+FreeForm = Annotated[dict[str, Any], AfterValidator(_finite)]   # keys passed on unvalidated, numbers finite
+Seed = Annotated[int, Field(ge=0, lt=2**31)]   # what numpy, torch, Lightning and OMPL all accept
 
 
 class Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    """Every config model: unknown keys refused, integers only as integers (no ``true``, no ``2.0``),
+    every number finite."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True, allow_inf_nan=False)
 
 
 # ----------------------------------------------------------------------------------------------- scenes
@@ -35,7 +70,7 @@ class BoxSpec(Strict):
     @classmethod
     def _positive(cls, v: list[float]) -> list[float]:
         if any(s <= 0 for s in v):
-            raise ValueError(f"side lengths must be positive, got {v}")
+            raise ValueError("side lengths must be positive")
         return v
 
 
@@ -43,9 +78,9 @@ class GeneratorSpec(Strict):
     """A seeded scene generator (a module in ``pnmp/scenes/generators``) and its parameters."""
 
     type: str
-    seed: int = 0
-    n_envs: int = Field(1, ge=1)
-    params: dict[str, Any] = {}
+    seed: Seed = 0
+    n_envs: int = Field(1, ge=1, le=MAX_ENVS)
+    params: FreeForm = {}
 
 
 class MeshSpec(Strict):
@@ -77,19 +112,22 @@ class PlannerSpec(Strict):
 
     beta: float = Field(0.03, gt=0)
     d_g: float = Field(0.06, gt=0)
-    max_iters: int = Field(400, ge=1)
+    max_iters: int = Field(400, ge=1, le=100_000)
     checked: bool = False
     connect_every: int = Field(0, ge=0)
     stall_window: int = Field(0, ge=0)
     stall_jump: float = Field(5.0, gt=0)
-    lookahead_directions: int = Field(0, ge=0)   # > 0: steps by the Bellman rule with the scene's speed
-    lookahead_pieces: int = Field(4, ge=1)
+    lookahead_directions: int = Field(0, ge=0, le=1024)   # > 0: steps by the Bellman rule with the scene's speed
+    lookahead_pieces: int = Field(4, ge=1, le=1024)
 
     @model_validator(mode="after")
     def _line_of_sight(self) -> PlannerSpec:
         if self.connect_every and not self.checked:
             raise ValueError(f"connect_every ({self.connect_every}) needs checked: true (it joins by checked segments)")
         return self
+
+
+LinkPair = Annotated[tuple[str, str], StrictType(False)]   # two link names, from a YAML list
 
 
 class RobotSpec(Strict):
@@ -104,7 +142,7 @@ class RobotSpec(Strict):
     base_rpy: list[float] = Field([0.0, 0.0, 0.0], min_length=3, max_length=3)
     surface_points: int = Field(640, ge=8)           # points on all links for the fast distance
     sphere_tolerance: float = Field(0.015, gt=0)      # metres: self-collision spheres' excess over the links
-    allowed_collisions: list[tuple[str, str]] = []   # link pairs never checked (besides adjacent ones)
+    allowed_collisions: list[LinkPair] = []          # link pairs never checked (besides adjacent ones)
     sdf_resolution: float = Field(0.01, gt=0)        # metres, the grid of the scene's signed distance
     path_step_rad: float = Field(0.01, gt=0)         # largest joint motion between success checks
 
@@ -116,7 +154,7 @@ class SceneConfig(Strict):
     name: str = Field(pattern=NAME_PATTERN)
     robot: RobotSpec | None = None
     dim: int
-    obstacles: list[BoxSpec] | None = None
+    obstacles: list[BoxSpec] | None = Field(None, max_length=MAX_BOXES)
     generator: GeneratorSpec | None = None
     mesh: MeshSpec | None = None
     points: PointsSpec | None = None
@@ -154,24 +192,24 @@ class SceneConfig(Strict):
 class DataConfig(Strict):
     """Pair sampling: starts kept in the band d_min < d < d_max, goals along a random ray from the start."""
 
-    pairs_per_env: int = Field(ge=1)
-    seed: int = 0
+    pairs_per_env: int = Field(ge=1, le=10_000_000)
+    seed: Seed = 0
     band_fraction: float = Field(1.0, ge=0, le=1)
     goal_min_distance: float | None = None  # redraw goals with d(goal) <= this (e.g. deep in a building's shell)
-    candidate_batch: int = Field(200_000, ge=1000)
+    candidate_batch: int = Field(200_000, ge=1000, le=10_000_000)
 
 
 class ModelConfig(Strict):
-    fourier_features: int = Field(128, ge=1)
+    fourier_features: int = Field(128, ge=1, le=4096)
     fourier_std: float = Field(0.5, gt=0)
-    encoder_width: int = Field(128, ge=1)
-    encoder_blocks: int = Field(2, ge=0)
-    generator_blocks: int = Field(3, ge=0)
+    encoder_width: int = Field(128, ge=1, le=4096)
+    encoder_blocks: int = Field(2, ge=0, le=64)
+    generator_blocks: int = Field(3, ge=0, le=64)
     softplus_beta: float = Field(10.0, gt=0)
     smooth_scale: float = Field(10.0, gt=0)
     tau_scale: float = Field(0.1, gt=0)
     per_environment: bool = False   # one network per environment (NTFields) instead of one for all
-    seed: int = 0
+    seed: Seed = 0
 
 
 class AlphaConfig(Strict):
@@ -196,7 +234,7 @@ class SpikeConfig(Strict):
 class TrainConfig(Strict):
     epochs: int = Field(ge=1)
     steps_per_epoch: int = Field(ge=1)
-    batch_size: int = Field(ge=1)
+    batch_size: int = Field(ge=1, le=1_000_000)
     lr: float = Field(1e-3, gt=0)
     lr_final: float = Field(5e-4, gt=0)
     lr_decay_fraction: float = Field(0.1, ge=0, le=1)
@@ -207,18 +245,26 @@ class TrainConfig(Strict):
     field_images_every: int = Field(10, ge=1)
     snapshot_every_s: float | None = Field(None, gt=0)   # field snapshots for SR against training time (`pnmp progress`)
     time_budget_s: float | None = Field(None, gt=0)      # stop at the first epoch end past this many training seconds
-    accelerator: str = "auto"      # Lightning's Trainer options: cpu, gpu, auto
-    devices: int | str = 1         # per node: 2, "auto", ...
+    accelerator: Literal["auto", "cpu", "gpu", "cuda", "mps", "tpu"] = "auto"   # Lightning's Trainer options
+    devices: int | str = 1         # per node: 2, -1 (all), "auto", "0,1", ...
     num_nodes: int = Field(1, ge=1)
     strategy: str = "auto"         # ddp for several devices or nodes
-    precision: str = "32-true"
-    trainer: dict[str, Any] = {}   # any other lightning.Trainer keyword (e.g. gradient_clip_val)
-    seed: int = 0
+    precision: Literal["16-true", "16-mixed", "bf16-true", "bf16-mixed", "32-true", "64-true", "transformer-engine",
+                       "transformer-engine-float16", "64", "32", "16", "bf16", 64, 32, 16] = "32-true"
+    trainer: FreeForm = {}         # any other lightning.Trainer keyword (e.g. gradient_clip_val)
+    seed: Seed = 0
+
+    @field_validator("devices")
+    @classmethod
+    def _devices(cls, v: int | str) -> int | str:
+        if isinstance(v, int) and not (v >= 1 or v == -1):
+            raise ValueError("a number of devices is at least 1 (or -1: all of them)")
+        return v
 
 
 class EvalConfig(Strict):
-    queries_per_env: int = Field(ge=1)
-    seed: int = 12345
+    queries_per_env: int = Field(ge=1, le=100_000)
+    seed: Seed = 12345
     clearance: float | None = Field(None, ge=0)
     single_query_samples: int = Field(20, ge=0)
     plot_queries: int = Field(12, ge=0)
@@ -242,7 +288,7 @@ class SupervisedConfig(Strict):
 
     sources_per_env: int = Field(64, ge=1)
     pairs_per_source: int = Field(2000, ge=1)
-    seed: int = 0
+    seed: Seed = 0
 
 
 class FieldErrorConfig(Strict):
@@ -250,7 +296,7 @@ class FieldErrorConfig(Strict):
 
     sources_per_env: int = Field(8, ge=1)
     points_per_source: int = Field(2000, ge=1)
-    seed: int = 7
+    seed: Seed = 7
 
 
 def planner_spec(scene: SceneConfig, scene_path: Path, run: RunConfig) -> PlannerSpec:
@@ -259,7 +305,7 @@ def planner_spec(scene: SceneConfig, scene_path: Path, run: RunConfig) -> Planne
     try:
         return PlannerSpec.model_validate({**scene.planner.model_dump(), **changes})
     except ValidationError as exc:
-        raise validation_error(f"{scene_path} planner with {changes}", exc) from None
+        raise validation_error(f"{scene_path} planner with {short_repr(changes)}", exc) from None
 
 
 class RunConfig(Strict):
@@ -274,28 +320,15 @@ class RunConfig(Strict):
     baselines: dict[str, dict[str, Any]] = {}
 
 
-# ------------------------------------------------------------------------------------------- loading
-def read_yaml(path: Path) -> dict[str, Any]:
-    """Parse a YAML mapping, or raise a one-line PnmpError naming the file."""
-    if not path.is_file():
-        raise PnmpError(f"{path}: file not found")
-    try:
-        data = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" (line {mark.line + 1})" if mark else ""
-        raise PnmpError(f"{path}{where}: not valid YAML: {getattr(exc, 'problem', exc)}") from None
-    if not isinstance(data, dict):
-        raise PnmpError(f"{path}: expected a mapping of keys to values, got {type(data).__name__}")
-    return data
-
-
+# ------------------------------------------------------------------------------------------- errors
 def _describe(err: dict[str, Any]) -> tuple[str, str]:
+    """The key and the message of one pydantic error, with the value it got (not for a missing key, nor
+    for a check of the whole model, whose value is the whole file)."""
     key = ".".join(str(p) for p in err["loc"]) or "(top level)"
     msg = err["msg"]
     if err["type"] == "extra_forbidden":
         msg = "unknown key"
-    return key, f"{msg} (got {err['input']!r})" if err["type"] != "missing" else msg
+    return key, f"{msg} (got {short_repr(err['input'])})" if err["type"] != "missing" and err["loc"] else msg
 
 
 def validation_error(source: str, exc: ValidationError, prefix: str = "") -> PnmpError:
