@@ -42,14 +42,14 @@ def test_dvc_repro_smoke(tmp_path):
     _sh([sys.executable, "-m", "dvc", "repro"], project, env)
 
     metrics = json.loads((project / "metrics" / "demo2d" / "pntfields.json").read_text())
-    assert 0.0 <= metrics["success_rate"] <= 1.0 and metrics["n_queries"] == 10
+    assert metrics["n_queries"] == 10 and metrics["success_rate"] == metrics["success_rate_env0"]   # one environment
     assert (project / "plots" / "demo2d" / "pntfields_paths.png").stat().st_size > 1000
     assert (project / "mlflow.db").is_file()
     status = _sh([sys.executable, "-m", "dvc", "status"], project, env)
     assert "up to date" in status, status
     lock = yaml.safe_load((project / "dvc.lock").read_text())
     assert {"sample@demo2d", "label@demo2d", "fmm_data@demo2d", "train@demo2d-pntfields",
-            "evaluate_supervised@demo2d", "baseline@demo2d-rrt_connect", "compare@demo2d"} <= set(lock["stages"])
+            "evaluate_expert@demo2d-supervised_fmm", "baseline@demo2d-rrt_connect", "compare@demo2d"} <= set(lock["stages"])
 
     report = project / "reports" / "demo2d"
     table = json.loads((report / "comparison.json").read_text())["methods"]
