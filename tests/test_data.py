@@ -50,3 +50,29 @@ def test_box_signed_distance_is_exact():
     np.testing.assert_allclose(box_signed_distance(pts, c, h), [0.5, np.sqrt(0.5), -0.1, -0.5])
     two = box_signed_distance(np.array([[0.0, 2.0]]), np.array([[0.0, 0.0], [0.0, 3.0]]), np.full((2, 2), 0.5))
     np.testing.assert_allclose(two, [0.5])
+
+
+def test_every_rank_takes_the_same_number_of_batches(monkeypatch):
+    """DDP pairs the ranks' collectives step by step: a rank with one batch fewer hangs the others. Each
+    rank takes ceil(steps / world) batches, disjoint, from the one permutation; one rank takes them all."""
+    import torch
+
+    from pnmp.data.datamodule import EpochBatchSampler
+
+    def batches(rank, world, steps=5):
+        monkeypatch.setattr(EpochBatchSampler, "_rank_world", staticmethod(lambda: (rank, world)))
+        sampler = EpochBatchSampler(100, 8, steps, seed=3)
+        out = list(sampler)
+        assert len(out) == len(sampler)
+        return out
+
+    alone = batches(0, 1)
+    assert len(alone) == 5 and all(len(b) == 8 for b in alone)
+    for world in (2, 3, 4, 5, 7):
+        ranks = [batches(r, world) for r in range(world)]
+        assert {len(b) for b in ranks} == {-(-5 // world)}
+        every = torch.cat([b for r in ranks for b in r])
+        assert len(every) == 8 * world * -(-5 // world)
+        # rank r's j-th batch is batch r + j * world of the epoch; the first five are the single process's
+        merged = [ranks[i % world][i // world] for i in range(world * len(ranks[0]))]
+        assert all(torch.equal(a, b) for a, b in zip(merged, alone))

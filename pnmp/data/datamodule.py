@@ -2,7 +2,9 @@
 
 The permutation depends on (seed, epoch, shuffle round): Lightning calls ``set_epoch`` every epoch, and
 the spike guard calls :meth:`PairDataModule.reshuffle` to retry an epoch on other batches. Under a
-distributed strategy each rank takes every world-th batch of the same permutation.
+distributed strategy each rank takes every world-th batch of the same permutation, ceil(steps / world) of
+them on every rank (an epoch then holds ceil(steps / world) x world batches): DDP needs every rank to take
+the same number of steps, or the ranks' collectives no longer pair up and training hangs.
 """
 
 from __future__ import annotations
@@ -44,17 +46,21 @@ class EpochBatchSampler(Sampler):
             return torch.distributed.get_rank(), torch.distributed.get_world_size()
         return 0, 1
 
+    def steps_per_rank(self, world: int) -> int:
+        """Batches each rank takes per epoch: ceil(steps / world), the same on every rank."""
+        return -(-self.steps // world)
+
     def __len__(self) -> int:
-        rank, world = self._rank_world()
-        return len(range(rank, self.steps, world))
+        return self.steps_per_rank(self._rank_world()[1])
 
     def __iter__(self) -> Iterator[torch.Tensor]:
         seed = int(np.random.SeedSequence([self.seed, self.epoch, self.round]).generate_state(1)[0])
         gen = torch.Generator().manual_seed(seed)
-        need = self.steps * self.batch_size
-        perm = torch.cat([torch.randperm(self.n, generator=gen) for _ in range(-(-need // self.n))])
         rank, world = self._rank_world()
-        for i in range(rank, self.steps, world):
+        batches = self.steps_per_rank(world) * world
+        need = batches * self.batch_size
+        perm = torch.cat([torch.randperm(self.n, generator=gen) for _ in range(-(-need // self.n))])
+        for i in range(rank, batches, world):
             yield perm[i * self.batch_size : (i + 1) * self.batch_size]
 
 
