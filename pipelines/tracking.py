@@ -21,6 +21,11 @@ from mlflow.tracking import MlflowClient  # noqa: E402
 from pipelines.context import StageContext
 
 DEFAULT_TRACKING_URI = "sqlite:///mlflow.db"
+RUN_ID_ENV = "PNMP_MLFLOW_RUN_ID"   # the run of a multi-process stage, for the processes of its other ranks
+# What distributed launchers tell a process about its rank: Lightning's ``ddp`` strategy re-runs the
+# command for local ranks > 0 with LOCAL_RANK (and NODE_RANK) set, torchrun sets RANK and GROUP_RANK,
+# SLURM SLURM_PROCID, LSF JSM_NAMESPACE_RANK.
+_RANK_VARIABLES = ("RANK", "LOCAL_RANK", "NODE_RANK", "GROUP_RANK", "SLURM_PROCID", "JSM_NAMESPACE_RANK")
 
 
 def tracking_uri() -> str:
@@ -92,6 +97,37 @@ def stage_run(ctx: StageContext, stage: str, method: str | None = None, run_id: 
         client.set_terminated(run_id, status="FAILED")
         raise
     client.set_terminated(run_id, status="FINISHED")
+
+
+def launched_as_rank_zero() -> bool:
+    """False in a process that a distributed launcher started for a rank other than 0 (any of the
+    launchers' rank variables set and not 0); True in a plain process. Known before the Trainer exists,
+    unlike ``trainer.is_global_zero``."""
+    return all(os.environ.get(key, "0").strip() in ("", "0") for key in _RANK_VARIABLES)
+
+
+@contextlib.contextmanager
+def rank_zero_stage_run(ctx: StageContext, stage: str, run_id: str | None = None
+                        ) -> Iterator[tuple[MlflowClient | None, str | None]]:
+    """:func:`stage_run` for a stage that a distributed strategy may run in several processes. Rank 0 (or
+    the only process) opens the run and, while it is open, names it in ``PNMP_MLFLOW_RUN_ID``, which the
+    processes that Lightning's ``ddp`` strategy starts for the other ranks inherit. Those get ``(None,
+    that id)``: they create, resume and end no run, and leave the run's files to rank 0 (their
+    MLFlowLogger logs nothing: Lightning logs from rank 0 only). Under a launcher that starts every rank
+    itself (torchrun, SLURM) the other ranks get ``(None, None)``."""
+    if not launched_as_rank_zero():
+        yield None, os.environ.get(RUN_ID_ENV)
+        return
+    with stage_run(ctx, stage, run_id=run_id) as (client, run_id):
+        previous = os.environ.get(RUN_ID_ENV)
+        os.environ[RUN_ID_ENV] = run_id
+        try:
+            yield client, run_id
+        finally:
+            if previous is None:
+                os.environ.pop(RUN_ID_ENV, None)
+            else:
+                os.environ[RUN_ID_ENV] = previous
 
 
 def log_metrics(client: MlflowClient, run_id: str, metrics: dict[str, float], step: int = 0) -> None:

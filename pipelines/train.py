@@ -11,7 +11,7 @@ from lightning.pytorch.loggers import MLFlowLogger
 
 from pipelines.context import StageContext
 from pipelines.label import load_npz
-from pipelines.tracking import log_metrics, stage_run, tracking_uri
+from pipelines.tracking import launched_as_rank_zero, log_metrics, rank_zero_stage_run, tracking_uri
 from pnmp.data.datamodule import PairDataModule
 from pnmp.data.labels import SpeedOracle
 from pnmp.errors import PnmpError
@@ -46,6 +46,8 @@ def training_arrays(ctx: StageContext) -> dict:
 
 
 def run(ctx: StageContext, resume: bool = False) -> None:
+    """Train (or resume) the method, in one process or, with ``train.devices`` > 1, in one per rank, each
+    running this function: rank 0 owns the MLflow run and the files (``rank_zero_stage_run``)."""
     cfg = ctx.run.train
     arrays = training_arrays(ctx)
     ckpt_dir = ctx.checkpoint_dir
@@ -56,15 +58,16 @@ def run(ctx: StageContext, resume: bool = False) -> None:
         if not last.is_file():
             raise PnmpError(f"{last}: no checkpoint to resume from (train without --resume first)")
         run_id = run_id_file.read_text().strip() if run_id_file.is_file() else None
-    elif ckpt_dir.exists():
+    elif ckpt_dir.exists() and launched_as_rank_zero():
         for stale in [*ckpt_dir.glob("*.ckpt"), *ctx.snapshot_dir.glob(f"*{SNAPSHOT_SUFFIX}")]:
             stale.unlink()
     L.seed_everything(cfg.seed, workers=True, verbose=False)
     module = build_module(ctx)
     data = PairDataModule(arrays, cfg.batch_size, cfg.steps_per_epoch, cfg.seed)
-    with stage_run(ctx, "train", run_id=run_id) as (client, run_id):
+    with rank_zero_stage_run(ctx, "train", run_id=run_id) as (client, run_id):
         ckpt_dir.mkdir(parents=True, exist_ok=True)
-        run_id_file.write_text(run_id)
+        if client is not None:   # rank 0
+            run_id_file.write_text(run_id)
         logger = MLFlowLogger(tracking_uri=tracking_uri(), run_id=run_id, experiment_name=ctx.scene.name)
         clock = TrainingClock(budget_s=cfg.time_budget_s)
         snapshots = (FieldSnapshots(cfg.snapshot_every_s, ctx.snapshot_dir, model_meta(ctx, run_id), clock)
