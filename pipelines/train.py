@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import functools
+from collections.abc import Sequence
 from pathlib import Path
 
 import lightning as L
-from lightning.pytorch.callbacks import ModelCheckpoint
+from lightning.pytorch.callbacks import Callback, ModelCheckpoint
 from lightning.pytorch.loggers import MLFlowLogger
 
 from pipelines.context import StageContext
@@ -45,9 +46,10 @@ def training_arrays(ctx: StageContext) -> dict:
     return {**load_npz(ctx.pairs_file, "pairs"), **load_npz(ctx.labels_file, "labels")}
 
 
-def run(ctx: StageContext, resume: bool = False) -> None:
+def run(ctx: StageContext, resume: bool = False, extra_callbacks: Sequence[Callback] = ()) -> None:
     """Train (or resume) the method, in one process or, with ``train.devices`` > 1, in one per rank, each
-    running this function: rank 0 owns the MLflow run and the files (``rank_zero_stage_run``)."""
+    running this function: rank 0 owns the MLflow run and the files (``rank_zero_stage_run``).
+    ``extra_callbacks`` run after the stage's own and before the checkpoint."""
     cfg = ctx.run.train
     arrays = training_arrays(ctx)
     ckpt_dir = ctx.checkpoint_dir
@@ -80,7 +82,7 @@ def run(ctx: StageContext, resume: bool = False) -> None:
                                      save_top_k=1, every_n_epochs=1)
         trainer = L.Trainer(
             max_epochs=cfg.epochs, accelerator=cfg.accelerator, devices=cfg.devices, strategy=cfg.strategy,
-            precision=cfg.precision, logger=logger, callbacks=[*callbacks, checkpoint],
+            precision=cfg.precision, logger=logger, callbacks=[*callbacks, *extra_callbacks, checkpoint],
             use_distributed_sampler=False, enable_model_summary=False, num_sanity_val_steps=0,
             log_every_n_steps=max(1, cfg.steps_per_epoch), deterministic=False,
         )
