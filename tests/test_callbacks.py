@@ -140,3 +140,27 @@ def test_training_stops_at_its_time_budget(tiny_training):
     trainer = _trainer(50, _callbacks(cfg, clock))
     trainer.fit(module, datamodule=data)
     assert 0 < trainer.current_epoch < 50 and clock.seconds() >= 25
+
+
+def test_time_budget_stops_every_rank_on_rank_zeros_clock():
+    """Under DDP each rank has its own clock (rank 0's pauses while it writes snapshots): a rank that
+    stopped alone would leave the others waiting in their next collective, so rank 0's reading decides."""
+    from types import SimpleNamespace
+
+    class Broadcast:   # what DDPStrategy.broadcast gives every rank: rank 0's object
+        def __init__(self, zeros):
+            self.zeros = zeros
+
+        def broadcast(self, obj, src=0):
+            return self.zeros
+
+    clock = TrainingClock(lambda: 100.0, budget_s=50.0)
+    clock.on_train_start(None, None)
+    clock.before = 60.0                       # this rank is past the budget, rank 0 is not
+    trainer = SimpleNamespace(should_stop=False, strategy=Broadcast(False))
+    clock.on_train_epoch_end(trainer, None)
+    assert not trainer.should_stop
+    trainer.strategy = Broadcast(True)
+    clock.before = 0.0                        # this rank is short of it, rank 0 is past it
+    clock.on_train_epoch_end(trainer, None)
+    assert trainer.should_stop

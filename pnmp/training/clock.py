@@ -2,7 +2,9 @@
 
 It runs from ``on_train_start``; time inside :meth:`TrainingClock.paused` (writing snapshots) is left
 out; its reading is saved in Lightning's checkpoints, so a run resumed from one goes on counting where
-the interrupted run stopped. With a ``budget_s``, training stops at the first epoch end past it.
+the interrupted run stopped. With a ``budget_s``, training stops at the first epoch end past it by rank
+0's clock: under DDP each rank has its own clock (rank 0's pauses while it writes snapshots, the others'
+run on while they wait for it), and a rank that stopped alone would leave the others waiting.
 """
 
 from __future__ import annotations
@@ -41,7 +43,7 @@ class TrainingClock(Callback):
         self._started, self._excluded = self.now(), 0.0
 
     def on_train_epoch_end(self, trainer: L.Trainer, pl_module: L.LightningModule) -> None:
-        if self.budget_s is not None and self.seconds() >= self.budget_s:
+        if self.budget_s is not None and trainer.strategy.broadcast(self.seconds() >= self.budget_s, src=0):
             trainer.should_stop = True
 
     def state_dict(self) -> dict[str, Any]:
