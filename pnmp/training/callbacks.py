@@ -4,6 +4,9 @@ Order matters and :func:`training_callbacks` fixes it: the guard decides at epoc
 stands, the scheduler advances only on an epoch that stands, then images and metrics are logged, then the
 field snapshots (``pnmp.training.snapshots``) are written, outside the epoch's measured time; Lightning
 runs ModelCheckpoint after all of them, so a checkpoint never holds a rejected epoch.
+
+Under DDP every rank runs every callback: whatever changes the model or the schedule must decide the same
+on every rank, so the guard decides on rank 0's reading of the epoch loss (reduced over the ranks).
 """
 
 from __future__ import annotations
@@ -60,7 +63,8 @@ class ReshuffleOnSpike(Callback):
             opt.load_state_dict(state)
 
     def on_train_epoch_end(self, trainer: L.Trainer, pl_module: L.LightningModule) -> None:
-        loss = pl_module.epoch_loss()
+        # the mean over ranks, and rank 0's float of it on every rank: one decision for all ranks
+        loss = trainer.strategy.broadcast(pl_module.epoch_loss(), src=0)
         ratio = loss / self.prev_loss if self.prev_loss else 1.0
         finite = math.isfinite(loss)
         spike = not finite or ratio > self.eta or ratio <= 0
