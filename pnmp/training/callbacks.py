@@ -3,7 +3,8 @@
 Order matters and :func:`training_callbacks` fixes it: the guard decides at epoch end whether the epoch
 stands, the scheduler advances only on an epoch that stands, then images and metrics are logged, then the
 field snapshots (``pnmp.training.snapshots``) are written, outside the epoch's measured time; Lightning
-runs ModelCheckpoint after all of them, so a checkpoint never holds a rejected epoch.
+runs ModelCheckpoint after all of them, so a checkpoint never holds a rejected epoch. At the end of a
+multi-process run, ``pnmp.training.agreement.RankAgreement`` checks that the ranks agree.
 
 Under DDP every rank runs every callback: whatever changes the model or the schedule must decide the same
 on every rank, so the guard decides on rank 0's reading of the epoch loss (reduced over the ranks).
@@ -23,6 +24,7 @@ from lightning.pytorch.callbacks import Callback
 from lightning.pytorch.loggers import MLFlowLogger
 
 from pnmp.config import AlphaConfig, SpikeConfig
+from pnmp.training.agreement import RankAgreement
 from pnmp.training.schedules import paper_alpha
 from pnmp.training.clock import TrainingClock
 from pnmp.training.snapshots import FieldSnapshots
@@ -163,7 +165,8 @@ class EpochMetrics(Callback):
 
 def training_callbacks(alpha: AlphaConfig, spike: SpikeConfig, pairs_per_epoch: int, images_every: int, draw,
                        clock: TrainingClock | None = None, snapshots: FieldSnapshots | None = None) -> list[Callback]:
-    """The callbacks in their order: clock, guard, scheduler, images, metrics, snapshots."""
-    callbacks = [ReshuffleOnSpike(spike), AlphaScheduler(alpha), FieldImages(images_every, draw),
-                 EpochMetrics(pairs_per_epoch)]
+    """The callbacks in their order: clock, guard, scheduler, images, metrics, rank agreement, snapshots."""
+    guard, schedule = ReshuffleOnSpike(spike), AlphaScheduler(alpha)
+    callbacks = [guard, schedule, FieldImages(images_every, draw), EpochMetrics(pairs_per_epoch),
+                 RankAgreement(guard, schedule)]
     return [*([clock] if clock else []), *callbacks, *([snapshots] if snapshots else [])]
