@@ -28,7 +28,7 @@ from pnmp.training.snapshots import FieldSnapshots
 from pnmp.viz.fields import field_figure
 from pnmp_app.context import StageContext
 from pnmp_app.label import load_npz
-from pnmp_app.tracking import log_metrics, stage_run, tracking_uri
+from pnmp_app.tracking import launched_as_rank_zero, log_metrics, rank_zero_stage_run, tracking_uri
 
 LAST = "last.ckpt"
 
@@ -67,7 +67,10 @@ def trainer_options(ctx: StageContext) -> dict:
 
 
 def run(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ()) -> TrainResult:
-    """Train ``ctx``'s method on its scene; ``callbacks`` run before the project's own (e.g. a test's)."""
+    """Train (or resume) ``ctx``'s method on its scene, in one process or, with ``train.devices`` > 1, in one
+    per rank, each running this function: rank 0 owns the MLflow run and the files
+    (``rank_zero_stage_run``). ``callbacks`` (e.g. a test's) run after the project's own and before the
+    checkpoint."""
     cfg = ctx.run.train
     arrays = training_arrays(ctx)
     ckpt_dir = ctx.checkpoint_dir
@@ -78,27 +81,28 @@ def run(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ())
         if not last.is_file():
             raise PnmpError(f"{last}: no checkpoint to resume from (train without --resume first)")
         run_id = run_id_file.read_text().strip() if run_id_file.is_file() else None
-    elif ckpt_dir.exists():
+    elif ckpt_dir.exists() and launched_as_rank_zero():
         for stale in [*ckpt_dir.glob("*.ckpt"), *ctx.snapshot_dir.glob(f"*{SNAPSHOT_SUFFIX}")]:
             stale.unlink()
     L.seed_everything(cfg.seed, workers=True, verbose=False)
     field = build_field(ctx.scene.dim, len(ctx.scene.envs), ctx.run.model)
     module = TimeFieldModule(field, build_method(ctx), cfg)
     data = PairDataModule(arrays, cfg.batch_size, cfg.steps_per_epoch, cfg.seed)
-    with stage_run(ctx, "train", run_id=run_id) as (client, run_id):
+    with rank_zero_stage_run(ctx, "train", run_id=run_id) as (client, run_id):
         ckpt_dir.mkdir(parents=True, exist_ok=True)
-        run_id_file.write_text(run_id)
+        if client is not None:   # rank 0
+            run_id_file.write_text(run_id)
         logger = MLFlowLogger(tracking_uri=tracking_uri(), run_id=run_id, experiment_name=ctx.scene.name)
         clock = TrainingClock(budget_s=cfg.time_budget_s)
         snapshots = (FieldSnapshots(cfg.snapshot_every_s, ctx.snapshot_dir, model_meta(ctx, run_id), clock)
                      if cfg.snapshot_every_s is not None else None)
-        images = FieldImages(cfg.field_images_every, functools.partial(field_figure, ctx.scene),
-                             functools.partial(client.log_figure, run_id))
+        images = (FieldImages(cfg.field_images_every, functools.partial(field_figure, ctx.scene),
+                              functools.partial(client.log_figure, run_id)) if client is not None else None)
         own = training_callbacks(cfg.alpha, cfg.spike, cfg.batch_size * cfg.steps_per_epoch, images, clock, snapshots)
         checkpoint = ModelCheckpoint(dirpath=ckpt_dir, filename="epoch{epoch:04d}", save_last=True,
                                      save_top_k=1, every_n_epochs=1)
         trainer = L.Trainer(
-            **trainer_options(ctx), logger=logger, callbacks=[*callbacks, *own, checkpoint],
+            **trainer_options(ctx), logger=logger, callbacks=[*own, *callbacks, checkpoint],
             use_distributed_sampler=False, enable_model_summary=False, num_sanity_val_steps=0,
             log_every_n_steps=max(1, cfg.steps_per_epoch), deterministic=False,
         )

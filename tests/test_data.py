@@ -74,3 +74,29 @@ def test_a_full_workspace_is_an_error_not_a_hang(tmp_path):
         sample_pairs_env(scene, 0, 100, seed=0)
     with pytest.raises(PnmpError, match="query ends with clearance >= 0.1: found 0 of 10"):
         sample_queries(scene, 5, seed=0, clearance=0.1)
+
+
+def test_every_rank_takes_the_same_number_of_batches(monkeypatch):
+    """DDP pairs the ranks' collectives step by step: a rank with one batch fewer hangs the others. Each
+    rank takes ceil(steps / world) batches, disjoint, from the one permutation; one rank takes them all."""
+    import torch
+
+    from pnmp.data.datamodule import EpochBatchSampler
+
+    def batches(rank, world, steps=5):
+        monkeypatch.setattr(EpochBatchSampler, "_rank_world", staticmethod(lambda: (rank, world)))
+        sampler = EpochBatchSampler(100, 8, steps, seed=3)
+        out = list(sampler)
+        assert len(out) == len(sampler)
+        return out
+
+    alone = batches(0, 1)
+    assert len(alone) == 5 and all(len(b) == 8 for b in alone)
+    for world in (2, 3, 4, 5, 7):
+        ranks = [batches(r, world) for r in range(world)]
+        assert {len(b) for b in ranks} == {-(-5 // world)}
+        every = torch.cat([b for r in ranks for b in r])
+        assert len(every) == 8 * world * -(-5 // world)
+        # rank r's j-th batch is batch r + j * world of the epoch; the first five are the single process's
+        merged = [ranks[i % world][i // world] for i in range(world * len(ranks[0]))]
+        assert all(torch.equal(a, b) for a, b in zip(merged, alone))

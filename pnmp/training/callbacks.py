@@ -3,7 +3,11 @@
 Order matters and :func:`training_callbacks` fixes it: the guard decides at epoch end whether the epoch
 stands, the scheduler advances only on an epoch that stands, then images and metrics are logged, then the
 field snapshots (``pnmp.training.snapshots``) are written, outside the epoch's measured time; Lightning
-runs ModelCheckpoint after all of them, so a checkpoint never holds a rejected epoch.
+runs ModelCheckpoint after all of them, so a checkpoint never holds a rejected epoch. At the end of a
+multi-process run, ``pnmp.training.agreement.RankAgreement`` checks that the ranks agree.
+
+Under DDP every rank runs every callback: whatever changes the model or the schedule must decide the same
+on every rank, so the guard decides on rank 0's reading of the epoch loss (reduced over the ranks).
 """
 
 from __future__ import annotations
@@ -23,6 +27,7 @@ from matplotlib.figure import Figure
 from torch import nn
 
 from pnmp.config import AlphaConfig, SpikeConfig
+from pnmp.training.agreement import RankAgreement
 from pnmp.training.schedules import paper_alpha
 from pnmp.training.clock import TrainingClock
 from pnmp.training.snapshots import FieldSnapshots
@@ -63,7 +68,8 @@ class ReshuffleOnSpike(Callback):
             opt.load_state_dict(state)
 
     def on_train_epoch_end(self, trainer: L.Trainer, pl_module: L.LightningModule) -> None:
-        loss = pl_module.epoch_loss()
+        # the mean over ranks, and rank 0's float of it on every rank: one decision for all ranks
+        loss = trainer.strategy.broadcast(pl_module.epoch_loss(), src=0)
         ratio = loss / self.prev_loss if self.prev_loss else 1.0
         finite = math.isfinite(loss)
         spike = not finite or ratio > self.eta or ratio <= 0
@@ -166,7 +172,8 @@ class EpochMetrics(Callback):
 
 def training_callbacks(alpha: AlphaConfig, spike: SpikeConfig, pairs_per_epoch: int, images: FieldImages | None = None,
                        clock: TrainingClock | None = None, snapshots: FieldSnapshots | None = None) -> list[Callback]:
-    """The callbacks in their order: clock, guard, scheduler, images, metrics, snapshots."""
-    callbacks = [ReshuffleOnSpike(spike), AlphaScheduler(alpha), *([images] if images else []),
-                 EpochMetrics(pairs_per_epoch)]
+    """The callbacks in their order: clock, guard, scheduler, images, metrics, rank agreement, snapshots."""
+    guard, schedule = ReshuffleOnSpike(spike), AlphaScheduler(alpha)
+    callbacks = [guard, schedule, *([images] if images else []), EpochMetrics(pairs_per_epoch),
+                 RankAgreement(guard, schedule)]
     return [*([clock] if clock else []), *callbacks, *([snapshots] if snapshots else [])]
