@@ -112,3 +112,19 @@ def test_plan_output_has_no_nan():
 
     out = finite_or_null({"length": float("nan"), "margin": float("inf"), "path": [[0.1, float("nan")]], "env": 0})
     assert json.dumps(out, allow_nan=False) == '{"length": null, "margin": null, "path": [[0.1, null]], "env": 0}'
+
+
+def test_every_shipped_config_resolves():
+    """Every method config of conf/methods, with every preset, on every scene, validates against its
+    registered type; stages that train nothing resolve without a method."""
+    from pnmp.methods import method_type
+    from pnmp_app.conf import load_run_config, load_scene_config, names
+
+    for scene_name in names("scenes"):
+        scene, path = load_scene_config(scene_name)
+        for preset in names("presets"):
+            assert load_run_config(scene, path, preset, None).method is None
+            for method in names("methods"):
+                run = load_run_config(scene, path, preset, method)
+                assert run.method.name == method
+                assert isinstance(run.method, method_type(run.method.type, method).Config)
