@@ -98,13 +98,13 @@ def run(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ())
                      if cfg.snapshot_every_s is not None else None)
         images = (FieldImages(cfg.field_images_every, functools.partial(field_figure, ctx.scene),
                               functools.partial(client.log_figure, run_id)) if client is not None else None)
-        own = training_callbacks(cfg.alpha, cfg.spike, cfg.batch_size * cfg.steps_per_epoch, images, clock, snapshots)
+        own = training_callbacks(cfg.alpha, cfg.spike, cfg.batch_size, images, clock, snapshots)
         checkpoint = ModelCheckpoint(dirpath=ckpt_dir, filename="epoch{epoch:04d}", save_last=True,
                                      save_top_k=1, every_n_epochs=1)
         trainer = L.Trainer(
             **trainer_options(ctx), logger=logger, callbacks=[*own, *callbacks, checkpoint],
             use_distributed_sampler=False, enable_model_summary=False, num_sanity_val_steps=0,
-            log_every_n_steps=max(1, cfg.steps_per_epoch), deterministic=False,
+            log_every_n_steps=1, deterministic=False,   # the module logs per epoch itself (EpochMetrics)
         )
         trainer.fit(module, datamodule=data, ckpt_path=str(last) if resume else None)
         metrics = {"train_time_s": clock.seconds(), "n_parameters": float(sum(p.numel() for p in field.parameters())),

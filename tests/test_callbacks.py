@@ -108,7 +108,7 @@ class Interrupt(Callback):
 
 
 def _callbacks(cfg, clock=None):
-    return training_callbacks(cfg.alpha, cfg.spike, 192, clock=clock)
+    return training_callbacks(cfg.alpha, cfg.spike, cfg.batch_size, clock=clock)
 
 
 def test_interrupted_training_resumes_where_it_stopped(tmp_path, tiny_training):

@@ -48,7 +48,7 @@ def test_snapshots_follow_the_training_clock_without_their_own_time(tmp_path, mo
     module, data, cfg = tiny_training(5, spike=SpikeConfig(max_retries=0))   # 3 steps: epochs end at 3, 6, ... 15 s
     training_clock = TrainingClock(clock)
     snaps = FieldSnapshots(4.0, tmp_path / "snapshots", {"scene": "t"}, training_clock)
-    callbacks = training_callbacks(cfg.alpha, cfg.spike, 192, None, training_clock, snaps)
+    callbacks = training_callbacks(cfg.alpha, cfg.spike, cfg.batch_size, None, training_clock, snaps)
     assert callbacks[0] is training_clock and callbacks[-1] is snaps   # snapshots after guard, scheduler, metrics
     trainer = L.Trainer(max_epochs=5, accelerator="cpu", logger=False, enable_progress_bar=False,
                         enable_model_summary=False, use_distributed_sampler=False, enable_checkpointing=False,

@@ -150,10 +150,11 @@ class FieldImages(Callback):
 
 
 class EpochMetrics(Callback):
-    """Log the epoch's metrics (loss, alpha, lr, rollbacks, throughput) in one call, at step = epoch."""
+    """Log the epoch's metrics (loss, alpha, lr, rollbacks, throughput) in one call, at step = epoch; the
+    pairs of an epoch are batch_size x batches per rank x ranks."""
 
-    def __init__(self, pairs_per_epoch: int):
-        self.pairs_per_epoch = pairs_per_epoch
+    def __init__(self, batch_size: int):
+        self.batch_size = batch_size
         self._t0 = 0.0
 
     def on_train_epoch_start(self, trainer: L.Trainer, pl_module: L.LightningModule) -> None:
@@ -164,16 +165,17 @@ class EpochMetrics(Callback):
         metrics = dict(pl_module.epoch_metrics)
         metrics["train/lr"] = trainer.optimizers[0].param_groups[0]["lr"]
         metrics["train/epoch_time_s"] = seconds
-        metrics["train/pairs_per_s"] = self.pairs_per_epoch / max(seconds, 1e-9)
-        pl_module.log("loss", metrics.get("train/loss", float("nan")), prog_bar=True, logger=False)
+        pairs = self.batch_size * trainer.num_training_batches * trainer.world_size
+        metrics["train/pairs_per_s"] = pairs / max(seconds, 1e-9)
+        pl_module.log("loss", metrics.get("train/loss", float("nan")), prog_bar=True, logger=False, sync_dist=True)
         if trainer.logger is not None:
             trainer.logger.log_metrics(metrics, step=trainer.current_epoch)
 
 
-def training_callbacks(alpha: AlphaConfig, spike: SpikeConfig, pairs_per_epoch: int, images: FieldImages | None = None,
+def training_callbacks(alpha: AlphaConfig, spike: SpikeConfig, batch_size: int, images: FieldImages | None = None,
                        clock: TrainingClock | None = None, snapshots: FieldSnapshots | None = None) -> list[Callback]:
     """The callbacks in their order: clock, guard, scheduler, images, metrics, rank agreement, snapshots."""
     guard, schedule = ReshuffleOnSpike(spike), AlphaScheduler(alpha)
-    callbacks = [guard, schedule, *([images] if images else []), EpochMetrics(pairs_per_epoch),
+    callbacks = [guard, schedule, *([images] if images else []), EpochMetrics(batch_size),
                  RankAgreement(guard, schedule)]
     return [*([clock] if clock else []), *callbacks, *([snapshots] if snapshots else [])]
