@@ -5,9 +5,10 @@ from __future__ import annotations
 import time
 
 from pnmp_app.context import StageContext
+from pnmp_app.data_files import write_data
 from pnmp_app.evaluate import fmm_grid
 from pnmp_app.tracking import log_metrics, stage_run
-from pnmp.atomic import write_json, write_npz
+from pnmp.atomic import write_json
 from pnmp.data.fmm_pairs import fmm_pairs
 from pnmp.errors import PnmpError
 from pnmp.planning.field_error import field_error_supported
@@ -20,7 +21,7 @@ def run(ctx: StageContext) -> None:
     arrays = fmm_pairs(ctx.scene, ctx.run.supervised, fmm_grid(ctx), progress=True)
     seconds = time.perf_counter() - t0
     with stage_run(ctx, "fmm_data", method="data") as (client, run_id):
-        write_npz(ctx.fmm_pairs_file, **arrays)
+        write_data(ctx, "fmm_data", arrays)
         metrics = {"fmm_data_time_s": seconds, "n_pairs": len(arrays["env"])}
         log_metrics(client, run_id, metrics)
         write_json(ctx.metrics_file("fmm_data"), {"scene": ctx.scene.name, "kind": "data", **metrics})

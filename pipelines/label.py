@@ -7,26 +7,19 @@ import time
 import numpy as np
 
 from pnmp_app.context import StageContext
+from pnmp_app.data_files import read_data, write_data
 from pnmp_app.tracking import log_metrics, stage_run
-from pnmp.atomic import write_json, write_npz
+from pnmp.atomic import write_json
 from pnmp.data.labels import label_pairs
-from pnmp.errors import PnmpError
-
-
-def load_npz(path, what: str) -> dict[str, np.ndarray]:
-    if not path.is_file():
-        raise PnmpError(f"{path}: {what} not found (run the stage that writes it first)")
-    with np.load(path) as f:
-        return {k: f[k] for k in f.files}
 
 
 def run(ctx: StageContext) -> None:
-    pairs = load_npz(ctx.pairs_file, "pairs")
+    pairs = read_data(ctx, "sample")
     with stage_run(ctx, "label", method="data") as (client, run_id):
         t0 = time.perf_counter()
         labels = label_pairs(ctx.scene, pairs["starts"], pairs["goals"], pairs["env"])
         seconds = time.perf_counter() - t0
-        write_npz(ctx.labels_file, **labels)
+        write_data(ctx, "label", labels)
         n = 2 * len(pairs["env"])
         speeds = np.concatenate([labels["speed_start"], labels["speed_goal"]])
         metrics = {

@@ -8,8 +8,9 @@ import numpy as np
 from rich.progress import track
 
 from pnmp_app.context import StageContext
+from pnmp_app.data_files import write_data
 from pnmp_app.tracking import log_metrics, stage_run
-from pnmp.atomic import write_json, write_npz
+from pnmp.atomic import write_json
 from pnmp.data.sampling import sample_pairs_env
 
 
@@ -22,7 +23,7 @@ def run(ctx: StageContext) -> None:
     arrays = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
     seconds = time.perf_counter() - t0
     with stage_run(ctx, "sample", method="data") as (client, run_id):
-        write_npz(ctx.pairs_file, **arrays)
+        write_data(ctx, "sample", arrays)
         metrics = {"n_pairs": len(arrays["env"]), "sample_time_s": seconds}
         log_metrics(client, run_id, metrics)
         write_json(ctx.metrics_file("sample"), {"scene": ctx.scene.name, "kind": "data", **metrics})

@@ -27,7 +27,7 @@ from pnmp.training.snapshots import SUFFIX as SNAPSHOT_SUFFIX
 from pnmp.training.snapshots import FieldSnapshots
 from pnmp.viz.fields import field_figure
 from pnmp_app.context import StageContext
-from pnmp_app.label import load_npz
+from pnmp_app.data_files import command, read_data
 from pnmp_app.tracking import launched_as_rank_zero, log_metrics, rank_zero_stage_run, tracking_uri
 
 LAST = "last.ckpt"
@@ -52,10 +52,15 @@ def data_stages(ctx: StageContext) -> list[str]:
 
 
 def training_arrays(ctx: StageContext) -> dict:
-    """The outputs of the method's data stages, merged (pairs with speed labels, or FMM-labelled pairs)."""
+    """The outputs of the method's data stages, checked and merged (pairs with speed labels, or FMM-labelled
+    pairs); a one-line error when they do not hold the same number of pairs."""
     arrays: dict = {}
     for stage in data_stages(ctx):
-        arrays.update(load_npz(ctx.data_file(stage), f"the output of `pnmp {stage.replace('_', '-')}`"))
+        part = read_data(ctx, stage)
+        if arrays and len(next(iter(part.values()))) != len(arrays["env"]):
+            raise PnmpError(f"{ctx.data_file(stage)}: {len(next(iter(part.values())))} rows for "
+                            f"{len(arrays['env'])} pairs (write it again: `{command(ctx, stage)}`)")
+        arrays.update(part)
     return arrays
 
 
