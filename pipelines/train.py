@@ -8,6 +8,7 @@ model file and returns a :class:`TrainResult` with the metrics and the objects, 
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -20,9 +21,10 @@ from pnmp.errors import PnmpError
 from pnmp.methods import LearnedMethod, make_method, method_type
 from pnmp.model.checkpoint import save_time_field
 from pnmp.model.network import build_field
-from pnmp.training.callbacks import FieldImages, training_callbacks
+from pnmp.training.callbacks import FieldImages, last_good_loss, training_callbacks
 from pnmp.training.clock import TrainingClock
 from pnmp.training.module import TimeFieldModule
+from pnmp.training.resume import CheckpointIdentity, check_checkpoint
 from pnmp.training.snapshots import SUFFIX as SNAPSHOT_SUFFIX
 from pnmp.training.snapshots import FieldSnapshots
 from pnmp.viz.fields import field_figure
@@ -83,8 +85,6 @@ def run(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ())
     run_id_file = ckpt_dir.with_name(f"{ckpt_dir.name}.mlflow_run_id")   # beside the directory Lightning owns
     run_id = None
     if resume:
-        if not last.is_file():
-            raise PnmpError(f"{last}: no checkpoint to resume from (train without --resume first)")
         run_id = run_id_file.read_text().strip() if run_id_file.is_file() else None
     elif ckpt_dir.exists() and launched_as_rank_zero():
         for stale in [*ckpt_dir.glob("*.ckpt"), *ctx.snapshot_dir.glob(f"*{SNAPSHOT_SUFFIX}")]:
@@ -92,6 +92,8 @@ def run(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ())
     L.seed_everything(cfg.seed, workers=True, verbose=False)
     field = build_field(ctx.scene.dim, len(ctx.scene.envs), ctx.run.model)
     module = TimeFieldModule(field, build_method(ctx), cfg)
+    if resume:   # before the MLflow run is reopened: a checkpoint that cannot continue leaves it as it was
+        check_checkpoint(last, run_identity(ctx), module.state_dict())
     data = PairDataModule(arrays, cfg.batch_size, cfg.steps_per_epoch, cfg.seed)
     with rank_zero_stage_run(ctx, "train", run_id=run_id) as (client, run_id):
         ckpt_dir.mkdir(parents=True, exist_ok=True)
@@ -107,11 +109,11 @@ def run(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ())
         checkpoint = ModelCheckpoint(dirpath=ckpt_dir, filename="epoch{epoch:04d}", save_last=True,
                                      save_top_k=1, every_n_epochs=1)
         trainer = L.Trainer(
-            **trainer_options(ctx), logger=logger, callbacks=[*own, *callbacks, checkpoint],
+            **trainer_options(ctx), logger=logger, callbacks=[*own, *callbacks, CheckpointIdentity(run_identity(ctx)), checkpoint],
             use_distributed_sampler=False, enable_model_summary=False, num_sanity_val_steps=0,
             log_every_n_steps=max(1, cfg.steps_per_epoch), deterministic=False,
         )
-        trainer.fit(module, datamodule=data, ckpt_path=str(last) if resume else None)
+        trainer.fit(module, datamodule=data, ckpt_path=str(last) if resume else None, weights_only=True)
         metrics = {"train_time_s": clock.seconds(), "n_parameters": float(sum(p.numel() for p in field.parameters())),
                    **module.epoch_metrics}
         model_file = None
@@ -120,14 +122,32 @@ def run(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ())
     return TrainResult(metrics, module, trainer, model_file)
 
 
+def run_identity(ctx: StageContext) -> dict[str, str]:
+    """What a checkpoint records about its run, and a resume must match."""
+    return {"scene": ctx.scene.name, "method": ctx.method, "preset": ctx.run.preset}
+
+
 def model_meta(ctx: StageContext, run_id: str) -> dict[str, str]:
     """What a model file or snapshot says about where it comes from."""
-    return {"scene": ctx.scene.name, "method": ctx.method, "preset": ctx.run.preset, "run_id": run_id}
+    return {**run_identity(ctx), "run_id": run_id}
+
+
+def check_trained(ctx: StageContext, module: TimeFieldModule, trainer: L.Trainer) -> None:
+    """A one-line error, before the model file is touched, when training ends with weights or a loss that
+    are not finite (no epoch stood): the existing model is kept."""
+    loss = last_good_loss(trainer)
+    bad = [n for n, p in module.field.state_dict().items() if p.is_floating_point() and not p.isfinite().all()]
+    if bad or loss is None or not math.isfinite(loss):
+        last = module.epoch_metrics.get("train/loss")
+        what = f"weights not finite ({bad[0]})" if bad else f"no epoch with a finite loss (the last: {last})"
+        raise PnmpError(f"{ctx.model_file}: not replaced: training ended with {what}; check the data and train.lr")
 
 
 def export(ctx: StageContext, module: TimeFieldModule, client, run_id: str, metrics: dict[str, float],
            trainer: L.Trainer) -> Path:
-    """Write the model file and log it, the last checkpoint and the final metrics to MLflow."""
+    """Write the model file (unless :func:`check_trained` refuses it) and log it, the last checkpoint and
+    the final metrics to MLflow."""
+    check_trained(ctx, module, trainer)
     field = module.field.to("cpu").float()
     save_time_field(ctx.model_file, field, {**model_meta(ctx, run_id), "epochs": trainer.current_epoch,
                                             "train_time_s": metrics["train_time_s"]})

@@ -51,6 +51,12 @@ class ReshuffleOnSpike(Callback):
     def setup(self, trainer: L.Trainer, pl_module: L.LightningModule, stage: str) -> None:
         self._base_epochs = trainer.fit_loop.max_epochs
 
+    def on_load_checkpoint(self, trainer: L.Trainer, pl_module: L.LightningModule, checkpoint: dict[str, Any]) -> None:
+        """Give back the epochs that the checkpoint's rollbacks added before Lightning compares the
+        restored epoch with ``max_epochs`` (a run past ``train.epochs`` then resumes)."""
+        state = checkpoint.get("callbacks", {}).get(self.state_key, {})
+        trainer.fit_loop.max_epochs = self._base_epochs + state.get("rollbacks", 0)
+
     def on_train_start(self, trainer: L.Trainer, pl_module: L.LightningModule) -> None:
         trainer.fit_loop.max_epochs = self._base_epochs + self.rollbacks
         trainer.datamodule.shuffle_round = self.shuffle_round
@@ -101,6 +107,13 @@ class ReshuffleOnSpike(Callback):
         self.consecutive = state["consecutive"]
         self.rollbacks = state["rollbacks"]
         self.shuffle_round = state["shuffle_round"]
+
+
+def last_good_loss(trainer: L.Trainer) -> float | None:
+    """The loss of the last epoch that the spike guard let stand: that of the weights training ends with
+    (None when no epoch stood or the trainer has no guard)."""
+    guard = next((c for c in trainer.callbacks if isinstance(c, ReshuffleOnSpike)), None)
+    return guard.prev_loss if guard is not None else None
 
 
 class AlphaScheduler(Callback):
