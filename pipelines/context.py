@@ -10,7 +10,7 @@ from typing import Any
 import torch
 
 from pnmp.config import PlannerSpec, RunConfig, planner_spec
-from pnmp.errors import PnmpError
+from pnmp.errors import PnmpError, short_repr
 from pnmp.files import read_yaml
 from pnmp.model import TimeField
 from pnmp.model.checkpoint import load_time_field
@@ -86,7 +86,12 @@ class StageContext:
 
     def progress_files(self) -> list[Path]:
         """Every method's progress file of this scene, by name."""
-        return sorted(self.metrics_dir.glob(f"*{PROGRESS_SUFFIX}"))
+        return sorted(p for p in self.metrics_dir.glob(f"*{PROGRESS_SUFFIX}") if "@" not in p.name)
+
+    def result_name(self, queries_file: str | None) -> str:
+        """The name ``evaluate`` writes its metrics, paths and picture under: the method's for the held-out
+        queries, ``<method>@<file stem>`` for a query file, so neither overwrites the other."""
+        return self.method if queries_file is None else f"{self.method}@{Path(queries_file).stem}"
 
     def paths_file(self, name: str) -> Path:
         """The paths of the first plotted queries: ``paths/<scene>/<name>.npz``."""
@@ -145,5 +150,8 @@ def trained_field(ctx: StageContext, path: Path | None = None) -> tuple[TimeFiel
         raise PnmpError(f"{path}: a model of {field.dim}-D configurations in {field.n_envs} environment(s), but "
                         f"scene {scene.name} ({scene.source}) is {scene.dim}-D with {len(scene.envs)} "
                         f"(train this method on this scene again)")
+    if meta.get("scene") != scene.name:
+        raise PnmpError(f"{path}: meta.scene: a model trained on scene {short_repr(meta.get('scene'))}, not "
+                        f"{scene.name} (train this method on this scene again)")
     return field, meta
 

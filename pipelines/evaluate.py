@@ -53,13 +53,14 @@ def run(ctx: StageContext, queries_file: str | None = None) -> dict[str, float]:
         reference = field_reference(ctx) if queries_file is None else None
         ev, metrics = measure(ctx, field, queries, ctx.run.evaluate.single_query_samples, reference, progress=True)
         metrics["train_time_s"] = float(meta.get("train_time_s", float("nan")))
-        metrics_file = ctx.metrics_file(ctx.method)
+        name = ctx.result_name(queries_file)
+        metrics_file = ctx.metrics_file(name)
         write_json(metrics_file, {"scene": ctx.scene.name, "method": ctx.method, "label": ctx.run.method.label or ctx.method,
                                   "kind": "learned", "supported": True, "preset": ctx.run.preset,
                                   "data_stages": data_stages(ctx),
                                   "queries": queries_file or "held-out", **metrics})
         log_metrics(client, run_id, metrics)
-        save_results(ctx, client, run_id, ctx.method, queries, ev)
+        save_results(ctx, client, run_id, name, queries, ev)
     print(f"wrote {metrics_file}: success rate {metrics['success_rate']:.3f} "
           f"(straight line {metrics['straight_line_success_rate']:.3f}) on {len(queries['env'])} queries")
     return metrics

@@ -9,7 +9,7 @@ import torch
 
 from pnmp.atomic import atomic_path
 from pnmp.config import ModelConfig
-from pnmp.errors import PnmpError
+from pnmp.errors import PnmpError, one_line
 from pnmp.model.network import TimeField, build_field
 
 FORMAT = "pnmp-timefield/1"
@@ -39,9 +39,18 @@ def load_time_field(path: str | Path, device: torch.device | str = "cpu") -> tup
         raise PnmpError(f"{path}: not a readable pnmp model file ({type(exc).__name__})") from None
     if not isinstance(payload, dict) or payload.get("format") != FORMAT:
         raise PnmpError(f"{path}: format: expected {FORMAT!r}, got {payload.get('format') if isinstance(payload, dict) else None!r}")
+    missing = [k for k in ("dim", "n_envs", "model", "state_dict", "meta") if k not in payload]
+    if missing:
+        raise PnmpError(f"{path}: {missing[0]}: missing from the model file")
     model = dict(payload["model"])
     if model.pop("fourier_scales", [1.0]) != [1.0]:   # files written before multi-scale features were removed
         raise PnmpError(f"{path}: model.fourier_scales: multi-scale Fourier features are not supported any more")
-    field = build_field(payload["dim"], payload["n_envs"], ModelConfig(**model))
-    field.load_state_dict(payload["state_dict"])
+    try:
+        field = build_field(payload["dim"], payload["n_envs"], ModelConfig(**model))
+        field.load_state_dict(payload["state_dict"])
+    except Exception as exc:   # a config or weights that do not make this network
+        raise PnmpError(f"{path}: model, state_dict: not a network this version builds ({one_line(exc)})") from None
+    bad = [name for name, p in field.state_dict().items() if p.is_floating_point() and not p.isfinite().all()]
+    if bad:
+        raise PnmpError(f"{path}: state_dict.{bad[0]}: weights not finite (train this method again)")
     return field.to(device).eval(), payload["meta"]
