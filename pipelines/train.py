@@ -109,7 +109,8 @@ def run(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ())
         checkpoint = ModelCheckpoint(dirpath=ckpt_dir, filename="epoch{epoch:04d}", save_last=True,
                                      save_top_k=1, every_n_epochs=1)
         trainer = L.Trainer(
-            **trainer_options(ctx), logger=logger, callbacks=[*own, *callbacks, CheckpointIdentity(run_identity(ctx)), checkpoint],
+            **trainer_options(ctx), logger=logger,
+            callbacks=[*own, *callbacks, CheckpointIdentity(run_identity(ctx)), checkpoint],
             use_distributed_sampler=False, enable_model_summary=False, num_sanity_val_steps=0,
             log_every_n_steps=max(1, cfg.steps_per_epoch), deterministic=False,
         )
