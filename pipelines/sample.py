@@ -7,15 +7,27 @@ import time
 import numpy as np
 from rich.progress import track
 
+from pnmp.errors import PnmpError
 from pnmp_app.context import StageContext
-from pnmp_app.data_files import write_data
+from pnmp_app.data_files import memory_bytes, write_data
 from pnmp_app.tracking import log_metrics, stage_run
 from pnmp.atomic import write_json
 from pnmp.data.sampling import sample_pairs_env
 
 
+def check_memory(ctx: StageContext) -> None:
+    """A one-line error when the pairs (starts and goals in float32, env in int64, twice over while they
+    are joined and written) would not fit in the machine's memory."""
+    cfg = ctx.run.data
+    need = 2 * cfg.pairs_per_env * len(ctx.scene.envs) * (2 * ctx.scene.dim * 4 + 8)
+    if need > memory_bytes():
+        raise PnmpError(f"data.pairs_per_env: {cfg.pairs_per_env} pairs x {len(ctx.scene.envs)} environments need "
+                        f"about {need / 2**30:.1f} GiB, more than this machine's {memory_bytes() / 2**30:.1f} GiB")
+
+
 def run(ctx: StageContext) -> None:
     cfg = ctx.run.data
+    check_memory(ctx)
     t0 = time.perf_counter()   # sampled before the MLflow run starts: a band it cannot fill leaves no run behind
     parts = [sample_pairs_env(ctx.scene, e, cfg.pairs_per_env, cfg.seed, cfg.band_fraction,
                              cfg.candidate_batch, cfg.goal_min_distance)

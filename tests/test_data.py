@@ -100,3 +100,16 @@ def test_every_rank_takes_the_same_number_of_batches(monkeypatch):
         # rank r's j-th batch is batch r + j * world of the epoch; the first five are the single process's
         merged = [ranks[i % world][i // world] for i in range(world * len(ranks[0]))]
         assert all(torch.equal(a, b) for a, b in zip(merged, alone))
+
+
+def test_pairs_that_would_not_fit_in_memory_are_refused_before_sampling(wall_scene, monkeypatch):
+    from typer.testing import CliRunner
+
+    from pnmp_app import sample
+    from pnmp_app.cli import app
+
+    monkeypatch.setattr(sample, "memory_bytes", lambda: 2**20)   # a machine of 1 MiB
+    result = CliRunner().invoke(app, ["sample", "--scene", str(wall_scene), "--preset", "smoke",
+                                      "--set", "data.pairs_per_env=100000"])
+    assert result.exit_code == 2 and "data.pairs_per_env: 100000 pairs x 1 environments need" in result.output
+    assert not (wall_scene.parent / "data").exists()

@@ -2,8 +2,9 @@
 
 Every sampler here draws candidates and keeps those that qualify, and gives up with a one-line error
 (what it found, after how many candidates, and what to change) once :data:`MIN_CANDIDATES` candidates kept
-less than :data:`MIN_ACCEPTANCE` of them, or after :data:`MAX_ROUNDS` rounds: a band, a free space or a
-clearance that no point reaches ends in an error, not a hang.
+less than :data:`MIN_ACCEPTANCE` of them: a band, a free space or a clearance that no point reaches ends in
+an error, not a hang. A sampler of n points so draws at most max(MIN_CANDIDATES, n / MIN_ACCEPTANCE)
+candidates (past that, fewer than n kept is a share below MIN_ACCEPTANCE).
 """
 
 from __future__ import annotations
@@ -18,7 +19,6 @@ from pnmp.scenes import Scene
 
 MIN_CANDIDATES = 1_000_000   # drawn before a sampler judges its acceptance rate
 MIN_ACCEPTANCE = 1e-3        # the least share of candidates that must qualify
-MAX_ROUNDS = 10_000          # rounds of drawing, whatever their size
 
 
 @dataclass
@@ -35,7 +35,7 @@ class Tally:
         """Count a round; a one-line error ending in ``hint()`` when the sampler should give up."""
         self.drawn, self.kept, self.rounds = self.drawn + drawn, self.kept + kept, self.rounds + 1
         rare = self.drawn >= MIN_CANDIDATES and self.kept < MIN_ACCEPTANCE * self.drawn
-        if self.kept < self.wanted and (rare or self.rounds >= MAX_ROUNDS):
+        if self.kept < self.wanted and rare:
             raise PnmpError(f"{self.what}: found {self.kept} of {self.wanted} after {self.drawn:,} candidates "
                             f"in {self.rounds} rounds: {hint()}")
 
