@@ -4,21 +4,36 @@ tagged with scene, method, stage, preset, git commit and DVC stage, with the res
 from __future__ import annotations
 
 import contextlib
+import functools
 import os
 import subprocess
+import sys
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
 # MLflow's usage telemetry phones home and, from a background thread, edits os.environ while other
 # threads read it (urllib then fails with a KeyError). Off unless the user asks for it.
 os.environ.setdefault("MLFLOW_DISABLE_TELEMETRY", "true")
+# MLflow's INFO lines (``Updating database tables`` on a fresh store) are not the stage's output.
+os.environ.setdefault("MLFLOW_LOGGING_LEVEL", "WARNING")
+# A tracking server that went away costs seconds, not MLflow's default of 7 retries with a doubling
+# backoff and a 120 s timeout (over 12 minutes): the first failure turns tracking off (:class:`Tracker`).
+os.environ.setdefault("MLFLOW_HTTP_REQUEST_MAX_RETRIES", "2")
+os.environ.setdefault("MLFLOW_HTTP_REQUEST_BACKOFF_FACTOR", "1")
+os.environ.setdefault("MLFLOW_HTTP_REQUEST_TIMEOUT", "10")
 
 import mlflow  # noqa: E402
+from mlflow.exceptions import MlflowException  # noqa: E402
+from mlflow.protos.databricks_pb2 import (  # noqa: E402
+    INVALID_PARAMETER_VALUE, RESOURCE_ALREADY_EXISTS, RESOURCE_DOES_NOT_EXIST, ErrorCode)
 from mlflow.tracking import MlflowClient  # noqa: E402
+from lightning.pytorch.loggers import MLFlowLogger  # noqa: E402
+from typing_extensions import override  # noqa: E402
 
 from pnmp_app.context import StageContext
+from pnmp_app.locks import waiting_lock
 
 DEFAULT_TRACKING_URI = "sqlite:///mlflow.db"
 RUN_ID_ENV = "PNMP_MLFLOW_RUN_ID"   # the run of a multi-process stage, for the processes of its other ranks
@@ -52,10 +67,17 @@ def flatten(d: dict[str, Any], prefix: str = "") -> dict[str, Any]:
 
 
 def experiment_id(client: MlflowClient, name: str) -> str:
+    """The experiment ``name``, created when missing; one that another process created meanwhile (a
+    tracking server answers RESOURCE_ALREADY_EXISTS) is read back."""
     exp = client.get_experiment_by_name(name)
     if exp is not None:
         return exp.experiment_id
-    return client.create_experiment(name, artifact_location=local_artifact_root(tracking_uri(), name))
+    try:
+        return client.create_experiment(name, artifact_location=local_artifact_root(tracking_uri(), name))
+    except MlflowException as exc:
+        if exc.error_code != ErrorCode.Name(RESOURCE_ALREADY_EXISTS):
+            raise
+        return client.get_experiment_by_name(name).experiment_id
 
 
 def local_artifact_root(uri: str, experiment: str) -> str | None:
@@ -67,36 +89,115 @@ def local_artifact_root(uri: str, experiment: str) -> str | None:
     return (db.resolve().parent / "mlartifacts" / experiment).as_uri()
 
 
+def store_lock(uri: str) -> contextlib.AbstractContextManager:
+    """For a SQLite store, a lock on ``<database>.lock`` that serialises the processes creating its tables
+    and experiments (two fresh processes otherwise race: ``table experiments already exists``); a tracking
+    server serialises them itself."""
+    if not uri.startswith("sqlite:///"):
+        return contextlib.nullcontext()
+    return waiting_lock(Path(uri[len("sqlite:///"):] + ".lock"))
+
+
+def _one_line(exc: BaseException, limit: int = 200) -> str:
+    """``Type: first line of the message``, cut to ``limit`` characters."""
+    lines = str(exc).strip().splitlines()
+    text = f"{type(exc).__name__}: {lines[0] if lines else ''}"
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+class Tracker:
+    """A stage's MLflow client that turns itself off at its first failure (tracking server gone, read-only
+    store or artifact folder): one warning line on stderr, then every call is skipped and returns None, so
+    tracking never stalls a stage or costs its outputs. Calls the ``MlflowClient`` methods by name
+    (``tracker.log_artifact(...)``)."""
+
+    def __init__(self, uri: str):
+        self.uri = uri
+        self.client: MlflowClient | None = None
+        self.failure: str | None = None
+
+    def connect(self) -> MlflowClient:
+        """The client, created on first use (under :func:`store_lock`: creating it creates a fresh store's tables)."""
+        if self.client is None:
+            with store_lock(self.uri):
+                self.client = MlflowClient(self.uri)
+        return self.client
+
+    def call(self, fn: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:
+        """``fn(*args, **kwargs)``, or None when tracking is off or this call fails (which turns it off)."""
+        if self.failure is not None:
+            return None
+        try:
+            return fn(*args, **kwargs)
+        except Exception as exc:   # any failure of the tracker: the stage goes on without it
+            self.failure = _one_line(exc)
+            print(f"warning: MLflow tracking at {self.uri} failed ({self.failure}); tracking is off for the rest "
+                  f"of this stage, whose outputs on disk are complete", file=sys.stderr, flush=True)
+            return None
+
+    def __getattr__(self, name: str) -> Callable[..., Any]:
+        if name.startswith("_"):
+            raise AttributeError(name)
+        return functools.partial(self.call, lambda *args, **kwargs: getattr(self.connect(), name)(*args, **kwargs))
+
+
+def run_status(tracker: Tracker, run_id: str) -> str | None:
+    """The status of run ``run_id`` (``RUNNING``, ``FINISHED``...); None when tracking is off or the store
+    holds no such run (which does not turn tracking off: the run may live in another store)."""
+    def status() -> str | None:
+        try:
+            return tracker.connect().get_run(run_id).info.status
+        except MlflowException as exc:
+            if exc.error_code in (ErrorCode.Name(RESOURCE_DOES_NOT_EXIST), ErrorCode.Name(INVALID_PARAMETER_VALUE)):
+                return None
+            raise
+    return tracker.call(status)
+
+
+def _open_run(client: MlflowClient, ctx: StageContext, stage: str, method: str, params: dict[str, Any] | None) -> str:
+    """A new run of ``stage`` for ``method``, tagged, with the scene and the run config (or ``params``) as params."""
+    tags = {
+        "scene": ctx.scene.name, "method": method, "stage": stage, "preset": ctx.run.preset,
+        "git_commit": _git_commit(), "dvc_stage": os.environ.get("DVC_STAGE", "none (run from the CLI)"),
+        "mlflow.runName": f"{method}/{stage}",
+    }
+    with store_lock(tracking_uri()):
+        experiment = experiment_id(client, ctx.scene.name)
+    run_id = client.create_run(experiment, tags=tags).info.run_id
+    own = flatten(params) if params is not None else flatten(ctx.run.model_dump())
+    params = {"scene.source": str(ctx.scene.source), **flatten(ctx.scene.config.model_dump(exclude={"presets"}), "scene."),
+              **own}
+    items = [mlflow.entities.Param(k, str(v)[:6000]) for k, v in params.items()]
+    for i in range(0, len(items), 100):
+        client.log_batch(run_id, params=items[i : i + 100])
+    return run_id
+
+
+def _resume_run(client: MlflowClient, run_id: str) -> str:
+    client.update_run(run_id, status="RUNNING")
+    return run_id
+
+
 @contextlib.contextmanager
 def stage_run(ctx: StageContext, stage: str, method: str | None = None, run_id: str | None = None,
-              params: dict[str, Any] | None = None) -> Iterator[tuple[MlflowClient, str]]:
-    """An MLflow run for one stage (resumed when ``run_id`` is given); ends FAILED on an exception.
-    Its params are the scene and the resolved run config, or ``params`` when the stage gives its own
-    (a baseline has no model or training config)."""
-    mlflow.set_tracking_uri(tracking_uri())
-    client = MlflowClient(tracking_uri())
+              params: dict[str, Any] | None = None) -> Iterator[tuple[Tracker, str | None]]:
+    """An MLflow run for one stage (resumed when ``run_id`` is given); ends FAILED on an exception (a signal
+    included, see the CLI). Its params are the scene and the resolved run config, or ``params`` when the
+    stage gives its own (a baseline has no model or training config). Yields a :class:`Tracker` and the run
+    id, None when tracking failed at the start."""
+    uri = tracking_uri()
+    mlflow.set_tracking_uri(uri)
+    tracker = Tracker(uri)
     method = method or ctx.method
-    if run_id is None:
-        tags = {
-            "scene": ctx.scene.name, "method": method, "stage": stage, "preset": ctx.run.preset,
-            "git_commit": _git_commit(), "dvc_stage": os.environ.get("DVC_STAGE", "none (run from the CLI)"),
-            "mlflow.runName": f"{method}/{stage}",
-        }
-        run_id = client.create_run(experiment_id(client, ctx.scene.name), tags=tags).info.run_id
-        own = flatten(params) if params is not None else flatten(ctx.run.model_dump())
-        params = {"scene.source": str(ctx.scene.source), **flatten(ctx.scene.config.model_dump(exclude={"presets"}), "scene."),
-                  **own}
-        items = [mlflow.entities.Param(k, str(v)[:6000]) for k, v in params.items()]
-        for i in range(0, len(items), 100):
-            client.log_batch(run_id, params=items[i : i + 100])
-    else:
-        client.update_run(run_id, status="RUNNING")
+    opened = (functools.partial(_open_run, ctx=ctx, stage=stage, method=method, params=params) if run_id is None
+              else functools.partial(_resume_run, run_id=run_id))
+    run_id = tracker.call(lambda: opened(tracker.connect()))
     try:
-        yield client, run_id
+        yield tracker, run_id
     except BaseException:
-        client.set_terminated(run_id, status="FAILED")
+        tracker.set_terminated(run_id, status="FAILED")
         raise
-    client.set_terminated(run_id, status="FINISHED")
+    tracker.set_terminated(run_id, status="FINISHED")
 
 
 def launched_as_rank_zero() -> bool:
@@ -116,11 +217,11 @@ def rank_zero_stage_run(ctx: StageContext, stage: str, run_id: str | None = None
     MLFlowLogger logs nothing: Lightning logs from rank 0 only). Under a launcher that starts every rank
     itself (torchrun, SLURM) the other ranks get ``(None, None)``."""
     if not launched_as_rank_zero():
-        yield None, os.environ.get(RUN_ID_ENV)
+        yield None, os.environ.get(RUN_ID_ENV) or None
         return
     with stage_run(ctx, stage, run_id=run_id) as (client, run_id):
         previous = os.environ.get(RUN_ID_ENV)
-        os.environ[RUN_ID_ENV] = run_id
+        os.environ[RUN_ID_ENV] = run_id or ""
         try:
             yield client, run_id
         finally:
@@ -130,7 +231,35 @@ def rank_zero_stage_run(ctx: StageContext, stage: str, run_id: str | None = None
                 os.environ[RUN_ID_ENV] = previous
 
 
-def log_metrics(client: MlflowClient, run_id: str, metrics: dict[str, float], step: int = 0) -> None:
+def log_metrics(client: Tracker, run_id: str | None, metrics: dict[str, float], step: int = 0) -> None:
     now = int(time.time() * 1000)
     items = [mlflow.entities.Metric(k, float(v), now, step) for k, v in metrics.items()]
     client.log_batch(run_id, metrics=items)
+
+
+class TrackedLogger(MLFlowLogger):
+    """Lightning's MLflow logger whose calls go through a :class:`Tracker`: skipped once tracking is off."""
+
+    def __init__(self, tracker: Tracker, **kwargs: Any):
+        super().__init__(**kwargs)
+        self.tracker = tracker
+
+    @override
+    def log_hyperparams(self, params: Any) -> None:
+        self.tracker.call(super().log_hyperparams, params)
+
+    @override
+    def log_metrics(self, metrics: Any, step: int | None = None) -> None:
+        self.tracker.call(super().log_metrics, metrics, step)
+
+    @override
+    def finalize(self, status: str = "success") -> None:
+        self.tracker.call(super().finalize, status)
+
+
+def lightning_logger(tracker: Tracker, run_id: str | None, experiment: str) -> TrackedLogger | None:
+    """Lightning's logger of the run ``run_id``, connected now (later it only logs); None when tracking is off."""
+    if run_id is None:
+        return None
+    logger = tracker.call(TrackedLogger, tracker, tracking_uri=tracker.uri, run_id=run_id, experiment_name=experiment)
+    return logger if logger is not None and tracker.call(lambda: logger.experiment) is not None else None

@@ -7,13 +7,14 @@ model file and returns a :class:`TrainResult` with the metrics and the objects, 
 
 from __future__ import annotations
 
+import contextlib
 import functools
+import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
 import lightning as L
 from lightning.pytorch.callbacks import Callback, ModelCheckpoint
-from lightning.pytorch.loggers import MLFlowLogger
 
 from pnmp.data.datamodule import PairDataModule
 from pnmp.errors import PnmpError
@@ -28,7 +29,8 @@ from pnmp.training.snapshots import FieldSnapshots
 from pnmp.viz.fields import field_figure
 from pnmp_app.context import StageContext
 from pnmp_app.label import load_npz
-from pnmp_app.tracking import launched_as_rank_zero, log_metrics, rank_zero_stage_run, tracking_uri
+from pnmp_app.locks import owner_lock
+from pnmp_app.tracking import Tracker, launched_as_rank_zero, lightning_logger, log_metrics, rank_zero_stage_run, run_status, tracking_uri
 
 LAST = "last.ckpt"
 
@@ -67,6 +69,54 @@ def trainer_options(ctx: StageContext) -> dict:
 
 
 def run(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ()) -> TrainResult:
+    """:func:`fit`, after rank 0 (or the only process) has checked that the output folders are writable and
+    taken the lock of the scene and method (:func:`output_lock`)."""
+    if not launched_as_rank_zero():
+        return fit(ctx, resume, callbacks)
+    check_writable([ctx.model_file.parent, ctx.checkpoint_dir])
+    with output_lock(ctx):
+        return fit(ctx, resume, callbacks)
+
+
+def check_writable(folders: list[Path]) -> None:
+    """Create each folder and a file in it, or a one-line error before any training time is spent."""
+    for folder in folders:
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+            tempfile.TemporaryFile(dir=folder).close()
+        except OSError as exc:
+            raise PnmpError(f"{folder}: cannot write there ({exc.strerror or exc}); nothing was trained") from None
+
+
+def output_lock(ctx: StageContext) -> contextlib.AbstractContextManager:
+    """The lock of the scene and method's checkpoints, run-id file and model (``<method>.lock`` beside the
+    checkpoint folder): a second training of them stops with a one-line error naming the first's pid."""
+    ckpt_dir = ctx.checkpoint_dir
+    return owner_lock(ckpt_dir.with_name(f"{ckpt_dir.name}.lock"), f"{ctx.scene.name}/{ctx.method}")
+
+
+def run_id_path(ctx: StageContext) -> Path:
+    """The file naming the MLflow run of the last training (beside the directory Lightning owns)."""
+    ckpt_dir = ctx.checkpoint_dir
+    return ckpt_dir.with_name(f"{ckpt_dir.name}.mlflow_run_id")
+
+
+def record_run(client: Tracker, run_id_file: Path, run_id: str | None) -> None:
+    """Name ``run_id`` in ``run_id_file`` (removed when tracking is off), after marking FAILED the run it
+    named if that one is another and still RUNNING: its process is gone (killed with SIGKILL, or the
+    tracking server was down when it ended), since this one holds the lock."""
+    previous = run_id_file.read_text().strip() if run_id_file.is_file() else ""
+    if run_id is None:
+        run_id_file.unlink(missing_ok=True)
+        return
+    if previous and previous != run_id and run_status(client, previous) == "RUNNING":
+        client.set_terminated(previous, status="FAILED")
+        print(f"note: MLflow run {previous} of the last training was left RUNNING by a process that is gone; "
+              f"marked FAILED")
+    run_id_file.write_text(run_id)
+
+
+def fit(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ()) -> TrainResult:
     """Train (or resume) ``ctx``'s method on its scene, in one process or, with ``train.devices`` > 1, in one
     per rank, each running this function: rank 0 owns the MLflow run and the files
     (``rank_zero_stage_run``). ``callbacks`` (e.g. a test's) run after the project's own and before the
@@ -75,7 +125,7 @@ def run(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ())
     arrays = training_arrays(ctx)
     ckpt_dir = ctx.checkpoint_dir
     last = ckpt_dir / LAST
-    run_id_file = ckpt_dir.with_name(f"{ckpt_dir.name}.mlflow_run_id")   # beside the directory Lightning owns
+    run_id_file = run_id_path(ctx)
     run_id = None
     if resume:
         if not last.is_file():
@@ -91,8 +141,8 @@ def run(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ())
     with rank_zero_stage_run(ctx, "train", run_id=run_id) as (client, run_id):
         ckpt_dir.mkdir(parents=True, exist_ok=True)
         if client is not None:   # rank 0
-            run_id_file.write_text(run_id)
-        logger = MLFlowLogger(tracking_uri=tracking_uri(), run_id=run_id, experiment_name=ctx.scene.name)
+            record_run(client, run_id_file, run_id)
+        logger = lightning_logger(client or Tracker(tracking_uri()), run_id, ctx.scene.name)
         clock = TrainingClock(budget_s=cfg.time_budget_s)
         snapshots = (FieldSnapshots(cfg.snapshot_every_s, ctx.snapshot_dir, model_meta(ctx, run_id), clock)
                      if cfg.snapshot_every_s is not None else None)
@@ -102,7 +152,7 @@ def run(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ())
         checkpoint = ModelCheckpoint(dirpath=ckpt_dir, filename="epoch{epoch:04d}", save_last=True,
                                      save_top_k=1, every_n_epochs=1)
         trainer = L.Trainer(
-            **trainer_options(ctx), logger=logger, callbacks=[*own, *callbacks, checkpoint],
+            **trainer_options(ctx), logger=logger or False, callbacks=[*own, *callbacks, checkpoint],
             use_distributed_sampler=False, enable_model_summary=False, num_sanity_val_steps=0,
             log_every_n_steps=max(1, cfg.steps_per_epoch), deterministic=False,
         )
@@ -115,9 +165,9 @@ def run(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ())
     return TrainResult(metrics, module, trainer, model_file)
 
 
-def model_meta(ctx: StageContext, run_id: str) -> dict[str, str]:
+def model_meta(ctx: StageContext, run_id: str | None) -> dict[str, str]:
     """What a model file or snapshot says about where it comes from."""
-    return {"scene": ctx.scene.name, "method": ctx.method, "preset": ctx.run.preset, "run_id": run_id}
+    return {"scene": ctx.scene.name, "method": ctx.method, "preset": ctx.run.preset, "run_id": run_id or ""}
 
 
 def export(ctx: StageContext, module: TimeFieldModule, client, run_id: str, metrics: dict[str, float],
