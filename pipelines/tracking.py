@@ -6,6 +6,7 @@ from __future__ import annotations
 import contextlib
 import functools
 import os
+import sqlite3
 import subprocess
 import sys
 import time
@@ -80,22 +81,36 @@ def experiment_id(client: MlflowClient, name: str) -> str:
         return client.get_experiment_by_name(name).experiment_id
 
 
+def _sqlite_file(uri: str) -> Path | None:
+    """The database file of a SQLite store's URI; None for another store."""
+    return Path(uri[len("sqlite:///"):]) if uri.startswith("sqlite:///") else None
+
+
 def local_artifact_root(uri: str, experiment: str) -> str | None:
     """For a SQLite store, artifacts go to ``mlartifacts/<experiment>/`` beside the database file
     (MLflow 3 refuses a plain file store); a tracking server decides for itself."""
-    if not uri.startswith("sqlite:///"):
-        return None
-    db = Path(uri[len("sqlite:///"):])
-    return (db.resolve().parent / "mlartifacts" / experiment).as_uri()
+    db = _sqlite_file(uri)
+    return None if db is None else (db.resolve().parent / "mlartifacts" / experiment).as_uri()
 
 
 def store_lock(uri: str) -> contextlib.AbstractContextManager:
     """For a SQLite store, a lock on ``<database>.lock`` that serialises the processes creating its tables
     and experiments (two fresh processes otherwise race: ``table experiments already exists``); a tracking
     server serialises them itself."""
-    if not uri.startswith("sqlite:///"):
+    db = _sqlite_file(uri)
+    if db is None:
         return contextlib.nullcontext()
-    return waiting_lock(Path(uri[len("sqlite:///"):] + ".lock"))
+    db.parent.mkdir(parents=True, exist_ok=True)
+    return waiting_lock(db.with_name(f"{db.name}.lock"))
+
+
+def _check_opens(uri: str) -> None:
+    """Open a SQLite store's database once: one that cannot be opened fails now, not after MLflow's ten
+    attempts to connect (over 100 s)."""
+    db = _sqlite_file(uri)
+    if db is not None:
+        with contextlib.closing(sqlite3.connect(db)) as connection:
+            connection.execute("PRAGMA schema_version")
 
 
 def _one_line(exc: BaseException, limit: int = 200) -> str:
@@ -120,6 +135,7 @@ class Tracker:
         """The client, created on first use (under :func:`store_lock`: creating it creates a fresh store's tables)."""
         if self.client is None:
             with store_lock(self.uri):
+                _check_opens(self.uri)
                 self.client = MlflowClient(self.uri)
         return self.client
 

@@ -3,25 +3,12 @@
 from __future__ import annotations
 
 import json
-import os
-import socket
-import subprocess
-import sys
-import time
 import urllib.parse
 import urllib.request
-
-import pytest
 
 from pnmp_app import label, sample, train
 from pnmp_app.context import make_context
 from pnmp.model.checkpoint import load_time_field
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def _get(base: str, endpoint: str, **query) -> dict:
@@ -36,40 +23,15 @@ def _post(base: str, endpoint: str, body: dict) -> dict:
         return json.loads(r.read())
 
 
-@pytest.fixture
-def mlflow_server(tmp_path):
-    port = _free_port()
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "mlflow", "server", "--host", "127.0.0.1", "--port", str(port), "--workers", "1",
-         "--backend-store-uri", f"sqlite:///{tmp_path / 'server.db'}",
-         "--artifacts-destination", str(tmp_path / "server-artifacts")],
-        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env={**os.environ, "MLFLOW_DISABLE_TELEMETRY": "true"},
-    )
-    base = f"http://127.0.0.1:{port}"
-    try:
-        deadline = time.time() + 90
-        while True:
-            try:
-                urllib.request.urlopen(f"{base}/health", timeout=2)
-                break
-            except OSError:
-                if time.time() > deadline or proc.poll() is not None:
-                    raise RuntimeError("mlflow server did not start") from None
-                time.sleep(0.5)
-        yield base
-    finally:
-        proc.terminate()
-        proc.wait(timeout=30)
-
-
 def test_training_run_is_readable_through_the_server(mlflow_server, wall_scene, tmp_path, monkeypatch):
-    monkeypatch.setenv("MLFLOW_TRACKING_URI", mlflow_server)
+    base = mlflow_server.url
+    monkeypatch.setenv("MLFLOW_TRACKING_URI", base)
     ctx = make_context(str(wall_scene), "smoke", "pntfields", root=tmp_path / "out")
     for stage in (sample, label, train):
         stage.run(ctx)
 
-    exp = _get(mlflow_server, "/api/2.0/mlflow/experiments/get-by-name", experiment_name="wall")["experiment"]
-    runs = _post(mlflow_server, "/api/2.0/mlflow/runs/search",
+    exp = _get(base, "/api/2.0/mlflow/experiments/get-by-name", experiment_name="wall")["experiment"]
+    runs = _post(base, "/api/2.0/mlflow/runs/search",
                  {"experiment_ids": [exp["experiment_id"]], "filter": "tags.stage = 'train'"})["runs"]
     assert len(runs) == 1
     run = runs[0]
@@ -82,19 +44,19 @@ def test_training_run_is_readable_through_the_server(mlflow_server, wall_scene, 
 
     epochs = ctx.run.train.epochs
     for key in ("train/loss", "train/alpha", "train/lr", "train/rollbacks"):
-        history = _get(mlflow_server, "/api/2.0/mlflow/metrics/get-history", run_id=run_id, metric_key=key)["metrics"]
+        history = _get(base, "/api/2.0/mlflow/metrics/get-history", run_id=run_id, metric_key=key)["metrics"]
         assert len(history) >= epochs, key
-    rollbacks = _get(mlflow_server, "/api/2.0/mlflow/metrics/get-history", run_id=run_id,
+    rollbacks = _get(base, "/api/2.0/mlflow/metrics/get-history", run_id=run_id,
                      metric_key="train/rollbacks")["metrics"]
     assert len(history) == epochs + int(max(m["value"] for m in rollbacks))
 
-    fields = _get(mlflow_server, "/api/2.0/mlflow/artifacts/list", run_id=run_id, path="fields")["files"]
+    fields = _get(base, "/api/2.0/mlflow/artifacts/list", run_id=run_id, path="fields")["files"]
     assert any(f["path"].endswith(".png") and int(f["file_size"]) > 1000 for f in fields)
-    ckpts = {f["path"] for f in _get(mlflow_server, "/api/2.0/mlflow/artifacts/list", run_id=run_id,
+    ckpts = {f["path"] for f in _get(base, "/api/2.0/mlflow/artifacts/list", run_id=run_id,
                                      path="checkpoints")["files"]}
     assert {"checkpoints/model.pt", "checkpoints/last.ckpt"} <= ckpts
 
-    url = f"{mlflow_server}/get-artifact?" + urllib.parse.urlencode({"path": "checkpoints/model.pt", "run_uuid": run_id})
+    url = f"{base}/get-artifact?" + urllib.parse.urlencode({"path": "checkpoints/model.pt", "run_uuid": run_id})
     downloaded = tmp_path / "downloaded.pt"
     with urllib.request.urlopen(url, timeout=30) as r:
         downloaded.write_bytes(r.read())
