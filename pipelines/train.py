@@ -30,7 +30,8 @@ from pnmp.viz.fields import field_figure
 from pnmp_app.context import StageContext
 from pnmp_app.label import load_npz
 from pnmp_app.locks import owner_lock
-from pnmp_app.tracking import Tracker, launched_as_rank_zero, lightning_logger, log_metrics, rank_zero_stage_run, run_status, tracking_uri
+from pnmp_app.tracking import (Tracker, launched_as_rank_zero, lightning_logger, log_metrics, rank_zero_stage_run,
+                               run_status, tracking_uri)
 
 LAST = "last.ckpt"
 
@@ -105,10 +106,10 @@ def record_run(client: Tracker, run_id_file: Path, run_id: str | None) -> None:
     """Name ``run_id`` in ``run_id_file`` (removed when tracking is off), after marking FAILED the run it
     named if that one is another and still RUNNING: its process is gone (killed with SIGKILL, or the
     tracking server was down when it ended), since this one holds the lock."""
-    previous = run_id_file.read_text().strip() if run_id_file.is_file() else ""
     if run_id is None:
         run_id_file.unlink(missing_ok=True)
         return
+    previous = run_id_file.read_text().strip() if run_id_file.is_file() else ""
     if previous and previous != run_id and run_status(client, previous) == "RUNNING":
         client.set_terminated(previous, status="FAILED")
         print(f"note: MLflow run {previous} of the last training was left RUNNING by a process that is gone; "
