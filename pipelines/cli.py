@@ -146,7 +146,7 @@ def train(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", se
 @user_errors
 def evaluate(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None,
              queries: Annotated[Optional[Path], typer.Option(help='JSON {"starts": [[...]], "goals": [[...]]}.')] = None) -> None:
-    """Plan held-out (or given) queries; write metrics/<scene>/<method>.json and log to MLflow."""
+    """Plan held-out (or given) queries; write metrics/<scene>/<method>.json (<method>@<queries file stem>.json for --queries) and log to MLflow."""
     from pnmp_app import evaluate as stage
 
     stage.run(_context(scene, preset, method, set), str(queries) if queries else None)
