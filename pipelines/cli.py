@@ -95,8 +95,9 @@ def _signals_stop_the_stage() -> Iterator[None]:
 
 
 def user_errors(fn):
-    """Turn a PnmpError into one line on stderr and exit code 2, and a stopping signal into one line and
-    exit code 128 + its number."""
+    """Turn a PnmpError, or an operating-system error on a file (a folder that is a file, a full or
+    read-only disk), into one line on stderr and exit code 2, and a stopping signal into one line and exit
+    code 128 + its number."""
     @functools.wraps(fn)
     def wrapper(*args, **kwargs):
         try:
@@ -104,6 +105,10 @@ def user_errors(fn):
                 return fn(*args, **kwargs)
         except PnmpError as exc:
             typer.echo(f"error: {exc}", err=True)
+            raise typer.Exit(2) from None
+        except OSError as exc:
+            where = exc.filename if exc.filename is not None else "a file"
+            typer.echo(f"error: {where}: {exc.strerror or exc}; nothing half written is left there", err=True)
             raise typer.Exit(2) from None
     return wrapper
 

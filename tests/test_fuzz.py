@@ -160,6 +160,9 @@ CASES = [
     override("method name absolute", "method.name=/tmp/x", "method.name: String should match pattern", stage="train"),
     override("method name --help", "method.name=--help", "method.name: String should match pattern", stage="train"),
     # names on the command line
+    wall_scene("data folder is a file", "sample", "-p", "smoke", needle="data/wall: Not a directory", files={"data": ""}),
+    wall_scene("metrics folder is a file", "sample", "-p", "smoke", needle="metrics/wall: File exists",
+               files={"metrics/wall": ""}),
     wall_scene("preset traversal", "sample", "-p", "../scenes/demo2d", needle="--preset: '../scenes/demo2d' is not a name"),
     wall_scene("preset --help", "sample", "-p", "--help", needle="--preset: '--help' is not a name"),
     wall_scene("preset unknown", "sample", "-p", "huge", needle="unknown preset 'huge'"),
