@@ -33,6 +33,7 @@ from mlflow.tracking import MlflowClient  # noqa: E402
 from lightning.pytorch.loggers import MLFlowLogger  # noqa: E402
 from typing_extensions import override  # noqa: E402
 
+from pnmp.errors import one_line
 from pnmp_app.context import StageContext
 from pnmp_app.locks import waiting_lock
 
@@ -113,13 +114,6 @@ def _check_opens(uri: str) -> None:
             connection.execute("PRAGMA schema_version")
 
 
-def _one_line(exc: BaseException, limit: int = 200) -> str:
-    """``Type: first line of the message``, cut to ``limit`` characters."""
-    lines = str(exc).strip().splitlines()
-    text = f"{type(exc).__name__}: {lines[0] if lines else ''}"
-    return text if len(text) <= limit else text[: limit - 3] + "..."
-
-
 class Tracker:
     """A stage's MLflow client that turns itself off at its first failure (tracking server gone, read-only
     store or artifact folder): one warning line on stderr, then every call is skipped and returns None, so
@@ -146,7 +140,7 @@ class Tracker:
         try:
             return fn(*args, **kwargs)
         except Exception as exc:   # any failure of the tracker: the stage goes on without it
-            self.failure = _one_line(exc)
+            self.failure = f"{type(exc).__name__}: {one_line(exc)}"
             print(f"warning: MLflow tracking at {self.uri} failed ({self.failure}); tracking is off for the rest "
                   f"of this stage, whose outputs on disk are complete", file=sys.stderr, flush=True)
             return None
@@ -225,7 +219,7 @@ def launched_as_rank_zero() -> bool:
 
 @contextlib.contextmanager
 def rank_zero_stage_run(ctx: StageContext, stage: str, run_id: str | None = None
-                        ) -> Iterator[tuple[MlflowClient | None, str | None]]:
+                        ) -> Iterator[tuple[Tracker | None, str | None]]:
     """:func:`stage_run` for a stage that a distributed strategy may run in several processes. Rank 0 (or
     the only process) opens the run and, while it is open, names it in ``PNMP_MLFLOW_RUN_ID``, which the
     processes that Lightning's ``ddp`` strategy starts for the other ranks inherit. Those get ``(None,

@@ -20,7 +20,7 @@ from lightning.pytorch.callbacks import Callback, ModelCheckpoint
 from pnmp.data.datamodule import PairDataModule
 from pnmp.errors import PnmpError
 from pnmp.methods import LearnedMethod, make_method, method_type
-from pnmp.model.checkpoint import save_time_field
+from pnmp.model.checkpoint import nonfinite_weights, save_time_field
 from pnmp.model.network import build_field
 from pnmp.training.callbacks import FieldImages, last_good_loss, training_callbacks
 from pnmp.training.clock import TrainingClock
@@ -62,8 +62,9 @@ def training_arrays(ctx: StageContext) -> dict:
     arrays: dict = {}
     for stage in data_stages(ctx):
         part = read_data(ctx, stage)
-        if arrays and len(next(iter(part.values()))) != len(arrays["env"]):
-            raise PnmpError(f"{ctx.data_file(stage)}: {len(next(iter(part.values())))} rows for "
+        rows = len(next(iter(part.values())))
+        if arrays and rows != len(arrays["env"]):
+            raise PnmpError(f"{ctx.data_file(stage)}: {rows} rows for "
                             f"{len(arrays['env'])} pairs (write it again: `{command(ctx, stage)}`)")
         arrays.update(part)
     return arrays
@@ -188,7 +189,7 @@ def check_trained(ctx: StageContext, module: TimeFieldModule, trainer: L.Trainer
     """A one-line error, before the model file is touched, when training ends with weights or a loss that
     are not finite (no epoch stood): the existing model is kept."""
     loss = last_good_loss(trainer)
-    bad = [n for n, p in module.field.state_dict().items() if p.is_floating_point() and not p.isfinite().all()]
+    bad = nonfinite_weights(module.field.state_dict())
     if bad or loss is None or not math.isfinite(loss):
         last = module.epoch_metrics.get("train/loss")
         what = f"weights not finite ({bad[0]})" if bad else f"no epoch with a finite loss (the last: {last})"

@@ -95,7 +95,7 @@ CASES = [
     scene("name dot dot", "name: ..\ndim: 2\nobstacles: []\n", needle="name: String should match pattern"),
     scene("name dot", "name: .\ndim: 2\nobstacles: []\n", needle="name: String should match pattern"),
     scene("name traversal", "name: ../../x\ndim: 2\nobstacles: []\n", needle="name: String should match pattern"),
-    scene("name absolute", "name: /tmp/x\ndim: 2\nobstacles: []\n", needle="name: String should match pattern"),
+    scene("name absolute", "name: /abs/x\ndim: 2\nobstacles: []\n", needle="name: String should match pattern"),
     scene("name --help", "name: --help\ndim: 2\nobstacles: []\n", needle="name: String should match pattern"),
     scene("name a number", "name: 12\ndim: 2\nobstacles: []\n", needle="name: Input should be a valid string"),
     scene("name too long", f"name: {'a' * 300}\ndim: 2\nobstacles: []\n", needle="name: String should match pattern"),
@@ -157,7 +157,7 @@ CASES = [
     override("no equals sign", "train.epochs", "--set: expected key=value"),
     override("empty key", "=3", "--set: empty key"),
     override("method name traversal", "method.name=../../x", "method.name: String should match pattern", stage="train"),
-    override("method name absolute", "method.name=/tmp/x", "method.name: String should match pattern", stage="train"),
+    override("method name absolute", "method.name=/abs/x", "method.name: String should match pattern", stage="train"),
     override("method name --help", "method.name=--help", "method.name: String should match pattern", stage="train"),
     # names on the command line
     wall_scene("data folder is a file", "sample", "-p", "smoke", needle="data/wall: Not a directory", files={"data": ""}),

@@ -112,7 +112,7 @@ def test_progress_evaluates_every_snapshot_on_a_smoke_run(tmp_path):
     assert all(b > a for a, b in zip(times, times[1:]))
     _, meta = load_time_field(tmp_path / "models" / "maze4" / "pntfields" / "model.pt")
     assert times[-1] <= meta["train_time_s"]
-    assert all(0.0 <= r["success_rate"] <= 1.0 and r["field_mae"] > 0 for r in rows)
+    assert all(abs(r["success_rate"] * 80 - round(r["success_rate"] * 80)) < 1e-9 and r["field_mae"] > 0 for r in rows)
     assert progress["n_queries"] == 8 * 10
 
     client = MlflowClient()

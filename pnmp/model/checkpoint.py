@@ -28,6 +28,12 @@ def save_time_field(path: str | Path, field: TimeField, meta: dict[str, Any]) ->
         torch.save(payload, tmp)
 
 
+def nonfinite_weights(state: dict[str, Any]) -> list[str]:
+    """The names of the floating tensors of a state dict that hold a NaN or an infinity."""
+    return [name for name, t in state.items()
+            if isinstance(t, torch.Tensor) and t.is_floating_point() and not torch.isfinite(t).all()]
+
+
 def load_time_field(path: str | Path, device: torch.device | str = "cpu") -> tuple[TimeField, dict[str, Any]]:
     """Rebuild a TimeField from its file, or raise a one-line error naming the file."""
     path = Path(path)
@@ -50,7 +56,7 @@ def load_time_field(path: str | Path, device: torch.device | str = "cpu") -> tup
         field.load_state_dict(payload["state_dict"])
     except Exception as exc:   # a config or weights that do not make this network
         raise PnmpError(f"{path}: model, state_dict: not a network this version builds ({one_line(exc)})") from None
-    bad = [name for name, p in field.state_dict().items() if p.is_floating_point() and not p.isfinite().all()]
+    bad = nonfinite_weights(field.state_dict())
     if bad:
         raise PnmpError(f"{path}: state_dict.{bad[0]}: weights not finite (train this method again)")
     return field.to(device).eval(), payload["meta"]

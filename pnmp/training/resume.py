@@ -11,6 +11,7 @@ import torch
 from lightning.pytorch.callbacks import Callback
 
 from pnmp.errors import PnmpError, short_repr
+from pnmp.model.checkpoint import nonfinite_weights
 
 LIGHTNING_KEYS = ("epoch", "global_step", "state_dict", "loops", "callbacks", "optimizer_states")
 
@@ -61,8 +62,9 @@ def check_weights(path: Path, ckpt: dict[str, Any], expected: dict[str, torch.Te
             shape = tuple(got.shape) if isinstance(got, torch.Tensor) else type(got).__name__
             raise PnmpError(f"{path}: state_dict.{name}: shape {shape}, this model's is {tuple(want.shape)}; "
                             f"train without --resume")
-        if got.is_floating_point() and not torch.isfinite(got).all():
-            raise PnmpError(f"{path}: state_dict.{name}: weights not finite; train without --resume")
+    bad = nonfinite_weights(state)
+    if bad:
+        raise PnmpError(f"{path}: state_dict.{bad[0]}: weights not finite; train without --resume")
 
 
 def check_checkpoint(path: Path, identity: dict[str, str], expected: dict[str, torch.Tensor]) -> None:
