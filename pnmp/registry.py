@@ -28,10 +28,13 @@ class Registry:
         return deco
 
     def _load(self) -> None:
+        """Import the package's modules and load the entry points, once."""
+        if self._loaded:
+            return
         pkg = importlib.import_module(self.package)
         for mod in pkgutil.iter_modules(pkg.__path__):
             importlib.import_module(f"{self.package}.{mod.name}")
-        if self.entry_points and not self._loaded:
+        if self.entry_points:
             for ep in importlib.metadata.entry_points(group=self.entry_points):
                 try:
                     self._items.setdefault(ep.name, ep.load())
