@@ -104,15 +104,17 @@ class PointsSpec(Strict):
 
 class PlannerSpec(Strict):
     """Bidirectional gradient planner: q <- q - beta S^2 grad T, until |q_s - q_g| < d_g
-    (``pnmp.planning.planner``). ``checked``: join the ends only by a free segment, and every
-    ``connect_every`` iterations (0: never) as soon as one is; ``stall_window`` iterations (0: off)
-    without the ends closing by beta restart them by a jump of ``stall_jump`` steps; with
-    ``lookahead_directions`` K > 0 each step is the best of K spread steps of length beta and the one
-    towards the other end, by c(q, q') + T(q', other)."""
+    (``pnmp.planning.planner``). With the scene's segment test: ``straight_first`` answers a query by its
+    straight segment when that is free, before any step; ``checked`` joins the ends only by a free
+    segment; every ``connect_every`` iterations (0: never) they are joined as soon as the segment between
+    them is free; ``stall_window`` iterations (0: off) without the ends closing by beta restart them by a
+    jump of ``stall_jump`` steps; with ``lookahead_directions`` K > 0 each step is the best of K spread
+    steps of length beta and the one towards the other end, by c(q, q') + T(q', other)."""
 
     beta: float = Field(0.03, gt=0)
     d_g: float = Field(0.06, gt=0)
     max_iters: int = Field(400, ge=1, le=100_000)
+    straight_first: bool = True
     checked: bool = False
     connect_every: int = Field(0, ge=0)
     stall_window: int = Field(0, ge=0)
@@ -120,11 +122,10 @@ class PlannerSpec(Strict):
     lookahead_directions: int = Field(0, ge=0, le=1024)   # > 0: steps by the Bellman rule with the scene's speed
     lookahead_pieces: int = Field(4, ge=1, le=1024)
 
-    @model_validator(mode="after")
-    def _line_of_sight(self) -> PlannerSpec:
-        if self.connect_every and not self.checked:
-            raise ValueError(f"connect_every ({self.connect_every}) needs checked: true (it joins by checked segments)")
-        return self
+    @property
+    def tests_segments(self) -> bool:
+        """Whether the planner needs the scene's segment test."""
+        return self.straight_first or self.checked or self.connect_every > 0
 
 
 LinkPair = Annotated[tuple[str, str], StrictType(False)]   # two link names, from a YAML list

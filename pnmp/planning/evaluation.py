@@ -49,9 +49,10 @@ def summarise(checks: list[PathCheck], env: np.ndarray, times: np.ndarray | None
 
 def plan_queries(scene: Scene, field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarray,
                  spec: PlannerSpec) -> PlanResult:
-    """The gradient planner on ``scene``; a ``checked`` planner tests its joining segments by the success
-    check's own rule (``segments_free``), a lookahead one costs its steps by the scene's speed."""
-    test = (lambda a, b, e: segments_free(scene, e, a, b)) if spec.checked else None
+    """The gradient planner on ``scene``; its segments (the straight one first, joins, line of sight) are
+    tested by the success check's own rule (``segments_free``), a lookahead one costs its steps by the
+    scene's speed."""
+    test = (lambda a, b, e: segments_free(scene, e, a, b)) if spec.tests_segments else None
     speed = SpeedOracle(scene) if spec.lookahead_directions else None
     return plan(field, starts, goals, env, spec, test, speed)
 

@@ -2,16 +2,19 @@
 
 Both ends move down the travel-time field, q <- q - beta S(q)^2 grad_q T(q_s, q_g), with S = 1/|grad T|,
 so each step has length beta S: long in open space, short near obstacles. A query stops when
-|q_s - q_g| < d_g; its path is the start's trace followed by the goal's trace reversed.
+|q_s - q_g| < d_g; its path is the start's trace followed by the goal's trace reversed. The loop runs on
+numpy arrays; grad T comes from ``TimeGradients`` (a compiled pass for a few queries on the CPU, the torch
+pass for many or on a GPU).
 
-Given the scene's segment test (``segment_free``), two additions of this project: the ends are joined
-only when the straight segment between them is free, and every ``connect_every`` iterations they are
-joined as soon as it is (line of sight, at any distance). With ``stall_window``, an end pair whose
-distance has not shrunk by ``beta`` over that many iterations is stalled, and both ends are restarted by
-a random jump of ``stall_jump`` planner steps (a checked planner keeps an end whose jump is not free).
-With ``lookahead_directions`` = K > 0 and the scene's speed (``speed(points, env)``, for the Bellman
-term's segment cost), each end instead takes the best of K spread steps of length beta and the one
-towards the other end by the Bellman rule: q <- argmin_q' c(q, q') + T(q', other end).
+Given the scene's segment test (``segment_free``), additions of this project: with ``straight_first`` a
+query whose straight segment is free is answered by it before any step; ``checked`` joins the ends only
+when the segment between them is free; every ``connect_every`` iterations they are joined as soon as it is
+(line of sight, at any distance). With ``stall_window``, an end pair whose distance has not shrunk by
+``beta`` over that many iterations is stalled, and both ends are restarted by a random jump of
+``stall_jump`` planner steps (a checked planner keeps an end whose jump is not free). With
+``lookahead_directions`` = K > 0 and the scene's speed (``speed(points, env)``, for the Bellman term's
+segment cost), each end instead takes the best of K spread steps of length beta and the one towards the
+other end by the Bellman rule: q <- argmin_q' c(q, q') + T(q', other end).
 """
 
 from __future__ import annotations
@@ -25,7 +28,7 @@ import torch
 from pnmp.config import PlannerSpec
 from pnmp.model import TimeField
 from pnmp.model.bellman import Speed, best_step
-from pnmp.model.eikonal import travel_time_gradients
+from pnmp.planning.time_gradients import TimeGradients
 
 SegmentTest = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]   # (a, b, env) -> (Q,) bool
 
@@ -34,97 +37,99 @@ SegmentTest = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]   # (a,
 class PlanResult:
     paths: list[np.ndarray]   # one (n_i, d) array per query, from its start to its goal
     reached: np.ndarray       # (Q,) bool: the two ends met within max_iters
-    iterations: np.ndarray    # (Q,) int: iterations used
+    iterations: np.ndarray    # (Q,) int: iterations used (0: answered by the straight segment or at once)
     restarts: np.ndarray      # (Q,) int: stall restarts
 
 
-def _step(q: torch.Tensor, grad: torch.Tensor, beta: float) -> torch.Tensor:
+def _step(q: np.ndarray, grad: np.ndarray, beta: float) -> np.ndarray:
     """q - beta grad / |grad|^2 (= q - beta S^2 grad T), kept in the box."""
-    return (q - beta * grad / (grad * grad).sum(1, keepdim=True).clamp_min(1e-12)).clamp(-0.5, 0.5)
+    return np.clip(q - beta * grad / np.maximum((grad * grad).sum(1, keepdims=True), 1e-12), -0.5, 0.5)
 
 
-def _lookahead(field: TimeField, q: torch.Tensor, other: torch.Tensor, env: torch.Tensor, spec: PlannerSpec,
-               speed: Speed, gen: torch.Generator) -> torch.Tensor:
+@torch.no_grad()
+def _lookahead(field: TimeField, q: np.ndarray, other: np.ndarray, env: np.ndarray, spec: PlannerSpec,
+               speed: Speed, gen: torch.Generator) -> np.ndarray:
     """The best step of length beta (in ``lookahead_pieces`` pieces), towards the other end or along one of
     ``lookahead_directions`` spread directions: argmin_q' c(q, q') + T(q', other) (``best_step``)."""
-    return best_step(field.travel_time_candidates, q, other, env, speed, [spec.beta],
+    param = next(field.parameters())
+    t = lambda a, dt=param.dtype: torch.as_tensor(a, dtype=dt, device=param.device)  # noqa: E731
+    best = best_step(field.travel_time_candidates, t(q), t(other), t(env, torch.long), speed, [spec.beta],
                      spec.lookahead_directions, spec.beta / spec.lookahead_pieces, gen)[2]
+    return best.cpu().numpy()
 
 
-def _restart(qs: torch.Tensor, qg: torch.Tensor, stalled: torch.Tensor, env: np.ndarray, spec: PlannerSpec,
-             segment_free: SegmentTest | None, gen: torch.Generator) -> None:
+def _restart(qs: np.ndarray, qg: np.ndarray, stalled: np.ndarray, env: np.ndarray, spec: PlannerSpec,
+             segment_free: SegmentTest | None, rng: np.random.Generator) -> None:
     """Move both ends of the ``stalled`` queries by ``stall_jump`` steps in random directions, in place; a
     checked planner keeps an end whose jump is not along a free segment."""
     length = spec.stall_jump * spec.beta
     for q in (qs, qg):
-        u = torch.randn(len(stalled), q.shape[1], generator=gen, dtype=q.dtype).to(q.device)
-        moved = (q[stalled] + length * u / u.norm(dim=1, keepdim=True).clamp_min(1e-12)).clamp(-0.5, 0.5)
-        if segment_free is not None:
-            ok = segment_free(q[stalled].cpu().numpy(), moved.cpu().numpy(), env[stalled.cpu().numpy()])
-            blocked = ~torch.as_tensor(ok, device=q.device)
+        u = rng.standard_normal((len(stalled), q.shape[1])).astype(q.dtype)
+        moved = np.clip(q[stalled] + length * u / np.maximum(np.linalg.norm(u, axis=1, keepdims=True), 1e-12),
+                        -0.5, 0.5)
+        if segment_free is not None and spec.checked:
+            blocked = ~segment_free(q[stalled], moved, env[stalled])
             moved[blocked] = q[stalled][blocked]
         q[stalled] = moved
 
 
-@torch.no_grad()
 def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarray, spec: PlannerSpec,
          segment_free: SegmentTest | None = None, speed: Speed | None = None,
          seed: int = 0) -> PlanResult:
-    device = next(field.parameters()).device
-    dtype = next(field.parameters()).dtype
-    qs = torch.as_tensor(starts, dtype=dtype, device=device).clone()
-    qg = torch.as_tensor(goals, dtype=dtype, device=device).clone()
-    e = torch.as_tensor(env, dtype=torch.long, device=device)
+    dtype = np.float32 if next(field.parameters()).dtype == torch.float32 else np.float64
+    qs, qg = np.array(starts, dtype), np.array(goals, dtype)
+    env = np.asarray(env, np.int64)
     n = len(qs)
+    gradients = None if spec.lookahead_directions else TimeGradients(field)
     gen = torch.Generator().manual_seed(seed)
-    trace_s, trace_g = [qs.cpu().numpy().copy()], [qg.cpu().numpy().copy()]
+    rng = np.random.default_rng(seed)
+    trace_s, trace_g = [qs.copy()], [qg.copy()]
     done_at = np.full(n, -1)
     restarts = np.zeros(n, int)
     window = spec.stall_window
-    history = [(qs - qg).norm(dim=1)]
+    history = [np.linalg.norm(qs - qg, axis=1)]
 
-    def joinable(idx: torch.Tensor, close: torch.Tensor, any_distance: bool) -> torch.Tensor:
-        """Which of the active queries ``idx`` are joined now: those with ends within d_g (``close``), or
-        any on a line-of-sight iteration; with a segment test, only where the segment between them is free."""
+    def joinable(idx: np.ndarray, close: np.ndarray, any_distance: bool) -> np.ndarray:
+        """Which of the active queries ``idx`` are joined now: those with ends within d_g (``close``; when
+        ``checked``, only by a free segment) and, on a line-of-sight iteration, any whose segment is free."""
         if segment_free is None:
             return close
-        cand = torch.ones_like(close) if any_distance else close
-        ok = torch.zeros_like(close)
+        joined = np.zeros_like(close) if spec.checked else close.copy()
+        cand = (np.ones_like(close) if any_distance else close) & ~joined
         if cand.any():
-            sel = idx[cand].cpu().numpy()
-            free = segment_free(qs[sel].cpu().numpy(), qg[sel].cpu().numpy(), env[sel])
-            ok[cand] = torch.as_tensor(free, device=device)
-        return ok
+            sel = idx[cand]
+            joined[cand] = segment_free(qs[sel], qg[sel], env[sel])
+        return joined
 
-    active = torch.arange(n, device=device)
-    met = joinable(active, (qs - qg).norm(dim=1) < spec.d_g, spec.connect_every > 0)
-    done_at[active[met].cpu().numpy()] = 0
+    active = np.arange(n)
+    met = joinable(active, history[0] < spec.d_g, spec.straight_first or spec.connect_every > 0)
+    done_at[met] = 0
     active = active[~met]
     for it in range(1, spec.max_iters + 1):
         if len(active) == 0:
             break
-        a_s, a_g = qs[active], qg[active]
-        if spec.lookahead_directions:
-            qs[active] = _lookahead(field, a_s, a_g, e[active], spec, speed, gen)
-            qg[active] = _lookahead(field, a_g, a_s, e[active], spec, speed, gen)
+        a_s, a_g, a_e = qs[active], qg[active], env[active]
+        if gradients is None:
+            qs[active] = _lookahead(field, a_s, a_g, a_e, spec, speed, gen)
+            qg[active] = _lookahead(field, a_g, a_s, a_e, spec, speed, gen)
         else:
-            _, g_s, g_g = travel_time_gradients(field.tau_jet(a_s, a_g, e[active], order=1), a_s, a_g)
+            g_s, g_g = gradients(a_s, a_g, a_e)
             qs[active], qg[active] = _step(a_s, g_s, spec.beta), _step(a_g, g_g, spec.beta)
-        gap = (qs - qg).norm(dim=1)
+        gap = np.linalg.norm(qs - qg, axis=1)
         if window:
-            history.append(gap.clone())
+            history.append(gap.copy())
             if len(history) > window:
                 stalled = active[history[-window - 1][active] - gap[active] < spec.beta]
                 if len(stalled):
-                    _restart(qs, qg, stalled, env, spec, segment_free, gen)
-                    restarts[stalled.cpu().numpy()] += 1
-                    history[-1][stalled] = (qs[stalled] - qg[stalled]).norm(dim=1)
+                    _restart(qs, qg, stalled, env, spec, segment_free, rng)
+                    restarts[stalled] += 1
+                    history[-1][stalled] = np.linalg.norm(qs[stalled] - qg[stalled], axis=1)
                     for h in history[-window - 1 : -1]:
-                        h[stalled] = float("inf")
-        trace_s.append(qs.cpu().numpy().copy())
-        trace_g.append(qg.cpu().numpy().copy())
+                        h[stalled] = np.inf
+        trace_s.append(qs.copy())
+        trace_g.append(qg.copy())
         met = joinable(active, gap[active] < spec.d_g, spec.connect_every > 0 and it % spec.connect_every == 0)
-        done_at[active[met].cpu().numpy()] = it
+        done_at[active[met]] = it
         active = active[~met]
     ts, tg = np.stack(trace_s, 1), np.stack(trace_g, 1)
     reached = done_at >= 0

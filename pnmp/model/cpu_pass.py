@@ -1,0 +1,212 @@
+"""The planning pass (``pnmp.model.gradient``) compiled for the CPU with numba: one call per planner
+iteration instead of a hundred tensor operations, for the latency of one query.
+
+The same folded weights and the same sweeps as the torch pass (its docstrings give the formulas):
+forward through the Fourier features, encoder, combination and generator, recording the softplus slopes;
+then dtau/dx backwards, for the start and the goal rows together. Compiled on first use (cached in the
+package's ``__pycache__``); float32 like the network.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from pnmp.model.gradient import _Field, _Members
+
+# Every kernel is plain loops over preallocated arrays: numba compiles them in seconds, where broadcasting
+# array expressions take a minute. fastmath lets the products vectorise; every exponential is of -|x|, so
+# nothing overflows.
+ONE, ZERO = np.float32(1), np.float32(0)
+
+
+@njit(cache=True, fastmath=True)
+def _sigmoid(x):
+    e = np.exp(-abs(x))
+    return ONE / (ONE + e) if x >= 0 else e / (ONE + e)
+
+
+@njit(cache=True, fastmath=True)
+def _dense(x, wt, bias, i, out):
+    """out = x W_i^T + b_i for x (R, in): wt[i] is W_i^T (in, out) and bias[i] b_i, zero-padded."""
+    cols, rows = x.shape[1], out.shape[1]
+    for r in range(x.shape[0]):
+        for f in range(rows):
+            out[r, f] = bias[i, f]
+        for k in range(cols):
+            xk = x[r, k]
+            for f in range(rows):
+                out[r, f] += xk * wt[i, k, f]
+
+
+@njit(cache=True, fastmath=True)
+def _dense_back(g, w, i, out):
+    """out = g W_i for g (R, out): the reverse of :func:`_dense`, w[i] is W_i (out, in)."""
+    rows, cols = g.shape[1], out.shape[1]
+    for r in range(g.shape[0]):
+        for k in range(cols):
+            out[r, k] = 0.0
+        for o in range(rows):
+            go = g[r, o]
+            for k in range(cols):
+                out[r, k] += go * w[i, o, k]
+
+
+@njit(cache=True, fastmath=True)
+def _softplus(u, slope):
+    """u <- softplus(u) = max(u, 0) + log1p(e^-|u|) in place, slope <- sigmoid(u)."""
+    for r in range(u.shape[0]):
+        for f in range(u.shape[1]):
+            x = u[r, f]
+            slope[r, f] = _sigmoid(x)
+            u[r, f] = max(x, ZERO) + np.log1p(np.exp(-abs(x)))
+
+
+@njit(cache=True, fastmath=True)
+def _forward_blocks(h, w, wt, bias, first, count, slopes):
+    """Residual blocks at layers first, first + 2, ...: block j's slopes go to slopes[2 j], slopes[2 j + 1]."""
+    for j in range(count):
+        u = np.empty_like(h)
+        _dense(h, wt, bias, first + 2 * j, u)
+        _softplus(u, slopes[2 * j])
+        v = np.empty_like(h)
+        _dense(u, wt, bias, first + 2 * j + 1, v)
+        for r in range(h.shape[0]):
+            for f in range(h.shape[1]):
+                v[r, f] += h[r, f]
+        _softplus(v, slopes[2 * j + 1])
+        h = v
+    return h
+
+
+@njit(cache=True, fastmath=True)
+def _scale(a, s):
+    for r in range(a.shape[0]):
+        for f in range(a.shape[1]):
+            a[r, f] *= s[r, f]
+
+
+@njit(cache=True, fastmath=True)
+def _backward_blocks(g, w, wt, bias, first, count, slopes):
+    """dL/dH <- dL/dU + ((dL/dU W2) sigmoid(U1)) W1 with dL/dU = sigmoid(U2) dL/dH, last block first."""
+    t, t2 = np.empty_like(g), np.empty_like(g)
+    for j in range(count - 1, -1, -1):
+        _scale(g, slopes[2 * j + 1])
+        _dense_back(g, w, first + 2 * j + 1, t)
+        _scale(t, slopes[2 * j])
+        _dense_back(t, w, first + 2 * j, t2)
+        for r in range(g.shape[0]):
+            for f in range(g.shape[1]):
+                g[r, f] += t2[r, f]
+    return g
+
+
+@njit(cache=True, fastmath=True)
+def _pass(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c):
+    """tau (N,) and dtau/d(q_s, q_g) (N, 2d). Layers: 0 encoder_in, then n_enc blocks (inner, outer),
+    encoder_out, n_gen blocks, generator_hidden, generator_out."""
+    n, d = xs.shape
+    m = fourier.shape[2]
+    width = dims[0, 0]
+    last, hidden = 1 + 2 * n_enc, 2 + 2 * n_enc + 2 * n_gen
+    # encoder: rows 0..n-1 the starts, n..2n-1 the goals
+    feats = np.empty((2 * n, 2 * m), np.float32)
+    for r in range(2 * n):
+        x, b_e = xs[r] if r < n else xg[r - n], fourier[env[r % n]]
+        for j in range(m):
+            z = 0.0
+            for k in range(d):
+                z += x[k] * b_e[k, j]
+            feats[r, j], feats[r, m + j] = np.sin(z), np.cos(z)
+    h = np.empty((2 * n, width), np.float32)
+    _dense(feats, wt, bias, 0, h)
+    in_slope = np.empty_like(h)
+    _softplus(h, in_slope)
+    enc_slopes = np.empty((2 * n_enc, 2 * n, width), np.float32)
+    h = _forward_blocks(h, w, wt, bias, 1, n_enc, enc_slopes)
+    enc = np.empty((2 * n, width), np.float32)
+    _dense(h, wt, bias, last, enc)
+    # [smax, smin] (scaled by k): smax = logaddexp(A, B), k smin = A + B - smax; p = d smax / dA
+    h = np.empty((n, 2 * width), np.float32)
+    p = np.empty((n, width), np.float32)
+    for r in range(n):
+        for f in range(width):
+            a, b = enc[r, f], enc[n + r, f]
+            smax = max(a, b) + np.log1p(np.exp(-abs(a - b)))
+            h[r, f], h[r, width + f] = c * smax, c * (a + b - smax)
+            p[r, f] = _sigmoid(a - b)
+    gen_slopes = np.empty((2 * n_gen, n, 2 * width), np.float32)
+    h = _forward_blocks(h, w, wt, bias, last + 1, n_gen, gen_slopes)
+    u = np.empty((n, dims[hidden, 0]), np.float32)
+    _dense(h, wt, bias, hidden, u)
+    slope = np.empty_like(u)
+    _softplus(u, slope)
+    y = np.empty((n, 1), np.float32)
+    _dense(u, wt, bias, hidden + 1, y)
+    tau = np.empty(n, np.float32)
+    g = np.empty_like(u)
+    for r in range(n):
+        tau[r] = _sigmoid(y[r, 0])
+        for f in range(u.shape[1]):
+            g[r, f] = (tau[r] - tau[r] * tau[r]) * w[hidden + 1, 0, f] * slope[r, f]
+    g_h = np.empty((n, 2 * width), np.float32)
+    _dense_back(g, w, hidden, g_h)
+    g_h = _backward_blocks(g_h, w, wt, bias, last + 1, n_gen, gen_slopes)
+    g_enc = np.empty((2 * n, width), np.float32)
+    for r in range(n):
+        for f in range(width):
+            g_max, g_min = c * g_h[r, f], c * g_h[r, width + f]
+            t = p[r, f] * (g_max - g_min)
+            g_enc[r, f], g_enc[n + r, f] = g_min + t, g_max - t
+    g = np.empty((2 * n, width), np.float32)
+    _dense_back(g_enc, w, last, g)
+    g = _backward_blocks(g, w, wt, bias, 1, n_enc, enc_slopes)
+    _scale(g, in_slope)
+    g_feats = np.empty((2 * n, 2 * m), np.float32)
+    _dense_back(g, w, 0, g_feats)
+    grad = np.zeros((n, 2 * d), np.float32)
+    for r in range(2 * n):
+        b_e, col = fourier[env[r % n]], d * (r // n)
+        for j in range(m):
+            # features [sin z, cos z]: dL/dz = cos z dL/dsin - sin z dL/dcos
+            g_z = g_feats[r, j] * feats[r, m + j] - g_feats[r, m + j] * feats[r, j]
+            for k in range(d):
+                grad[r % n, col + k] += g_z * b_e[k, j]
+    return tau, grad
+
+
+class CpuPass:
+    """(xs, xg, env) numpy -> tau (N,) and its gradient (N, 2d), float32, for one TimeField on the CPU.
+    Its layers are stacked zero-padded, W in one (L, out, in) array and W^T in another, so a call passes a
+    few arrays, not forty."""
+
+    def __init__(self, field: _Field):
+        layers = [field.encoder_in, *[l for b in field.encoder_blocks for l in b], field.encoder_out,
+                  *[l for b in field.generator_blocks for l in b], field.generator_hidden, field.generator_out]
+        dims = np.array([layer.weight.shape for layer in layers], np.int64)   # (out, in) per layer
+        rows, cols = dims.max(0)
+        self.w = np.zeros((len(layers), rows, cols), np.float32)
+        self.wt = np.zeros((len(layers), cols, rows), np.float32)
+        self.bias = np.zeros((len(layers), rows), np.float32)
+        for i, layer in enumerate(layers):
+            out, inp = dims[i]
+            self.w[i, :out, :inp] = layer.weight.cpu().numpy()
+            self.wt[i, :inp, :out] = layer.weight_t.cpu().numpy()
+            self.bias[i, :out] = layer.bias.cpu().numpy()
+        self.dims = dims
+        self.fourier = np.ascontiguousarray(field.w.cpu().numpy(), np.float32)
+        self.n_enc, self.n_gen = len(field.encoder_blocks), len(field.generator_blocks)
+        self.c = np.float32(field.c.item())
+
+    def __call__(self, xs: np.ndarray, xg: np.ndarray, env: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        return _pass(np.ascontiguousarray(xs, np.float32), np.ascontiguousarray(xg, np.float32),
+                     np.ascontiguousarray(env, np.int64), self.fourier, self.w, self.wt, self.bias, self.dims,
+                     self.n_enc, self.n_gen, self.c)
+
+
+def cpu_passes(torch_pass) -> list[CpuPass] | None:
+    """The compiled passes of a planning pass (``planning_pass``): one for a TimeField, one per member of a
+    PerEnvironmentField (member e answering environment e as its environment 0); None for other fields."""
+    if isinstance(torch_pass, _Members):
+        return [CpuPass(m) for m in torch_pass.members]
+    return [CpuPass(torch_pass)] if isinstance(torch_pass, _Field) else None

@@ -1,0 +1,54 @@
+"""grad T at both ends of a batch of queries, numpy in and out, by the fastest pass for the batch size.
+
+T(q_s, q_g) = |q_g - q_s| / tau, so with u = (q_g - q_s) / |q_g - q_s|:
+grad_s T = -u / tau - |q_g - q_s| grad_s tau / tau^2 and grad_g T = u / tau - |q_g - q_s| grad_g tau / tau^2.
+tau and grad tau come from the compiled CPU pass (``pnmp.model.cpu_pass``) for batches of at most
+``small_batch`` queries on the CPU, else from the torch pass on the field's device (``pnmp.model.gradient``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from pnmp.model.cpu_pass import cpu_passes
+from pnmp.model.gradient import planning_pass
+
+SMALL_BATCH = 8   # queries up to which the compiled pass is faster (benchmarks/planning_latency.py, "crossover")
+
+
+class TimeGradients:
+    def __init__(self, field: torch.nn.Module, small_batch: int = SMALL_BATCH):
+        param = next(field.parameters())
+        self.device, self.dtype = param.device, param.dtype
+        self.torch_pass = planning_pass(field)
+        on_cpu = self.device.type == "cpu" and self.dtype == torch.float32
+        self.compiled = cpu_passes(self.torch_pass) if on_cpu else None
+        self.small_batch = small_batch
+
+    def tau(self, xs: np.ndarray, xg: np.ndarray, env: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """tau (N,) and grad tau (N, 2d) in (start, goal) order."""
+        if self.compiled is not None and len(xs) <= self.small_batch:
+            if len(self.compiled) == 1:
+                return self.compiled[0](xs, xg, env)
+            tau, grad = np.empty(len(xs), np.float32), np.empty((len(xs), 2 * xs.shape[1]), np.float32)
+            zero = np.zeros(len(xs), np.int64)
+            for e in np.unique(env):
+                sel = env == e
+                tau[sel], grad[sel] = self.compiled[int(e)](xs[sel], xg[sel], zero[sel])
+            return tau, grad
+        as_t = lambda a, dt: torch.as_tensor(a, dtype=dt, device=self.device)  # noqa: E731
+        with torch.no_grad():
+            jet = self.torch_pass(as_t(xs, self.dtype), as_t(xg, self.dtype), as_t(env, torch.long))
+        return jet.v[:, 0].cpu().numpy(), jet.g[:, :, 0].cpu().numpy()
+
+    def __call__(self, xs: np.ndarray, xg: np.ndarray, env: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """grad_s T (N, d) and grad_g T (N, d)."""
+        tau, grad = self.tau(xs, xg, env)
+        d = xs.shape[1]
+        diff = xg - xs
+        dist = np.maximum(np.sqrt((diff * diff).sum(1)), 1e-9)[:, None]
+        tau = tau[:, None]
+        u = diff / (dist * tau)
+        scale = dist / (tau * tau)
+        return -u - scale * grad[:, :d], u - scale * grad[:, d:]
