@@ -102,13 +102,35 @@ class PointsSpec(Strict):
     grid: int = Field(128, ge=8, le=512)
 
 
+class SmoothingSpec(Strict):
+    """Shortcut smoothing of a learned planner's successful paths (``pnmp.planning.smoothing``): a greedy
+    pass to the farthest visible vertex, then random shortcuts between points on the path, each one a
+    straight segment that passes the success check's own segment test. A failed path is left as it is."""
+
+    enabled: bool = True
+    time_budget_s: float = Field(0.02, gt=0)   # seconds per query (a batch of Q queries gets Q times this)
+    max_rounds: int = Field(200, ge=0)         # random-shortcut rounds at most (one try per query and round)
+    seed: Seed = 0                             # of the random shortcuts
+
+
+class RepairSpec(Strict):
+    """Repair of a learned planner's failed paths (``pnmp.planning.repair``): the longest free prefix and
+    suffix are kept and the gap between them is joined by OMPL's RRT-Connect, then smoothed. Reported as
+    its own row (``repair_*`` metrics); the method's own row never includes it."""
+
+    enabled: bool = False
+    time_limit_s: float = Field(0.5, gt=0)     # RRT-Connect's budget per repaired query, simplification included
+    seed: Seed = 0                             # of OMPL's random number generator
+
+
 class PlannerSpec(Strict):
     """Bidirectional gradient planner: q <- q - beta S^2 grad T, until |q_s - q_g| < d_g
     (``pnmp.planning.planner``). ``checked``: join the ends only by a free segment, and every
     ``connect_every`` iterations (0: never) as soon as one is; ``stall_window`` iterations (0: off)
     without the ends closing by beta restart them by a jump of ``stall_jump`` steps; with
     ``lookahead_directions`` K > 0 each step is the best of K spread steps of length beta and the one
-    towards the other end, by c(q, q') + T(q', other)."""
+    towards the other end, by c(q, q') + T(q', other). ``smoothing`` and ``repair`` post-process the
+    paths in evaluation (``pnmp.planning.evaluation.postprocess``)."""
 
     beta: float = Field(0.03, gt=0)
     d_g: float = Field(0.06, gt=0)
@@ -119,6 +141,8 @@ class PlannerSpec(Strict):
     stall_jump: float = Field(5.0, gt=0)
     lookahead_directions: int = Field(0, ge=0, le=1024)   # > 0: steps by the Bellman rule with the scene's speed
     lookahead_pieces: int = Field(4, ge=1, le=1024)
+    smoothing: SmoothingSpec = SmoothingSpec()
+    repair: RepairSpec = RepairSpec()
 
     @model_validator(mode="after")
     def _line_of_sight(self) -> PlannerSpec:
@@ -299,11 +323,20 @@ class FieldErrorConfig(Strict):
     seed: Seed = 7
 
 
+def _merge_sections(base: dict[str, Any], changes: dict[str, Any]) -> dict[str, Any]:
+    """``base`` with ``changes``; where both hold a dict under a key, the two dicts merged one level deep."""
+    return {**base, **{k: {**base[k], **v} if isinstance(v, dict) and isinstance(base.get(k), dict) else v
+                       for k, v in changes.items()}}
+
+
 def planner_spec(scene: SceneConfig, scene_path: Path, run: RunConfig) -> PlannerSpec:
-    """The scene's planner with the method's ``planner`` and then the run's ``evaluate.planner`` changes."""
-    changes = {**(run.method.planner if run.method else {}), **run.evaluate.planner}
+    """The scene's planner with the method's ``planner`` and then the run's ``evaluate.planner`` changes;
+    a section (``smoothing``, ``repair``) is changed key by key."""
+    changes: dict[str, Any] = {}
+    for layer in (run.method.planner if run.method else {}, run.evaluate.planner):
+        changes = _merge_sections(changes, layer)
     try:
-        return PlannerSpec.model_validate({**scene.planner.model_dump(), **changes})
+        return PlannerSpec.model_validate(_merge_sections(scene.planner.model_dump(), changes))
     except ValidationError as exc:
         raise validation_error(f"{scene_path} planner with {short_repr(changes)}", exc) from None
 
