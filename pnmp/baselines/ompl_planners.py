@@ -67,8 +67,8 @@ def _motion_validator(ob, si, scene: Scene, env: int, step: float, batch: int = 
     return BatchedMotionValidator(si)
 
 
-class _EnvPlanner:
-    """One OMPL SimpleSetup for one environment of the scene."""
+class EnvPlanner:
+    """One OMPL SimpleSetup for one environment of the scene (also what ``pnmp.planning.repair`` joins gaps with)."""
 
     def __init__(self, scene: Scene, env: int, params: "OmplParams"):
         from ompl import base as ob, geometric as og
@@ -135,7 +135,7 @@ class _EnvPlanner:
 def _run_task(env: int, index: np.ndarray, starts: np.ndarray, goals: np.ndarray, params: dict):
     key = ("planner", env)
     if key not in _WORKER:
-        _WORKER[key] = _EnvPlanner(_WORKER["scene"], env, OmplParams(**params))
+        _WORKER[key] = EnvPlanner(_WORKER["scene"], env, OmplParams(**params))
     planner = _WORKER[key]
     out = [(int(i), *planner.solve(s, g)) for i, s, g in zip(index, starts, goals)]
     return out, planner.roadmap_time
