@@ -108,8 +108,8 @@ class SmoothingSpec(Strict):
     straight segment that passes the success check's own segment test. A failed path is left as it is."""
 
     enabled: bool = True
-    time_budget_s: float = Field(0.02, gt=0)   # seconds per query (a batch of Q queries gets Q times this)
-    max_rounds: int = Field(200, ge=0)         # random-shortcut rounds at most (one try per query and round)
+    time_budget_s: float = Field(0.05, gt=0)   # seconds per query (a batch of Q queries gets Q times this)
+    max_rounds: int = Field(100, ge=0)         # random-shortcut rounds at most (one try per query and round)
     seed: Seed = 0                             # of the random shortcuts
 
 
@@ -119,7 +119,7 @@ class RepairSpec(Strict):
     its own row (``repair_*`` metrics); the method's own row never includes it."""
 
     enabled: bool = False
-    time_limit_s: float = Field(0.5, gt=0)     # RRT-Connect's budget per repaired query, simplification included
+    time_limit_s: float = Field(0.5, gt=0)     # RRT-Connect's budget per repaired query (then smoothing's budget)
     seed: Seed = 0                             # of OMPL's random number generator
 
 

@@ -7,21 +7,26 @@ Start and goal are kept. Three passes, each batched over all queries (one ``segm
 round tests one or more segments of every query still at work):
 
 1. Greedy: from the start, jump to the farthest vertex visible by a free segment, and again from there to
-   the goal. The farthest one is searched by a k-ary search over the vertices after the current one
-   (``k`` candidates per round, the last vertex always among them; the farthest free candidate becomes the
-   new lower bound, the next candidate after it the new upper bound), so a path of n vertices costs about
-   log_k(n) rounds per jump, and a vertex seen past a blocked one is found when it is a candidate.
+   the goal. The farthest one is searched by galloping, then bisecting: a round tests ``k`` candidates,
+   the vertices 2, 4, ... 2^k times as far along the path (in vertices) as the farthest one known visible
+   (or, once a blocked one is known after that, ``k`` spread between the two); the farthest free
+   candidate becomes the farthest visible and
+   the candidate after it the nearest blocked. Lines of sight in a cluttered scene are short, so the
+   tests stay near the current vertex (a test costs the segment's length), and a vertex visible past a
+   blocked one is found when it is a candidate.
 2. Random shortcuts: two random points of the path (uniform in arc length, anywhere on its segments, not
    only at vertices); where the straight segment between them is free and shorter than the sub-path it
-   replaces, it replaces it. One try per query and round, for at most ``max_rounds`` rounds.
+   replaces, it replaces it. The two pieces of the segments it leaves from and joins become segments of
+   their own, so they are tested too. One try per query and round, for at most ``max_rounds`` rounds.
 3. Greedy again over the (now few) vertices: it drops the vertices that the random shortcuts left on a
    straight line, and any other shortcut between vertices.
 
 Every pass stops at the time budget: ``time_budget_s`` per smoothed query, so a batch of Q paths gets Q
 times it; the path reached so far is kept (its remaining original segments are free). The budget is
 checked once per round, so it can be overrun by one round's segment test. The first test of which paths
-are free (about what the success check of the paths costs) is not in the budget; a caller that knows
-which paths are free can pass ``valid`` instead.
+are free (about what the success check of the paths costs) is not in the budget but is in the time
+reported; a caller that has just judged the paths passes their success as ``valid`` instead (the check
+tests the same points by the same exact clearance).
 """
 
 from __future__ import annotations
@@ -59,46 +64,48 @@ def free_paths(scene: Scene, paths: list[np.ndarray | None], env: np.ndarray) ->
 
 
 def _greedy(scene: Scene, paths: dict[int, np.ndarray], env: np.ndarray, deadline: float,
-            k: int = 8) -> dict[int, np.ndarray]:
+            k: int = 7) -> dict[int, np.ndarray]:
     """Pass 1 (and 3) on ``paths`` (query -> free path): each start jumps to its farthest visible vertex."""
-    state = {q: [0, 1, len(p) - 1, [0]] for q, p in paths.items() if len(p) > 2}   # cur, best, hi, kept
+    state = {q: [0, 1, None, [0]] for q, p in paths.items() if len(p) > 2}   # cur, lo (free), hi (blocked), kept
     out = {q: p for q, p in paths.items() if q not in state}
+    factors = 2 ** np.arange(1, k + 1)
 
     def advance(q: int) -> bool:
         """Jump while the search from the current vertex is over; True when the query reached its goal."""
-        s = state[q]
-        while s[1] == s[2]:
+        s, last = state[q], len(paths[q]) - 1
+        while s[1] == last or s[2] == s[1] + 1:
             s[0] = s[1]
             s[3].append(s[0])
-            if s[0] == len(paths[q]) - 1:
+            if s[0] == last:
                 return True
-            s[1], s[2] = s[0] + 1, len(paths[q]) - 1
+            s[1], s[2] = s[0] + 1, None
         return False
 
     while state:
         if time.perf_counter() > deadline:
             break
         queries, cands = [], []
-        for q, (cur, best, hi, _) in state.items():
-            c = np.unique(np.round(np.linspace(best + 1, hi, min(k, hi - best))).astype(int))
-            queries.append(np.full(len(c), q))
+        for q, (cur, lo, hi, _) in state.items():
+            if hi is None:   # galloping: 2, 4, 8, ... times as far (in vertices) as the farthest visible one
+                c = np.unique(np.minimum(cur + (lo - cur) * factors, len(paths[q]) - 1))
+            else:            # between the farthest visible and the nearest blocked one after it
+                c = np.unique(np.round(np.linspace(lo + 1, hi - 1, min(k, hi - lo - 1))).astype(int))
+            queries.append(q)
             cands.append(c)
-        owner, cand = np.concatenate(queries), np.concatenate(cands)
-        cur = np.array([state[q][0] for q in owner])
-        a = np.stack([paths[q][c] for q, c in zip(owner, cur)])
+        owner = np.repeat(queries, [len(c) for c in cands])
+        cand = np.concatenate(cands)
+        a = np.stack([paths[q][state[q][0]] for q in owner])
         b = np.stack([paths[q][c] for q, c in zip(owner, cand)])
         free = segments_free(scene, env[owner], a, b)
         for q, c, f in zip(queries, cands, np.split(free, np.cumsum([len(c) for c in cands])[:-1])):
-            s = state[q[0]]
-            if f.any():
-                last = int(np.flatnonzero(f)[-1])
+            s = state[q]
+            last = int(np.flatnonzero(f)[-1]) if f.any() else -1
+            if last >= 0:
                 s[1] = int(c[last])
-                if last + 1 < len(c):
-                    s[2] = int(c[last + 1]) - 1
-            else:
-                s[2] = int(c[0]) - 1
-            if advance(q[0]):
-                out[q[0]] = paths[q[0]][state.pop(q[0])[3]]
+            if last + 1 < len(c):
+                s[2] = int(c[last + 1])
+            if advance(q):
+                out[q] = paths[q][state.pop(q)[3]]
     for q, (cur, _, _, kept) in state.items():   # out of time: the rest of the path as it was
         out[q] = np.concatenate([paths[q][kept], paths[q][cur + 1 :]])
     return out
@@ -126,9 +133,11 @@ def _random_shortcuts(scene: Scene, paths: dict[int, np.ndarray], env: np.ndarra
             tries.append((q, k, ends, s))
         if not tries:   # every try fell on a single segment
             continue
-        a = np.stack([t[2][0] for t in tries])
-        b = np.stack([t[2][1] for t in tries])
-        free = segments_free(scene, env[np.array([t[0] for t in tries])], a, b)
+        # the shortcut and the two pieces of the segments it leaves from and joins: a piece of a free segment
+        # is not free by the discrete test as such (its tested points are others)
+        a = np.stack([x for q, k, ends, _ in tries for x in (ends[0], paths[q][k[0]], ends[1])])
+        b = np.stack([x for q, k, ends, _ in tries for x in (ends[1], ends[0], paths[q][k[1] + 1])])
+        free = segments_free(scene, np.repeat(env[np.array([t[0] for t in tries])], 3), a, b).reshape(-1, 3).all(1)
         for (q, k, ends, s), f in zip(tries, free):
             if not f or np.linalg.norm(ends[1] - ends[0]) >= (s[1] - s[0]) * (1 - 1e-9):
                 continue
@@ -143,12 +152,12 @@ def shortcut(scene: Scene, paths: list[np.ndarray | None], env: np.ndarray, spec
              valid: np.ndarray | None = None) -> Smoothed:
     """Smooth every path whose segments are all free (``valid``, tested here when not given) within
     ``spec.time_budget_s`` per smoothed query and ``spec.max_rounds`` random-shortcut rounds; the others,
-    and None, are returned as they are."""
+    and None, are returned as they are. ``seconds`` includes the test of ``valid``."""
     t0 = time.perf_counter()
     env = np.asarray(env)
     valid = free_paths(scene, paths, env) if valid is None else np.asarray(valid, bool)
     todo = {i: np.asarray(paths[i], np.float64) for i in np.flatnonzero(valid)}
-    deadline = t0 + spec.time_budget_s * max(1, len(todo))
+    deadline = time.perf_counter() + spec.time_budget_s * max(1, len(todo))
     rng = np.random.default_rng(spec.seed)
     todo = _greedy(scene, todo, env, deadline)
     todo = _random_shortcuts(scene, todo, env, deadline, spec.max_rounds, rng)
