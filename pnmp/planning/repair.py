@@ -3,11 +3,12 @@
 For every query whose path fails: keep its longest free prefix (from the start) and its longest free
 suffix (to the goal), both by the success check's own segment test
 (:func:`pnmp.planning.metrics.segments_free`), and join the gap between them: by the straight segment
-when it is free, else by RRT-Connect with OMPL's path simplification (the OMPL baseline's own set-up,
+when it is free, else by RRT-Connect (the OMPL baseline's own set-up,
 :class:`pnmp.baselines.ompl_planners.EnvPlanner`: the scene's validity checker, motions checked at the
 success check's step) within ``time_limit_s``. A query the planner did not finish is repaired from its
 two traces (the start's and the goal's), whose joining jump is the gap. The repaired paths are then
-smoothed (:func:`pnmp.planning.smoothing.shortcut`) and judged by the caller with the shared check.
+smoothed (:func:`pnmp.planning.smoothing.shortcut`, in place of OMPL's simplifier, whose time limit is
+loose) and judged by the caller with the shared check.
 """
 
 from __future__ import annotations
@@ -88,7 +89,7 @@ def repair(scene: Scene, paths: list[np.ndarray | None], starts: np.ndarray, goa
 
     _seed_ompl(spec.seed)
     planners: dict[int, EnvPlanner] = {}
-    params = OmplParams(planner="RRTConnect", simplify=True, time_limit=spec.time_limit_s)
+    params = OmplParams(planner="RRTConnect", simplify=False, time_limit=spec.time_limit_s)   # smoothed below
     for i, ga, gb in zip(idx[~straight], gap_a[~straight], gap_b[~straight]):
         t1 = time.perf_counter()
         e = int(env[i])
