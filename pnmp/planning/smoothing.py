@@ -9,11 +9,12 @@ round tests one or more segments of every query still at work):
 1. Greedy: from the start, jump to the farthest vertex visible by a free segment, and again from there to
    the goal. The farthest one is searched by galloping, then bisecting: a round tests ``k`` candidates,
    the vertices 2, 4, ... 2^k times as far along the path (in vertices) as the farthest one known visible
-   (or, once a blocked one is known after that, ``k`` spread between the two); the farthest free
-   candidate becomes the farthest visible and
-   the candidate after it the nearest blocked. Lines of sight in a cluttered scene are short, so the
-   tests stay near the current vertex (a test costs the segment's length), and a vertex visible past a
-   blocked one is found when it is a candidate.
+   (or, once a blocked one is known after that, ``k`` spread between the two). The candidates are tested
+   at 16 times the check's step first and only the farthest one free there at the check's step: free, it
+   becomes the farthest visible and the candidate after it the nearest blocked; else it is the nearest
+   blocked. Lines of sight in a cluttered scene are short, so the tests stay near the current vertex (a
+   test costs the segment's length), and a vertex visible past a blocked one is found when it is a
+   candidate.
 2. Random shortcuts: two random points of the path (uniform in arc length, anywhere on its segments, not
    only at vertices); where the straight segment between them is free and shorter than the sub-path it
    replaces, it replaces it. The two pieces of the segments it leaves from and joins become segments of
@@ -63,6 +64,21 @@ def free_paths(scene: Scene, paths: list[np.ndarray | None], env: np.ndarray) ->
     return ok
 
 
+def _coarse_free(scene: Scene, env: np.ndarray, a: np.ndarray, b: np.ndarray, coarse: int = 16) -> np.ndarray:
+    """Whether each segment is free at ``coarse`` times the check's step: blocked here is blocked by
+    ``segments_free`` (whose first pass this is), free here is only a candidate."""
+    seg = b - a
+    n = np.maximum(1, np.ceil(np.linalg.norm(seg, ord=scene.path_norm, axis=1) / (coarse * scene.path_resolution))).astype(int) + 1
+    owner = np.repeat(np.arange(len(a)), n)
+    t = (np.arange(len(owner)) - (np.cumsum(n) - n)[owner]) / (n[owner] - 1)
+    pts = a[owner] + t[:, None] * seg[owner]
+    ok = np.empty(len(pts), bool)
+    for e in np.unique(env):
+        sel = env[owner] == e
+        ok[sel] = scene.is_free(int(e), pts[sel])
+    return np.bincount(owner, weights=~ok, minlength=len(a)) == 0
+
+
 def _greedy(scene: Scene, paths: dict[int, np.ndarray], env: np.ndarray, deadline: float,
             k: int = 7) -> dict[int, np.ndarray]:
     """Pass 1 (and 3) on ``paths`` (query -> free path): each start jumps to its farthest visible vertex."""
@@ -96,14 +112,22 @@ def _greedy(scene: Scene, paths: dict[int, np.ndarray], env: np.ndarray, deadlin
         cand = np.concatenate(cands)
         a = np.stack([paths[q][state[q][0]] for q in owner])
         b = np.stack([paths[q][c] for q, c in zip(owner, cand)])
-        free = segments_free(scene, env[owner], a, b)
-        for q, c, f in zip(queries, cands, np.split(free, np.cumsum([len(c) for c in cands])[:-1])):
+        coarse = np.split(_coarse_free(scene, env[owner], a, b), np.cumsum([len(c) for c in cands])[:-1])
+        far = [int(np.flatnonzero(f)[-1]) if f.any() else -1 for f in coarse]   # farthest coarse-free candidate
+        tried = [i for i, j in enumerate(far) if j >= 0]
+        fine = np.zeros(len(queries), bool)
+        if tried:   # only the farthest coarse-free candidate of each query is tested at the check's step
+            ends = [paths[queries[i]][cands[i][far[i]]] for i in tried]
+            starts = [paths[queries[i]][state[queries[i]][0]] for i in tried]
+            fine[tried] = segments_free(scene, env[np.array(queries)[tried]], np.stack(starts), np.stack(ends))
+        for q, c, f, j, ok in zip(queries, cands, coarse, far, fine):
             s = state[q]
-            last = int(np.flatnonzero(f)[-1]) if f.any() else -1
-            if last >= 0:
-                s[1] = int(c[last])
-            if last + 1 < len(c):
-                s[2] = int(c[last + 1])
+            if ok:         # visible; the candidates after it are coarse-blocked
+                s[1] = int(c[j])
+                if j + 1 < len(c):
+                    s[2] = int(c[j + 1])
+            else:          # the nearest candidate known blocked bounds the search
+                s[2] = int(c[j]) if j >= 0 and f[: j].all() else int(c[np.flatnonzero(~f)[0]])
             if advance(q):
                 out[q] = paths[q][state.pop(q)[3]]
     for q, (cur, _, _, kept) in state.items():   # out of time: the rest of the path as it was
