@@ -119,7 +119,9 @@ class RepairSpec(Strict):
     its own row (``repair_*`` metrics); the method's own row never includes it."""
 
     enabled: bool = False
-    time_limit_s: float = Field(0.5, gt=0)     # RRT-Connect's budget per repaired query (then smoothing's budget)
+    time_limit_s: float = Field(0.5, gt=0)     # RRT-Connect's budget per repaired query
+    smoothing_time_budget_s: float = Field(0.2, gt=0)   # smoothing's per repaired path (it keeps the planner's
+                                                        # long traces: more vertices than a finished path)
     seed: Seed = 0                             # of OMPL's random number generator
 
 

@@ -57,7 +57,7 @@ def _seed_ompl(seed: int) -> None:
 def repair(scene: Scene, paths: list[np.ndarray | None], starts: np.ndarray, goals: np.ndarray, env: np.ndarray,
            needed: np.ndarray, spec: RepairSpec, smoothing: SmoothingSpec | None = None) -> Repaired:
     """Repair the ``needed`` queries' ``paths`` (None: from start to goal, all of it a gap); smoothed
-    with ``smoothing`` when given and enabled."""
+    with ``smoothing`` when given and enabled, within ``spec.smoothing_time_budget_s`` per repaired path."""
     from pnmp.baselines.ompl_planners import EnvPlanner, OmplParams
 
     n = len(paths)
@@ -104,7 +104,9 @@ def repair(scene: Scene, paths: list[np.ndarray | None], starts: np.ndarray, goa
 
     if smoothing is not None and smoothing.enabled and joined.any():
         done = np.flatnonzero(joined)
-        smoothed = shortcut(scene, [out[i] for i in done], env[done], smoothing)
+        # free by construction: tested prefix and suffix, a tested straight gap or RRT-Connect's checked motions
+        budget = smoothing.model_copy(update={"time_budget_s": spec.smoothing_time_budget_s})
+        smoothed = shortcut(scene, [out[i] for i in done], env[done], budget, valid=np.ones(len(done), bool))
         for i, p in zip(done, smoothed.paths):
             out[i] = p
         seconds[done] += smoothed.seconds / len(done)
