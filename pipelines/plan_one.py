@@ -1,4 +1,5 @@
-"""``pnmp plan``: one query with the trained model, judged by the shared success check."""
+"""``pnmp plan``: one query with the trained model, smoothed (``planner.smoothing``) and judged by the shared
+success check."""
 
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ from pnmp_app.context import StageContext, trained_field
 from pnmp.errors import PnmpError
 from pnmp.planning.metrics import check_path
 from pnmp.planning.evaluation import plan_queries
+from pnmp.planning.smoothing import shortcut
 from pnmp.viz.paths import path_picture
 from pnmp.viz.save import save_png
 
@@ -38,18 +40,25 @@ def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot
     ctx.scene.check_point(env, s, "--start")
     ctx.scene.check_point(env, g, "--goal")
     field, _ = trained_field(ctx)
+    spec = ctx.planner
     t0 = time.perf_counter()
-    result = plan_queries(ctx.scene, field, s[None], g[None], np.array([env]), ctx.planner)
-    seconds = time.perf_counter() - t0
+    result = plan_queries(ctx.scene, field, s[None], g[None], np.array([env]), spec)
     path = result.paths[0] if result.reached[0] else None
+    raw = path
+    if path is not None and spec.smoothing.enabled:
+        path = shortcut(ctx.scene, [path], np.array([env]), spec.smoothing).paths[0]
+    seconds = time.perf_counter() - t0
     check = check_path(ctx.scene, env, path, s, g)
+    raw_check = check_path(ctx.scene, env, raw, s, g) if raw is not path else check
+    if raw_check.success and not check.success:   # smoothing keeps a successful path successful; if not, the raw one
+        path, check = raw, raw_check
     if plot is not None:
         shown = path if path is not None else result.paths[0]
         save_png(path_picture(ctx.scene, env, [shown], [check.success], f"{ctx.method}: {check.reason}"), plot)
     return finite_or_null({
         "scene": ctx.scene.name, "env": env, "method": ctx.method, "success": check.success,
         "reason": check.reason if result.reached[0] else "planner did not converge",
-        "time_s": seconds, "length": check.length, "margin": check.margin,
+        "time_s": seconds, "length": check.length, "length_raw": raw_check.length, "margin": check.margin,
         "iterations": int(result.iterations[0]),
         "path": (path if path is not None else result.paths[0]).round(6).tolist(),
     })

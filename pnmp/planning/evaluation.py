@@ -12,6 +12,8 @@ from pnmp.config import PlannerSpec
 from pnmp.model import TimeField
 from pnmp.planning.metrics import PathCheck, check_path, segments_free
 from pnmp.planning.planner import PlanResult, plan
+from pnmp.planning.repair import repair
+from pnmp.planning.smoothing import shortcut
 from pnmp.scenes import Scene
 from pnmp.scenes.speed import SpeedOracle
 
@@ -21,6 +23,8 @@ class Evaluation:
     metrics: dict[str, float]
     paths: list[np.ndarray | None]
     checks: list[PathCheck]
+    planned: PlanResult | None = None        # the planner's own output (the traces of unfinished queries too)
+    single_times: np.ndarray | None = None   # seconds of each single-query plan (of the first queries)
 
 
 def judge(scene: Scene, queries: dict[str, np.ndarray], paths: list[np.ndarray | None]) -> list[PathCheck]:
@@ -83,4 +87,63 @@ def evaluate_neural(scene: Scene, field: TimeField, queries: dict[str, np.ndarra
     })
     straight = summarise(judge(scene, queries, [np.stack([s, g]) for s, g in zip(starts, goals)]), env)
     metrics["straight_line_success_rate"] = straight["success_rate"]
-    return Evaluation(metrics, paths, checks)
+    return postprocess(scene, queries, Evaluation(metrics, paths, checks, result, np.array(single)), planner)
+
+
+def postprocess(scene: Scene, queries: dict[str, np.ndarray], ev: Evaluation, spec: PlannerSpec) -> Evaluation:
+    """``ev`` with its successful paths smoothed (``spec.smoothing``) and, with ``spec.repair``, its failed
+    ones repaired as the separate ``repair_*`` metrics.
+
+    Smoothed, the metrics are the smoothed paths': ``length_mean`` and ``margin_mean`` (the planner's own
+    paths' as ``length_mean_raw``, ``margin_mean_raw``); ``time_s_*`` is each single-query plan's time
+    plus the smoothing of that query alone, its test of which segments are free included (without it:
+    ``time_s_mean_raw``), ``smoothing_time_s_mean`` the latter's mean; ``time_s_batched_per_query``
+    includes the batch's smoothing (which reuses the success check's verdicts). The success rate is
+    unchanged: smoothing changes successful paths only, by free segments (a path the check would fail
+    after all keeps its unsmoothed form, counted in ``smoothing_reverted``).
+    Repaired: ``repair_`` + every metric of :func:`summarise` for the paths with the failed ones repaired,
+    times including the repair of the same query; ``repair_needed_rate`` (share of queries that failed),
+    ``repair_fixed_rate`` (share of those the repair made successful), ``repair_rrt_rate`` (share of
+    queries whose gap needed RRT-Connect), ``repair_time_s_per_query`` (repair seconds over all queries)
+    and ``repair_time_share`` (its share of the repaired row's batched time)."""
+    env, q = queries["env"], len(queries["env"])
+    metrics, paths, checks = dict(ev.metrics), list(ev.paths), list(ev.checks)
+    single = ev.single_times if ev.single_times is not None else np.zeros(0)
+    times = single
+    if spec.smoothing.enabled:
+        ok = [c.success for c in checks]
+        smoothed = shortcut(scene, paths, env, spec.smoothing, valid=np.array(ok, bool))   # the check's test just made
+        new = judge(scene, queries, smoothed.paths)
+        reverted = {i for i, (s, c) in enumerate(zip(ok, new)) if s and not c.success}
+        for i in range(q):
+            if ok[i] and i not in reverted:
+                paths[i], checks[i] = smoothed.paths[i], new[i]
+        alone = np.array([shortcut(scene, [ev.paths[i] if ok[i] else None], env[i : i + 1], spec.smoothing).seconds
+                          for i in range(len(single))])
+        times = single + alone
+        batched = metrics["time_s_batched_per_query"] + smoothed.seconds / q
+        raw = summarise(ev.checks, env)
+        metrics.update(length_mean_raw=raw["length_mean"], margin_mean_raw=raw["margin_mean"],
+                       time_s_mean_raw=metrics["time_s_mean"], time_s_batched_per_query=batched,
+                       smoothing_time_s_mean=float(alone.mean()) if len(alone) else smoothed.seconds / q,
+                       smoothing_time_s_batched_per_query=smoothed.seconds / q,
+                       smoothing_reverted=float(len(reverted)))
+        metrics.update(summarise(checks, env, times if len(times) else np.array([batched])))
+    if spec.repair.enabled:
+        planned = ev.planned.paths if ev.planned is not None else paths
+        needed = np.array([not c.success for c in checks])
+        fixed = repair(scene, planned, queries["starts"], queries["goals"], env, needed, spec.repair,
+                       spec.smoothing)
+        judged = judge(scene, queries, [p if t else None for p, t in zip(fixed.paths, fixed.tried)])
+        repaired = [j if t else c for j, t, c in zip(judged, fixed.tried, checks)]
+        batched = metrics["time_s_batched_per_query"] + fixed.seconds.mean()
+        rows = summarise(repaired, env, times + fixed.seconds[: len(times)] if len(times) else np.array([batched]))
+        good = np.array([c.success for c in repaired])
+        metrics.update({f"repair_{k}": v for k, v in rows.items()})
+        metrics.update(repair_needed_rate=float(needed.mean()),
+                       repair_fixed_rate=float(good[needed].mean()) if needed.any() else float("nan"),
+                       repair_rrt_rate=float(fixed.by_rrt.mean()),
+                       repair_time_s_per_query=float(fixed.seconds.mean()),
+                       repair_time_s_batched_per_query=batched,
+                       repair_time_share=float(fixed.seconds.mean() / batched))
+    return Evaluation(metrics, paths, checks, ev.planned, ev.single_times)
