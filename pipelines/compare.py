@@ -24,6 +24,7 @@ COLUMNS = [  # (key in the metrics, header, scale, format)
     ("time_s_std", "time std (ms)", 1e3, "{:.1f}"),
     ("time_s_median", "time median (ms)", 1e3, "{:.1f}"),
     ("length_mean", "length", 1, "{:.3f}"),
+    ("length_mean_raw", "length unsmoothed", 1, "{:.3f}"),
     ("margin_mean", "safe margin", 1, "{:.4f}"),
     ("field_mae", "T error vs FMM", 1, "{:.4f}"),
     ("data_time_s", "data time (s)", 1, "{:.1f}"),
@@ -33,6 +34,8 @@ COLUMNS = [  # (key in the metrics, header, scale, format)
 ]
 DATA_TIMES = {"sample": "sample_time_s", "label": "label_time_s", "fmm_data": "fmm_data_time_s"}
 REFERENCE = "rrt_connect"   # the classical planner whose per-query time the learned ones are compared with
+DERIVED = {"repair_": ("+repair", " + repair")}   # metrics prefix -> (method suffix, label suffix) of its own row
+SHARED = ("field_mae", "data_time_s", "train_time_s")   # what a derived row shares with its method's row
 
 
 def _read(path) -> dict:
@@ -53,12 +56,25 @@ def collect(ctx: StageContext, names: list[str]) -> list[dict]:
         row = _read(path)
         if "data_stages" in row:
             row["data_time_s"] = sum(data.get(stage, math.nan) for stage in row["data_stages"])
-        rows.append(row)
+        rows += [row, *derived_rows(row)]
     reference = next((r for r in rows if r["method"] == REFERENCE and r.get("supported", True)), None)
     for row in rows:
         if reference and row.get("kind") == "learned":
             row[f"time_ratio_to_{REFERENCE}"] = row["time_s_median"] / reference["time_s_median"]
     return rows
+
+
+def derived_rows(row: dict) -> list[dict]:
+    """The rows a metrics file holds besides its own: for each prefix of :data:`DERIVED` with a
+    ``<prefix>success_rate``, a row of the ``<prefix>`` metrics under their own names (e.g. the repairing
+    planner, ``repair_*``: method ``<method>+repair``, label ``<label> + repair``)."""
+    out = []
+    for prefix, (method, label) in DERIVED.items():
+        if f"{prefix}success_rate" in row:
+            metrics = {k[len(prefix):]: v for k, v in row.items() if k.startswith(prefix)}
+            out.append({**{k: row[k] for k in ("scene", "kind", "supported", "preset", *SHARED) if k in row},
+                        **metrics, "method": row["method"] + method, "label": row["label"] + label})
+    return out
 
 
 def _cell(row: dict, key: str, scale: float, fmt: str) -> str:
