@@ -1,7 +1,11 @@
-"""Planning latency of one query and throughput of 1000 batched queries on C3D held-out queries.
+"""Planning latency on one scene's held-out queries, in one run: the neural planner one query at a time and
+batched, OMPL RRT-Connect (its first solution and its simplified path, one query at a time in this
+process), the straight line, and a profile of one neural iteration. One JSON line per measurement.
 
-Uses the trained model of the pipeline (models/c3d/pntfields/model.pt) when present, else says it timed an
-untrained one. Prints one JSON line. Usage: python benchmarks/planning_latency.py [--scene c3d]
+Uses the pipeline's trained model (``models/<scene>/<method>/model.pt``) and the evaluate stage's queries.
+Run on an idle machine with one thread:
+
+    OMP_NUM_THREADS=1 python benchmarks/planning_latency.py --scene c3d [--method pntfields] [--ompl 200]
 """
 
 from __future__ import annotations
@@ -9,52 +13,160 @@ from __future__ import annotations
 import argparse
 import json
 import time
-from pathlib import Path
 
 import numpy as np
 import torch
 
 
-def main() -> None:
-    from pnmp.config import ModelConfig
-    from pnmp.data.sampling import sample_queries
-    from pnmp.model import TimeField
-    from pnmp.model.checkpoint import load_time_field
-    from pnmp.planning.planner import plan
-    from pnmp.scenes import load_scene
+def timed(fn, repeat: int) -> float:
+    """Median seconds of ``repeat`` calls after one warm-up call."""
+    fn()
+    out = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        out.append(time.perf_counter() - t0)
+    return float(np.median(out))
 
-    parser = argparse.ArgumentParser(description=__doc__)
+
+def emit(**row) -> None:
+    print(json.dumps({k: round(v, 7) if isinstance(v, float) else v for k, v in row.items()}), flush=True)
+
+
+def profile_iteration(field, spec, queries, scene_name: str) -> None:
+    """One iteration of one query: network + derivatives by the training jets, by the torch pass and by the
+    compiled pass; the planner's own Python around them (a 1-iteration plan minus the compiled pass)."""
+    from pnmp.model.eikonal import travel_time_gradients
+    from pnmp.model.gradient import planning_pass
+    from pnmp.planning.planner import plan
+    from pnmp.planning.time_gradients import TimeGradients
+
+    s, g, e = (queries[k][:1] for k in ("starts", "goals", "env"))
+    ts, tg, te = torch.as_tensor(s, dtype=torch.float32), torch.as_tensor(g, dtype=torch.float32), torch.as_tensor(e)
+    torch_pass, grads = planning_pass(field), TimeGradients(field)
+    with torch.no_grad():
+        jets = timed(lambda: travel_time_gradients(field.tau_jet(ts, tg, te, order=1), ts, tg), 200)
+        fused = timed(lambda: torch_pass(ts, tg, te), 200)
+    compiled = timed(lambda: grads(s, g, e), 500)
+    one = spec.model_copy(update={"max_iters": 1, "straight_first": False})
+    loop = timed(lambda: plan(field, s, g, e, one), 300)
+    emit(benchmark="planning_latency", scene=scene_name, measure="iteration_profile", queries=1,
+         jets_network_and_derivatives_s=jets, torch_pass_s=fused, compiled_pass_s=compiled,
+         planner_python_s=loop - compiled)
+    for n in (1, 2, 4, 8, 16, 32, 64):
+        idx = np.arange(n) % len(queries["env"])
+        s, g, e = (queries[k][idx] for k in ("starts", "goals", "env"))
+        ts, tg, te = (torch.as_tensor(a) for a in (s.astype(np.float32), g.astype(np.float32), e))
+        with torch.no_grad():
+            t_torch = timed(lambda: torch_pass(ts, tg, te), 50)
+        t_comp = timed(lambda: grads.compiled[0](s, g, e), 50) if grads.compiled and len(grads.compiled) == 1 else None
+        emit(benchmark="planning_latency", scene=scene_name, measure="crossover", queries=n,
+             torch_pass_s=t_torch, compiled_pass_s=t_comp)
+
+
+def neural(scene, field, spec, queries, single: int) -> None:
+    from pnmp.planning.evaluation import judge, plan_queries
+
+    starts, goals, env = queries["starts"], queries["goals"], queries["env"]
+    plan_queries(scene, field, starts[:1], goals[:1], env[:1], spec)   # compile / warm up
+    for label, s in (("neural", spec), ("neural_no_straight_first", spec.model_copy(update={"straight_first": False}))):
+        times, iters, ok = [], [], []
+        for i in range(min(single, len(env))):
+            t0 = time.perf_counter()
+            r = plan_queries(scene, field, starts[i : i + 1], goals[i : i + 1], env[i : i + 1], s)
+            times.append(time.perf_counter() - t0)
+            iters.append(int(r.iterations[0]))
+            ok.append(bool(r.reached[0]) and judge(scene, {k: v[i : i + 1] for k, v in queries.items()},
+                                                   [r.paths[0]])[0].success)
+        times, iters = np.array(times), np.array(iters)
+        stepped = iters > 0
+        t0 = time.perf_counter()
+        batch = plan_queries(scene, field, starts, goals, env, s)
+        batched = time.perf_counter() - t0
+        checks = judge(scene, queries, [p if r else None for p, r in zip(batch.paths, batch.reached)])
+        emit(benchmark="planning_latency", scene=scene.name, measure=label, queries=len(times),
+             single_median_s=float(np.median(times)), single_mean_s=float(times.mean()),
+             single_median_s_stepped=float(np.median(times[stepped])) if stepped.any() else None,
+             stepped_share=float(stepped.mean()), iterations_mean=float(iters.mean()),
+             single_success_rate=float(np.mean(ok)),
+             batched_queries=len(env), batched_per_query_s=batched / len(env),
+             batched_success_rate=float(np.mean([c.success for c in checks])))
+
+
+def throughput(scene, field, spec, n: int) -> None:
+    """``n`` queries at once (fresh ones, the evaluate stage's sampler): seconds per query and peak memory."""
+    import resource
+
+    from pnmp.data.sampling import sample_queries
+    from pnmp.planning.evaluation import plan_queries
+
+    q = sample_queries(scene, -(-n // len(scene.envs)), 12345, scene.d_max)
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    t0 = time.perf_counter()
+    r = plan_queries(scene, field, q["starts"][:n], q["goals"][:n], q["env"][:n], spec)
+    seconds = time.perf_counter() - t0
+    emit(benchmark="planning_latency", scene=scene.name, measure="throughput", queries=n,
+         per_query_s=seconds / n, reached_rate=float(r.reached.mean()),
+         peak_rss_growth_mb=(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - before) / 1024)
+
+
+def classical(scene, queries, n: int, time_limit: float) -> None:
+    """RRT-Connect + simplify one query at a time in this process (its first solution and the simplified
+    path's time), and the straight line (one segment test)."""
+    from pnmp.baselines.ompl_planners import EnvPlanner, OmplParams
+    from pnmp.planning.evaluation import judge
+    from pnmp.planning.metrics import segments_free
+
+    from ompl import util as ou
+
+    ou.setLogLevel(ou.LOG_ERROR)
+    ou.RNG.setSeed(0)
+    params = OmplParams(planner="RRTConnect", simplify=True, time_limit=time_limit)
+    planners = {}
+    first, total, ok, line = [], [], [], []
+    for i in range(min(n, len(queries["env"]))):
+        e = int(queries["env"][i])
+        planner = planners.setdefault(e, EnvPlanner(scene, e, params))
+        s, g = queries["starts"][i], queries["goals"][i]
+        path, seconds, first_s = planner.solve(s, g)
+        total.append(seconds)
+        first.append(first_s)
+        ok.append(path is not None and judge(scene, {k: v[i : i + 1] for k, v in queries.items()}, [path])[0].success)
+        t0 = time.perf_counter()
+        segments_free(scene, queries["env"][i : i + 1], s[None], g[None])
+        line.append(time.perf_counter() - t0)
+    emit(benchmark="planning_latency", scene=scene.name, measure="rrt_connect", queries=len(total),
+         first_solution_median_s=float(np.nanmedian(first)), simplified_median_s=float(np.median(total)),
+         success_rate=float(np.mean(ok)))
+    emit(benchmark="planning_latency", scene=scene.name, measure="straight_line", queries=len(line),
+         segment_test_median_s=float(np.median(line)))
+
+
+def main() -> None:
+    from pnmp_app.context import make_context, trained_field
+    from pnmp_app.evaluate import query_set
+
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--scene", default="c3d")
     parser.add_argument("--method", default="pntfields")
-    parser.add_argument("--single", type=int, default=50)
-    parser.add_argument("--batch", type=int, default=1000)
+    parser.add_argument("--preset", default="cpu")
+    parser.add_argument("--single", type=int, default=200, help="queries planned one at a time")
+    parser.add_argument("--ompl", type=int, default=200, help="queries for RRT-Connect (0: skip)")
+    parser.add_argument("--ompl-time-limit", type=float, default=5.0)
+    parser.add_argument("--throughput", type=int, default=10_000, help="queries planned at once (0: skip)")
     args = parser.parse_args()
-    scene = load_scene(args.scene)
-    device = torch.device("cuda" if torch.cuda.is_available() else "cpu")
-    model_file = Path("models") / scene.name / args.method / "model.pt"
-    if model_file.is_file():
-        field, _ = load_time_field(model_file, device)
-    else:
-        field = TimeField(scene.dim, len(scene.envs), ModelConfig()).to(device).eval()
-    n_per_env = -(-args.batch // len(scene.envs))
-    q = sample_queries(scene, n_per_env, seed=999, clearance=scene.d_max)
-    starts, goals, env = q["starts"][: args.batch], q["goals"][: args.batch], q["env"][: args.batch]
-    p = scene.config.planner
-    kw = dict(beta=p.beta, d_g=p.d_g, max_iters=p.max_iters)
-    times = []
-    for i in range(args.single):
-        t0 = time.perf_counter()
-        plan(field, starts[i : i + 1], goals[i : i + 1], env[i : i + 1], **kw)
-        times.append(time.perf_counter() - t0)
-    t0 = time.perf_counter()
-    result = plan(field, starts, goals, env, **kw)
-    batched = time.perf_counter() - t0
-    print(json.dumps({
-        "benchmark": "planning_latency", "scene": scene.name, "device": str(device), "trained_model": model_file.is_file(),
-        "single_query_s_median": round(float(np.median(times)), 5), "single_query_s_mean": round(float(np.mean(times)), 5),
-        "batched_queries": len(starts), "batched_total_s": round(batched, 4),
-        "batched_queries_per_s": round(len(starts) / batched, 1), "reached_rate": float(result.reached.mean()),
-    }))
+    ctx = make_context(args.scene, args.preset, args.method)
+    field, _ = trained_field(ctx)
+    queries = query_set(ctx, None)
+    spec = ctx.planner
+    emit(benchmark="planning_latency", scene=ctx.scene.name, measure="setup", method=args.method,
+         queries=len(queries["env"]), threads=torch.get_num_threads(), device=str(next(field.parameters()).device))
+    profile_iteration(field, spec, queries, ctx.scene.name)
+    neural(ctx.scene, field, spec, queries, args.single)
+    if args.throughput:
+        throughput(ctx.scene, field, spec, args.throughput)
+    if args.ompl:
+        classical(ctx.scene, queries, args.ompl, args.ompl_time_limit)
 
 
 if __name__ == "__main__":

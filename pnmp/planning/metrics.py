@@ -20,8 +20,11 @@ def densify(path: np.ndarray, resolution: float, norm: float = 2) -> np.ndarray:
 
 def segments_free(scene: Scene, env: np.ndarray, a: np.ndarray, b: np.ndarray, coarse: int = 16) -> np.ndarray:
     """Whether each straight segment a_i -> b_i (in environment env_i) would pass the success check: every
-    point at the scene's path resolution free. Collisions are first looked for ``coarse`` times more
-    sparsely, so a blocked segment usually costs few tests."""
+    point at the scene's path resolution free. Where the scene's clearance is a Euclidean distance
+    (``Scene.clearance_is_distance``), by :func:`_advance`; else collisions are first looked for ``coarse``
+    times more sparsely, so a blocked segment usually costs few tests."""
+    if scene.clearance_is_distance:
+        return _advance(scene, env, np.asarray(a, np.float64), np.asarray(b, np.float64))
     free = np.ones(len(a), bool)
     for resolution in (coarse * scene.path_resolution, scene.path_resolution):
         idx = np.flatnonzero(free)
@@ -38,6 +41,35 @@ def segments_free(scene: Scene, env: np.ndarray, a: np.ndarray, b: np.ndarray, c
             sel = env[idx][owner] == e
             ok[sel] = scene.is_free(int(e), pts[sel])
         free[idx] = np.bincount(owner, weights=~ok, minlength=len(idx)) == 0
+    return free
+
+
+def _advance(scene: Scene, env: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The check's points t_k = k / (n - 1) of each segment, n = ceil(L / resolution) + 1, visited by
+    conservative advancement: a point of clearance c > 0 frees every point closer than c (the clearance is
+    a distance, so 1-Lipschitz), so from point k the next one tested is k + ceil(c / step), step = L / (n - 1).
+    The same verdicts as testing every point, in a few tests per segment away from obstacles. Both ends in
+    the workspace put the whole segment in it (the workspace is convex)."""
+    seg = b - a
+    length = np.linalg.norm(seg, axis=1)
+    n = np.maximum(1, np.ceil(length / scene.path_resolution)).astype(int) + 1
+    step = length / (n - 1)
+    free = scene.in_workspace(a) & scene.in_workspace(b)
+    k = np.zeros(len(a))
+    active = np.flatnonzero(free)
+    while len(active):
+        pts = a[active] + (k[active] / (n[active] - 1))[:, None] * seg[active]
+        c = np.empty(len(active))
+        for e in np.unique(env[active]):
+            sel = env[active] == e
+            c[sel] = scene.clearance(int(e), pts[sel])
+        blocked = c <= 0
+        free[active[blocked]] = False
+        safe = c * (1 - 1e-9) - 1e-12   # rounding of |t_j - t_k| L
+        with np.errstate(divide="ignore", invalid="ignore"):
+            jump = np.where(step[active] > 0, np.ceil(safe / step[active]), np.inf)
+        k[active] += np.maximum(1, jump)
+        active = active[~blocked & (k[active] <= n[active] - 1)]
     return free
 
 

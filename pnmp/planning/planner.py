@@ -80,7 +80,7 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
     qs, qg = np.array(starts, dtype), np.array(goals, dtype)
     env = np.asarray(env, np.int64)
     n = len(qs)
-    gradients = None if spec.lookahead_directions else TimeGradients(field)
+    gradients = None if spec.lookahead_directions else TimeGradients.of(field)
     gen = torch.Generator().manual_seed(seed)
     rng = np.random.default_rng(seed)
     trace_s, trace_g = [qs.copy()], [qg.copy()]

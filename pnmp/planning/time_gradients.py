@@ -8,6 +8,8 @@ tau and grad tau come from the compiled CPU pass (``pnmp.model.cpu_pass``) for b
 
 from __future__ import annotations
 
+import weakref
+
 import numpy as np
 import torch
 
@@ -18,6 +20,20 @@ SMALL_BATCH = 8   # queries up to which the compiled pass is faster (benchmarks/
 
 
 class TimeGradients:
+    """Build with :meth:`of`, which reuses the passes of a field whose weights have not changed."""
+
+    _built: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+    @classmethod
+    def of(cls, field: torch.nn.Module) -> TimeGradients:
+        """The passes of ``field``, rebuilt only after its weights change (in-place updates bump each
+        tensor's version counter)."""
+        version = tuple(p._version for p in field.parameters())
+        cached = cls._built.get(field)
+        if cached is None or cached[0] != version:
+            cached = cls._built[field] = (version, cls(field))
+        return cached[1]
+
     def __init__(self, field: torch.nn.Module, small_batch: int = SMALL_BATCH):
         param = next(field.parameters())
         self.device, self.dtype = param.device, param.dtype

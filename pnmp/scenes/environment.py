@@ -33,6 +33,7 @@ class BoxEnvironment:
 
     centers: np.ndarray
     halves: np.ndarray
+    clearance_is_distance = True   # the exact Euclidean distance (pnmp.scenes.scene.Scene.clearance_is_distance)
 
     def signed_distance(self, q: np.ndarray) -> np.ndarray:
         return box_signed_distance(q, self.centers, self.halves)

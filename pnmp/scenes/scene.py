@@ -64,6 +64,12 @@ class Scene:
         return self.config.robot.path_step_rad / float(self.robot.joint_range.max())
 
     @property
+    def clearance_is_distance(self) -> bool:
+        """Whether :meth:`clearance` is the exact Euclidean distance to the obstacles in C-space, hence
+        1-Lipschitz (a point robot among boxes), which lets a segment test skip points (``segments_free``)."""
+        return self.robot is None and all(getattr(e, "clearance_is_distance", False) for e in self.envs)
+
+    @property
     def path_norm(self) -> float:
         """The norm of a path step: Euclidean for a point robot, the largest joint motion for an arm."""
         return 2 if self.robot is None else np.inf
