@@ -140,8 +140,11 @@ class RobotSpec(Strict):
     end_link: str = "tool0"
     base_xyz: list[float] = Field([0.0, 0.0, 0.0], min_length=3, max_length=3)
     base_rpy: list[float] = Field([0.0, 0.0, 0.0], min_length=3, max_length=3)
-    surface_points: int = Field(640, ge=8)           # points on all links for the fast distance
-    sphere_tolerance: float = Field(0.015, gt=0)      # metres: self-collision spheres' excess over the links
+    spheres_per_shape: int = Field(8, ge=1, le=64)   # balls covering each collision mesh (robot-scene
+                                                     # distance: conservative, pnmp/geometry/link_spheres.py)
+    self_spheres_per_shape: int = Field(4, ge=1, le=64)  # smaller balls per mesh for self-collision
+    sphere_tolerance: float = Field(0.015, gt=0)     # metres: self-collision balls' radius beyond the
+                                                     # largest ball inside the link at the same centre
     allowed_collisions: list[LinkPair] = []          # link pairs never checked (besides adjacent ones)
     sdf_resolution: float = Field(0.01, gt=0)        # metres, the grid of the scene's signed distance
     path_step_rad: float = Field(0.01, gt=0)         # largest joint motion between success checks

@@ -1,4 +1,5 @@
-"""The UR5e arm: kinematics against the URDF, fcl validity, the labelling approximation's error bound."""
+"""The UR5e arm: kinematics against the URDF and pytorch-kinematics, fcl validity, the labelling
+approximation's bounds (robot-scene) and agreement (self-collision)."""
 
 from __future__ import annotations
 
@@ -12,6 +13,7 @@ from scipy.spatial.transform import Rotation
 
 from pnmp.config import RobotSpec
 from pnmp.geometry.fcl_distance import FclArmChecker
+from pnmp.geometry.link_spheres import ArmBalls
 from pnmp.robots.arm import load_arm
 from pnmp.robots.urdf import origin_matrix, resolve_urdf, strip_undeclared_attributes
 from pnmp_app.conf import load_scene
@@ -99,19 +101,51 @@ def test_collision_test_agrees_with_the_distance(scene):
     assert np.array_equal(free, env.clearance(q) > 0)
 
 
-def test_label_approximation_error_bound(scene):
-    """On random configurations: fcl's distance d <= d~ <= d + spacing (plus the grid's interpolation
-    error), capped where the approximation stops resolving (2 d_max); self-collision agrees mostly."""
+def test_kinematics_matches_pytorch_kinematics(arm):
+    x = np.random.default_rng(1).uniform(-0.5, 0.5, size=(200, 6))
+    frames = arm.chain.forward_kinematics(torch.as_tensor(arm.joints(x), dtype=torch.float32), end_only=False)
+    for dtype in (torch.float64, torch.float32):
+        poses = arm.link_poses(x, dtype)
+        for link in arm.links:
+            ref = frames[link].get_matrix().double()
+            assert (poses[link].double() - ref).abs().max() < 1e-5, link
+
+
+def test_balls_cover_the_links(arm):
+    """Every vertex of every collision mesh lies in one of its link's covering balls."""
+    env_balls = ArmBalls.build(arm.links, arm.shapes, arm.self_pairs, 6, 3, 0.015)
+    start = 0
+    for link, count in zip(arm.links, env_balls.counts):
+        c, r = env_balls.centers[start : start + count].double(), env_balls.radii[start : start + count].double()
+        start += count
+        for shape in arm.shapes[link]:
+            v = torch.as_tensor(shape.mesh.vertices)
+            assert ((v[:, None] - c[None]).norm(dim=-1) - r).amin(1).max() < 1e-5, link
+
+
+def test_label_approximation_is_conservative(scene):
+    """On random configurations: d~ <= d (fcl's distance) <= d~ + the balls' excess + the grid's error,
+    both capped where the approximation stops resolving (2 d_max)."""
     env = scene.envs[1]
-    q = np.random.default_rng(7).uniform(-0.5, 0.5, size=(600, 6))
+    q = np.random.default_rng(7).uniform(-0.5, 0.5, size=(400, 6))
     exact = env.clearance(q)
     approx = env.scene_distance(q)
-    cap, eps = env.grid.margin, env.grid.error_bound
     free = exact > 0
-    err = np.minimum(approx[free], cap) - np.minimum(exact[free], cap)
-    assert free.sum() > 200
-    assert err.min() >= -eps and err.max() <= env.links.spacing + eps
-    # both bounds leave a margin over the measured values (docs/results.md#labelling-and-distance-benchmarks)
-    assert np.percentile(err, 95) < 0.006
-    agree = (env.signed_distance(q) > 0) == free
-    assert agree.mean() > 0.93
+    assert free.sum() > 150
+    err = np.minimum(approx[free], env.cap) - np.minimum(exact[free], env.cap)
+    assert err.max() <= 1e-5
+    assert err.min() >= -(max(env.balls.excess) + env.grid.error_bound)
+
+
+def test_self_collision_agrees_with_fcl(arm, scene):
+    """Far from any obstacle: the balls find most configurations where two non-adjacent links touch, and
+    call few of the others colliding (docs/results.md#labelling-and-distance-benchmarks)."""
+    env = scene.envs[1]
+    far = FclArmChecker(arm, np.array([[5.0, 5.0, 5.0]]), np.array([[0.1, 0.1, 0.1]]))
+    q = np.random.default_rng(5).uniform(-0.5, 0.5, size=(600, 6))
+    collides = far.clearance(q) <= 0
+    approx = env.self_distance(q)
+    found = approx[collides] <= 0
+    assert collides.sum() > 30
+    assert found.mean() > 0.9
+    assert (approx[~collides] <= 0).mean() < 0.15

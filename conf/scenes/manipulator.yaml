@@ -6,7 +6,6 @@ dim: 6
 robot:
   urdf: airo-models:ur5e        # or a path to any URDF
   end_link: tool0
-  surface_points: 640           # on all links, for the fast labelling distance
   allowed_collisions:           # as the UR5e's MoveIt SRDF: wrist 2 always lies between these two
     - [wrist_1_link, wrist_3_link]
   sdf_resolution: 0.005         # metres, the grid of the cabinet's signed distance

@@ -1,5 +1,5 @@
-"""A serial arm from a URDF: batched forward kinematics (pytorch-kinematics), the normalised C-space, and
-the collision shapes of its links posed in the world.
+"""A serial arm from a URDF: batched forward kinematics (``pnmp.robots.kinematics``, from the chain that
+pytorch-kinematics parses), the normalised C-space, and the collision shapes of its links posed in the world.
 
 A normalised configuration x in [-0.5, 0.5]^dof maps to joint angles theta = lo + (x + 0.5) (hi - lo),
 with [lo, hi] the URDF's limits intersected with [-pi, pi] (the paper's theta = 2 pi x where the URDF
@@ -19,6 +19,7 @@ import torch
 from pnmp.config import RobotSpec
 from pnmp.errors import PnmpError
 from pnmp.files import read_text
+from pnmp.robots.kinematics import ChainKinematics
 from pnmp.robots.urdf import (CollisionShape, collision_shapes, joint_parents, pose_matrix, resolve_urdf,
                               strip_undeclared_attributes)
 
@@ -61,13 +62,23 @@ class SerialArm:
         """x = (theta - lo) / (hi - lo) - 0.5, the inverse of :meth:`joints`."""
         return (np.asarray(theta, float) - self.lower) / self.joint_range - 0.5
 
+    @cached_property
+    def kinematics(self) -> ChainKinematics:
+        return ChainKinematics.from_chain(self.chain, self.base_pose)
+
     @torch.no_grad()
-    def link_poses(self, x: np.ndarray | torch.Tensor) -> dict[str, torch.Tensor]:
-        """World poses (N, 4, 4), float32, of every collision link at normalised configurations (N, dof)."""
-        theta = self.joints(torch.as_tensor(np.asarray(x), dtype=torch.float32))
-        frames = self.chain.forward_kinematics(theta, end_only=False)
-        base = torch.as_tensor(self.base_pose, dtype=torch.float32)
-        return {link: base @ frames[link].get_matrix() for link in self.links}
+    def link_poses(self, x: np.ndarray | torch.Tensor, dtype: torch.dtype = torch.float64) -> dict[str, torch.Tensor]:
+        """World poses (N, 4, 4) of every collision link at normalised configurations (N, dof)."""
+        theta = self.joints(torch.as_tensor(np.asarray(x), dtype=dtype))
+        rotations, translations = self.kinematics.poses(theta, self.links)
+        out = {}
+        for link, r, t in zip(self.links, rotations, translations):
+            pose = torch.zeros(len(theta), 4, 4, dtype=dtype)
+            pose[:, :3, :3] = r.permute(2, 1, 0)
+            pose[:, :3, 3] = t.T
+            pose[:, 3, 3] = 1
+            out[link] = pose
+        return out
 
 
 def _collision_adjacency(links: list[str], parents: dict[str, str]) -> frozenset[frozenset[str]]:

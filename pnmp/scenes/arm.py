@@ -1,8 +1,9 @@
 """An arm among boxes as an Environment: configurations are the arm's normalised joint angles.
 
-``signed_distance`` is the fast batched approximation (link surface points against a grid of the scene's
-signed distance, covering spheres for self-collision; metres), used for sampling and labels;
-``clearance`` is python-fcl's exact robot-scene distance, 0 where two non-adjacent links touch.
+``signed_distance`` is the fast batched approximation (balls covering the links against a grid of the
+scene's signed distance, smaller balls for self-collision; metres, ``pnmp.geometry.link_spheres``), used
+for sampling, labels and the speed oracle (``signed_distance_torch``); ``clearance`` is python-fcl's exact
+robot-scene distance, 0 where two non-adjacent links touch.
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ import torch
 
 from pnmp.config import RobotSpec
 from pnmp.geometry.fcl_distance import FclArmChecker
-from pnmp.geometry.link_points import LinkGeometry
+from pnmp.geometry.link_spheres import ArmBalls
 from pnmp.geometry.sdf_grid import SdfGrid
 from pnmp.robots.arm import SerialArm
 from pnmp.scenes.environment import BoxEnvironment
@@ -24,39 +25,55 @@ from pnmp.scenes.environment import BoxEnvironment
 class ArmEnvironment:
     arm: SerialArm
     boxes: BoxEnvironment          # world frame, metres
-    links: LinkGeometry
+    balls: ArmBalls
     grid: SdfGrid
     exact: FclArmChecker
-    chunk: int = 32768   # configurations per batched FK call: pytorch-kinematics is faster per configuration
-                         # in large chunks (docs/results.md#labelling-and-distance-benchmarks)
+    cap: float           # the approximation is capped at 2 d_max: beyond it only "far" matters
+    chunk: int = 8192    # configurations per pass: the temporaries stay in cache
+                         # (docs/results.md#labelling-and-distance-benchmarks)
 
     @classmethod
-    def build(cls, arm: SerialArm, boxes: BoxEnvironment, links: LinkGeometry, spec: RobotSpec,
+    def build(cls, arm: SerialArm, boxes: BoxEnvironment, balls: ArmBalls, spec: RobotSpec,
               d_max: float) -> ArmEnvironment:
-        grid = SdfGrid.from_boxes(boxes.centers, boxes.halves, spec.sdf_resolution, margin=2 * d_max)
-        return cls(arm, boxes, links, grid, FclArmChecker(arm, boxes.centers, boxes.halves))
+        # the grid resolves distances up to the cap plus the largest ball's radius, so that no ball nearer
+        # than the cap reads a saturated value
+        margin = 2 * d_max + float(balls.radii.max())
+        grid = SdfGrid.from_boxes(boxes.centers, boxes.halves, spec.sdf_resolution, margin=margin)
+        return cls(arm, boxes, balls, grid, FclArmChecker(arm, boxes.centers, boxes.halves), 2 * d_max)
 
     def scene_distance(self, q: np.ndarray) -> np.ndarray:
         """Robot-scene part of the approximation alone, (N,) metres."""
-        return self._approximate(q, with_self=False)
+        return self._numpy(q, scene=True, own=False)
+
+    def self_distance(self, q: np.ndarray) -> np.ndarray:
+        """Self-collision part of the approximation alone, (N,) metres."""
+        return self._numpy(q, scene=False, own=True)
 
     def signed_distance(self, q: np.ndarray) -> np.ndarray:
-        return self._approximate(q, with_self=True)
+        return self._numpy(q, scene=True, own=True)
 
-    def _exact_sdf(self, points: torch.Tensor) -> torch.Tensor:
-        return torch.as_tensor(self.boxes.signed_distance(points.numpy()), dtype=torch.float32)
+    def _numpy(self, q: np.ndarray, scene: bool, own: bool) -> np.ndarray:
+        x = torch.as_tensor(np.asarray(q, dtype=np.float32).reshape(-1, self.arm.dof))
+        return self.signed_distance_torch(x, scene, own).double().numpy()
 
     @torch.no_grad()
-    def _approximate(self, q: np.ndarray, with_self: bool) -> np.ndarray:
-        """Capped at the grid's margin (2 d_max): beyond it only "far" matters."""
-        out, cap = [], self.grid.margin
-        for i in range(0, len(q), self.chunk):
-            poses = self.arm.link_poses(q[i : i + self.chunk])
-            d = self.links.scene_distance(poses, self.grid, self._exact_sdf, cap)
-            if with_self:
-                d = torch.minimum(d, self.links.self_distance(poses, cap))
-            out.append(d.numpy())
-        return np.concatenate(out).astype(np.float64) if out else np.zeros(0)
+    def signed_distance_torch(self, x: torch.Tensor, scene: bool = True, own: bool = True) -> torch.Tensor:
+        """min(robot-scene part (``scene``), self-collision part (``own``), ``cap``) at normalised
+        configurations x (N, dof), float32 on the CPU -> (N,)."""
+        x = x.detach().to(device="cpu", dtype=torch.float32)
+        parts = [self._chunk(x[i : i + self.chunk], scene, own) for i in range(0, len(x), self.chunk)]
+        return torch.cat(parts) if parts else torch.zeros(0)
+
+    def _chunk(self, x: torch.Tensor, scene: bool, own: bool) -> torch.Tensor:
+        rotations, translations = self.arm.kinematics.poses(self.arm.joints(x), self.arm.links)
+        d = torch.full((len(x),), self.cap)
+        if scene:
+            d = torch.minimum(d, self.balls.scene_distance(self.balls.world(rotations, translations), self.grid))
+        if own:
+            centers = self.balls.world(rotations, translations, "self")
+            hulls = self.balls.world(rotations, translations, "hull")
+            d = torch.minimum(d, self.balls.self_distance(centers, hulls, self.cap))
+        return d
 
     def clearance(self, q: np.ndarray) -> np.ndarray:
         return self.exact.clearance(np.asarray(q, dtype=np.float64))

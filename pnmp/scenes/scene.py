@@ -51,8 +51,11 @@ class Scene:
 
     def speed(self, env: int, points: np.ndarray) -> np.ndarray:
         """Ground-truth speed S*(q) = clip(d(q), d_min, d_max) / d_max, with d the signed distance."""
-        d = self.envs[env].signed_distance(points)
-        return np.clip(d, self.d_min, self.d_max) / self.d_max
+        return self.speed_of(self.envs[env].signed_distance(points))
+
+    def speed_of(self, d):
+        """S* = clip(d, d_min, d_max) / d_max of distances d (a numpy array or a torch tensor)."""
+        return d.clip(self.d_min, self.d_max) / self.d_max
 
     @property
     def path_resolution(self) -> float:
@@ -133,15 +136,17 @@ def build_scene(config: SceneConfig, path: Path, cache_dir: Path | None = None) 
         envs = (_explicit_env(config, path, dim),)
     if config.robot is None:
         return Scene(config=config, envs=envs, source=path, cache_dir=cache_dir)
-    from pnmp.geometry.link_points import LinkGeometry   # the arm's stack (torch, fcl) only when needed
+    from pnmp.geometry.link_spheres import ArmBalls   # the arm's stack (torch, fcl) only when needed
     from pnmp.robots.arm import load_arm
     from pnmp.scenes.arm import ArmEnvironment
 
     arm = load_arm(config.robot)
     if arm.dof != config.dim:
         raise PnmpError(f"{path}: dim: the robot has {arm.dof} joints, got dim {config.dim}")
-    links = LinkGeometry.build(arm, config.robot.surface_points, config.robot.sphere_tolerance)
-    envs = tuple(ArmEnvironment.build(arm, e, links, config.robot, config.d_max) for e in envs)
+    robot = config.robot
+    balls = ArmBalls.build(arm.links, arm.shapes, arm.self_pairs, robot.spheres_per_shape,
+                           robot.self_spheres_per_shape, robot.sphere_tolerance)
+    envs = tuple(ArmEnvironment.build(arm, e, balls, config.robot, config.d_max) for e in envs)
     return Scene(config=config, envs=envs, source=path, robot=arm, cache_dir=cache_dir)
 
 

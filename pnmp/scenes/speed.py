@@ -31,7 +31,8 @@ class SpeedOracle:
 
     With ``grid_nodes`` (a point robot in 2-D or 3-D), S* is sampled once per environment at n^dim <=
     grid_nodes nodes over [-0.5, 0.5]^dim and read back multilinearly (``Grid.read_torch``): S* is
-    1/d_max-Lipschitz, so the error is at most sqrt(dim) h / (2 d_max), h = 1 / (n - 1)."""
+    1/d_max-Lipschitz, so the error is at most sqrt(dim) h / (2 d_max), h = 1 / (n - 1). Environments
+    with a torch distance (``signed_distance_torch``: an arm's) are asked on tensors, without numpy."""
 
     def __init__(self, scene: Scene, grid_nodes: int | None = None):
         self.scene = scene
@@ -47,5 +48,12 @@ class SpeedOracle:
         if self.grid is not None:
             self.values = self.values.to(points.device)
             return self.grid.read_torch(self.values, points.detach(), env).to(dtype=points.dtype)
+        if all(hasattr(e, "signed_distance_torch") for e in self.scene.envs):
+            d = torch.empty(len(points), dtype=torch.float32)
+            flat, env = points.detach().cpu(), env.cpu()
+            for e in env.unique().tolist():
+                sel = env == e
+                d[sel] = self.scene.envs[e].signed_distance_torch(flat[sel])
+            return self.scene.speed_of(d).to(device=points.device, dtype=points.dtype)
         s = speeds(self.scene, points.detach().cpu().double().numpy(), env.cpu().numpy())
         return torch.from_numpy(s).to(device=points.device, dtype=points.dtype)

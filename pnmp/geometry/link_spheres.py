@@ -1,0 +1,161 @@
+"""Balls that contain an arm's links, and the arm's fast clearance from them.
+
+Fit (per collision shape, in the link frame): a mesh is subdivided until no edge is longer than ``edge``;
+its k centres c_k are k-means centres of points sampled inside it; each triangle goes to the centre whose
+farthest vertex of the triangle is nearest, and r_k is the distance to the farthest vertex of its
+triangles. A ball is convex, so it contains every triangle whose three vertices it contains: the balls
+cover the whole surface. Sphere primitives of the URDF are their own balls.
+
+Robot-scene: d~(q) = min_k (sdf(c_k(q)) - r_k) <= d(q), the exact distance (sdf 1-Lipschitz, and an
+obstacle reaches the link's surface before its inside). The balls reach at most e_k = r_k - rho_k beyond
+the link (rho_k the distance from c_k to the surface: the link contains the ball of radius rho_k), so
+d(q) <= d~(q) + max_k e_k (``excess``, per link).
+
+Self: d_self(q) = min over balls i, j of non-adjacent links of |c_i - c_j| - s_i - s_j, with a second,
+smaller fit (``self_count`` centres per shape) and radii s_k = rho_k + ``self_tolerance``: the covering
+balls of neighbouring UR5e links overlap in every configuration. No bound holds;
+benchmarks/arm_labelling.py measures the agreement with fcl. Link pairs whose enclosing balls are ``cap``
+apart are skipped.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+import trimesh
+from scipy.cluster.vq import kmeans2
+
+from pnmp.robots.urdf import CollisionShape
+
+
+@dataclass(frozen=True)
+class Balls:
+    centers: np.ndarray   # (K, 3) link frame, metres
+    radii: np.ndarray     # (K,) covering radii r_k
+    inner: np.ndarray     # (K,) rho_k, the distance from c_k to the surface (0 when c_k is outside)
+
+
+def interior_centers(mesh: trimesh.Trimesh, count: int, rng: np.random.Generator,
+                     samples: int = 3000) -> tuple[np.ndarray, np.ndarray]:
+    """At most ``count`` k-means centres of points sampled inside the closed ``mesh``, and rho, each
+    centre's distance to the surface (0 for a centre outside)."""
+    inside = rng.uniform(*mesh.bounds, size=(samples, 3))
+    inside = inside[mesh.contains(inside)]
+    if len(inside) <= count:
+        inside = np.vstack([inside, mesh.vertices.mean(0, keepdims=True)])
+    centers = kmeans2(inside, min(count, len(inside)), seed=int(rng.integers(2**31)), minit="++")[0]
+    return centers, np.maximum(trimesh.proximity.signed_distance(mesh, centers), 0.0)
+
+
+def fit_balls(mesh: trimesh.Trimesh, count: int, rng: np.random.Generator, edge: float = 0.015) -> Balls:
+    """At most ``count`` balls covering the closed ``mesh`` (module docstring)."""
+    centers, inner = interior_centers(mesh, count, rng)
+    vertices, faces = trimesh.remesh.subdivide_to_size(mesh.vertices, mesh.faces, edge)
+    reach = np.linalg.norm(vertices[:, None] - centers[None], axis=-1)[faces].max(1)   # (F, K)
+    owner = reach.argmin(1)
+    radii = np.zeros(len(centers))
+    np.maximum.at(radii, owner, reach[np.arange(len(faces)), owner])
+    used = np.bincount(owner, minlength=len(centers)) > 0
+    return Balls(centers[used], radii[used], inner[used])
+
+
+def shape_balls(shape: CollisionShape, count: int, rng: np.random.Generator, cover: bool = True) -> Balls:
+    """A sphere primitive is its own ball; other shapes get ``count`` covering balls (``cover``) or, for
+    self-collision, ``count`` centres whose radii are only filled in as rho."""
+    if shape.kind == "sphere":
+        return Balls(shape.origin[None, :3, 3], np.array(shape.params), np.array(shape.params))
+    if cover:
+        return fit_balls(shape.mesh, count, rng)
+    centers, inner = interior_centers(shape.mesh, count, rng)
+    return Balls(centers, inner, inner)
+
+
+@dataclass(frozen=True)
+class ArmBalls:
+    """Every collision link's balls in its frame, stacked link after link."""
+
+    links: list[str]
+    counts: list[int]               # covering balls per link
+    centers: torch.Tensor           # (S, 3) link frame
+    radii: torch.Tensor             # (S,) covering radii r_k
+    excess: list[float]             # per link, max_k (r_k - rho_k)
+    self_counts: list[int]          # self-collision balls per link
+    self_centers: torch.Tensor      # (T, 3) link frame
+    self_radii: torch.Tensor        # (T,) s_k = rho_k + self_tolerance
+    link_pairs: list[tuple[int, int]]   # non-adjacent link indices
+    hull_centers: torch.Tensor      # (L, 3) link frame: a ball around each link's self balls ...
+    hull_radii: torch.Tensor        # (L,) ... to skip link pairs that are surely far apart
+
+    @classmethod
+    def build(cls, links: list[str], shapes: dict[str, list[CollisionShape]], self_pairs: list[tuple[str, str]],
+              count: int, self_count: int, self_tolerance: float, seed: int = 0) -> ArmBalls:
+        rng = np.random.default_rng(seed)
+
+        def fit(k: int, cover: bool) -> list[list[Balls]]:
+            return [[shape_balls(s, k, rng, cover) for s in shapes[link]] for link in links]
+
+        def stack(fits: list[list[Balls]], field: str) -> list[np.ndarray]:
+            return [np.concatenate([getattr(b, field) for b in f]) for f in fits]
+
+        cover, small = fit(count, True), fit(self_count, False)
+        radii, inner = stack(cover, "radii"), stack(cover, "inner")
+        self_c = stack(small, "centers")
+        self_r = [i + self_tolerance for i in stack(small, "inner")]
+        hull = [c.mean(0) for c in self_c]
+        hull_r = [float((np.linalg.norm(c - h, axis=1) + s).max()) for c, h, s in zip(self_c, hull, self_r)]
+        index = {link: i for i, link in enumerate(links)}
+
+        def f32(parts: list[np.ndarray]) -> torch.Tensor:
+            return torch.as_tensor(np.concatenate(parts) if isinstance(parts, list) else parts, dtype=torch.float32)
+
+        return cls(links, [len(r) for r in radii], f32(stack(cover, "centers")), f32(radii),
+                   [float((r - i).max()) for r, i in zip(radii, inner)], [len(r) for r in self_r], f32(self_c),
+                   f32(self_r), [(index[a], index[b]) for a, b in self_pairs], f32(np.stack(hull)), f32(np.array(hull_r)))
+
+    @staticmethod
+    def _slices(counts: list[int]) -> list[slice]:
+        ends = np.cumsum(counts)
+        return [slice(int(e - c), int(e)) for c, e in zip(counts, ends)]
+
+    def world(self, rotations: list[torch.Tensor], translations: list[torch.Tensor], which: str = "cover") -> torch.Tensor:
+        """Centres in the world, (K, 3, N): R_l c + t_l with the link poses of :meth:`ChainKinematics.poses`
+        ((3, 3, N) transposed rotations, (3, N) translations), of the covering balls, the self-collision
+        balls or the links' enclosing balls (``which``: "cover" | "self" | "hull")."""
+        local, counts = {"cover": (self.centers, self.counts), "self": (self.self_centers, self.self_counts),
+                         "hull": (self.hull_centers, [1] * len(self.links))}[which]
+        n = rotations[0].shape[-1]
+        out = torch.empty(len(local), 3, n, dtype=rotations[0].dtype)
+        for part, r, t in zip(self._slices(counts), rotations, translations):
+            c = local[part].to(r.dtype)
+            out[part] = (c @ r.reshape(3, -1)).reshape(len(c), 3, n) + t
+        return out
+
+    def scene_distance(self, centers: torch.Tensor, sdf) -> torch.Tensor:
+        """min_k (sdf(c_k) - r_k), (N,), with ``sdf`` a lower bound of the scene's distance at points
+        (S, 3, N) -> (S, N)."""
+        return (sdf(centers) - self.radii[:, None].to(centers.dtype)).amin(0)
+
+    def self_distance(self, centers: torch.Tensor, hulls: torch.Tensor, cap: float) -> torch.Tensor:
+        """min over non-adjacent link pairs and their self balls (world ``centers`` (T, 3, N)) of
+        |c_i - c_j| - s_i - s_j, (N,), capped at ``cap``; link pairs whose enclosing balls (``hulls``: world
+        centres (L, 3, N)) are ``cap`` apart are skipped."""
+        n = centers.shape[-1]
+        out = torch.full((n,), cap, dtype=centers.dtype)
+        parts, radii = self._slices(self.self_counts), self.self_radii.to(centers.dtype)
+        for a, b in self.link_pairs:
+            gap = (hulls[a] - hulls[b]).square().sum(0).sqrt() - self.hull_radii[a] - self.hull_radii[b]
+            near = torch.nonzero(gap < cap).squeeze(1)
+            if len(near) == 0:
+                continue
+            ca, cb = centers[parts[a]], centers[parts[b]]          # (Ka, 3, N), (Kb, 3, N)
+            if len(near) < n // 3:                                 # compact the few near configurations
+                ca, cb = ca.index_select(2, near), cb.index_select(2, near)
+            square = sum((ca[:, None, i] - cb[None, :, i]).square() for i in range(3))   # (Ka, Kb, M)
+            d = (square.sqrt() - (radii[parts[a]][:, None] + radii[parts[b]][None])[..., None]).amin((0, 1))
+            if len(d) == n:
+                torch.minimum(out, d, out=out)
+            else:
+                out[near] = torch.minimum(out[near], d)
+        return out
