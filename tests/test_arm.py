@@ -149,3 +149,16 @@ def test_self_collision_agrees_with_fcl(arm, scene):
     assert collides.sum() > 30
     assert found.mean() > 0.9
     assert (approx[~collides] <= 0).mean() < 0.15
+
+
+def test_speed_oracle_reads_the_arm_on_tensors(scene):
+    """The oracle's tensor path gives the labels' S* (the same fast distance, one formula)."""
+    from pnmp.scenes.speed import SpeedOracle
+
+    x = torch.rand(300, 6, dtype=torch.float64) - 0.5
+    env = torch.arange(300) % 2
+    s = SpeedOracle(scene)(x, env)
+    assert s.dtype == torch.float64
+    for e in (0, 1):
+        np.testing.assert_allclose(s[env == e].numpy(), scene.speed(e, x[env == e].numpy()), atol=1e-6)
+    assert 0.1 <= s.min() and s.max() <= 1

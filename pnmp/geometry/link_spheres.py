@@ -14,8 +14,8 @@ d(q) <= d~(q) + max_k e_k (``excess``, per link).
 Self: d_self(q) = min over balls i, j of non-adjacent links of |c_i - c_j| - s_i - s_j, with a second,
 smaller fit (``self_count`` centres per shape) and radii s_k = rho_k + ``self_tolerance``: the covering
 balls of neighbouring UR5e links overlap in every configuration. No bound holds;
-benchmarks/arm_labelling.py measures the agreement with fcl. Link pairs whose enclosing balls are ``cap``
-apart are skipped.
+benchmarks/arm_labelling.py measures the agreement with fcl. All ball pairs are evaluated, as one dense
+pass (faster here than skipping link pairs whose enclosing balls are far apart).
 """
 
 from __future__ import annotations
@@ -84,9 +84,8 @@ class ArmBalls:
     self_counts: list[int]          # self-collision balls per link
     self_centers: torch.Tensor      # (T, 3) link frame
     self_radii: torch.Tensor        # (T,) s_k = rho_k + self_tolerance
-    link_pairs: list[tuple[int, int]]   # non-adjacent link indices
-    hull_centers: torch.Tensor      # (L, 3) link frame: a ball around each link's self balls ...
-    hull_radii: torch.Tensor        # (L,) ... to skip link pairs that are surely far apart
+    pair_a: torch.Tensor            # (P,) indices of self balls i ...
+    pair_b: torch.Tensor            # (P,) ... and j on non-adjacent links
 
     @classmethod
     def build(cls, links: list[str], shapes: dict[str, list[CollisionShape]], self_pairs: list[tuple[str, str]],
@@ -103,16 +102,19 @@ class ArmBalls:
         radii, inner = stack(cover, "radii"), stack(cover, "inner")
         self_c = stack(small, "centers")
         self_r = [i + self_tolerance for i in stack(small, "inner")]
-        hull = [c.mean(0) for c in self_c]
-        hull_r = [float((np.linalg.norm(c - h, axis=1) + s).max()) for c, h, s in zip(self_c, hull, self_r)]
+        owner = np.repeat(np.arange(len(links)), [len(r) for r in self_r])
         index = {link: i for i, link in enumerate(links)}
+        apart = {frozenset((index[a], index[b])) for a, b in self_pairs}
+        pairs = [(i, j) for i in range(len(owner)) for j in range(i + 1, len(owner))
+                 if frozenset((owner[i], owner[j])) in apart]
+        pair_a, pair_b = (torch.tensor([p[k] for p in pairs], dtype=torch.long) for k in (0, 1))
 
         def f32(parts: list[np.ndarray]) -> torch.Tensor:
             return torch.as_tensor(np.concatenate(parts) if isinstance(parts, list) else parts, dtype=torch.float32)
 
         return cls(links, [len(r) for r in radii], f32(stack(cover, "centers")), f32(radii),
                    [float((r - i).max()) for r, i in zip(radii, inner)], [len(r) for r in self_r], f32(self_c),
-                   f32(self_r), [(index[a], index[b]) for a, b in self_pairs], f32(np.stack(hull)), f32(np.array(hull_r)))
+                   f32(self_r), pair_a, pair_b)
 
     @staticmethod
     def _slices(counts: list[int]) -> list[slice]:
@@ -122,9 +124,8 @@ class ArmBalls:
     def world(self, rotations: list[torch.Tensor], translations: list[torch.Tensor], which: str = "cover") -> torch.Tensor:
         """Centres in the world, (K, 3, N): R_l c + t_l with the link poses of :meth:`ChainKinematics.poses`
         ((3, 3, N) transposed rotations, (3, N) translations), of the covering balls, the self-collision
-        balls or the links' enclosing balls (``which``: "cover" | "self" | "hull")."""
-        local, counts = {"cover": (self.centers, self.counts), "self": (self.self_centers, self.self_counts),
-                         "hull": (self.hull_centers, [1] * len(self.links))}[which]
+        balls (``which``: "cover" | "self")."""
+        local, counts = {"cover": (self.centers, self.counts), "self": (self.self_centers, self.self_counts)}[which]
         n = rotations[0].shape[-1]
         out = torch.empty(len(local), 3, n, dtype=rotations[0].dtype)
         for part, r, t in zip(self._slices(counts), rotations, translations):
@@ -137,25 +138,13 @@ class ArmBalls:
         (S, 3, N) -> (S, N)."""
         return (sdf(centers) - self.radii[:, None].to(centers.dtype)).amin(0)
 
-    def self_distance(self, centers: torch.Tensor, hulls: torch.Tensor, cap: float) -> torch.Tensor:
-        """min over non-adjacent link pairs and their self balls (world ``centers`` (T, 3, N)) of
-        |c_i - c_j| - s_i - s_j, (N,), capped at ``cap``; link pairs whose enclosing balls (``hulls``: world
-        centres (L, 3, N)) are ``cap`` apart are skipped."""
-        n = centers.shape[-1]
-        out = torch.full((n,), cap, dtype=centers.dtype)
-        parts, radii = self._slices(self.self_counts), self.self_radii.to(centers.dtype)
-        for a, b in self.link_pairs:
-            gap = (hulls[a] - hulls[b]).square().sum(0).sqrt() - self.hull_radii[a] - self.hull_radii[b]
-            near = torch.nonzero(gap < cap).squeeze(1)
-            if len(near) == 0:
-                continue
-            ca, cb = centers[parts[a]], centers[parts[b]]          # (Ka, 3, N), (Kb, 3, N)
-            if len(near) < n // 3:                                 # compact the few near configurations
-                ca, cb = ca.index_select(2, near), cb.index_select(2, near)
-            square = sum((ca[:, None, i] - cb[None, :, i]).square() for i in range(3))   # (Ka, Kb, M)
-            d = (square.sqrt() - (radii[parts[a]][:, None] + radii[parts[b]][None])[..., None]).amin((0, 1))
-            if len(d) == n:
-                torch.minimum(out, d, out=out)
-            else:
-                out[near] = torch.minimum(out[near], d)
-        return out
+    def self_distance(self, centers: torch.Tensor, cap: float) -> torch.Tensor:
+        """min over the ball pairs of |c_i - c_j| - s_i - s_j at world ``centers`` (T, 3, N) of the self
+        balls, (N,), capped at ``cap``; one coordinate at a time, so the temporaries are (P, N)."""
+        square = None
+        for axis in range(3):
+            c = centers[:, axis]
+            step = (c.index_select(0, self.pair_a) - c.index_select(0, self.pair_b)).square_()
+            square = step if square is None else square.add_(step)
+        reach = (self.self_radii[self.pair_a] + self.self_radii[self.pair_b]).to(centers.dtype)[:, None]
+        return (square.sqrt_() - reach).amin(0).clamp_max(cap)

@@ -71,8 +71,7 @@ class ArmEnvironment:
             d = torch.minimum(d, self.balls.scene_distance(self.balls.world(rotations, translations), self.grid))
         if own:
             centers = self.balls.world(rotations, translations, "self")
-            hulls = self.balls.world(rotations, translations, "hull")
-            d = torch.minimum(d, self.balls.self_distance(centers, hulls, self.cap))
+            d = torch.minimum(d, self.balls.self_distance(centers, self.cap))
         return d
 
     def clearance(self, q: np.ndarray) -> np.ndarray:
