@@ -6,10 +6,11 @@ farthest vertex of the triangle is nearest, and r_k is the distance to the farth
 triangles. A ball is convex, so it contains every triangle whose three vertices it contains: the balls
 cover the whole surface. Sphere primitives of the URDF are their own balls.
 
-Robot-scene: d~(q) = min_k (sdf(c_k(q)) - r_k) <= d(q), the exact distance (sdf 1-Lipschitz, and an
-obstacle reaches the link's surface before its inside). The balls reach at most e_k = r_k - rho_k beyond
-the link (rho_k the distance from c_k to the surface: the link contains the ball of radius rho_k), so
-d(q) <= d~(q) + max_k e_k (``excess``, per link).
+Robot-scene: d~(q) = min_k (sdf~(c_k(q)) - r_k) <= d(q), the exact distance, for any lower bound sdf~ of
+the scene's signed distance (``pnmp.geometry.sdf_grid``; sdf is 1-Lipschitz, and an obstacle reaches the
+link's surface before its inside). The balls reach at most e_k = r_k - rho_k beyond the link (rho_k the
+distance from c_k to the surface: the link contains the ball of radius rho_k), so
+d(q) <= d~(q) + max_k e_k (``excess``, per link) + the grid's error.
 
 Self: d_self(q) = min over balls i, j of non-adjacent links of |c_i - c_j| - s_i - s_j, with a second,
 smaller fit (``self_count`` centres per shape) and radii s_k = rho_k + ``self_tolerance``: the covering

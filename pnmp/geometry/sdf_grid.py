@@ -4,8 +4,8 @@ The grid holds m(x) = min(sdf(x), margin), which is 1-Lipschitz; it reaches ``ma
 so m = margin outside it. The read at a point x takes the nearest node g (clamped into the grid) and
 returns m(g) - |x - g*| <= m(x), with g* the unclamped nearest node (outside the grid m(g) = margin and
 |x - g*| <= sqrt(3) h / 2): conservative, and at most 2 |x - g*| <= sqrt(3) h (``error_bound``) too low.
-One memory read per point, so a 5 mm grid of a cabinet answers some 20 million points/s on one core.
-Obstacles of any shape (rotated boxes, cylinders, meshes) only change how the grid is filled.
+One random memory read per point (the values are float16, rounded down, to halve the memory it touches),
+about 40-65 ns per point on one core of the 2-core machine. Obstacles of any shape (rotated boxes, cylinders, meshes) only change how the grid is filled.
 """
 
 from __future__ import annotations
