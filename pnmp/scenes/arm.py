@@ -29,7 +29,7 @@ class ArmEnvironment:
     grid: SdfGrid
     exact: FclArmChecker
     cap: float           # the approximation is capped at 2 d_max: beyond it only "far" matters
-    chunk: int = 8192    # configurations per pass: the temporaries stay in cache
+    chunk: int = 4096    # configurations per pass: the temporaries stay in cache
                          # (docs/results.md#labelling-and-distance-benchmarks)
 
     @classmethod
