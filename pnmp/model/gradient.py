@@ -125,7 +125,8 @@ class _Members:
         for e, member in enumerate(self.members):
             idx = (env == e).nonzero()[:, 0]
             if len(idx):
-                v[idx], g[idx] = member(xs[idx], xg[idx], torch.zeros_like(idx))
+                jet = member(xs[idx], xg[idx], torch.zeros_like(idx))
+                v[idx], g[idx] = jet.v, jet.g
         return Jet(v, g)
 
 

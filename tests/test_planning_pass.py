@@ -1,0 +1,83 @@
+"""The planner's passes (torch reverse sweep, compiled CPU pass) against autograd, and the planner's
+straight segment first."""
+
+import numpy as np
+import pytest
+import torch
+
+from pnmp.config import ModelConfig, PlannerSpec, SceneConfig
+from pnmp.model import TimeField
+from pnmp.model.eikonal import travel_time_gradients
+from pnmp.model.gradient import planning_pass
+from pnmp.model.network import PerEnvironmentField
+from pnmp.model.reference import autograd_tau_derivatives
+from pnmp.planning.metrics import segments_free
+from pnmp.planning.planner import plan
+from pnmp.planning.time_gradients import TimeGradients
+from pnmp.scenes import build_scene
+
+CFG = ModelConfig(fourier_features=16, encoder_width=24, encoder_blocks=2, generator_blocks=2, fourier_std=2.0)
+
+
+def _queries(dim: int, n: int, envs: int, seed: int = 0):
+    gen = torch.Generator().manual_seed(seed)
+    xs, xg = torch.rand(n, dim, generator=gen) - 0.5, torch.rand(n, dim, generator=gen) - 0.5
+    return xs, xg, torch.randint(0, envs, (n,), generator=gen)
+
+
+@pytest.mark.parametrize("dim", [2, 3, 6])
+def test_torch_pass_matches_autograd_in_float64(dim):
+    model = TimeField(dim, n_envs=3, cfg=CFG).double()
+    xs, xg, env = _queries(dim, 9, 3)
+    xs, xg = xs.double(), xg.double()
+    tau, grad, _ = (t.detach() for t in autograd_tau_derivatives(model, xs, xg, env))
+    jet = planning_pass(model)(xs, xg, env)
+    torch.testing.assert_close(jet.v[:, 0], tau, rtol=1e-10, atol=1e-12)
+    torch.testing.assert_close(jet.g[:, :, 0], grad, rtol=1e-7, atol=1e-9)
+    assert grad.abs().max() > 1e-2   # a gradient, not zeros that any pass would match
+
+
+@pytest.mark.parametrize("field_type", [TimeField, PerEnvironmentField])
+def test_compiled_pass_matches_the_jets(field_type):
+    model = field_type(3, 2, CFG).eval()
+    xs, xg, env = _queries(3, 12, 2, seed=1)
+    with torch.no_grad():
+        _, j_s, j_g = travel_time_gradients(model.tau_jet(xs, xg, env, order=1), xs, xg)
+    grads = TimeGradients(model, small_batch=64)
+    assert grads.compiled is not None
+    for g_s, g_g in (grads(xs.numpy(), xg.numpy(), env.numpy()),                            # compiled
+                     TimeGradients(model, small_batch=0)(xs.numpy(), xg.numpy(), env.numpy())):  # torch
+        np.testing.assert_allclose(g_s, j_s.numpy(), rtol=1e-4, atol=1e-5)
+        np.testing.assert_allclose(g_g, j_g.numpy(), rtol=1e-4, atol=1e-5)
+
+
+def test_passes_follow_the_weights_after_training_steps():
+    model = TimeField(2, 1, CFG)
+    xs, xg, env = _queries(2, 3, 1)
+    before = TimeGradients.of(model)(xs.numpy(), xg.numpy(), env.numpy())[0]
+    with torch.no_grad():
+        for p in model.parameters():
+            p.mul_(1.1)
+    after = TimeGradients.of(model)(xs.numpy(), xg.numpy(), env.numpy())[0]
+    with torch.no_grad():
+        _, expected, _ = travel_time_gradients(model.tau_jet(xs, xg, env, order=1), xs, xg)
+    assert not np.allclose(before, after)
+    np.testing.assert_allclose(after, expected.numpy(), rtol=1e-4, atol=1e-5)
+
+
+def test_straight_segment_first_answers_free_queries_at_iteration_zero():
+    scene = build_scene(SceneConfig.model_validate(
+        {"name": "wall", "dim": 2, "d_max": 0.1, "obstacles": [{"type": "box", "center": [0.0, 0.0], "size": [0.1, 0.6]}]}),
+        None, None)
+    starts = np.array([[-0.4, 0.4], [-0.4, 0.0], [-0.4, -0.45]])
+    goals = np.array([[0.4, 0.4], [0.4, 0.0], [0.4, -0.45]])      # the middle one crosses the wall
+    env = np.zeros(3, int)
+    test = lambda a, b, e: segments_free(scene, e, a, b)  # noqa: E731
+    model = TimeField(2, 1, CFG).eval()
+    spec = PlannerSpec(beta=0.03, d_g=0.05, max_iters=5)
+    result = plan(model, starts, goals, env, spec, test)
+    assert result.iterations.tolist()[0] == 0 and result.iterations.tolist()[2] == 0
+    assert result.iterations[1] > 0
+    np.testing.assert_allclose(result.paths[0], np.stack([starts[0], goals[0]]).astype(np.float32))
+    off = plan(model, starts, goals, env, spec.model_copy(update={"straight_first": False}), test)
+    assert (off.iterations > 0).all()
