@@ -6,12 +6,14 @@ Uses the pipeline's trained model (``models/<scene>/<method>/model.pt``) and the
 Run on an idle machine with one thread:
 
     OMP_NUM_THREADS=1 python benchmarks/planning_latency.py --scene c3d [--method pntfields] [--ompl 200]
+        [--before COMMIT]   # also the planner of that commit, on the same model and queries
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import sys
 import time
 
 import numpy as np
@@ -93,6 +95,46 @@ def neural(scene, field, spec, queries, single: int) -> None:
              batched_success_rate=float(np.mean([c.success for c in checks])))
 
 
+def before(scene, field, spec, queries, single: int, commit: str) -> None:
+    """The planner of an earlier commit (its ``pnmp/planning/planner.py``, read with ``git show``) on the
+    same model and queries, one query at a time and batched, with the segment test it was given then
+    (only for ``checked`` planners)."""
+    import importlib.util
+    import subprocess
+    import tempfile
+    from pathlib import Path
+
+    from pnmp.planning.evaluation import judge
+    from pnmp.planning.metrics import segments_free
+    from pnmp.scenes.speed import SpeedOracle
+
+    source = subprocess.run(["git", "show", f"{commit}:pnmp/planning/planner.py"], check=True,
+                            capture_output=True, text=True).stdout
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "planner_before.py"
+        path.write_text(source)
+        module_spec = importlib.util.spec_from_file_location("planner_before", path)
+        old = sys.modules["planner_before"] = importlib.util.module_from_spec(module_spec)   # for its dataclass
+        module_spec.loader.exec_module(old)
+    old_spec = spec.model_copy(update={"straight_first": False})
+    test = (lambda a, b, e: segments_free(scene, e, a, b)) if spec.checked else None  # noqa: E731
+    speed = SpeedOracle(scene) if spec.lookahead_directions else None
+    starts, goals, env = queries["starts"], queries["goals"], queries["env"]
+    times = []
+    for i in range(min(single, len(env))):
+        t0 = time.perf_counter()
+        old.plan(field, starts[i : i + 1], goals[i : i + 1], env[i : i + 1], old_spec, test, speed)
+        times.append(time.perf_counter() - t0)
+    t0 = time.perf_counter()
+    batch = old.plan(field, starts, goals, env, old_spec, test, speed)
+    batched = time.perf_counter() - t0
+    checks = judge(scene, queries, [p if r else None for p, r in zip(batch.paths, batch.reached)])
+    emit(benchmark="planning_latency", scene=scene.name, measure=f"neural_at_{commit}", queries=len(times),
+         single_median_s=float(np.median(times)), iterations_mean=float(batch.iterations.mean()),
+         batched_queries=len(env), batched_per_query_s=batched / len(env),
+         batched_success_rate=float(np.mean([c.success for c in checks])))
+
+
 def throughput(scene, field, spec, n: int) -> None:
     """``n`` queries at once (fresh ones, the evaluate stage's sampler): seconds per query and peak memory."""
     import resource
@@ -154,6 +196,7 @@ def main() -> None:
     parser.add_argument("--ompl", type=int, default=200, help="queries for RRT-Connect (0: skip)")
     parser.add_argument("--ompl-time-limit", type=float, default=5.0)
     parser.add_argument("--throughput", type=int, default=10_000, help="queries planned at once (0: skip)")
+    parser.add_argument("--before", default=None, help="a commit whose planner to time on the same queries")
     args = parser.parse_args()
     ctx = make_context(args.scene, args.preset, args.method)
     field, _ = trained_field(ctx)
@@ -163,6 +206,8 @@ def main() -> None:
          queries=len(queries["env"]), threads=torch.get_num_threads(), device=str(next(field.parameters()).device))
     profile_iteration(field, spec, queries, ctx.scene.name)
     neural(ctx.scene, field, spec, queries, args.single)
+    if args.before:
+        before(ctx.scene, field, spec, queries, args.single, args.before)
     if args.throughput:
         throughput(ctx.scene, field, spec, args.throughput)
     if args.ompl:

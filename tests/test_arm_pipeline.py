@@ -18,8 +18,9 @@ def test_manipulator_stages_run_end_to_end(tmp_path):
         assert result.exit_code == 0, f"{stage}: {result.output}"
 
     metrics = json.loads((tmp_path / "metrics" / "manipulator" / "pntfields.json").read_text())
-    assert metrics["n_queries"] == 8 and 0 <= metrics["success_rate"] <= 1
-    assert 0 <= metrics["straight_line_success_rate"] <= 1
+    assert metrics["n_queries"] == 8
+    for key in ("success_rate", "straight_line_success_rate"):   # shares of the 8 judged queries
+        assert abs(metrics[key] * 8 - round(metrics[key] * 8)) < 1e-9, (key, metrics[key])
     assert (tmp_path / "plots" / "manipulator" / "pntfields_paths.png").stat().st_size > 10_000
 
     client = MlflowClient(tracking_uri())

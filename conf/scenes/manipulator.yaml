@@ -16,7 +16,9 @@ generator:
   seed: 0
   n_envs: 2
   params: {doors: [false, true], shelves: [2, 3]}
-planner: {beta: 0.02, d_g: 0.04, max_iters: 500}
+# straight_first off: the arm's segment test is fcl every 0.01 rad, hundreds of exact tests per straight
+# segment, more than planning the query costs
+planner: {beta: 0.02, d_g: 0.04, max_iters: 500, straight_first: false}
 presets:
   smoke:
     data: {candidate_batch: 20000}
