@@ -50,7 +50,8 @@ def profile_iteration(field, spec, queries, scene_name: str) -> None:
         jets = timed(lambda: travel_time_gradients(field.tau_jet(ts, tg, te, order=1), ts, tg), 200)
         fused = timed(lambda: torch_pass(ts, tg, te), 200)
     compiled = timed(lambda: grads(s, g, e), 500)
-    one = spec.model_copy(update={"max_iters": 1, "straight_first": False})
+    one = spec.model_copy(update={"max_iters": 1, "straight_first": False, "lookahead_directions": 0, "checked": False,
+                                  "connect_every": 0})   # one gradient step
     loop = timed(lambda: plan(field, s, g, e, one), 300)
     emit(benchmark="planning_latency", scene=scene_name, measure="iteration_profile", queries=1,
          jets_network_and_derivatives_s=jets, torch_pass_s=fused, compiled_pass_s=compiled,

@@ -53,22 +53,24 @@ def _advance(scene: Scene, env: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.
     seg = b - a
     length = np.linalg.norm(seg, axis=1)
     n = np.maximum(1, np.ceil(length / scene.path_resolution)).astype(int) + 1
-    step = length / (n - 1)
+    per_length = np.divide(n - 1, length, out=np.ones(len(a)), where=length > 0)   # 1 / step
     free = scene.in_workspace(a) & scene.in_workspace(b)
     k = np.zeros(len(a))
     active = np.flatnonzero(free)
+    envs = np.unique(env[active])
     while len(active):
         pts = a[active] + (k[active] / (n[active] - 1))[:, None] * seg[active]
-        c = np.empty(len(active))
-        for e in np.unique(env[active]):
-            sel = env[active] == e
-            c[sel] = scene.clearance(int(e), pts[sel])
+        if len(envs) == 1:
+            c = scene.clearance(int(envs[0]), pts)
+        else:
+            c = np.empty(len(active))
+            for e in envs:
+                sel = env[active] == e
+                c[sel] = scene.clearance(int(e), pts[sel])
         blocked = c <= 0
         free[active[blocked]] = False
-        safe = c * (1 - 1e-9) - 1e-12   # rounding of |t_j - t_k| L
-        with np.errstate(divide="ignore", invalid="ignore"):
-            jump = np.where(step[active] > 0, np.ceil(safe / step[active]), np.inf)
-        k[active] += np.maximum(1, jump)
+        safe = np.maximum(c * (1 - 1e-9) - 1e-12, 0.0)   # rounding of |t_j - t_k| L
+        k[active] += np.maximum(1, np.ceil(safe * per_length[active]))
         active = active[~blocked & (k[active] <= n[active] - 1)]
     return free
 

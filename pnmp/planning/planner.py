@@ -76,11 +76,12 @@ def _restart(qs: np.ndarray, qg: np.ndarray, stalled: np.ndarray, env: np.ndarra
 def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarray, spec: PlannerSpec,
          segment_free: SegmentTest | None = None, speed: Speed | None = None,
          seed: int = 0) -> PlanResult:
-    dtype = np.float32 if next(field.parameters()).dtype == torch.float32 else np.float64
+    gradients = None if spec.lookahead_directions else TimeGradients.of(field)
+    param_dtype = next(field.parameters()).dtype if gradients is None else gradients.dtype
+    dtype = np.float32 if param_dtype == torch.float32 else np.float64
     qs, qg = np.array(starts, dtype), np.array(goals, dtype)
     env = np.asarray(env, np.int64)
     n = len(qs)
-    gradients = None if spec.lookahead_directions else TimeGradients.of(field)
     gen = torch.Generator().manual_seed(seed)
     rng = np.random.default_rng(seed)
     trace_s, trace_g = [qs.copy()], [qg.copy()]

@@ -16,7 +16,7 @@ import torch
 from pnmp.model.cpu_pass import cpu_passes
 from pnmp.model.gradient import planning_pass
 
-SMALL_BATCH = 8   # queries up to which the compiled pass is faster (benchmarks/planning_latency.py, "crossover")
+SMALL_BATCH = 12  # queries up to which the compiled pass is faster (benchmarks/planning_latency.py, "crossover")
 
 
 class TimeGradients:
@@ -28,15 +28,15 @@ class TimeGradients:
     def of(cls, field: torch.nn.Module) -> TimeGradients:
         """The passes of ``field``, rebuilt only after its weights change (in-place updates bump each
         tensor's version counter)."""
-        version = tuple(p._version for p in field.parameters())
         cached = cls._built.get(field)
-        if cached is None or cached[0] != version:
-            cached = cls._built[field] = (version, cls(field))
-        return cached[1]
+        if cached is None or tuple(p._version for p in cached.params) != cached.versions:
+            cached = cls._built[field] = cls(field)
+        return cached
 
     def __init__(self, field: torch.nn.Module, small_batch: int = SMALL_BATCH):
-        param = next(field.parameters())
-        self.device, self.dtype = param.device, param.dtype
+        self.params = list(field.parameters())
+        self.versions = tuple(p._version for p in self.params)
+        self.device, self.dtype = self.params[0].device, self.params[0].dtype
         self.torch_pass = planning_pass(field)
         on_cpu = self.device.type == "cpu" and self.dtype == torch.float32
         self.compiled = cpu_passes(self.torch_pass) if on_cpu else None
