@@ -12,7 +12,8 @@ import pytest
 from pnmp.config import PlannerSpec, RepairSpec, SmoothingSpec, planner_spec
 from pnmp.errors import PnmpError
 from pnmp.planning.evaluation import Evaluation, judge, postprocess, summarise
-from pnmp.planning.metrics import check_path, densify
+from pnmp.planning.metrics import check_path
+from pnmp.polyline import densify
 from pnmp.planning.planner import PlanResult
 from pnmp.planning.repair import free_ends, repair
 from pnmp.planning.smoothing import shortcut

@@ -27,7 +27,7 @@ from rich.progress import Progress
 
 from pnmp.baselines import BaselineResult, register
 from pnmp.config import Seed, Strict
-from pnmp.planning.metrics import densify
+from pnmp.polyline import densify
 from pnmp.scenes import Scene, load_scene_file
 
 _WORKER: dict = {}
