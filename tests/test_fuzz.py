@@ -8,7 +8,6 @@ from __future__ import annotations
 import multiprocessing
 import os
 import sqlite3
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -263,8 +262,10 @@ def test_bad_inputs_get_one_line_errors(tmp_path):
         folders.append(work.parent)
     conf, parent, repo = _tree(REPO / "conf"), sorted(os.listdir(tmp_path.parent)), sorted(os.listdir(REPO))
 
-    with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("spawn")) as pool:
-        outcomes = list(pool.map(_run, cases, [str(f / "work") for f in folders]))
+    # multiprocessing's Pool, not ProcessPoolExecutor: on Python 3.11 an executor given a hundred tasks at
+    # once can deadlock with idle workers (CPython gh-105829, fixed in 3.12); it did once here
+    with multiprocessing.get_context("spawn").Pool(2) as pool:
+        outcomes = pool.starmap(_run, zip(cases, [str(f / "work") for f in folders]), chunksize=1)
 
     failures = [f"{case.name}: {problem}" for case, outcome, folder in zip(cases, outcomes, folders)
                 for problem in _problems(case, *outcome, folder)]
