@@ -8,7 +8,7 @@ it is conservative (d~ <= d), how often the sign (validity) disagrees, and the s
 fcl with the obstacles moved away. Prints JSON lines. Works on an older checkout too (the fields that need
 the balls are left out), to compare before/after in one session:
     python benchmarks/arm_labelling.py [--n 200000] [--n-exact 1000]
-    git archive 7deda66 | tar -x -C /tmp/main && PYTHONPATH=/tmp/main python benchmarks/arm_labelling.py
+    mkdir -p .pnmp-cache/7deda66 && git archive 7deda66 | tar -x -C .pnmp-cache/7deda66 && PYTHONPATH=.pnmp-cache/7deda66 python benchmarks/arm_labelling.py
 """
 
 from __future__ import annotations

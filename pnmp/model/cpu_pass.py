@@ -63,7 +63,7 @@ def _softplus(u, slope):
 
 
 @njit(cache=True, fastmath=True)
-def _forward_blocks(h, w, wt, bias, first, count, slopes):
+def _forward_blocks(h, wt, bias, first, count, slopes):
     """Residual blocks at layers first, first + 2, ...: block j's slopes go to slopes[2 j], slopes[2 j + 1]."""
     for j in range(count):
         u = np.empty_like(h)
@@ -87,7 +87,7 @@ def _scale(a, s):
 
 
 @njit(cache=True, fastmath=True)
-def _backward_blocks(g, w, wt, bias, first, count, slopes):
+def _backward_blocks(g, w, first, count, slopes):
     """dL/dH <- dL/dU + ((dL/dU W2) sigmoid(U1)) W1 with dL/dU = sigmoid(U2) dL/dH, last block first."""
     t, t2 = np.empty_like(g), np.empty_like(g)
     for j in range(count - 1, -1, -1):
@@ -123,7 +123,7 @@ def _pass(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c):
     in_slope = np.empty_like(h)
     _softplus(h, in_slope)
     enc_slopes = np.empty((2 * n_enc, 2 * n, width), np.float32)
-    h = _forward_blocks(h, w, wt, bias, 1, n_enc, enc_slopes)
+    h = _forward_blocks(h, wt, bias, 1, n_enc, enc_slopes)
     enc = np.empty((2 * n, width), np.float32)
     _dense(h, wt, bias, last, enc)
     # [smax, smin] (scaled by k): smax = logaddexp(A, B), k smin = A + B - smax; p = d smax / dA
@@ -136,7 +136,7 @@ def _pass(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c):
             h[r, f], h[r, width + f] = c * smax, c * (a + b - smax)
             p[r, f] = _sigmoid(a - b)
     gen_slopes = np.empty((2 * n_gen, n, 2 * width), np.float32)
-    h = _forward_blocks(h, w, wt, bias, last + 1, n_gen, gen_slopes)
+    h = _forward_blocks(h, wt, bias, last + 1, n_gen, gen_slopes)
     u = np.empty((n, dims[hidden, 0]), np.float32)
     _dense(h, wt, bias, hidden, u)
     slope = np.empty_like(u)
@@ -151,7 +151,7 @@ def _pass(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c):
             g[r, f] = (tau[r] - tau[r] * tau[r]) * w[hidden + 1, 0, f] * slope[r, f]
     g_h = np.empty((n, 2 * width), np.float32)
     _dense_back(g, w, hidden, g_h)
-    g_h = _backward_blocks(g_h, w, wt, bias, last + 1, n_gen, gen_slopes)
+    g_h = _backward_blocks(g_h, w, last + 1, n_gen, gen_slopes)
     g_enc = np.empty((2 * n, width), np.float32)
     for r in range(n):
         for f in range(width):
@@ -160,7 +160,7 @@ def _pass(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c):
             g_enc[r, f], g_enc[n + r, f] = g_min + t, g_max - t
     g = np.empty((2 * n, width), np.float32)
     _dense_back(g_enc, w, last, g)
-    g = _backward_blocks(g, w, wt, bias, 1, n_enc, enc_slopes)
+    g = _backward_blocks(g, w, 1, n_enc, enc_slopes)
     _scale(g, in_slope)
     g_feats = np.empty((2 * n, 2 * m), np.float32)
     _dense_back(g, w, 0, g_feats)
