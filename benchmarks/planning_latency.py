@@ -38,7 +38,6 @@ def emit(**row) -> None:
 def profile_iteration(field, spec, queries, scene_name: str) -> None:
     """One iteration of one query: network + derivatives by the training jets, by the torch pass and by the
     compiled pass; the planner's own Python around them (a 1-iteration plan minus the compiled pass)."""
-    from pnmp.model.eikonal import travel_time_gradients
     from pnmp.model.gradient import planning_pass
     from pnmp.planning.planner import plan
     from pnmp.planning.time_gradients import TimeGradients
@@ -47,7 +46,7 @@ def profile_iteration(field, spec, queries, scene_name: str) -> None:
     ts, tg, te = torch.as_tensor(s, dtype=torch.float32), torch.as_tensor(g, dtype=torch.float32), torch.as_tensor(e)
     torch_pass, grads = planning_pass(field), TimeGradients(field)
     with torch.no_grad():
-        jets = timed(lambda: travel_time_gradients(field.tau_jet(ts, tg, te, order=1), ts, tg), 200)
+        jets = timed(lambda: field.tau_jet(ts, tg, te, order=1), 200)
         fused = timed(lambda: torch_pass(ts, tg, te), 200)
     compiled = timed(lambda: grads(s, g, e), 500)
     one = spec.model_copy(update={"max_iters": 1, "straight_first": False, "lookahead_directions": 0, "checked": False,

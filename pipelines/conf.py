@@ -2,8 +2,9 @@
 run's configuration is layered from them.
 
 A run's configuration is, in order: the preset (``conf/presets/<preset>.yaml``), then the method
-(``conf/methods/<method>.yaml`` or a path to a method YAML), then the scene's own per-preset overrides
-(``presets.<preset>`` in the scene file), then ``--set key=value`` overrides. Every leaf remembers which
+(``conf/methods/<method>.yaml`` or a path to a method YAML), then the scene's settings for the method's
+type (``methods.<type>`` in the scene file), then the scene's own per-preset overrides (``presets.<preset>``
+in the scene file), then ``--set key=value`` overrides. Every leaf remembers which
 layer set it, so a bad value is reported against the file that holds it.
 """
 
@@ -134,6 +135,9 @@ def load_run_config(scene: SceneConfig, scene_path: Path, preset: str, method: s
         method_overrides = method_layer.pop("overrides", {}) or {}
         _merge(merged, {"method": method_layer}, shown(method_path), sources)
         _merge(merged, method_overrides, shown(method_path), sources)
+        kind = method_layer.get("type")
+        if isinstance(kind, str) and kind in scene.methods:
+            _merge(merged, {"method": scene.methods[kind]}, f"{scene_path} (methods.{kind})", sources)
     _merge(merged, scene.presets.get(preset, {}), f"{scene_path} (presets.{preset})", sources)
     for text in overrides:
         keys, value = parse_override(text)

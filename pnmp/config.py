@@ -193,6 +193,9 @@ class SceneConfig(Strict):
     planner: PlannerSpec = PlannerSpec()
     plan_view_z: float | None = Field(None, ge=-0.5, le=0.5)  # 3-D: draw paths over the cut at this height
     presets: dict[str, dict[str, Any]] = {}
+    # per method type, settings merged over the method's file for this scene (the step lengths of a 6-D
+    # joint space, say); validated by that method's config
+    methods: dict[str, dict[str, Any]] = {}
 
     @field_validator("dim")
     @classmethod

@@ -128,3 +128,18 @@ def test_every_shipped_config_resolves():
                 run = load_run_config(scene, path, preset, method)
                 assert run.method.name == method
                 assert isinstance(run.method, method_type(run.method.type, method).Config)
+
+
+def test_a_scene_sets_its_own_method_settings(wall_scene):
+    """``methods.<type>`` in a scene file is merged over the method's file for that type only, and a bad
+    value there is reported against the scene file."""
+    from pnmp_app.conf import load_run_config, load_scene_config
+
+    wall_scene.write_text(wall_scene.read_text() + "methods:\n  bellman: {steps: [0.05, 0.2], directions: 12}\n")
+    scene, path = load_scene_config(str(wall_scene))
+    bellman = load_run_config(scene, path, "smoke", "bellman").method
+    assert bellman.steps == [0.05, 0.2] and bellman.directions == 12 and bellman.horizon == 4   # the rest from the file
+    assert load_run_config(scene, path, "smoke", "pntfields").method.type == "pntfields"
+    wall_scene.write_text(wall_scene.read_text().replace("directions: 12", "directions: -1"))
+    code, out = _run("train", "--scene", str(wall_scene), "--preset", "smoke", "--method", "bellman")
+    _assert_one_line_error(code, out, f"{wall_scene} (methods.bellman)", "method.directions", "-1")

@@ -5,8 +5,7 @@ import torch
 
 from pnmp.config import ModelConfig
 from pnmp.model import TimeField
-from pnmp.model.eikonal import travel_time_gradients
-from pnmp.model.reference import autograd_tau_derivatives
+from pnmp.model.reference import autograd_tau_derivatives, autograd_time_gradients
 
 
 @pytest.mark.parametrize("dim", [2, 3, 6])
@@ -40,7 +39,7 @@ def test_travel_time_gradient_matches_finite_differences():
     model = TimeField(2, n_envs=1, cfg=ModelConfig(fourier_features=8, encoder_width=16)).double()
     xs, xg = torch.tensor([[-0.3, 0.1]], dtype=torch.float64), torch.tensor([[0.2, -0.25]], dtype=torch.float64)
     env = torch.zeros(1, dtype=torch.long)
-    _, g_s, g_g = travel_time_gradients(model.tau_jet(xs, xg, env, order=1), xs, xg)
+    g_s, g_g = autograd_time_gradients(model, xs, xg, env)
 
     def time(a, b):
         return model.travel_time(a, b, env).item()

@@ -7,10 +7,9 @@ import torch
 
 from pnmp.config import ModelConfig, PlannerSpec, SceneConfig
 from pnmp.model import TimeField
-from pnmp.model.eikonal import travel_time_gradients
 from pnmp.model.gradient import planning_pass
 from pnmp.model.network import PerEnvironmentField
-from pnmp.model.reference import autograd_tau_derivatives
+from pnmp.model.reference import autograd_tau_derivatives, autograd_time_gradients
 from pnmp.planning.metrics import segments_free
 from pnmp.planning.planner import plan
 from pnmp.planning.time_gradients import TimeGradients
@@ -38,11 +37,10 @@ def test_torch_pass_matches_autograd_in_float64(dim):
 
 
 @pytest.mark.parametrize("field_type", [TimeField, PerEnvironmentField])
-def test_compiled_pass_matches_the_jets(field_type):
+def test_passes_match_autograd_of_the_travel_time(field_type):
     model = field_type(3, 2, CFG).eval()
     xs, xg, env = _queries(3, 12, 2, seed=1)
-    with torch.no_grad():
-        _, j_s, j_g = travel_time_gradients(model.tau_jet(xs, xg, env, order=1), xs, xg)
+    j_s, j_g = (g.detach() for g in autograd_time_gradients(model, xs, xg, env))
     grads = TimeGradients(model, small_batch=64)
     assert grads.compiled is not None
     for g_s, g_g in (grads(xs.numpy(), xg.numpy(), env.numpy()),                            # compiled
@@ -59,10 +57,9 @@ def test_passes_follow_the_weights_after_training_steps():
         for p in model.parameters():
             p.mul_(1.1)
     after = TimeGradients.of(model)(xs.numpy(), xg.numpy(), env.numpy())[0]
-    with torch.no_grad():
-        _, expected, _ = travel_time_gradients(model.tau_jet(xs, xg, env, order=1), xs, xg)
+    expected, _ = autograd_time_gradients(model, xs, xg, env)
     assert not np.allclose(before, after)
-    np.testing.assert_allclose(after, expected.numpy(), rtol=1e-4, atol=1e-5)
+    np.testing.assert_allclose(after, expected.detach().numpy(), rtol=1e-4, atol=1e-5)
 
 
 def test_straight_segment_first_answers_free_queries_at_iteration_zero():

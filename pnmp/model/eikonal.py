@@ -29,16 +29,3 @@ def inverse_speeds(j: Jet, xs: Tensor, xg: Tensor, eps: float) -> tuple[Tensor, 
             inv = inv + eps * j.l[:, end, 0]
         out.append(inv.clamp_min(MIN_INV_SPEED))
     return out[0], out[1]
-
-
-def travel_time_gradients(j: Jet, xs: Tensor, xg: Tensor) -> tuple[Tensor, Tensor, Tensor]:
-    """T and grad T with respect to the start and to the goal."""
-    d = xs.shape[1]
-    tau = j.v[:, 0:1]
-    grad = j.g[:, :, 0]
-    diff = xg - xs
-    dist = diff.norm(dim=1, keepdim=True).clamp_min(1e-9)
-    t = dist / tau
-    g_s = -diff / (dist * tau) - dist * grad[:, :d] / tau**2
-    g_g = diff / (dist * tau) - dist * grad[:, d:] / tau**2
-    return t[:, 0], g_s, g_g

@@ -1,4 +1,4 @@
-"""Derivatives of tau by nested autograd: the reference the forward-mode jets are tested and timed against."""
+"""Derivatives by autograd: the references the forward-mode jets and the planning passes are tested and timed against."""
 
 from __future__ import annotations
 
@@ -21,3 +21,11 @@ def autograd_tau_derivatives(field: TimeField, xs: Tensor, xg: Tensor, env: Tens
         laps.append(h[:, k])
     lap = torch.stack([sum(laps[:d]), sum(laps[d:])], 1)
     return tau, grad, lap
+
+
+def autograd_time_gradients(field: TimeField, xs: Tensor, xg: Tensor, env: Tensor) -> tuple[Tensor, Tensor]:
+    """grad_s T and grad_g T (N, d) of T = |q_g - q_s| / tau(q_s, q_g), by one backward pass."""
+    d = xs.shape[1]
+    x = torch.cat([xs, xg], 1).detach().requires_grad_(True)
+    (grad,) = torch.autograd.grad(field.travel_time(x[:, :d], x[:, d:], env).sum(), x)
+    return grad[:, :d], grad[:, d:]
