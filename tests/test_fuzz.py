@@ -1,13 +1,17 @@
 """Bad input through the CLI, many kinds at once: every case exits with code 2 and one line on stderr that
 starts with ``error: ``, with no traceback, writes nothing outside its own folder and leaves no MLflow run
-RUNNING. Each case runs in a fresh folder as its working directory, in a pool of two processes (the CLI in
-process, through typer's CliRunner); most fail at validation, a few reach sampling with the smoke preset."""
+RUNNING. Each case runs in a fresh folder as its working directory, one after the other in one child
+process (the CLI in process, through typer's CliRunner); most fail at validation, a few reach sampling with
+the smoke preset."""
 
 from __future__ import annotations
 
-import multiprocessing
+import base64
 import os
+import pickle
 import sqlite3
+import subprocess
+import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -232,6 +236,13 @@ def _run(case: Case, work: str) -> tuple[int, str, str, list[str]]:
     return result.exit_code, result.stderr, crash, statuses
 
 
+def _run_all() -> None:
+    """The child process: (case, folder) pairs pickled on stdin, run in turn; their outcomes pickled on the
+    last line of stdout."""
+    outcomes = [_run(case, work) for case, work in pickle.loads(sys.stdin.buffer.read())]
+    print("\nOUTCOMES " + base64.b64encode(pickle.dumps(outcomes)).decode())
+
+
 def _problems(case: Case, code: int, stderr: str, crash: str, statuses: list[str], folder: Path) -> list[str]:
     lines = stderr.strip().splitlines()
     found = []
@@ -262,10 +273,12 @@ def test_bad_inputs_get_one_line_errors(tmp_path):
         folders.append(work.parent)
     conf, parent, repo = _tree(REPO / "conf"), sorted(os.listdir(tmp_path.parent)), sorted(os.listdir(REPO))
 
-    # multiprocessing's Pool, not ProcessPoolExecutor: on Python 3.11 an executor given a hundred tasks at
-    # once can deadlock with idle workers (CPython gh-105829, fixed in 3.12); it did once here
-    with multiprocessing.get_context("spawn").Pool(2) as pool:
-        outcomes = pool.starmap(_run, zip(cases, [str(f / "work") for f in folders]), chunksize=1)
+    # one child process, the cases in turn: it cannot lose a task the way a process pool whose worker dies
+    # does (both multiprocessing's Pool and, on Python 3.11, ProcessPoolExecutor hung here once each)
+    child = subprocess.run([sys.executable, __file__], input=pickle.dumps(list(zip(cases, [str(f / "work") for f in folders]))),
+                           capture_output=True, timeout=600, cwd=tmp_path)
+    assert child.returncode == 0, child.stderr.decode()[-3000:]
+    outcomes = pickle.loads(base64.b64decode(child.stdout.decode().splitlines()[-1].removeprefix("OUTCOMES ")))
 
     failures = [f"{case.name}: {problem}" for case, outcome, folder in zip(cases, outcomes, folders)
                 for problem in _problems(case, *outcome, folder)]
@@ -275,3 +288,7 @@ def test_bad_inputs_get_one_line_errors(tmp_path):
     assert sorted(os.listdir(tmp_path.parent)) == parent
     assert sorted(os.listdir(REPO)) == repo
     assert _tree(REPO / "conf") == conf
+
+
+if __name__ == "__main__":
+    _run_all()
