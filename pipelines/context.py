@@ -12,6 +12,7 @@ import torch
 from pnmp.config import PlannerSpec, RunConfig, planner_spec
 from pnmp.errors import PnmpError, short_repr
 from pnmp.files import read_yaml
+from pnmp.methods import method_type
 from pnmp.model import TimeField
 from pnmp.model.checkpoint import load_time_field
 from pnmp.scenes import Scene, build_scene
@@ -101,6 +102,11 @@ class StageContext:
     def fmm_pairs_file(self) -> Path:
         """Expert data (``fmm_data`` stage): FMM travel times of sampled pairs."""
         return self._output("data", self.scene.name, "fmm_pairs.npz")
+
+    def data_stages(self) -> list[str]:
+        """The stages whose output the method trains on (their time is the method's data-generation time)."""
+        where = f"method {self.method}: type"   # a one-line error for a context without a method
+        return list(method_type(self.run.method.type, where).data_stages)
 
     def data_file(self, stage: str) -> Path:
         """The file a data stage writes (what a learned method's ``data_stages`` name)."""

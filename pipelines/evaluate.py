@@ -8,7 +8,6 @@ import numpy as np
 
 from pnmp_app.context import StageContext, trained_field
 from pnmp_app.tracking import log_metrics, stage_run
-from pnmp_app.train import data_stages
 from pnmp.atomic import write_json
 from pnmp.baselines import make_baseline
 from pnmp_app.conf import load_baseline_config
@@ -57,7 +56,7 @@ def run(ctx: StageContext, queries_file: str | None = None) -> dict[str, float]:
         metrics_file = ctx.metrics_file(name)
         write_json(metrics_file, {"scene": ctx.scene.name, "method": ctx.method, "label": ctx.run.method.label or ctx.method,
                                   "kind": "learned", "supported": True, "preset": ctx.run.preset,
-                                  "data_stages": data_stages(ctx),
+                                  "data_stages": ctx.data_stages(),
                                   "queries": queries_file or "held-out", **metrics})
         log_metrics(client, run_id, metrics)
         save_results(ctx, client, run_id, name, queries, ev)

@@ -30,8 +30,6 @@ from mlflow.exceptions import MlflowException  # noqa: E402
 from mlflow.protos.databricks_pb2 import (  # noqa: E402
     INVALID_PARAMETER_VALUE, RESOURCE_ALREADY_EXISTS, RESOURCE_DOES_NOT_EXIST, ErrorCode)
 from mlflow.tracking import MlflowClient  # noqa: E402
-from lightning.pytorch.loggers import MLFlowLogger  # noqa: E402
-from typing_extensions import override  # noqa: E402
 
 from pnmp.errors import one_line
 from pnmp_app.context import StageContext
@@ -245,31 +243,3 @@ def log_metrics(client: Tracker, run_id: str | None, metrics: dict[str, float], 
     now = int(time.time() * 1000)
     items = [mlflow.entities.Metric(k, float(v), now, step) for k, v in metrics.items()]
     client.log_batch(run_id, metrics=items)
-
-
-class TrackedLogger(MLFlowLogger):
-    """Lightning's MLflow logger whose calls go through a :class:`Tracker`: skipped once tracking is off."""
-
-    def __init__(self, tracker: Tracker, **kwargs: Any):
-        super().__init__(**kwargs)
-        self.tracker = tracker
-
-    @override
-    def log_hyperparams(self, params: Any) -> None:
-        self.tracker.call(super().log_hyperparams, params)
-
-    @override
-    def log_metrics(self, metrics: Any, step: int | None = None) -> None:
-        self.tracker.call(super().log_metrics, metrics, step)
-
-    @override
-    def finalize(self, status: str = "success") -> None:
-        self.tracker.call(super().finalize, status)
-
-
-def lightning_logger(tracker: Tracker, run_id: str | None, experiment: str) -> TrackedLogger | None:
-    """Lightning's logger of the run ``run_id``, connected now (later it only logs); None when tracking is off."""
-    if run_id is None:
-        return None
-    logger = tracker.call(TrackedLogger, tracker, tracking_uri=tracker.uri, run_id=run_id, experiment_name=experiment)
-    return logger if logger is not None and tracker.call(lambda: logger.experiment) is not None else None

@@ -19,7 +19,7 @@ from lightning.pytorch.callbacks import Callback, ModelCheckpoint
 
 from pnmp.data.datamodule import PairDataModule
 from pnmp.errors import PnmpError
-from pnmp.methods import LearnedMethod, make_method, method_type
+from pnmp.methods import LearnedMethod, make_method
 from pnmp.model.checkpoint import nonfinite_weights, save_time_field
 from pnmp.model.network import build_field
 from pnmp.training.callbacks import FieldImages, last_good_loss, training_callbacks
@@ -32,8 +32,8 @@ from pnmp.viz.fields import field_figure
 from pnmp_app.context import StageContext
 from pnmp_app.data_files import command, read_data
 from pnmp_app.locks import owner_lock
-from pnmp_app.tracking import (Tracker, launched_as_rank_zero, lightning_logger, log_metrics, rank_zero_stage_run,
-                               run_status, tracking_uri)
+from pnmp_app.lightning_log import lightning_logger
+from pnmp_app.tracking import Tracker, launched_as_rank_zero, log_metrics, rank_zero_stage_run, run_status, tracking_uri
 
 LAST = "last.ckpt"
 
@@ -50,17 +50,11 @@ def build_method(ctx: StageContext) -> LearnedMethod:
     return make_method(ctx.run.method, ctx.run.train, ctx.scene)
 
 
-def data_stages(ctx: StageContext) -> list[str]:
-    """The stages whose output the method trains on (their time is the method's data-generation time)."""
-    where = f"method {ctx.method}: type"   # a one-line error for a context without a method
-    return list(method_type(ctx.run.method.type, where).data_stages)
-
-
 def training_arrays(ctx: StageContext) -> dict:
     """The outputs of the method's data stages, checked and merged (pairs with speed labels, or FMM-labelled
     pairs); a one-line error when they do not hold the same number of pairs."""
     arrays: dict = {}
-    for stage in data_stages(ctx):
+    for stage in ctx.data_stages():
         part = read_data(ctx, stage)
         rows = len(next(iter(part.values())))
         if arrays and rows != len(arrays["env"]):

@@ -24,8 +24,8 @@ def _sh(args: list[str], cwd: Path, env: dict) -> str:
 def test_dvc_repro_smoke(tmp_path):
     project = tmp_path / "project"
     project.mkdir()
-    for name in ("conf", "pnmp", "pipelines", "notebooks"):
-        shutil.copytree(REPO / name, project / name, ignore=shutil.ignore_patterns("__pycache__"))
+    for name in ("conf", "pnmp", "pipelines", "notebooks"):   # with __pycache__: numba's compiled kernels,
+        shutil.copytree(REPO / name, project / name)            # valid for copies that keep the sources' mtimes
     for name in ("dvc.yaml", ".gitignore"):
         shutil.copy(REPO / name, project / name)
     params = yaml.safe_load((REPO / "params.yaml").read_text())

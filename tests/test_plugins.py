@@ -43,7 +43,7 @@ def _pnmp(args: list[str], cwd: Path, env: dict) -> subprocess.CompletedProcess:
 
 def test_a_new_method_is_one_module_plus_one_yaml(tmp_path, wall_scene):
     code = tmp_path / "code"
-    shutil.copytree(REPO / "pnmp", code / "pnmp", ignore=shutil.ignore_patterns("__pycache__"))
+    shutil.copytree(REPO / "pnmp", code / "pnmp")   # with numba's cached kernels (they key on the sources' mtimes)
     (code / "pnmp" / "methods" / "toy.py").write_text(TOY_MODULE)
     plugin = tmp_path / "plugin"   # the same class from another distribution, by entry point
     (plugin / "toy_plugin-0.1.dist-info").mkdir(parents=True)

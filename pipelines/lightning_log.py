@@ -1,0 +1,39 @@
+"""Lightning's MLflow logger through the stages' :class:`~pnmp_app.tracking.Tracker`, in its own module so
+that only training imports Lightning (about 10 s of a CLI process's start on a 2-core machine)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from lightning.pytorch.loggers import MLFlowLogger
+from typing_extensions import override
+
+from pnmp_app.tracking import Tracker
+
+
+class TrackedLogger(MLFlowLogger):
+    """Lightning's MLflow logger whose calls go through a :class:`Tracker`: skipped once tracking is off."""
+
+    def __init__(self, tracker: Tracker, **kwargs: Any):
+        super().__init__(**kwargs)
+        self.tracker = tracker
+
+    @override
+    def log_hyperparams(self, params: Any) -> None:
+        self.tracker.call(super().log_hyperparams, params)
+
+    @override
+    def log_metrics(self, metrics: Any, step: int | None = None) -> None:
+        self.tracker.call(super().log_metrics, metrics, step)
+
+    @override
+    def finalize(self, status: str = "success") -> None:
+        self.tracker.call(super().finalize, status)
+
+
+def lightning_logger(tracker: Tracker, run_id: str | None, experiment: str) -> TrackedLogger | None:
+    """Lightning's logger of the run ``run_id``, connected now (later it only logs); None when tracking is off."""
+    if run_id is None:
+        return None
+    logger = tracker.call(TrackedLogger, tracker, tracking_uri=tracker.uri, run_id=run_id, experiment_name=experiment)
+    return logger if logger is not None and tracker.call(lambda: logger.experiment) is not None else None
