@@ -125,21 +125,33 @@ def sample_pairs_env(scene: Scene, env: int, n: int, seed: int, band_fraction: f
     }
 
 
+def free_points(scene: Scene, env: int, n: int, seed: int, clearance: float) -> np.ndarray:
+    """The first ``n`` points of environment ``env``'s stream of query ends: uniform in the workspace, kept
+    where d >= clearance by the fast distance and then by the exact one (for an arm, fcl's), in draw order.
+    The stream depends on (seed, env) only, so a longer draw extends a shorter one."""
+    rng = np.random.default_rng([seed, 1_000_003, env])
+    pts: list[np.ndarray] = []
+    tally = Tally(n, f"{scene.source}: environment {env}: query ends with clearance >= {clearance:g}")
+    while tally.kept < n:
+        cand = _uniform(rng, 10_000, scene.dim)
+        cand = cand[scene.envs[env].signed_distance(cand) >= clearance]
+        pts.append(cand[scene.clearance(env, cand) >= clearance])
+        tally.add(10_000, len(pts[-1]), lambda: "lower evaluate.clearance (default: the scene's d_max) or leave more free space")
+    return np.concatenate(pts)[:n]
+
+
+def candidate_queries(scene: Scene, env: int, n: int, n_candidates: int, seed: int,
+                      clearance: float) -> tuple[np.ndarray, np.ndarray]:
+    """``n_candidates`` >= ``n`` held-out queries of environment ``env`` in draw order, (starts, goals): with
+    p the env's :func:`free_points`, the first n are (p_i, p_{n+i}), those :func:`sample_queries` gives, and
+    candidate n + j is (p_{2n+2j}, p_{2n+2j+1})."""
+    p = free_points(scene, env, 2 * n_candidates, seed, clearance)
+    return np.concatenate([p[:n], p[2 * n :: 2]]), np.concatenate([p[n : 2 * n], p[2 * n + 1 :: 2]])
+
+
 def sample_queries(scene: Scene, n_per_env: int, seed: int, clearance: float) -> dict[str, np.ndarray]:
-    """Held-out planning queries: start and goal uniform in free space with d >= clearance, by the fast
-    distance and then by the exact one (for an arm, fcl's)."""
-    starts, goals, envs = [], [], []
-    for e in range(len(scene.envs)):
-        rng = np.random.default_rng([seed, 1_000_003, e])
-        pts: list[np.ndarray] = []
-        tally = Tally(2 * n_per_env, f"{scene.source}: environment {e}: query ends with clearance >= {clearance:g}")
-        while tally.kept < 2 * n_per_env:
-            cand = _uniform(rng, 10_000, scene.dim)
-            cand = cand[scene.envs[e].signed_distance(cand) >= clearance]
-            pts.append(cand[scene.clearance(e, cand) >= clearance])
-            tally.add(10_000, len(pts[-1]), lambda: "lower evaluate.clearance (default: the scene's d_max) or leave more free space")
-        p = np.concatenate(pts)[: 2 * n_per_env]
-        starts.append(p[:n_per_env])
-        goals.append(p[n_per_env:])
-        envs.append(np.full(n_per_env, e, dtype=np.int64))
-    return {"starts": np.concatenate(starts), "goals": np.concatenate(goals), "env": np.concatenate(envs)}
+    """Held-out planning queries, ``n_per_env`` per environment: both ends from :func:`free_points`
+    (clearance, nothing about connectivity; ``pnmp.planning.feasible`` keeps the connected ones)."""
+    parts = [candidate_queries(scene, e, n_per_env, n_per_env, seed, clearance) for e in range(len(scene.envs))]
+    return {"starts": np.concatenate([s for s, _ in parts]), "goals": np.concatenate([g for _, g in parts]),
+            "env": np.repeat(np.arange(len(scene.envs), dtype=np.int64), n_per_env)}
