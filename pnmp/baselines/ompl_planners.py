@@ -43,6 +43,28 @@ def _init_worker(scene_source: str, cache_dir: str | None, seed: int, counter) -
     ou.RNG.setSeed(seed + index)
     _WORKER.clear()
     _WORKER["scene"] = load_scene_file(Path(scene_source), Path(cache_dir) if cache_dir else None)
+    warm_up(_WORKER["scene"])
+
+
+def warm_up(scene: Scene) -> None:
+    """Test one configuration in every environment, so that no planner's time limit pays for what the
+    first test of a process costs (numba's compilation of the distance, about 0.6 s)."""
+    for env in range(len(scene.envs)):
+        scene.is_free(env, np.zeros((1, scene.dim)))
+
+
+def worker_pool(scene: Scene, workers: int, seed: int) -> ProcessPoolExecutor:
+    """``workers`` spawned processes, each with its own copy of ``scene`` (:func:`worker_scene`) and OMPL's
+    RNG seeded with ``seed`` + its index."""
+    ctx = mp.get_context("spawn")
+    return ProcessPoolExecutor(workers, mp_context=ctx, initializer=_init_worker,
+                               initargs=(str(scene.source), scene.cache_dir and str(scene.cache_dir), seed,
+                                         ctx.Value("i", 0)))
+
+
+def worker_scene() -> Scene:
+    """The scene of this :func:`worker_pool` process."""
+    return _WORKER["scene"]
 
 
 def coarse_to_fine(n: int) -> np.ndarray:
@@ -132,6 +154,20 @@ class EnvPlanner:
         return path, time.perf_counter() - t0, first
 
 
+def solve_seeded(scene: Scene, env: int, start: np.ndarray, goal: np.ndarray, params: "OmplParams",
+                 seed: int) -> tuple[np.ndarray | None, float]:
+    """(path or None, seconds) of one query by a new planner whose random numbers all come from ``seed``
+    (1 to 2^31 - 1): OMPL's seed generator is reset before the planner and its samplers are made, so the
+    same query and seed give the same path wherever it runs, as long as the time limit does not cut it."""
+    from ompl import util as ou
+
+    ou.setLogLevel(ou.LOG_NONE)   # resetting the seed after the first draw logs an error: here it is meant
+    ou.RNG.setSeed(seed)
+    ou.setLogLevel(ou.LOG_ERROR)
+    path, seconds, _ = EnvPlanner(scene, env, params).solve(start, goal)
+    return path, seconds
+
+
 def _run_task(env: int, index: np.ndarray, starts: np.ndarray, goals: np.ndarray, params: dict):
     key = ("planner", env)
     if key not in _WORKER:
@@ -171,12 +207,7 @@ class Ompl:
         paths: list[np.ndarray | None] = [None] * n
         times, firsts = np.full(n, np.nan), np.full(n, np.nan)
         roadmaps: list[float] = []
-        ctx = mp.get_context("spawn")
-        counter = ctx.Value("i", 0)
-        with ProcessPoolExecutor(params.workers, mp_context=ctx, initializer=_init_worker,
-                                 initargs=(str(scene.source), scene.cache_dir and str(scene.cache_dir),
-                                           params.seed, counter)) as pool, \
-                Progress(disable=not progress) as bar:
+        with worker_pool(scene, params.workers, params.seed) as pool, Progress(disable=not progress) as bar:
             job = bar.add_task(f"OMPL {params.planner}", total=n)
             futures = [pool.submit(_run_task, e, idx, queries["starts"][idx], queries["goals"][idx],
                                    params.model_dump()) for e, idx in tasks]
