@@ -32,6 +32,22 @@ stages:
       metrics:
         - metrics/${item}/label.json:
             cache: false
+  queries:   # the held-out queries of evaluate, baseline and progress: candidates the witness planner connects
+    foreach: ${scenes}
+    do:
+      cmd: pnmp queries --scene ${item} --preset ${preset}
+      params: [preset]
+      deps:
+        - conf/scenes/${item}.yaml
+        - conf/presets/${preset}.yaml
+        - conf/baselines/rrt_connect.yaml   # the witness planner (evaluate.feasible.planner)
+        - pnmp
+        - pipelines
+      outs:
+        - data/${item}/queries.npz
+      metrics:
+        - metrics/${item}/queries.json:
+            cache: false
   fmm_data:
     foreach: ${expert_scenes}
     do:
@@ -87,6 +103,7 @@ stages:
     params: [preset]
     deps:
       - models/${item.scene}/${item.method}/model.pt
+      - data/${item.scene}/queries.npz
       - conf/scenes/${item.scene}.yaml
       - conf/presets/${preset}.yaml
       - conf/methods/${item.method}.yaml
@@ -110,6 +127,7 @@ stages:
     params: [preset]
     deps:
       - models/${item.scene}/${item.method}/model.pt
+      - data/${item.scene}/queries.npz
       - conf/scenes/${item.scene}.yaml
       - conf/presets/${preset}.yaml
       - conf/methods/${item.method}.yaml
@@ -132,6 +150,7 @@ stages:
     cmd: pnmp baseline --scene ${item.scene} --preset ${preset} --baseline ${item.baseline}
     params: [preset]
     deps:
+      - data/${item.scene}/queries.npz
       - conf/scenes/${item.scene}.yaml
       - conf/presets/${preset}.yaml
       - conf/baselines/${item.baseline}.yaml
@@ -154,6 +173,7 @@ stages:
     params: [preset]
     deps:
       - models/${item.scene}/${item.method}/model.pt
+      - data/${item.scene}/queries.npz
       - checkpoints/${item.scene}/${item.method}/snapshots
       - conf/scenes/${item.scene}.yaml
       - conf/presets/${preset}.yaml

@@ -1,7 +1,7 @@
 # What `dvc repro` runs: the preset (conf/presets), the scenes (conf/scenes), the learned methods
 # (conf/methods; each trained and evaluated on every scene), the methods that train on FMM's travel times
-# (expert_methods) on the scenes FMM can grid (expert_scenes: 2-D and 3-D), and the classical baselines
-# (conf/baselines).
+# (expert_methods) on the scenes FMM can grid (expert_scenes: 2-D and 3-D, each also in `scenes`, whose
+# query sets they are evaluated on), and the classical baselines (conf/baselines).
 # Running the ablations is the methods list: add or remove one and `dvc repro` runs only what changed.
 preset: cpu
 scenes: [demo2d, c3d, indoor, manipulator]

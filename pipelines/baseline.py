@@ -3,13 +3,25 @@ by the same success check; metrics, the plotted paths and a picture, logged to M
 
 from __future__ import annotations
 
+import numpy as np
+from pydantic import BaseModel
+
 from pnmp_app.context import StageContext
-from pnmp_app.evaluate import query_set, save_results
+from pnmp_app.evaluate import held_out, save_results
 from pnmp_app.tracking import log_metrics, stage_run
 from pnmp.atomic import write_json
-from pnmp.baselines import make_baseline
+from pnmp.baselines import Baseline, make_baseline
 from pnmp_app.conf import load_baseline_config
 from pnmp.planning.evaluation import Evaluation, judge, summarise
+from pnmp_app.queries import QuerySet, unfiltered_metrics, unfiltered_note
+
+
+def dropped_success(ctx: StageContext, baseline: Baseline, params: BaseModel, qs: QuerySet) -> np.ndarray:
+    """Which of the set's dropped candidates the baseline solves (for ``success_rate_unfiltered``)."""
+    if not len(qs.dropped["env"]):
+        return np.zeros(0, bool)
+    result = baseline.solve(ctx.scene, qs.dropped, params, progress=True)
+    return np.array([c.success for c in judge(ctx.scene, qs.dropped, result.paths)])
 
 
 def run(ctx: StageContext, name: str) -> dict[str, float]:
@@ -22,16 +34,19 @@ def run(ctx: StageContext, name: str) -> dict[str, float]:
         write_json(ctx.metrics_file(name), {**header, "supported": False, "reason": reason})
         print(f"skipped {name} on {ctx.scene.name}: {reason}")
         return {}
-    queries = query_set(ctx, None)
+    qs = held_out(ctx, None)
+    queries = qs.queries
     logged = {"preset": ctx.run.preset, "evaluate": ctx.run.evaluate.model_dump(),
               "baseline": {"name": name, "type": cfg.type, "params": params.model_dump()}}
     with stage_run(ctx, "baseline", method=name, params=logged) as (client, run_id):
         result = baseline.solve(ctx.scene, queries, params, progress=True)
         checks = judge(ctx.scene, queries, result.paths)
         metrics = {**summarise(checks, queries["env"], result.times), **result.extra}
+        metrics.update(unfiltered_metrics(qs, np.array([c.success for c in checks]),
+                                          dropped_success(ctx, baseline, params, qs)))
         write_json(ctx.metrics_file(name), {**header, "supported": True, **metrics})
         log_metrics(client, run_id, metrics)
         save_results(ctx, client, run_id, name, queries, Evaluation(metrics, result.paths, checks))
-    print(f"wrote {ctx.metrics_file(name)}: {name} success rate {metrics['success_rate']:.3f}, "
+    print(f"wrote {ctx.metrics_file(name)}: {name} success rate {metrics['success_rate']:.3f}{unfiltered_note(metrics)}, "
           f"median {metrics['time_s_median'] * 1e3:.1f} ms per query")
     return metrics

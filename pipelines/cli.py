@@ -51,7 +51,7 @@ class OneLineErrors(TyperGroup):
 
 
 app = typer.Typer(cls=OneLineErrors, add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
-                  help="Physics-informed neural motion planning (P-NTFields): sample, label, train, evaluate, progress, baseline, compare, plan.")
+                  help="Physics-informed neural motion planning (P-NTFields): sample, label, queries, train, evaluate, progress, baseline, compare, plan.")
 
 Scene = Annotated[str, typer.Option("--scene", "-s", help="Scene name in conf/scenes, or a path to a scene YAML.")]
 Preset = Annotated[str, typer.Option("--preset", "-p", help="smoke | cpu | paper (conf/presets).")]
@@ -139,6 +139,15 @@ def label(scene: Scene, preset: Preset = "cpu", set: Sets = None) -> None:
 
 @app.command()
 @user_errors
+def queries(scene: Scene, preset: Preset = "cpu", set: Sets = None) -> None:
+    """Draw the held-out queries every method is evaluated on, keeping those a classical planner connects (evaluate.feasible); write data/<scene>/queries.npz."""
+    from pnmp_app import queries as stage
+
+    stage.run(_context(scene, preset, None, set))
+
+
+@app.command()
+@user_errors
 def train(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None,
           resume: Annotated[bool, typer.Option(help="Resume from the last checkpoint of this scene and method.")] = False) -> None:
     """Train the time field (Lightning; progress bar, MLflow logging, checkpoints)."""
@@ -151,7 +160,7 @@ def train(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", se
 @user_errors
 def evaluate(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None,
              queries: Annotated[Optional[Path], typer.Option(help='JSON {"starts": [[...]], "goals": [[...]]}.')] = None) -> None:
-    """Plan held-out (or given) queries; write metrics/<scene>/<method>.json (<method>@<queries file stem>.json for --queries) and log to MLflow."""
+    """Plan the held-out queries of `pnmp queries` (or given ones); write metrics/<scene>/<method>.json (<method>@<queries file stem>.json for --queries) and log to MLflow."""
     from pnmp_app import evaluate as stage
 
     stage.run(_context(scene, preset, method, set), str(queries) if queries else None)
@@ -160,7 +169,7 @@ def evaluate(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields",
 @app.command()
 @user_errors
 def progress(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None) -> None:
-    """Evaluate every training snapshot on the held-out queries; write metrics/<scene>/<method>_progress.json (SR against training time)."""
+    """Evaluate every training snapshot on the held-out queries of `pnmp queries`; write metrics/<scene>/<method>_progress.json (SR against training time)."""
     from pnmp_app import progress as stage
 
     stage.run(_context(scene, preset, method, set))
@@ -170,7 +179,7 @@ def progress(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields",
 @user_errors
 def baseline(scene: Scene, name: Annotated[str, typer.Option("--baseline", "-b", help="Baseline config in conf/baselines.")],
              preset: Preset = "cpu", set: Sets = None) -> None:
-    """Run one classical baseline on the held-out queries; write metrics/<scene>/<baseline>.json."""
+    """Run one classical baseline on the held-out queries of `pnmp queries`; write metrics/<scene>/<baseline>.json."""
     from pnmp_app import baseline as stage
 
     stage.run(_context(scene, preset, None, set), name)

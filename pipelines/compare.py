@@ -20,6 +20,7 @@ from pnmp.viz.save import save_png
 
 COLUMNS = [  # (key in the metrics, header, scale, format)
     ("success_rate", "SR", 1, "{:.3f}"),
+    ("success_rate_unfiltered", "SR unfiltered", 1, "{:.3f}"),
     ("time_s_mean", "time mean (ms)", 1e3, "{:.1f}"),
     ("time_s_std", "time std (ms)", 1e3, "{:.1f}"),
     ("time_s_median", "time median (ms)", 1e3, "{:.1f}"),
@@ -84,10 +85,25 @@ def _cell(row: dict, key: str, scale: float, fmt: str) -> str:
     return fmt.format(value * scale)
 
 
-def markdown_table(rows: list[dict], scene: str) -> str:
+def query_note(queries: dict | None) -> list[str]:
+    """What the query set is, from the ``queries`` stage's metrics file (nothing without one)."""
+    if queries is None:
+        return []
+    cfg = queries["settings"]
+    if not cfg["feasible"]:
+        return ["", f"Queries unfiltered: the first {cfg['queries_per_env']} candidates per environment (both ends "
+                    f"with clearance {cfg['clearance']:g})."]
+    return ["", f"Queries: the first {cfg['queries_per_env']} candidates per environment that {cfg['witness']} connects "
+                f"within {cfg['witness_params']['time_limit']:g} s ({int(queries['queries_dropped'])} of "
+                f"{int(queries['queries_candidates'])} candidates dropped). SR unfiltered: on the first "
+                f"{cfg['queries_per_env']} candidates per environment, the {int(queries['queries_dropped_unfiltered'])} "
+                f"dropped among them included (the query set before filtering)."]
+
+
+def markdown_table(rows: list[dict], scene: str, queries: dict | None = None) -> str:
     head = ["method", *[c[1] for c in COLUMNS]]
     lines = [f"# {scene}: every method on the same {int(rows[0].get('n_queries', 0)) if rows else 0} queries",
-             "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+             *query_note(queries), "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for row in rows:
         if not row.get("supported", True):
             lines.append(f"| {row['label']} | not applicable: {row['reason']} |" + " |" * (len(head) - 2))
@@ -123,8 +139,9 @@ def run(ctx: StageContext, names: list[str]) -> list[dict]:
     rows = collect(ctx, names)
     report = ctx.report_dir
     supported = [r for r in rows if r.get("supported", True)]
+    queries = _read(ctx.metrics_file("queries")) if ctx.metrics_file("queries").is_file() else None
     with stage_run(ctx, "compare", method="compare") as (client, run_id):
-        for suffix, text in (("md", markdown_table(rows, ctx.scene.name)), ("csv", csv_table(rows))):
+        for suffix, text in (("md", markdown_table(rows, ctx.scene.name, queries)), ("csv", csv_table(rows))):
             with atomic_path(report / f"comparison.{suffix}") as tmp:
                 tmp.write_text(text)
         write_json(report / "comparison.json", {"scene": ctx.scene.name, "methods": rows})

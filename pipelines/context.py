@@ -102,9 +102,15 @@ class StageContext:
         """Expert data (``fmm_data`` stage): FMM travel times of sampled pairs."""
         return self._output("data", self.scene.name, "fmm_pairs.npz")
 
+    @property
+    def queries_file(self) -> Path:
+        """The held-out query set every method is evaluated on (``queries`` stage)."""
+        return self._output("data", self.scene.name, "queries.npz")
+
     def data_file(self, stage: str) -> Path:
-        """The file a data stage writes (what a learned method's ``data_stages`` name)."""
-        return {"sample": self.pairs_file, "label": self.labels_file, "fmm_data": self.fmm_pairs_file}[stage]
+        """The file a data stage writes (what a learned method's ``data_stages`` name, and the queries)."""
+        return {"sample": self.pairs_file, "label": self.labels_file, "fmm_data": self.fmm_pairs_file,
+                "queries": self.queries_file}[stage]
 
     @property
     def report_dir(self) -> Path:

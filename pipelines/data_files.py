@@ -1,7 +1,7 @@
 """The data stages' ``.npz`` files: what each holds, what it was written for, and the checks on load.
 
-Every file carries a ``meta`` entry (JSON: format, stage, scene, preset, dimension, environment count)
-written with it. :func:`read_data` checks it and every array (key, dtype, shape, finite values,
+Every file carries a ``meta`` entry (JSON: format, stage, scene, preset, dimension, environment count,
+and the settings that made it where a stage records them) written with it. :func:`read_data` checks it and every array (key, dtype, shape, finite values,
 environment indices) from the headers before anything is allocated, so a bad file is one line naming the
 file and the key, with the command that writes it again, never a traceback.
 """
@@ -23,12 +23,16 @@ from pnmp_app.context import StageContext
 FORMAT = "pnmp-data/1"
 META = "meta"
 POINTS, VALUES, ENV = "points", "values", "env"   # (n, dim) float32, (n,) float32, (n,) int64 in [0, n_envs)
+QUERY_POINTS, FLAGS, LENGTHS = "query points", "flags", "lengths"   # (n, dim) float64, (n,) bool, (n,) float64
 KEYS: dict[str, dict[str, str]] = {
     "sample": {"starts": POINTS, "goals": POINTS, "env": ENV},
     "label": {"speed_start": VALUES, "speed_goal": VALUES},
     "fmm_data": {"starts": POINTS, "goals": POINTS, "env": ENV, "time": VALUES},
+    "queries": {"starts": QUERY_POINTS, "goals": QUERY_POINTS, "env": ENV, "kept": FLAGS, "unfiltered": FLAGS,
+                "witness_length": LENGTHS},
 }
-DTYPES = {POINTS: np.dtype(np.float32), VALUES: np.dtype(np.float32), ENV: np.dtype(np.int64)}
+DTYPES = {POINTS: np.dtype(np.float32), VALUES: np.dtype(np.float32), ENV: np.dtype(np.int64),
+          QUERY_POINTS: np.dtype(np.float64), FLAGS: np.dtype(bool), LENGTHS: np.dtype(np.float64)}
 HEADER_READERS = {(1, 0): np.lib.format.read_array_header_1_0, (2, 0): np.lib.format.read_array_header_2_0}
 Header = tuple[tuple[int, ...], np.dtype]
 
@@ -38,28 +42,32 @@ def command(ctx: StageContext, stage: str) -> str:
     return f"pnmp {stage.replace('_', '-')} --scene {ctx.scene.source} --preset {ctx.run.preset}"
 
 
-def data_meta(ctx: StageContext, stage: str) -> dict[str, Any]:
-    """What a data file records about itself."""
-    return {"format": FORMAT, "stage": stage, "scene": ctx.scene.name, "preset": ctx.run.preset,
+def data_meta(ctx: StageContext, stage: str, settings: dict[str, Any] | None = None) -> dict[str, Any]:
+    """What a data file records about itself: with ``settings`` (JSON values), those too."""
+    meta = {"format": FORMAT, "stage": stage, "scene": ctx.scene.name, "preset": ctx.run.preset,
             "dim": ctx.scene.dim, "n_envs": len(ctx.scene.envs)}
+    return meta if settings is None else {**meta, "settings": settings}
 
 
-def write_data(ctx: StageContext, stage: str, arrays: dict[str, np.ndarray]) -> Path:
+def write_data(ctx: StageContext, stage: str, arrays: dict[str, np.ndarray],
+               settings: dict[str, Any] | None = None) -> Path:
     """Write ``stage``'s file with its ``meta`` entry (atomically); the path written."""
     path = ctx.data_file(stage)
-    write_npz(path, **arrays, **{META: np.array([json.dumps(data_meta(ctx, stage), sort_keys=True)])})
+    meta = json.dumps(data_meta(ctx, stage, settings), sort_keys=True)
+    write_npz(path, **arrays, **{META: np.array([meta])})
     return path
 
 
-def read_data(ctx: StageContext, stage: str) -> dict[str, np.ndarray]:
-    """``stage``'s arrays for this scene and preset, checked; a one-line error otherwise."""
+def read_data(ctx: StageContext, stage: str, settings: dict[str, Any] | None = None) -> dict[str, np.ndarray]:
+    """``stage``'s arrays for this scene and preset (and ``settings``, when the stage records them), checked;
+    a one-line error otherwise."""
     path = ctx.data_file(stage)
     if not path.is_file():
         raise PnmpError(f"{path}: the output of `pnmp {stage.replace('_', '-')}` not found "
                         f"(run `{command(ctx, stage)}` first)")
     try:
         with zipfile.ZipFile(path) as zf:
-            return _checked_arrays(ctx, stage, path, zf)
+            return _checked_arrays(ctx, stage, path, zf, settings)
     except PnmpError as exc:
         raise PnmpError(f"{exc} (write it again: `{command(ctx, stage)}`)") from None
     except (zipfile.BadZipFile, OSError, ValueError, EOFError) as exc:
@@ -67,10 +75,11 @@ def read_data(ctx: StageContext, stage: str) -> dict[str, np.ndarray]:
                         f"`{command(ctx, stage)}`)") from None
 
 
-def _checked_arrays(ctx: StageContext, stage: str, path: Path, zf: zipfile.ZipFile) -> dict[str, np.ndarray]:
+def _checked_arrays(ctx: StageContext, stage: str, path: Path, zf: zipfile.ZipFile,
+                    settings: dict[str, Any] | None) -> dict[str, np.ndarray]:
     """Meta first, then every array's header, the memory they need, then the values."""
     _header(zf, path, META)
-    check_meta(ctx, stage, path, json_meta(path, _member(zf, META)))
+    check_meta(ctx, stage, path, json_meta(path, _member(zf, META)), settings)
     headers = {key: _header(zf, path, key) for key in KEYS[stage]}
     check_shapes(ctx, path, KEYS[stage], headers)
     need = sum(int(np.prod(shape, dtype=np.int64)) * dtype.itemsize for shape, dtype in headers.values())
@@ -132,12 +141,22 @@ def json_meta(path: Path, array: np.ndarray) -> dict[str, Any]:
     return meta
 
 
-def check_meta(ctx: StageContext, stage: str, path: Path, meta: dict[str, Any]) -> None:
-    """The file was written by ``stage`` for this scene (dimension, environments) and preset."""
-    for key, want in data_meta(ctx, stage).items():
-        if meta.get(key) != want:
-            raise PnmpError(f"{path}: {META}.{key}: written for {short_repr(meta.get(key))}, this run needs "
-                            f"{short_repr(want)}")
+def check_meta(ctx: StageContext, stage: str, path: Path, meta: dict[str, Any],
+               settings: dict[str, Any] | None = None) -> None:
+    """The file was written by ``stage`` for this scene (dimension, environments), preset and settings."""
+    for key, want in data_meta(ctx, stage, settings).items():
+        where, got, need = _difference(key, meta.get(key), want)
+        if got != need:
+            raise PnmpError(f"{path}: {META}.{where}: written for {short_repr(got)}, this run needs {short_repr(need)}")
+
+
+def _difference(key: str, got: Any, want: Any) -> tuple[str, Any, Any]:
+    """The first key path under ``key`` where two JSON values differ, with both values there (``key``
+    itself when they do not differ or are not both objects)."""
+    if isinstance(got, dict) and isinstance(want, dict) and got != want:
+        sub = next(k for k in sorted(set(got) | set(want), key=str) if got.get(k) != want.get(k))
+        return _difference(f"{key}.{sub}", got.get(sub), want.get(sub))
+    return key, got, want
 
 
 def check_shapes(ctx: StageContext, path: Path, kinds: dict[str, str], headers: dict[str, Header]) -> None:
@@ -147,7 +166,7 @@ def check_shapes(ctx: StageContext, path: Path, kinds: dict[str, str], headers: 
         kind = kinds[key]
         if dtype != DTYPES[kind]:
             raise PnmpError(f"{path}: {key}: dtype {dtype}, expected {DTYPES[kind]}")
-        want = ("n", ctx.scene.dim) if kind == POINTS else ("n",)
+        want = ("n", ctx.scene.dim) if kind in (POINTS, QUERY_POINTS) else ("n",)
         if len(shape) != len(want) or shape[1:] != want[1:]:
             raise PnmpError(f"{path}: {key}: shape {shape}, expected {want}")
         if rows is not None and shape[0] != rows:
@@ -156,10 +175,12 @@ def check_shapes(ctx: StageContext, path: Path, kinds: dict[str, str], headers: 
 
 
 def check_values(ctx: StageContext, path: Path, key: str, kind: str, array: np.ndarray) -> None:
-    """Finite numbers; environment indices of the scene."""
+    """Finite numbers (lengths: NaN, none, or at least 0); environment indices of the scene."""
     n_envs = len(ctx.scene.envs)
     if kind == ENV and array.size and not (0 <= array.min() and array.max() < n_envs):
         raise PnmpError(f"{path}: {key}: environment indices from {array.min()} to {array.max()}, the scene "
                         f"has {n_envs} (0 to {n_envs - 1})")
-    if kind != ENV and not np.isfinite(array).all():
+    if kind == LENGTHS and (np.isinf(array).any() or (array < 0).any()):
+        raise PnmpError(f"{path}: {key}: {int((np.isinf(array) | (array < 0)).sum())} values are negative or infinite")
+    if kind in (POINTS, VALUES, QUERY_POINTS) and not np.isfinite(array).all():
         raise PnmpError(f"{path}: {key}: {int((~np.isfinite(array)).sum())} values are NaN or infinite")

@@ -1,4 +1,5 @@
-"""Stage ``evaluate``: plan held-out (or user) queries with the trained model; metrics and a path picture."""
+"""Stage ``evaluate``: plan the held-out queries (``pnmp queries``; or a user's) with the trained model;
+metrics and a path picture."""
 
 from __future__ import annotations
 
@@ -12,7 +13,7 @@ from pnmp_app.train import data_stages
 from pnmp.atomic import write_json
 from pnmp.baselines import make_baseline
 from pnmp_app.conf import load_baseline_config
-from pnmp.data.sampling import sample_queries
+from pnmp_app.queries import QuerySet, load, unfiltered_metrics, unfiltered_note
 from pnmp.model import TimeField
 from pnmp.planning.evaluation import Evaluation, evaluate_neural
 from pnmp.planning.field_error import ReferenceTimes, field_error, field_error_supported, fmm_reference
@@ -22,12 +23,14 @@ from pnmp.viz.paths import path_picture
 from pnmp.viz.save import save_png
 
 
+def held_out(ctx: StageContext, queries_file: str | None) -> QuerySet:
+    """A user's query file, or the scene's cached query set (``pnmp queries``) with its dropped candidates."""
+    return QuerySet(load_queries(queries_file, ctx.scene)) if queries_file else load(ctx)
+
+
 def query_set(ctx: StageContext, queries_file: str | None) -> dict[str, np.ndarray]:
-    if queries_file:
-        return load_queries(queries_file, ctx.scene)
-    cfg = ctx.run.evaluate
-    clearance = cfg.clearance if cfg.clearance is not None else ctx.scene.d_max
-    return sample_queries(ctx.scene, cfg.queries_per_env, cfg.seed, clearance)
+    """The queries that ``success_rate`` is measured on (:func:`held_out`'s kept ones)."""
+    return held_out(ctx, queries_file).queries
 
 
 def field_reference(ctx: StageContext) -> list[ReferenceTimes] | None:
@@ -46,12 +49,22 @@ def measure(ctx: StageContext, field: TimeField, queries: dict[str, np.ndarray],
     return ev, metrics
 
 
+def dropped_success(ctx: StageContext, field: TimeField, qs: QuerySet) -> np.ndarray:
+    """Which of the set's dropped candidates ``field`` solves (for ``success_rate_unfiltered``)."""
+    if qs.dropped is None or not len(qs.dropped["env"]):
+        return np.zeros(0, bool)
+    ev, _ = measure(ctx, field, qs.dropped, 0, None)
+    return np.array([c.success for c in ev.checks])
+
+
 def run(ctx: StageContext, queries_file: str | None = None) -> dict[str, float]:
-    queries = query_set(ctx, queries_file)
     field, meta = trained_field(ctx)
+    qs = held_out(ctx, queries_file)
+    queries = qs.queries
     with stage_run(ctx, "evaluate") as (client, run_id):
         reference = field_reference(ctx) if queries_file is None else None
         ev, metrics = measure(ctx, field, queries, ctx.run.evaluate.single_query_samples, reference, progress=True)
+        metrics.update(unfiltered_metrics(qs, np.array([c.success for c in ev.checks]), dropped_success(ctx, field, qs)))
         metrics["train_time_s"] = float(meta.get("train_time_s", float("nan")))
         name = ctx.result_name(queries_file)
         metrics_file = ctx.metrics_file(name)
@@ -62,7 +75,8 @@ def run(ctx: StageContext, queries_file: str | None = None) -> dict[str, float]:
         log_metrics(client, run_id, metrics)
         save_results(ctx, client, run_id, name, queries, ev)
     print(f"wrote {metrics_file}: success rate {metrics['success_rate']:.3f} "
-          f"(straight line {metrics['straight_line_success_rate']:.3f}) on {len(queries['env'])} queries")
+          f"(straight line {metrics['straight_line_success_rate']:.3f}) on {len(queries['env'])} queries"
+          f"{unfiltered_note(metrics)}")
     return metrics
 
 

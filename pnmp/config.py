@@ -292,10 +292,23 @@ class TrainConfig(Strict):
         return v
 
 
+class FeasibleConfig(Strict):
+    """Which candidate queries are kept for evaluation (``pnmp.planning.feasible``): those that ``planner``
+    (a baseline of type ``ompl`` in conf/baselines, with its params) connects within ``time_limit`` seconds
+    by a path that passes the success check. Disabled: the first ``queries_per_env`` candidates, unfiltered."""
+
+    enabled: bool = True
+    planner: str = Field("rrt_connect", pattern=NAME_PATTERN)
+    time_limit: float = Field(30.0, gt=0)             # seconds per candidate; one never connected costs all of it
+    workers: int = Field(2, ge=1, le=256)             # processes; 1: in the stage's own process (none to start)
+    candidates_per_query: int = Field(4, ge=1, le=1000)   # at most this many candidates drawn per kept query
+
+
 class EvalConfig(Strict):
     queries_per_env: int = Field(ge=1, le=100_000)
     seed: Seed = 12345
     clearance: float | None = Field(None, ge=0)
+    feasible: FeasibleConfig = FeasibleConfig()
     single_query_samples: int = Field(20, ge=0)
     plot_queries: int = Field(12, ge=0)
     planner: dict[str, Any] = {}   # this run's changes to the scene's planner (PlannerSpec keys)

@@ -7,7 +7,11 @@ train:
   batch_size: 256
   alpha: {period_epochs: 2}
   field_images_every: 2
-evaluate: {queries_per_env: 10, single_query_samples: 2, plot_queries: 6}
+evaluate:
+  queries_per_env: 10
+  single_query_samples: 2
+  plot_queries: 6
+  feasible: {time_limit: 0.5, workers: 1}   # witness budget per candidate; in this process, none to start
 baselines:
   rrt_star: {time_limit: 0.2}
   rrt_connect: {time_limit: 0.5}
