@@ -1,4 +1,4 @@
-"""`pnmp sample|label|train|evaluate --scene manipulator` at the smoke preset, through the CLI and MLflow."""
+"""`pnmp sample|label|queries|train|evaluate --scene manipulator` at the smoke preset, through the CLI and MLflow."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ from pnmp_app.cli import app
 
 def test_manipulator_stages_run_end_to_end(tmp_path):
     runner = CliRunner()
-    for stage in ("sample", "label", "train", "evaluate"):
+    for stage in ("sample", "label", "queries", "train", "evaluate"):
         result = runner.invoke(app, [stage, "--scene", "manipulator", "--preset", "smoke"])
         assert result.exit_code == 0, f"{stage}: {result.output}"
 
@@ -26,7 +26,7 @@ def test_manipulator_stages_run_end_to_end(tmp_path):
     client = MlflowClient(tracking_uri())
     runs = client.search_runs([client.get_experiment_by_name("manipulator").experiment_id])
     by_stage = {r.data.tags["stage"]: r for r in runs}
-    assert set(by_stage) == {"sample", "label", "train", "evaluate"}
+    assert set(by_stage) == {"sample", "label", "queries", "train", "evaluate"}
     assert all(r.info.status == "FINISHED" for r in runs)
     train = by_stage["train"].info.run_id
     assert [a.path for a in client.list_artifacts(train, "fields")], "no field image logged"

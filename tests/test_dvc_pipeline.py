@@ -43,12 +43,14 @@ def test_dvc_repro_smoke(tmp_path):
 
     metrics = json.loads((project / "metrics" / "demo2d" / "pntfields.json").read_text())
     assert metrics["n_queries"] == 10 and metrics["success_rate"] == metrics["success_rate_env0"]   # one environment
+    cached = json.loads((project / "metrics" / "demo2d" / "queries.json").read_text())   # the queries stage's set
+    assert metrics["queries_candidates"] == cached["queries_candidates"] >= 10 and "success_rate_unfiltered" in metrics
     assert (project / "plots" / "demo2d" / "pntfields_paths.png").stat().st_size > 1000
     assert (project / "mlflow.db").is_file()
     status = _sh([sys.executable, "-m", "dvc", "status"], project, env)
     assert "up to date" in status, status
     lock = yaml.safe_load((project / "dvc.lock").read_text())
-    assert {"sample@demo2d", "label@demo2d", "fmm_data@demo2d", "train@demo2d-pntfields",
+    assert {"sample@demo2d", "label@demo2d", "queries@demo2d", "fmm_data@demo2d", "train@demo2d-pntfields",
             "evaluate_expert@demo2d-supervised_fmm", "baseline@demo2d-rrt_connect", "compare@demo2d"} <= set(lock["stages"])
 
     report = project / "reports" / "demo2d"
@@ -57,6 +59,7 @@ def test_dvc_repro_smoke(tmp_path):
     assert all(r["n_queries"] == 10 for r in table)
     assert all(r["field_mae"] > 0 for r in table if r["kind"] == "learned")
     assert "| RRT-Connect + simplify |" in (report / "comparison.md").read_text()
+    assert "candidates per environment that rrt_connect connects within 0.5 s" in (report / "comparison.md").read_text()
     assert (report / "comparison.csv").read_text().count("\n") == 1 + len(table)
     for picture in ("paths.png", "sr_vs_time.png"):
         assert (report / picture).stat().st_size > 5000

@@ -56,7 +56,7 @@ def test_a_new_method_is_one_module_plus_one_yaml(tmp_path, wall_scene):
     (tmp_path / "toy_ep.yaml").write_text("name: toy_ep\ntype: toy_ep\n")
 
     runner = CliRunner()
-    for stage in ("sample", "label"):
+    for stage in ("sample", "label", "queries"):
         assert runner.invoke(app, [stage, "--scene", str(wall_scene), "--preset", "smoke"]).exit_code == 0
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(code), str(plugin)]), "PNMP_CONF_DIR": str(conf)}
     for method, name in (("toy", "toy"), (str(tmp_path / "toy_ep.yaml"), "toy_ep")):

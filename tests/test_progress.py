@@ -92,6 +92,7 @@ def _cli(*args: str) -> None:
 
 def test_progress_evaluates_every_snapshot_on_a_smoke_run(tmp_path):
     common = ["--scene", "maze4", "--preset", "smoke"]
+    unfiltered = ["--set", "evaluate.feasible.enabled=false"]   # the query set without a witness: seconds
     result = CliRunner().invoke(app, ["progress", *common])
     assert result.exit_code == 2 and "no field snapshots" in result.output
     stale = tmp_path / "checkpoints" / "maze4" / "pntfields" / "snapshots" / "t9999999.00.pt"
@@ -99,11 +100,12 @@ def test_progress_evaluates_every_snapshot_on_a_smoke_run(tmp_path):
     stale.write_bytes(b"from an earlier run")
     for stage in ("sample", "label"):
         _cli(stage, *common)
+    _cli("queries", *common, *unfiltered)
     _cli("train", *common, "--set", "train.snapshot_every_s=0.001")   # a snapshot at every epoch end
     assert not stale.exists()
     files = sorted(stale.parent.glob("*.pt"))
     assert len(files) >= 4                                    # 4 smoke epochs (more after a rollback)
-    _cli("progress", *common)
+    _cli("progress", *common, *unfiltered)
 
     progress = json.loads((tmp_path / "metrics" / "maze4" / "pntfields_progress.json").read_text())
     rows = progress["snapshots"]
@@ -121,7 +123,7 @@ def test_progress_evaluates_every_snapshot_on_a_smoke_run(tmp_path):
     history = client.get_metric_history(run.info.run_id, "success_rate_vs_train_s")
     assert sorted((m.step, m.value) for m in history) == sorted((round(r["train_time_s"]), r["success_rate"]) for r in rows)
 
-    _cli("evaluate", *common)
+    _cli("evaluate", *common, *unfiltered)
     _cli("compare", *common, "--method", "pntfields")
     picture = tmp_path / "reports" / "maze4" / "sr_vs_train_time.png"
     assert picture.stat().st_size > 1000

@@ -7,7 +7,7 @@ import json
 import numpy as np
 from typer.testing import CliRunner
 
-from pnmp_app import evaluate, label, sample, train
+from pnmp_app import evaluate, label, queries, sample, train
 from pnmp_app.context import make_context
 from pnmp_app.cli import app
 from pnmp.planning.metrics import check_path
@@ -17,12 +17,13 @@ TINY = [
     "data.pairs_per_env=40000", "train.epochs=150", "train.steps_per_epoch=4", "train.batch_size=1000",
     "train.alpha.period_epochs=50", "train.field_images_every=1000",
     "evaluate.queries_per_env=40", "evaluate.single_query_samples=3",
+    "evaluate.feasible.time_limit=2", "evaluate.feasible.workers=1",
 ]
 
 
 def test_trained_model_plans_around_the_wall(wall_scene, tmp_path):
     ctx = make_context(str(wall_scene), "cpu", "pntfields", TINY, root=tmp_path)
-    for stage in (sample, label, train):
+    for stage in (sample, label, train, queries):
         stage.run(ctx)
 
     start, goal = np.array([-0.3, -0.2]), np.array([0.3, -0.2])
@@ -45,3 +46,6 @@ def test_trained_model_plans_around_the_wall(wall_scene, tmp_path):
     saved = json.loads((tmp_path / "metrics" / "wall" / "pntfields.json").read_text())
     for key in ("success_rate", "n_queries", "time_s_mean", "time_s_median", "length_mean", "margin_mean"):
         assert key in saved
+    cached = json.loads((tmp_path / "metrics" / "wall" / "queries.json").read_text())   # the stage's own queries
+    assert saved["n_queries"] == cached["n_queries"] == 40
+    assert saved["queries_candidates"] == cached["queries_candidates"] and "success_rate_unfiltered" in saved

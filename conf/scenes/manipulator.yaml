@@ -23,7 +23,8 @@ presets:
   smoke:
     data: {candidate_batch: 20000}
     train: {field_images_every: 100}   # one picture, at the end: a 6-D slice with fcl outlines takes seconds
-    evaluate: {queries_per_env: 4, single_query_samples: 1, plot_queries: 2}
+    # queries unfiltered: checking a witness path on the arm is fcl at every 0.01 rad of it
+    evaluate: {queries_per_env: 4, single_query_samples: 1, plot_queries: 2, feasible: {enabled: false}}
   cpu:   # 3.2M pair evaluations; half the starts in the band, half anywhere (most of C-space is far from it)
     data: {pairs_per_env: 50000, band_fraction: 0.5, candidate_batch: 50000}
     model: {fourier_std: 0.5}   # as c3d: a larger std starts with a Laplacian term far too large
