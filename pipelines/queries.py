@@ -43,7 +43,7 @@ class QuerySet:
 
 def witness_params(ctx: StageContext) -> OmplParams:
     """The witness planner's params: its baseline config (with the preset's changes), then
-    ``evaluate.feasible``'s time limit and workers."""
+    ``evaluate.feasible``'s time limit, in CPU seconds of the planning process, and workers."""
     cfg = ctx.run.evaluate.feasible
     if cfg.planner not in names("baselines"):
         raise PnmpError(f"evaluate.feasible.planner: unknown baseline {cfg.planner!r} (known: {', '.join(names('baselines'))})")
@@ -51,7 +51,8 @@ def witness_params(ctx: StageContext) -> OmplParams:
     if base.type != "ompl":
         raise PnmpError(f"evaluate.feasible.planner: {cfg.planner!r} is a baseline of type {base.type!r}; the witness "
                         f"is an OMPL planner (type 'ompl', e.g. rrt_connect)")
-    _, params = make_baseline(base.type, {**base.params, "time_limit": cfg.time_limit, "workers": cfg.workers}, source)
+    witness = {**base.params, "time_limit": cfg.time_limit, "clock": "cpu", "workers": cfg.workers}
+    _, params = make_baseline(base.type, witness, source)
     return params
 
 

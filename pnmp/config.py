@@ -299,7 +299,7 @@ class FeasibleConfig(Strict):
 
     enabled: bool = True
     planner: str = Field("rrt_connect", pattern=NAME_PATTERN)
-    time_limit: float = Field(30.0, gt=0)             # seconds per candidate; one never connected costs all of it
+    time_limit: float = Field(30.0, gt=0)             # CPU seconds per candidate; one never connected costs all of it
     workers: int = Field(2, ge=1, le=256)             # processes; 1: in the stage's own process (none to start)
     candidates_per_query: int = Field(4, ge=1, le=1000)   # at most this many candidates drawn per kept query
 

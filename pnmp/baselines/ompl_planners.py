@@ -125,8 +125,19 @@ class EnvPlanner:
         path = self.setup.getSolutionPath()
         return np.array([[path.getState(i)[j] for j in range(self.dim)] for i in range(path.getStateCount())])
 
+    def _clock(self) -> float:
+        """The clock that ``time_limit`` is measured on (``OmplParams.clock``)."""
+        return time.process_time() if self.params.clock == "cpu" else time.perf_counter()
+
+    def _budget(self, seconds: float):
+        """``seconds`` as OMPL's termination condition: OMPL's own on the wall clock, or this process's CPU time."""
+        if self.params.clock == "wall":
+            return seconds
+        end = time.process_time() + seconds
+        return self.ob.PlannerTerminationCondition(lambda: time.process_time() >= end)
+
     def solve(self, start: np.ndarray, goal: np.ndarray) -> tuple[np.ndarray | None, float, float]:
-        """(path or None, seconds, seconds to the first solution)."""
+        """(path or None, wall-clock seconds, seconds to the first solution)."""
         ob, p = self.ob, self.params
         if p.planner == "PRMstar":
             if self.roadmap_time == 0.0:
@@ -138,17 +149,17 @@ class EnvPlanner:
         else:
             self.setup.clear()
         self.setup.setStartAndGoalStates(self._state(start), self._state(goal))
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), self._clock()
         self.objective.setCostThreshold(ob.Cost(float("inf")))
-        self.setup.solve(p.time_limit)
+        self.setup.solve(self._budget(p.time_limit))
         first = time.perf_counter() - t0
         if not self.setup.haveExactSolutionPath():
             return None, first, float("nan")
-        if p.planner == "RRTstar" and not p.stop_at_first_solution and first < p.time_limit:
+        if p.planner == "RRTstar" and not p.stop_at_first_solution and self._clock() - c0 < p.time_limit:
             self.objective.setCostThreshold(ob.Cost(0.0))
-            self.setup.solve(p.time_limit - first)
+            self.setup.solve(self._budget(p.time_limit - (self._clock() - c0)))
         if p.simplify:
-            self.setup.simplifySolution(max(1e-3, p.time_limit - (time.perf_counter() - t0)))
+            self.setup.simplifySolution(self._budget(max(1e-3, p.time_limit - (self._clock() - c0))))
         path = self._path()
         path[0], path[-1] = start, goal
         return path, time.perf_counter() - t0, first
@@ -180,6 +191,8 @@ def _run_task(env: int, index: np.ndarray, starts: np.ndarray, goals: np.ndarray
 class OmplParams(Strict):
     planner: Literal["RRTstar", "RRTConnect", "PRMstar"]
     time_limit: float = Field(1.0, gt=0)
+    clock: Literal["wall", "cpu"] = "wall"   # what time_limit counts: wall-clock seconds, or the planning
+                                             # process's CPU seconds (the same budget on a loaded machine)
     simplify: bool = False
     stop_at_first_solution: bool = False
     roadmap_time: float = Field(1.0, ge=0)

@@ -11,9 +11,10 @@ dropped candidate drawn before the last of them.
 Deterministic: the candidates (drawn by seed), each candidate's planner seed (from the planner's seed, the
 environment and the candidate's index, :func:`candidate_seed`), hence its path, length and verdict whenever
 the planner finishes within its limit, and which candidates are kept given the verdicts (by draw order, not
-by the order in which tasks finish). Not deterministic: a verdict that the clock decides (a candidate that
-the planner connects only near its time limit may go either way on a loaded machine), and the work spent
-on candidates still running when their environment is complete (at most ``workers`` - 1 time limits per
+by the order in which tasks finish). With ``params.clock`` "cpu" the limit counts the worker's CPU time, so
+the machine's load hardly changes a verdict. Not deterministic: a verdict that the clock decides (a
+candidate that the planner connects only near its time limit may go either way), and the work spent on
+candidates still running when their environment is complete (at most ``workers`` - 1 time limits per
 environment, never part of the result).
 """
 
