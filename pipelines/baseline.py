@@ -47,6 +47,6 @@ def run(ctx: StageContext, name: str) -> dict[str, float]:
         write_json(ctx.metrics_file(name), {**header, "supported": True, **metrics})
         log_metrics(client, run_id, metrics)
         save_results(ctx, client, run_id, name, queries, Evaluation(metrics, result.paths, checks))
-    print(f"wrote {ctx.metrics_file(name)}: {name} success rate {metrics['success_rate']:.3f}{unfiltered_note(metrics)}, "
-          f"median {metrics['time_s_median'] * 1e3:.1f} ms per query")
+    print(f"wrote {ctx.metrics_file(name)}: {name} success rate {metrics['success_rate']:.3f}"
+          f"{unfiltered_note(metrics)}, median {metrics['time_s_median'] * 1e3:.1f} ms per query")
     return metrics

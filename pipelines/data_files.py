@@ -1,9 +1,10 @@
 """The data stages' ``.npz`` files: what each holds, what it was written for, and the checks on load.
 
 Every file carries a ``meta`` entry (JSON: format, stage, scene, preset, dimension, environment count,
-and the settings that made it where a stage records them) written with it. :func:`read_data` checks it and every array (key, dtype, shape, finite values,
-environment indices) from the headers before anything is allocated, so a bad file is one line naming the
-file and the key, with the command that writes it again, never a traceback.
+and the settings that made it where a stage records them) written with it. :func:`read_data` checks it
+and every array (key, dtype, shape, finite values, environment indices) from the headers before anything
+is allocated, so a bad file is one line naming the file and the key, with the command that writes it
+again, never a traceback.
 """
 
 from __future__ import annotations

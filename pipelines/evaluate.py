@@ -64,7 +64,8 @@ def run(ctx: StageContext, queries_file: str | None = None) -> dict[str, float]:
     with stage_run(ctx, "evaluate") as (client, run_id):
         reference = field_reference(ctx) if queries_file is None else None
         ev, metrics = measure(ctx, field, queries, ctx.run.evaluate.single_query_samples, reference, progress=True)
-        metrics.update(unfiltered_metrics(qs, np.array([c.success for c in ev.checks]), dropped_success(ctx, field, qs)))
+        solved = np.array([c.success for c in ev.checks])
+        metrics.update(unfiltered_metrics(qs, solved, dropped_success(ctx, field, qs)))
         metrics["train_time_s"] = float(meta.get("train_time_s", float("nan")))
         name = ctx.result_name(queries_file)
         metrics_file = ctx.metrics_file(name)

@@ -46,7 +46,8 @@ def witness_params(ctx: StageContext) -> OmplParams:
     ``evaluate.feasible``'s time limit, in CPU seconds of the planning process, and workers."""
     cfg = ctx.run.evaluate.feasible
     if cfg.planner not in names("baselines"):
-        raise PnmpError(f"evaluate.feasible.planner: unknown baseline {cfg.planner!r} (known: {', '.join(names('baselines'))})")
+        raise PnmpError(f"evaluate.feasible.planner: unknown baseline {cfg.planner!r} "
+                        f"(known: {', '.join(names('baselines'))})")
     base, source = load_baseline_config(cfg.planner, ctx.run)
     if base.type != "ompl":
         raise PnmpError(f"evaluate.feasible.planner: {cfg.planner!r} is a baseline of type {base.type!r}; the witness "
@@ -106,7 +107,8 @@ def run(ctx: StageContext) -> dict[str, float]:
     with stage_run(ctx, "queries", method="data") as (client, run_id):
         write_data(ctx, "queries", arrays, record)
         log_metrics(client, run_id, metrics)
-        write_json(ctx.metrics_file("queries"), {"scene": ctx.scene.name, "kind": "data", "settings": record, **metrics})
+        write_json(ctx.metrics_file("queries"),
+                   {"scene": ctx.scene.name, "kind": "data", "settings": record, **metrics})
     print(f"wrote {ctx.queries_file}: {int(metrics['n_queries'])} queries, {int(metrics['queries_dropped'])} of "
           f"{int(metrics['queries_candidates'])} candidates dropped, in {seconds:.1f} s")
     return metrics
