@@ -108,9 +108,15 @@ class StageContext:
         where = f"method {self.method}: type"   # a one-line error for a context without a method
         return list(method_type(self.run.method.type, where).data_stages)
 
+    @property
+    def queries_file(self) -> Path:
+        """The held-out query set every method is evaluated on (``queries`` stage)."""
+        return self._output("data", self.scene.name, "queries.npz")
+
     def data_file(self, stage: str) -> Path:
-        """The file a data stage writes (what a learned method's ``data_stages`` name)."""
-        return {"sample": self.pairs_file, "label": self.labels_file, "fmm_data": self.fmm_pairs_file}[stage]
+        """The file a data stage writes (what a learned method's ``data_stages`` name, and the queries)."""
+        return {"sample": self.pairs_file, "label": self.labels_file, "fmm_data": self.fmm_pairs_file,
+                "queries": self.queries_file}[stage]
 
     @property
     def report_dir(self) -> Path:

@@ -43,6 +43,28 @@ def _init_worker(scene_source: str, cache_dir: str | None, seed: int, counter) -
     ou.RNG.setSeed(seed + index)
     _WORKER.clear()
     _WORKER["scene"] = load_scene_file(Path(scene_source), Path(cache_dir) if cache_dir else None)
+    warm_up(_WORKER["scene"])
+
+
+def warm_up(scene: Scene) -> None:
+    """Test one configuration in every environment, so that no planner's time limit pays for what the
+    first test of a process costs (numba's compilation of the distance, about 0.6 s)."""
+    for env in range(len(scene.envs)):
+        scene.is_free(env, np.zeros((1, scene.dim)))
+
+
+def worker_pool(scene: Scene, workers: int, seed: int) -> ProcessPoolExecutor:
+    """``workers`` spawned processes, each with its own copy of ``scene`` (:func:`worker_scene`) and OMPL's
+    RNG seeded with ``seed`` + its index."""
+    ctx = mp.get_context("spawn")
+    return ProcessPoolExecutor(workers, mp_context=ctx, initializer=_init_worker,
+                               initargs=(str(scene.source), scene.cache_dir and str(scene.cache_dir), seed,
+                                         ctx.Value("i", 0)))
+
+
+def worker_scene() -> Scene:
+    """The scene of this :func:`worker_pool` process."""
+    return _WORKER["scene"]
 
 
 def coarse_to_fine(n: int) -> np.ndarray:
@@ -103,8 +125,19 @@ class EnvPlanner:
         path = self.setup.getSolutionPath()
         return np.array([[path.getState(i)[j] for j in range(self.dim)] for i in range(path.getStateCount())])
 
+    def _clock(self) -> float:
+        """The clock that ``time_limit`` is measured on (``OmplParams.clock``)."""
+        return time.process_time() if self.params.clock == "cpu" else time.perf_counter()
+
+    def _budget(self, seconds: float):
+        """``seconds`` as OMPL's termination condition: OMPL's own on the wall clock, or this process's CPU time."""
+        if self.params.clock == "wall":
+            return seconds
+        end = time.process_time() + seconds
+        return self.ob.PlannerTerminationCondition(lambda: time.process_time() >= end)
+
     def solve(self, start: np.ndarray, goal: np.ndarray) -> tuple[np.ndarray | None, float, float]:
-        """(path or None, seconds, seconds to the first solution)."""
+        """(path or None, wall-clock seconds, seconds to the first solution)."""
         ob, p = self.ob, self.params
         if p.planner == "PRMstar":
             if self.roadmap_time == 0.0:
@@ -116,20 +149,34 @@ class EnvPlanner:
         else:
             self.setup.clear()
         self.setup.setStartAndGoalStates(self._state(start), self._state(goal))
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), self._clock()
         self.objective.setCostThreshold(ob.Cost(float("inf")))
-        self.setup.solve(p.time_limit)
+        self.setup.solve(self._budget(p.time_limit))
         first = time.perf_counter() - t0
         if not self.setup.haveExactSolutionPath():
             return None, first, float("nan")
-        if p.planner == "RRTstar" and not p.stop_at_first_solution and first < p.time_limit:
+        if p.planner == "RRTstar" and not p.stop_at_first_solution and self._clock() - c0 < p.time_limit:
             self.objective.setCostThreshold(ob.Cost(0.0))
-            self.setup.solve(p.time_limit - first)
+            self.setup.solve(self._budget(p.time_limit - (self._clock() - c0)))
         if p.simplify:
-            self.setup.simplifySolution(max(1e-3, p.time_limit - (time.perf_counter() - t0)))
+            self.setup.simplifySolution(self._budget(max(1e-3, p.time_limit - (self._clock() - c0))))
         path = self._path()
         path[0], path[-1] = start, goal
         return path, time.perf_counter() - t0, first
+
+
+def solve_seeded(scene: Scene, env: int, start: np.ndarray, goal: np.ndarray, params: "OmplParams",
+                 seed: int) -> tuple[np.ndarray | None, float]:
+    """(path or None, seconds) of one query by a new planner whose random numbers all come from ``seed``
+    (1 to 2^31 - 1): OMPL's seed generator is reset before the planner and its samplers are made, so the
+    same query and seed give the same path wherever it runs, as long as the time limit does not cut it."""
+    from ompl import util as ou
+
+    ou.setLogLevel(ou.LOG_NONE)   # resetting the seed after the first draw logs an error: here it is meant
+    ou.RNG.setSeed(seed)
+    ou.setLogLevel(ou.LOG_ERROR)
+    path, seconds, _ = EnvPlanner(scene, env, params).solve(start, goal)
+    return path, seconds
 
 
 def _run_task(env: int, index: np.ndarray, starts: np.ndarray, goals: np.ndarray, params: dict):
@@ -144,6 +191,8 @@ def _run_task(env: int, index: np.ndarray, starts: np.ndarray, goals: np.ndarray
 class OmplParams(Strict):
     planner: Literal["RRTstar", "RRTConnect", "PRMstar"]
     time_limit: float = Field(1.0, gt=0)
+    clock: Literal["wall", "cpu"] = "wall"   # what time_limit counts: wall-clock seconds, or the planning
+                                             # process's CPU seconds (the same budget on a loaded machine)
     simplify: bool = False
     stop_at_first_solution: bool = False
     roadmap_time: float = Field(1.0, ge=0)
@@ -171,12 +220,7 @@ class Ompl:
         paths: list[np.ndarray | None] = [None] * n
         times, firsts = np.full(n, np.nan), np.full(n, np.nan)
         roadmaps: list[float] = []
-        ctx = mp.get_context("spawn")
-        counter = ctx.Value("i", 0)
-        with ProcessPoolExecutor(params.workers, mp_context=ctx, initializer=_init_worker,
-                                 initargs=(str(scene.source), scene.cache_dir and str(scene.cache_dir),
-                                           params.seed, counter)) as pool, \
-                Progress(disable=not progress) as bar:
+        with worker_pool(scene, params.workers, params.seed) as pool, Progress(disable=not progress) as bar:
             job = bar.add_task(f"OMPL {params.planner}", total=n)
             futures = [pool.submit(_run_task, e, idx, queries["starts"][idx], queries["goals"][idx],
                                    params.model_dump()) for e, idx in tasks]
