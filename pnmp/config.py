@@ -189,7 +189,8 @@ class SceneConfig(Strict):
     mesh: MeshSpec | None = None
     points: PointsSpec | None = None
     d_max: float = Field(0.1, gt=0)
-    d_min: float | None = Field(None, gt=0)
+    d_min: float | None = Field(None, gt=0)   # None: chosen so that S* never prefers crossing an obstacle
+    speed_check: bool = True                  # false: d_min as set, or d_max / 10 (the paper's), unchecked
     planner: PlannerSpec = PlannerSpec()
     plan_view_z: float | None = Field(None, ge=-0.5, le=0.5)  # 3-D: draw paths over the cut at this height
     presets: dict[str, dict[str, Any]] = {}
@@ -211,11 +212,6 @@ class SceneConfig(Strict):
         if self.d_min is not None and self.d_min >= self.d_max:
             raise ValueError(f"d_min ({self.d_min}) must be below d_max ({self.d_max})")
         return self
-
-    @property
-    def speed_d_min(self) -> float:
-        """d_min defaults to d_max / 10, as in the paper."""
-        return self.d_min if self.d_min is not None else self.d_max / 10
 
 
 # ------------------------------------------------------------------------------------------ run config

@@ -128,14 +128,19 @@ class Grid:
             out = out + weight * flat.index_select(0, origin + int(np.dot(corner, strides)))
         return out
 
-    def travel_time(self, speed: np.ndarray, source: np.ndarray) -> np.ndarray:
+    def travel_time(self, speed: np.ndarray, source: np.ndarray, blocked: np.ndarray | None = None) -> np.ndarray:
         """T(source, node) at every node for |grad T| = 1 / speed (``speed`` of ``shape``): scikit-fmm from the
-        zero level set of phi = |x - source| - max_i h_i; the nodes inside it get |x - source| / speed."""
+        zero level set of phi = |x - source| - max_i h_i; the nodes inside it get |x - source| / speed. Nodes
+        where ``blocked`` (bool, ``shape``) holds are impassable: T is infinite there and at every node they
+        cut off from the source."""
         import skfmm
 
         radius = np.linalg.norm(self.nodes().reshape(*self.shape, self.dim) - source, axis=-1)
         phi = radius - self.spacing.max()
-        t = np.asarray(skfmm.travel_time(phi, speed, dx=self.spacing))
-        inside = phi < 0
+        if blocked is not None:
+            phi = np.ma.MaskedArray(phi, blocked)
+        t = skfmm.travel_time(phi, speed, dx=self.spacing)
+        t = np.ma.filled(t, np.inf) if np.ma.isMaskedArray(t) else np.asarray(t)
+        inside = np.asarray(phi < 0) if blocked is None else np.ma.filled(phi < 0, False)
         t[inside] = (radius / speed)[inside]
         return t

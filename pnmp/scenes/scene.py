@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -15,6 +16,7 @@ from pnmp.files import read_yaml
 from pnmp.geometry.environment import mesh_environment, points_environment
 from pnmp.scenes.environment import BoxEnvironment, Environment
 from pnmp.scenes.generators import generate
+from pnmp.scenes.speed_check import SpeedModel, speed_model
 
 if TYPE_CHECKING:
     from pnmp.robots.arm import SerialArm
@@ -45,9 +47,15 @@ class Scene:
     def d_max(self) -> float:
         return self.config.d_max
 
+    @cached_property
+    def speed_model(self) -> SpeedModel:
+        """The d_min of S* and how it was decided (``pnmp.scenes.speed_check``): the scene file's, checked,
+        or one chosen so that crossing an obstacle is never cheaper than going round; computed once."""
+        return speed_model(self)
+
     @property
     def d_min(self) -> float:
-        return self.config.speed_d_min
+        return self.speed_model.d_min
 
     def speed(self, env: int, points: np.ndarray) -> np.ndarray:
         """Ground-truth speed S*(q) = clip(d(q), d_min, d_max) / d_max, with d the signed distance."""
