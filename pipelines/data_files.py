@@ -39,9 +39,9 @@ def command(ctx: StageContext, stage: str) -> str:
 
 
 def data_meta(ctx: StageContext, stage: str) -> dict[str, Any]:
-    """What a data file records about itself."""
+    """What a data file records about itself (with the d_min of S* that its band and labels used)."""
     return {"format": FORMAT, "stage": stage, "scene": ctx.scene.name, "preset": ctx.run.preset,
-            "dim": ctx.scene.dim, "n_envs": len(ctx.scene.envs)}
+            "dim": ctx.scene.dim, "n_envs": len(ctx.scene.envs), "d_min": ctx.scene.d_min}
 
 
 def write_data(ctx: StageContext, stage: str, arrays: dict[str, np.ndarray]) -> Path:

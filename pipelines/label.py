@@ -15,6 +15,8 @@ from pnmp.data.labels import label_pairs
 
 def run(ctx: StageContext) -> None:
     pairs = read_data(ctx, "sample")
+    speed = ctx.scene.speed_model
+    print(f"{ctx.scene.name}: S* = clip(d, d_min, d_max) / d_max with {speed.describe()}")
     with stage_run(ctx, "label", method="data") as (client, run_id):
         t0 = time.perf_counter()
         labels = label_pairs(ctx.scene, pairs["starts"], pairs["goals"], pairs["env"])
@@ -24,6 +26,7 @@ def run(ctx: StageContext) -> None:
         speeds = np.concatenate([labels["speed_start"], labels["speed_goal"]])
         metrics = {
             "label_time_s": seconds, "label_points_per_s": n / max(seconds, 1e-9),
+            "d_min": speed.d_min, "d_min_ratio": speed.d_min / speed.d_max,
             "speed_mean": float(speeds.mean()),
             "fraction_at_min_speed": float(np.mean(speeds <= ctx.scene.d_min / ctx.scene.d_max + 1e-6)),
         }

@@ -28,6 +28,8 @@ def check_memory(ctx: StageContext) -> None:
 def run(ctx: StageContext) -> None:
     cfg = ctx.run.data
     check_memory(ctx)
+    speed = ctx.scene.speed_model   # the band d_min < d < d_max needs it; a scene file's unsafe d_min stops here
+    print(f"{ctx.scene.name}: S* = clip(d, d_min, d_max) / d_max with {speed.describe()}")
     t0 = time.perf_counter()   # sampled before the MLflow run starts: a band it cannot fill leaves no run behind
     parts = [sample_pairs_env(ctx.scene, e, cfg.pairs_per_env, cfg.seed, cfg.band_fraction,
                              cfg.candidate_batch, cfg.goal_min_distance)
@@ -36,7 +38,7 @@ def run(ctx: StageContext) -> None:
     seconds = time.perf_counter() - t0
     with stage_run(ctx, "sample", method="data") as (client, run_id):
         write_data(ctx, "sample", arrays)
-        metrics = {"n_pairs": len(arrays["env"]), "sample_time_s": seconds}
+        metrics = {"n_pairs": len(arrays["env"]), "sample_time_s": seconds, "d_min": speed.d_min}
         log_metrics(client, run_id, metrics)
         write_json(ctx.metrics_file("sample"), {"scene": ctx.scene.name, "kind": "data", **metrics})
     print(f"wrote {ctx.pairs_file}: {len(arrays['env'])} pairs in {seconds:.1f} s")

@@ -176,7 +176,7 @@ def _open_run(client: MlflowClient, ctx: StageContext, stage: str, method: str, 
     run_id = client.create_run(experiment, tags=tags).info.run_id
     own = flatten(params) if params is not None else flatten(ctx.run.model_dump())
     params = {"scene.source": str(ctx.scene.source), **flatten(ctx.scene.config.model_dump(exclude={"presets"}), "scene."),
-              **own}
+              **flatten(ctx.scene.speed_model.params(), "speed."), **own}
     items = [mlflow.entities.Param(k, str(v)[:6000]) for k, v in params.items()]
     for i in range(0, len(items), 100):
         client.log_batch(run_id, params=items[i : i + 100])
