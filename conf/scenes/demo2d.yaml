@@ -2,7 +2,7 @@
 name: demo2d
 dim: 2
 d_max: 0.1          # speed saturates at this obstacle distance
-d_min: 0.01         # and bottoms out here (also inside obstacles)
+d_min: 0.01         # and bottoms out here (also inside obstacles; the speed check accepts it)
 obstacles:
   - {type: box, center: [-0.22, -0.26], size: [0.12, 0.48]}   # left wall, below its door (door: y in [0.03, 0.27])
   - {type: box, center: [-0.22, 0.385], size: [0.12, 0.23]}   # left wall, above its door

@@ -4,7 +4,9 @@
 # to the workspace boundary, so the free space is the building's inside (z in [-0.124, 0.124]).
 name: indoor
 dim: 3
-d_max: 0.041666667   # 1/24, as in the paper's Gibson scenes (0.44 m); d_min = d_max / 10
+d_max: 0.041666667   # 1/24, as in the paper's Gibson scenes (0.44 m)
+# no d_min: the speed check chooses one at which no 0.25 m wall is cheaper to cross than to go round
+# (pnmp/scenes/speed_check.py; the paper's d_max / 10 is not: docs/results.md#the-speed-models-check-on-the-scenes)
 generator:
   type: floor_plan
   seed: 0

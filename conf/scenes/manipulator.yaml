@@ -10,7 +10,9 @@ robot:
     - [wrist_1_link, wrist_3_link]
   sdf_resolution: 0.005         # metres, the grid of the cabinet's signed distance
   path_step_rad: 0.01           # the success check tests paths every 0.01 rad of any joint
-d_max: 0.041666666666666664     # 1/24 m, as in the paper; d_min = d_max / 10
+d_max: 0.041666666666666664     # 1/24 m, as in the paper
+# no d_min: the speed check's sufficient condition chooses one at which no link passes through a shelf
+# more cheaply than round it (pnmp/scenes/speed_check.py); speed_check: false gives the paper's d_max / 10
 generator:
   type: cabinet
   seed: 0

@@ -4,10 +4,14 @@
 # d_min is d_max / 50, not the paper's d_max / 10: inside a wall the speed is d_min / d_max, not zero, and
 # with d_max / 10 crossing a thin wall costs less time than a long detour, so the S*-optimal path goes
 # through walls (FMM on these settings: docs/results.md#fmm-and-the-straight-line-on-the-mazes).
+# speed_check: false keeps this hand-set d_min, which maze4's recorded results used: the speed check
+# (pnmp/scenes/speed_check.py) finds the longest detours cheaper through a wall at d_max / 50 and accepts
+# d_max / 100 (docs/results.md#the-speed-models-check-on-the-scenes).
 name: maze4
 dim: 2
 d_max: 0.05
 d_min: 0.001
+speed_check: false
 generator:
   type: maze
   seed: 0
