@@ -162,3 +162,25 @@ def test_speed_oracle_reads_the_arm_on_tensors(scene):
     for e in (0, 1):
         np.testing.assert_allclose(s[env == e].numpy(), scene.speed(e, x[env == e].numpy()), atol=1e-6)
     assert 0.1 <= s.min() and s.max() <= 1
+
+
+def test_the_arms_speed_check_bounds_how_fast_its_balls_move(scene):
+    """The sufficient condition's K bounds the balls' speed at configurations it was not estimated at, and
+    the chosen d_min passes the condition at twice itself with E* = sqrt(6)."""
+    from pnmp.scenes.speed_check import MARGIN, arm_tests
+
+    tests = arm_tests(scene)
+    arm, env = scene.robot, scene.envs[0]
+    rng = np.random.default_rng(1)
+    x = torch.as_tensor(rng.uniform(-0.5, 0.5, (256, arm.dof)))
+    dx = torch.as_tensor(rng.normal(size=(256, arm.dof))) * 1e-3
+
+    def centres(q):
+        return env.balls.world(*arm.kinematics.poses(arm.joints(q), arm.links))
+
+    moved = (centres(x + dx) - centres(x)).norm(dim=1).max(0).values / dx.norm(dim=1)
+    k = scene.d_max / (2 * tests.band)   # the band is d_max / (2 K)
+    assert float(moved.max()) <= 1.05 * k
+    model = scene.speed_model
+    assert model.source == "chosen" and model.test == "sufficient" and tests.excess == pytest.approx(6 ** 0.5)
+    assert tests.sufficient(MARGIN * model.d_min / model.d_max)

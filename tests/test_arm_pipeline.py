@@ -31,4 +31,8 @@ def test_manipulator_stages_run_end_to_end(tmp_path):
     train = by_stage["train"].info.run_id
     assert [a.path for a in client.list_artifacts(train, "fields")], "no field image logged"
     assert "success_rate" in by_stage["evaluate"].data.metrics
+    speed = {k: v for k, v in by_stage["train"].data.params.items() if k.startswith("speed.")}   # the check's d_min
+    assert speed["speed.d_min_source"] == "chosen" and speed["speed.d_min_test"] == "sufficient"
+    label = json.loads((tmp_path / "metrics" / "manipulator" / "label.json").read_text())
+    assert float(speed["speed.d_min"]) == label["d_min"] <= 1 / 240
     assert [a.path for a in client.list_artifacts(by_stage["evaluate"].info.run_id, "plots")]
