@@ -44,9 +44,10 @@ def command(ctx: StageContext, stage: str) -> str:
 
 
 def data_meta(ctx: StageContext, stage: str, settings: dict[str, Any] | None = None) -> dict[str, Any]:
-    """What a data file records about itself: with ``settings`` (JSON values), those too."""
+    """What a data file records about itself (with the d_min of S* that its band and labels used); with
+    ``settings`` (JSON values), those too."""
     meta = {"format": FORMAT, "stage": stage, "scene": ctx.scene.name, "preset": ctx.run.preset,
-            "dim": ctx.scene.dim, "n_envs": len(ctx.scene.envs)}
+            "dim": ctx.scene.dim, "n_envs": len(ctx.scene.envs), "d_min": ctx.scene.d_min}
     return meta if settings is None else {**meta, "settings": settings}
 
 

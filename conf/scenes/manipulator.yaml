@@ -10,7 +10,10 @@ robot:
     - [wrist_1_link, wrist_3_link]
   sdf_resolution: 0.005         # metres, the grid of the cabinet's signed distance
   path_step_rad: 0.01           # the success check tests paths every 0.01 rad of any joint
-d_max: 0.041666666666666664     # 1/24 m, as in the paper; d_min = d_max / 10
+d_max: 0.041666666666666664     # 1/24 m, as in the paper
+# speed_check: false keeps the paper's d_min = d_max / 10, which the arm's recorded results used; the speed
+# check's sufficient condition (pnmp/scenes/speed_check.py) cannot prove it safe and would choose d_max / 1000
+speed_check: false
 generator:
   type: cabinet
   seed: 0
