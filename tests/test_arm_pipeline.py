@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 
 import pytest
-
 from mlflow.tracking import MlflowClient
 from typer.testing import CliRunner
 
