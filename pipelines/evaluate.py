@@ -57,8 +57,9 @@ def dropped_success(ctx: StageContext, field: TimeField, qs: QuerySet) -> np.nda
 
 
 def run(ctx: StageContext, queries_file: str | None = None) -> dict[str, float]:
+    qs = held_out(ctx, queries_file) if queries_file else None   # a user's file is checked before the model
     field, meta = trained_field(ctx)
-    qs = held_out(ctx, queries_file)
+    qs = qs or held_out(ctx, None)
     queries = qs.queries
     with stage_run(ctx, "evaluate") as (client, run_id):
         reference = field_reference(ctx) if queries_file is None else None
