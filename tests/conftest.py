@@ -32,6 +32,20 @@ def isolated_tracking(tmp_path, monkeypatch):
     return tmp_path
 
 
+# A goal room at (0.3, 0.3) walled in on all four sides (its inside, |x - 0.3| and |y - 0.3| < 0.13, has
+# clearance): no planner may reach it from outside; a wall with a door elsewhere.
+ENCLOSED = """\
+name: enclosed
+dim: 2
+d_max: 0.1
+obstacles:
+  - {type: box, center: [0.0, -0.25], size: [0.12, 0.5]}
+  - {type: box, center: [0.3, 0.15], size: [0.3, 0.04]}
+  - {type: box, center: [0.3, 0.45], size: [0.3, 0.04]}
+  - {type: box, center: [0.15, 0.3], size: [0.04, 0.34]}
+  - {type: box, center: [0.45, 0.3], size: [0.04, 0.34]}
+"""
+
 WALL_SCENE = """\
 name: wall
 dim: 2

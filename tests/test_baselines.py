@@ -8,24 +8,13 @@ import time
 import numpy as np
 import pytest
 
+from conftest import ENCLOSED
 from pnmp.baselines import make_baseline
 from pnmp.config import BaselineConfig
 from pnmp_app.conf import load_baseline_config, load_run_config, load_scene_config
 from pnmp.planning.evaluation import judge
 from pnmp_app.conf import load_scene
 
-# The goal at (0.3, 0.3) is walled in on all four sides: no planner may reach it.
-ENCLOSED = """\
-name: enclosed
-dim: 2
-d_max: 0.1
-obstacles:
-  - {type: box, center: [0.0, -0.25], size: [0.12, 0.5]}
-  - {type: box, center: [0.3, 0.15], size: [0.3, 0.04]}
-  - {type: box, center: [0.3, 0.45], size: [0.3, 0.04]}
-  - {type: box, center: [0.15, 0.3], size: [0.04, 0.34]}
-  - {type: box, center: [0.45, 0.3], size: [0.04, 0.34]}
-"""
 FAST = {"rrt_connect": {"time_limit": 1.0}, "rrt_star": {"time_limit": 0.5},
         "prm_star": {"roadmap_time": 0.3, "time_limit": 1.0}, "fmm": {"grid_2d": 129}, "straight_line": {}}
 

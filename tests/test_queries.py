@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
+from conftest import ENCLOSED
 from pnmp.baselines.ompl_planners import solve_seeded
 from pnmp.data.sampling import candidate_queries, sample_queries
 from pnmp.planning.evaluation import judge
@@ -17,19 +18,6 @@ from pnmp_app import baseline, queries
 from pnmp_app.cli import app
 from pnmp_app.context import make_context
 
-# A goal room at (0.3, 0.3) walled in on all four sides (its inside, |x - 0.3| and |y - 0.3| < 0.13, has
-# clearance); a wall with a door elsewhere. A query joins its ends exactly when both lie on the same side.
-ENCLOSED = """\
-name: enclosed
-dim: 2
-d_max: 0.1
-obstacles:
-  - {type: box, center: [0.0, -0.25], size: [0.12, 0.5]}
-  - {type: box, center: [0.3, 0.15], size: [0.3, 0.04]}
-  - {type: box, center: [0.3, 0.45], size: [0.3, 0.04]}
-  - {type: box, center: [0.15, 0.3], size: [0.04, 0.34]}
-  - {type: box, center: [0.45, 0.3], size: [0.04, 0.34]}
-"""
 SETS = ["evaluate.clearance=0.02", "evaluate.seed=0"]   # ends inside the room too; kept paths with detours
 
 
