@@ -161,7 +161,7 @@ def test_speed_oracle_reads_the_arm_on_tensors(scene):
     assert s.dtype == torch.float64
     for e in (0, 1):
         np.testing.assert_allclose(s[env == e].numpy(), scene.speed(e, x[env == e].numpy()), atol=1e-6)
-    assert 0.1 <= s.min() and s.max() <= 1
+    assert scene.d_min / scene.d_max - 1e-6 <= s.min() and s.max() <= 1   # S* in [d_min / d_max, 1]
 
 
 def test_the_arms_speed_check_bounds_how_fast_its_balls_move(scene):
