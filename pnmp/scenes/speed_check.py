@@ -41,6 +41,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -113,7 +114,7 @@ class Tests:
     excess: float
     thickness: float
     band: float
-    exact: Any = None
+    exact: Callable[[float], bool] | None = None
 
     def sufficient(self, rho: float) -> bool:
         return crossing_excess(rho, self.thickness, self.band) >= self.excess
