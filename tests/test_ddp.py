@@ -19,6 +19,7 @@ from lightning.pytorch.strategies import DDPStrategy
 from mlflow.tracking import MlflowClient
 
 from ddp_train import weights_sha256
+from conftest import WALL_SCENE
 from pnmp_app import label, plan_one, sample
 from pnmp_app.context import make_context
 from pnmp_app.tracking import tracking_uri
@@ -36,6 +37,9 @@ RUNS = {   # method: (its overrides, the epoch whose first try rank 0 spikes)
     "bellman": (["train.epochs=30"], None),
 }
 TIMEOUT_S = 300   # a run takes 20-40 s here; a rank left waiting would hang for gloo's 30 minutes
+# The wall at the paper's d_min = d_max / 10 (checked: it passes the sufficient condition). The default,
+# d_max / 20 (the check's margin), needs more than these 540 steps for P-NTFields to go round the wall.
+PAPER_WALL_SCENE = WALL_SCENE.replace("d_max: 0.1\n", "d_max: 0.1\nd_min: 0.01\n")
 LAUNCHER_VARIABLES = ("RANK", "LOCAL_RANK", "NODE_RANK", "GROUP_RANK", "WORLD_SIZE", "MASTER_ADDR",
                       "MASTER_PORT", "PNMP_MLFLOW_RUN_ID")
 
@@ -61,7 +65,9 @@ def _train_ddp(scene: Path, method: str, sets: list[str], out: Path, spike_at: i
 
 
 @pytest.mark.parametrize("method", list(RUNS))
-def test_two_ranks_end_with_one_model_that_plans(method, wall_scene, tmp_path):
+def test_two_ranks_end_with_one_model_that_plans(method, tmp_path):
+    wall_scene = tmp_path / "wall.yaml"
+    wall_scene.write_text(PAPER_WALL_SCENE)
     own, spike_at = RUNS[method]
     sets = [*COMMON, *own, *DDP]
     epochs = int(next(s for s in own if s.startswith("train.epochs=")).split("=")[1])
