@@ -16,7 +16,7 @@ from pnmp.data.labels import label_pairs
 def run(ctx: StageContext) -> None:
     pairs = read_data(ctx, "sample")
     speed = ctx.scene.speed_model
-    print(f"{ctx.scene.name}: S* = clip(d, d_min, d_max) / d_max with {speed.describe()}")
+    print(f"{ctx.scene.name}: {speed.describe()}")
     with stage_run(ctx, "label", method="data") as (client, run_id):
         t0 = time.perf_counter()
         labels = label_pairs(ctx.scene, pairs["starts"], pairs["goals"], pairs["env"])

@@ -29,7 +29,7 @@ def run(ctx: StageContext) -> None:
     cfg = ctx.run.data
     check_memory(ctx)
     speed = ctx.scene.speed_model   # the band d_min < d < d_max needs it; a scene file's unsafe d_min stops here
-    print(f"{ctx.scene.name}: S* = clip(d, d_min, d_max) / d_max with {speed.describe()}")
+    print(f"{ctx.scene.name}: {speed.describe()}")
     t0 = time.perf_counter()   # sampled before the MLflow run starts: a band it cannot fill leaves no run behind
     parts = [sample_pairs_env(ctx.scene, e, cfg.pairs_per_env, cfg.seed, cfg.band_fraction,
                              cfg.candidate_batch, cfg.goal_min_distance)

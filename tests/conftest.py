@@ -3,15 +3,17 @@ run and a real MLflow server."""
 
 from __future__ import annotations
 
+import contextlib
 import os
+import shutil
 import socket
+import sqlite3
 import subprocess
 import sys
 import time
 import urllib.request
 from collections.abc import Iterator
 from dataclasses import dataclass
-import os
 from pathlib import Path
 
 import pytest
@@ -23,9 +25,30 @@ for _var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS"):
 REPO = Path(__file__).resolve().parent.parent
 
 
+@pytest.fixture(scope="session")
+def empty_store(tmp_path_factory) -> Path:
+    """An SQLite MLflow store with MLflow's tables and no runs, made by MLflow once per test process:
+    creating the tables of a fresh store (MLflow's schema migrations) costs seconds, copying them does not."""
+    from mlflow.tracking import MlflowClient
+
+    db = tmp_path_factory.mktemp("empty-store") / "mlflow.db"
+    MlflowClient(f"sqlite:///{db}").search_experiments()
+    return db
+
+
+def copy_store(empty: Path, db: Path) -> None:
+    """A copy of the empty store at ``db``, its Default experiment's artifacts beside it."""
+    shutil.copy(empty, db)
+    with contextlib.closing(sqlite3.connect(db)) as store, store:
+        store.execute("UPDATE experiments SET artifact_location = ? WHERE experiment_id = 0",
+                      (str(db.parent / "mlruns" / "0"),))
+
+
 @pytest.fixture(autouse=True)
-def isolated_tracking(tmp_path, monkeypatch):
-    """Each test gets its own SQLite MLflow store and runs in its own directory (with the repo's conf)."""
+def isolated_tracking(tmp_path, monkeypatch, empty_store):
+    """Each test gets its own SQLite MLflow store (a copy of the empty one) and runs in its own directory
+    (with the repo's conf)."""
+    copy_store(empty_store, tmp_path / "mlflow.db")
     monkeypatch.setenv("MLFLOW_TRACKING_URI", f"sqlite:///{tmp_path / 'mlflow.db'}")
     monkeypatch.setenv("PNMP_CONF_DIR", str(REPO / "conf"))
     monkeypatch.chdir(tmp_path)
@@ -112,8 +135,9 @@ class MlflowServer:
 
 
 @pytest.fixture
-def mlflow_server(tmp_path) -> Iterator[MlflowServer]:
+def mlflow_server(tmp_path, empty_store) -> Iterator[MlflowServer]:
     """``mlflow server`` on a free port of 127.0.0.1 with its own SQLite store and artifact folder, stopped at the end."""
+    copy_store(empty_store, tmp_path / "server.db")
     port = _free_port()
     proc = subprocess.Popen(
         [sys.executable, "-m", "mlflow", "server", "--host", "127.0.0.1", "--port", str(port), "--workers", "1",

@@ -12,6 +12,8 @@ from pathlib import Path
 
 import yaml
 
+from conftest import copy_store
+
 REPO = Path(__file__).resolve().parent.parent
 
 
@@ -21,9 +23,10 @@ def _sh(args: list[str], cwd: Path, env: dict) -> str:
     return out.stdout
 
 
-def test_dvc_repro_smoke(tmp_path):
+def test_dvc_repro_smoke(tmp_path, empty_store):
     project = tmp_path / "project"
     project.mkdir()
+    copy_store(empty_store, project / "mlflow.db")   # the stages log to the project's own store
     for name in ("conf", "pnmp", "pipelines", "notebooks"):   # with __pycache__: numba's compiled kernels,
         shutil.copytree(REPO / name, project / name)            # valid for copies that keep the sources' mtimes
     for name in ("dvc.yaml", ".gitignore"):
@@ -46,7 +49,6 @@ def test_dvc_repro_smoke(tmp_path):
     cached = json.loads((project / "metrics" / "demo2d" / "queries.json").read_text())   # the queries stage's set
     assert metrics["queries_candidates"] == cached["queries_candidates"] >= 10 and "success_rate_unfiltered" in metrics
     assert (project / "plots" / "demo2d" / "pntfields_paths.png").stat().st_size > 1000
-    assert (project / "mlflow.db").is_file()
     status = _sh([sys.executable, "-m", "dvc", "status"], project, env)
     assert "up to date" in status, status
     lock = yaml.safe_load((project / "dvc.lock").read_text())

@@ -20,7 +20,10 @@ import pytest
 import torch
 from typer.testing import CliRunner
 
-from conftest import WALL_SCENE
+from conftest import WALL_SCENE, copy_store
+from pnmp_app import label, sample, train
+from pnmp_app.context import make_context
+from pnmp_app.locks import waiting_lock
 
 CKPT = Path("checkpoints/wall/pntfields/last.ckpt")
 MODEL = Path("models/wall/pntfields/model.pt")
@@ -61,18 +64,25 @@ def run_status(tmp_path: Path) -> str:
     return MlflowClient(f"sqlite:///{tmp_path / 'mlflow.db'}").get_run(run_id).info.status
 
 
-@pytest.fixture(scope="module")
-def trained(tmp_path_factory) -> Path:
-    """A folder with the wall scene sampled, labelled and trained with the smoke preset (its own store)."""
-    root = tmp_path_factory.mktemp("trained")
-    (root / "wall.yaml").write_text(WALL_SCENE)
-    env_uri = f"sqlite:///{root / 'mlflow.db'}"
-    for stage in ("sample", "label", "train"):
-        out = subprocess.run([sys.executable, "-m", "pnmp_app.cli", stage, "-s", "wall.yaml", "-p", "smoke"], cwd=root,
-                             capture_output=True, text=True, timeout=300,
-                             env={**os.environ, "OMP_NUM_THREADS": "1", "MLFLOW_TRACKING_URI": env_uri,
-                                  "PNMP_CONF_DIR": str(Path(__file__).resolve().parent.parent / "conf")})
-        assert out.returncode == 0, out.stderr[-2000:]
+@pytest.fixture(scope="session")
+def trained(tmp_path_factory, worker_id, empty_store) -> Path:
+    """A folder with the wall scene sampled, labelled and trained with the smoke preset (its own store),
+    made once per test session: the first test process to ask makes it, under a lock, the others wait."""
+    shared = tmp_path_factory.getbasetemp() if worker_id == "master" else tmp_path_factory.getbasetemp().parent
+    root = shared / "faults-trained"
+    with waiting_lock(shared / "faults-trained.lock"):
+        if not (root / "made").is_file():
+            shutil.rmtree(root, ignore_errors=True)   # what a failed attempt left
+            root.mkdir()
+            copy_store(empty_store, root / "mlflow.db")
+            (root / "wall.yaml").write_text(WALL_SCENE)
+            with pytest.MonkeyPatch.context() as patch:
+                patch.setenv("MLFLOW_TRACKING_URI", f"sqlite:///{root / 'mlflow.db'}")
+                patch.chdir(root)
+                ctx = make_context("wall.yaml", "smoke", "pntfields", [], root=root)
+                for stage in (sample, label, train):
+                    stage.run(ctx)
+            (root / "made").touch()
     return root
 
 

@@ -284,7 +284,7 @@ def test_bad_inputs_get_one_line_errors(tmp_path):
                 for problem in _problems(case, *outcome, folder)]
     assert not failures, "\n".join(failures)
     assert sorted(os.listdir(cases_dir)) == sorted(f.name for f in folders)
-    assert sorted(os.listdir(tmp_path)) == ["cases"]
+    assert sorted(os.listdir(tmp_path)) == ["cases", "mlflow.db"]   # the cases and the test's own store
     assert sorted(os.listdir(tmp_path.parent)) == parent
     assert sorted(os.listdir(REPO)) == repo
     assert _tree(REPO / "conf") == conf

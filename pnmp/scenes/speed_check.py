@@ -91,13 +91,13 @@ class SpeedModel:
         return self.safe_d_min is None
 
     def describe(self) -> str:
-        """One line for the log: the value, how it came and by which test."""
+        """One line for the log: the speed model, its d_min, how it came and by which test."""
         how = {"chosen": "chosen automatically", "set": "from the scene file", "unchecked":
                "from the scene file, unchecked (speed_check: false)", "paper": "the paper's (speed_check: false)"}
         test = {"exact": ", passes the exact test (FMM on S*)", "sufficient": ", passes the sufficient condition",
                 "none": ""}
         found = f"; E* {self.excess:.3g}, w {self.thickness:.3g}" if self.excess is not None else ""
-        return (f"d_min {self.d_min:.3g} = d_max / {self.d_max / self.d_min:.4g}, {how[self.source]}{test[self.test]}"
+        return (f"S* = clip(d, d_min, d_max) / d_max with d_min {self.d_min:.3g} = d_max / {self.d_max / self.d_min:.4g}, {how[self.source]}{test[self.test]}"
                 f"{found}")
 
     def params(self) -> dict[str, Any]:
