@@ -114,6 +114,8 @@ def user_errors(fn):
 
 
 def _context(scene: str, preset: str, method: str | None, sets: list[str] | None):
+    """The stage's context, made (and the inputs checked) before the command imports its stage module, so
+    that a bad input is refused before the stage's imports (Lightning's take seconds)."""
     from pnmp_app.context import make_context
 
     return make_context(scene, preset, method, sets or [])
@@ -123,27 +125,30 @@ def _context(scene: str, preset: str, method: str | None, sets: list[str] | None
 @user_errors
 def sample(scene: Scene, preset: Preset = "cpu", set: Sets = None) -> None:
     """Sample start/goal training pairs for every environment of a scene."""
+    ctx = _context(scene, preset, None, set)
     from pnmp_app import sample as stage
 
-    stage.run(_context(scene, preset, None, set))
+    stage.run(ctx)
 
 
 @app.command()
 @user_errors
 def label(scene: Scene, preset: Preset = "cpu", set: Sets = None) -> None:
     """Label the pairs with the ground-truth speed S* = clip(d, d_min, d_max) / d_max."""
+    ctx = _context(scene, preset, None, set)
     from pnmp_app import label as stage
 
-    stage.run(_context(scene, preset, None, set))
+    stage.run(ctx)
 
 
 @app.command()
 @user_errors
 def queries(scene: Scene, preset: Preset = "cpu", set: Sets = None) -> None:
     """Draw the held-out queries every method is evaluated on, keeping those a classical planner connects (evaluate.feasible); write data/<scene>/queries.npz."""
+    ctx = _context(scene, preset, None, set)
     from pnmp_app import queries as stage
 
-    stage.run(_context(scene, preset, None, set))
+    stage.run(ctx)
 
 
 @app.command()
@@ -151,9 +156,10 @@ def queries(scene: Scene, preset: Preset = "cpu", set: Sets = None) -> None:
 def train(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None,
           resume: Annotated[bool, typer.Option(help="Resume from the last checkpoint of this scene and method.")] = False) -> None:
     """Train the time field (Lightning; progress bar, MLflow logging, checkpoints)."""
+    ctx = _context(scene, preset, method, set)
     from pnmp_app import train as stage
 
-    stage.run(_context(scene, preset, method, set), resume=resume)
+    stage.run(ctx, resume=resume)
 
 
 @app.command()
@@ -161,18 +167,20 @@ def train(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", se
 def evaluate(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None,
              queries: Annotated[Optional[Path], typer.Option(help='JSON {"starts": [[...]], "goals": [[...]]}.')] = None) -> None:
     """Plan the held-out queries of `pnmp queries` (or given ones); write metrics/<scene>/<method>.json (<method>@<queries file stem>.json for --queries) and log to MLflow."""
+    ctx = _context(scene, preset, method, set)
     from pnmp_app import evaluate as stage
 
-    stage.run(_context(scene, preset, method, set), str(queries) if queries else None)
+    stage.run(ctx, str(queries) if queries else None)
 
 
 @app.command()
 @user_errors
 def progress(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None) -> None:
     """Evaluate every training snapshot on the held-out queries of `pnmp queries`; write metrics/<scene>/<method>_progress.json (SR against training time)."""
+    ctx = _context(scene, preset, method, set)
     from pnmp_app import progress as stage
 
-    stage.run(_context(scene, preset, method, set))
+    stage.run(ctx)
 
 
 @app.command()
@@ -180,18 +188,20 @@ def progress(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields",
 def baseline(scene: Scene, name: Annotated[str, typer.Option("--baseline", "-b", help="Baseline config in conf/baselines.")],
              preset: Preset = "cpu", set: Sets = None) -> None:
     """Run one classical baseline on the held-out queries of `pnmp queries`; write metrics/<scene>/<baseline>.json."""
+    ctx = _context(scene, preset, None, set)
     from pnmp_app import baseline as stage
 
-    stage.run(_context(scene, preset, None, set), name)
+    stage.run(ctx, name)
 
 
 @app.command("fmm-data")
 @user_errors
 def fmm_data(scene: Scene, preset: Preset = "cpu", set: Sets = None) -> None:
     """Expert FMM travel times for methods that train on them, such as supervised_fmm (and the time they cost)."""
+    ctx = _context(scene, preset, None, set)
     from pnmp_app import fmm_data as stage
 
-    stage.run(_context(scene, preset, None, set))
+    stage.run(ctx)
 
 
 @app.command()

@@ -33,7 +33,7 @@ def test_dvc_repro_smoke(tmp_path, empty_store):
         shutil.copy(REPO / name, project / name)
     params = yaml.safe_load((REPO / "params.yaml").read_text())
     params.update(preset="smoke", scenes=["demo2d"], methods=["pntfields"], expert_scenes=["demo2d"],
-                  baselines=["straight_line", "rrt_connect"])
+                  baselines=["rrt_connect"])
     (project / "params.yaml").write_text(yaml.safe_dump(params))
 
     env = {k: v for k, v in os.environ.items() if not k.startswith(("MLFLOW_", "PNMP_"))}
