@@ -49,6 +49,20 @@ def test_passes_match_autograd_of_the_travel_time(field_type):
         np.testing.assert_allclose(g_g, j_g.numpy(), rtol=1e-4, atol=1e-5)
 
 
+def test_the_compiled_step_is_the_planners_step_formula():
+    """One compiled call (pass, grad T, step) against the torch pass's grad T stepped by q - beta g / |g|^2,
+    clipped to the box, for steps short enough to stay inside and long enough to leave it."""
+    model = TimeField(2, 2, CFG).eval()
+    xs, xg, env = _queries(2, 8, 2, seed=2)
+    j_s, j_g = (g.detach().numpy() for g in autograd_time_gradients(model, xs, xg, env))
+    for beta in (0.01, 3.0):
+        moved = [np.clip(q.numpy() - beta * g / (g * g).sum(1, keepdims=True), -0.5, 0.5) for q, g in ((xs, j_s), (xg, j_g))]
+        for grads in (TimeGradients(model, small_batch=64), TimeGradients(model, small_batch=0)):   # compiled, torch
+            for got, want in zip(grads.step(xs.numpy(), xg.numpy(), env.numpy(), beta), moved):
+                np.testing.assert_allclose(got, want, rtol=1e-4, atol=1e-5)
+        assert (np.abs(moved[0]) == 0.5).any() == (beta > 1)   # the long steps left the box
+
+
 def test_passes_follow_the_weights_after_training_steps():
     model = TimeField(2, 1, CFG)
     xs, xg, env = _queries(2, 3, 1)

@@ -41,11 +41,6 @@ class PlanResult:
     restarts: np.ndarray      # (Q,) int: stall restarts
 
 
-def _step(q: np.ndarray, grad: np.ndarray, beta: float) -> np.ndarray:
-    """q - beta grad / |grad|^2 (= q - beta S^2 grad T), kept in the box."""
-    return np.clip(q - beta * grad / np.maximum((grad * grad).sum(1, keepdims=True), 1e-12), -0.5, 0.5)
-
-
 @torch.no_grad()
 def _lookahead(field: TimeField, q: np.ndarray, other: np.ndarray, env: np.ndarray, spec: PlannerSpec,
                speed: Speed, gen: torch.Generator) -> np.ndarray:
@@ -114,8 +109,7 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
             qs[active] = _lookahead(field, a_s, a_g, a_e, spec, speed, gen)
             qg[active] = _lookahead(field, a_g, a_s, a_e, spec, speed, gen)
         else:
-            g_s, g_g = gradients(a_s, a_g, a_e)
-            qs[active], qg[active] = _step(a_s, g_s, spec.beta), _step(a_g, g_g, spec.beta)
+            qs[active], qg[active] = gradients.step(a_s, a_g, a_e, spec.beta)
         gap = np.linalg.norm(qs - qg, axis=1)
         if window:
             history.append(gap.copy())

@@ -1,9 +1,12 @@
-"""grad T at both ends of a batch of queries, numpy in and out, by the fastest pass for the batch size.
+"""grad T at both ends of a batch of queries, and the planner's step down it, numpy in and out, by the
+fastest pass for the batch size.
 
 T(q_s, q_g) = |q_g - q_s| / tau, so with u = (q_g - q_s) / |q_g - q_s|:
 grad_s T = -u / tau - |q_g - q_s| grad_s tau / tau^2 and grad_g T = u / tau - |q_g - q_s| grad_g tau / tau^2.
-tau and grad tau come from the compiled CPU pass (``pnmp.model.cpu_pass``) for batches of at most
-``small_batch`` queries on the CPU, else from the torch pass on the field's device (``pnmp.model.gradient``).
+The step of each end is q <- q - beta grad T / |grad T|^2 (= q - beta S^2 grad T, S = 1 / |grad T|), kept
+in the box [-0.5, 0.5]^d. tau and grad tau come from the compiled CPU pass (``pnmp.model.cpu_pass``) for
+batches of at most ``small_batch`` queries on the CPU, else from the torch pass on the field's device
+(``pnmp.model.gradient``); with one compiled pass, a step is one compiled call (pass, gradients and step).
 """
 
 from __future__ import annotations
@@ -12,11 +15,51 @@ import weakref
 
 import numpy as np
 import torch
+from numba import njit
 
-from pnmp.model.cpu_pass import cpu_passes
+from pnmp.model.cpu_pass import CpuPass, _pass, cpu_passes
 from pnmp.model.gradient import planning_pass
 
 SMALL_BATCH = 12  # queries up to which the compiled pass is faster (benchmarks/planning_latency.py, "crossover")
+
+
+@njit(cache=True, fastmath=True)
+def _gradients(tau, grad, xs, xg):
+    """grad_s T (N, d) and grad_g T (N, d) from tau (N,) and grad tau (N, 2d) (the module's formula)."""
+    n, d = xs.shape
+    g_s, g_g = np.empty_like(xs), np.empty_like(xs)
+    for r in range(n):
+        dist = 0.0
+        for k in range(d):
+            dist += (xg[r, k] - xs[r, k]) ** 2
+        dist = max(np.sqrt(dist), 1e-9)
+        scale = dist / (tau[r] * tau[r])
+        for k in range(d):
+            u = (xg[r, k] - xs[r, k]) / (dist * tau[r])
+            g_s[r, k] = -u - scale * grad[r, k]
+            g_g[r, k] = u - scale * grad[r, d + k]
+    return g_s, g_g
+
+
+@njit(cache=True, fastmath=True)
+def _descend(q, g, beta):
+    """q - beta g / |g|^2 per row, kept in [-0.5, 0.5]^d."""
+    out = np.empty_like(q)
+    for r in range(q.shape[0]):
+        norm2 = 0.0
+        for k in range(q.shape[1]):
+            norm2 += g[r, k] * g[r, k]
+        norm2 = max(norm2, 1e-12)
+        for k in range(q.shape[1]):
+            out[r, k] = min(max(q[r, k] - beta * g[r, k] / norm2, -0.5), 0.5)
+    return out
+
+
+@njit(cache=True, fastmath=True)
+def _compiled_step(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c, beta):
+    tau, grad = _pass(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c)
+    g_s, g_g = _gradients(tau, grad, xs, xg)
+    return _descend(xs, g_s, beta), _descend(xg, g_g, beta)
 
 
 class TimeGradients:
@@ -61,10 +104,16 @@ class TimeGradients:
     def __call__(self, xs: np.ndarray, xg: np.ndarray, env: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """grad_s T (N, d) and grad_g T (N, d)."""
         tau, grad = self.tau(xs, xg, env)
-        d = xs.shape[1]
-        diff = xg - xs
-        dist = np.maximum(np.sqrt((diff * diff).sum(1)), 1e-9)[:, None]
-        tau = tau[:, None]
-        u = diff / (dist * tau)
-        scale = dist / (tau * tau)
-        return -u - scale * grad[:, :d], u - scale * grad[:, d:]
+        return _gradients(tau, grad, xs.astype(grad.dtype), xg.astype(grad.dtype))
+
+    def step(self, xs: np.ndarray, xg: np.ndarray, env: np.ndarray, beta: float) -> tuple[np.ndarray, np.ndarray]:
+        """Both ends after one planner step of length beta S (the module's formula), in the dtype of xs."""
+        if self.compiled is not None and len(self.compiled) == 1 and len(xs) <= self.small_batch:
+            one: CpuPass = self.compiled[0]
+            as32 = lambda a: np.ascontiguousarray(a, np.float32)  # noqa: E731
+            qs, qg = _compiled_step(as32(xs), as32(xg), np.ascontiguousarray(env, np.int64), one.fourier, one.w, one.wt, one.bias, one.dims,
+                                    one.n_enc, one.n_gen, one.c, np.float32(beta))
+        else:
+            g_s, g_g = self(xs, xg, env)
+            qs, qg = _descend(xs.astype(g_s.dtype), g_s, beta), _descend(xg.astype(g_g.dtype), g_g, beta)
+        return qs.astype(xs.dtype, copy=False), qg.astype(xs.dtype, copy=False)
