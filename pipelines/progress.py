@@ -18,7 +18,7 @@ from pnmp_app.evaluate import field_reference, measure, query_set
 from pnmp_app.tracking import log_metrics, stage_run
 from pnmp.atomic import write_json
 from pnmp.errors import PnmpError
-from pnmp.training.snapshots import SUFFIX
+from pnmp.model.checkpoint import snapshot_files
 
 SNAPSHOT_KEYS = ("train_time_s", "epochs", "global_step", "alpha")
 METRIC_KEYS = ("success_rate", "field_mae", "length_mean", "margin_mean", "reached_rate", "time_s_batched_per_query")
@@ -27,7 +27,7 @@ LOGGED = ("success_rate", "field_mae", "length_mean")
 
 def snapshots(ctx: StageContext) -> list[Path]:
     """The scene's and method's snapshot files, in order of training time; a one-line error when none."""
-    files = sorted(ctx.snapshot_dir.glob(f"t*{SUFFIX}"))
+    files = snapshot_files(ctx.snapshot_dir)
     if not files:
         raise PnmpError(f"{ctx.snapshot_dir}: no field snapshots (train with --set train.snapshot_every_s=SECONDS "
                         f"or a preset that sets it)")

@@ -20,13 +20,12 @@ from lightning.pytorch.callbacks import Callback, ModelCheckpoint
 from pnmp.data.datamodule import PairDataModule
 from pnmp.errors import PnmpError
 from pnmp.methods import LearnedMethod, make_method
-from pnmp.model.checkpoint import nonfinite_weights, save_time_field
+from pnmp.model.checkpoint import nonfinite_weights, save_time_field, snapshot_files
 from pnmp.model.network import build_field
 from pnmp.training.callbacks import FieldImages, last_good_loss, training_callbacks
 from pnmp.training.clock import TrainingClock
 from pnmp.training.module import TimeFieldModule
 from pnmp.training.resume import CheckpointIdentity, check_checkpoint
-from pnmp.training.snapshots import SUFFIX as SNAPSHOT_SUFFIX
 from pnmp.training.snapshots import FieldSnapshots
 from pnmp.viz.fields import field_figure
 from pnmp_app.context import StageContext
@@ -133,7 +132,7 @@ def fit(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ())
     if resume:
         run_id = run_id_file.read_text().strip() if run_id_file.is_file() else None
     elif ckpt_dir.exists() and launched_as_rank_zero():
-        for stale in [*ckpt_dir.glob("*.ckpt"), *ctx.snapshot_dir.glob(f"*{SNAPSHOT_SUFFIX}")]:
+        for stale in [*ckpt_dir.glob("*.ckpt"), *snapshot_files(ctx.snapshot_dir)]:
             stale.unlink()
     L.seed_everything(cfg.seed, workers=True, verbose=False)
     field = build_field(ctx.scene.dim, len(ctx.scene.envs), ctx.run.model)

@@ -12,6 +12,18 @@ from pnmp.config import ModelConfig
 from pnmp.errors import PnmpError, one_line
 from pnmp.model.network import TimeField, build_field
 
+SNAPSHOT_SUFFIX = ".pt"
+
+
+def snapshot_name(train_seconds: float) -> str:
+    """A field snapshot's file name, ``t0000120.35.pt``: zero-padded, so that names sort by training time."""
+    return f"t{train_seconds:010.2f}{SNAPSHOT_SUFFIX}"
+
+
+def snapshot_files(directory: Path) -> list[Path]:
+    """The field snapshots in ``directory``, in order of training time."""
+    return sorted(directory.glob(f"t*{SNAPSHOT_SUFFIX}"))
+
 FORMAT = "pnmp-timefield/1"
 
 

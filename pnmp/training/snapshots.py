@@ -16,15 +16,8 @@ from typing import Any
 import lightning as L
 from lightning.pytorch.callbacks import Callback
 
-from pnmp.model.checkpoint import save_time_field
+from pnmp.model.checkpoint import save_time_field, snapshot_name
 from pnmp.training.clock import TrainingClock
-
-SUFFIX = ".pt"
-
-
-def snapshot_name(train_seconds: float) -> str:
-    """``t0000120.35.pt``: zero-padded, so that names sort by training time."""
-    return f"t{train_seconds:010.2f}{SUFFIX}"
 
 
 class FieldSnapshots(Callback):
