@@ -63,6 +63,32 @@ def test_the_compiled_step_is_the_planners_step_formula():
         assert (np.abs(moved[0]) == 0.5).any() == (beta > 1)   # the long steps left the box
 
 
+def test_the_compiled_descent_takes_the_loops_steps():
+    """The plain planner of a few queries (no segment tests, no stalls) descends in one compiled call: the
+    same ends at every iteration, and the same iteration of meeting, as stepping in a loop here."""
+    model = TimeField(2, 1, CFG).eval()
+    xs, xg, env = (a.numpy() for a in _queries(2, 6, 1, seed=3))
+    spec = PlannerSpec(beta=0.03, d_g=0.05, max_iters=24, straight_first=False)
+    got = plan(model, xs, xg, env, spec)
+    grads, qs, qg = TimeGradients.of(model), xs.copy(), xg.copy()
+    met, traces = np.full(len(xs), -1), [(qs.copy(), qg.copy())]
+    for it in range(1, spec.max_iters + 1):
+        live = met < 0
+        if not live.any():
+            break
+        qs[live], qg[live] = grads.step(qs[live], qg[live], env[live], spec.beta)
+        met[live & (np.linalg.norm(qs - qg, axis=1) < spec.d_g)] = it
+        traces.append((qs.copy(), qg.copy()))
+    reached = met >= 0
+    assert 0 < reached.sum() < len(xs) and met.max() > 5    # some meet after several steps, some never
+    np.testing.assert_array_equal(got.reached, reached)
+    np.testing.assert_array_equal(got.iterations[reached], met[reached])
+    for i in range(len(xs)):
+        last = met[i] if reached[i] else len(traces) - 1
+        want = np.concatenate([[t[0][i] for t in traces[: last + 1]], [t[1][i] for t in traces[: last + 1]][::-1]])
+        np.testing.assert_allclose(got.paths[i], want, atol=1e-6)
+
+
 def test_passes_follow_the_weights_after_training_steps():
     model = TimeField(2, 1, CFG)
     xs, xg, env = _queries(2, 3, 1)

@@ -62,6 +62,32 @@ def _compiled_step(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c, bet
     return _descend(xs, g_s, beta), _descend(xg, g_g, beta)
 
 
+@njit(cache=True, fastmath=True)
+def _compiled_descent(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c, beta, d_g, max_iters):
+    """Steps of every query until its ends are within d_g or max_iters: the ends after each iteration
+    (iterations + 1, N, d) each, from the given ones, and the iteration at which each query met (-1: never)."""
+    n, d = xs.shape
+    trace_s, trace_g = np.empty((max_iters + 1, n, d), np.float32), np.empty((max_iters + 1, n, d), np.float32)
+    trace_s[0], trace_g[0] = xs, xg
+    met_at = np.full(n, -1, np.int64)
+    active = np.arange(n)
+    done = 0
+    for it in range(1, max_iters + 1):
+        trace_s[it], trace_g[it] = trace_s[it - 1], trace_g[it - 1]
+        a_s, a_g = trace_s[it][active], trace_g[it][active]
+        a_s, a_g = _compiled_step(a_s, a_g, env[active], fourier, w, wt, bias, dims, n_enc, n_gen, c, beta)
+        keep = np.ones(len(active), np.bool_)
+        for r in range(len(active)):
+            trace_s[it, active[r]], trace_g[it, active[r]] = a_s[r], a_g[r]
+            if np.sqrt(((a_s[r] - a_g[r]) ** 2).sum()) < d_g:
+                met_at[active[r]], keep[r] = it, False
+        active = active[keep]
+        done = it
+        if len(active) == 0:
+            break
+    return trace_s[: done + 1], trace_g[: done + 1], met_at
+
+
 class TimeGradients:
     """Build with :meth:`of`, which reuses the passes of a field whose weights have not changed."""
 
@@ -106,10 +132,26 @@ class TimeGradients:
         tau, grad = self.tau(xs, xg, env)
         return _gradients(tau, grad, xs.astype(grad.dtype), xg.astype(grad.dtype))
 
+    def compiled_one(self, n: int) -> CpuPass | None:
+        """The one compiled pass that answers a batch of n queries, if there is one."""
+        small = self.compiled is not None and len(self.compiled) == 1 and n <= self.small_batch
+        return self.compiled[0] if small else None
+
+    def descent(self, xs: np.ndarray, xg: np.ndarray, env: np.ndarray, beta: float, d_g: float,
+                max_iters: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`step` until each query's ends are within d_g, at most max_iters times, in one compiled
+        call (for a batch that :meth:`compiled_one` answers): the ends after each iteration, (iterations +
+        1, N, d) each, and the iteration at which each query met (-1: never)."""
+        one = self.compiled_one(len(xs))
+        as32 = lambda a: np.ascontiguousarray(a, np.float32)  # noqa: E731
+        return _compiled_descent(as32(xs), as32(xg), np.ascontiguousarray(env, np.int64), one.fourier, one.w,
+                                 one.wt, one.bias, one.dims, one.n_enc, one.n_gen, one.c, np.float32(beta),
+                                 float(d_g), max_iters)
+
     def step(self, xs: np.ndarray, xg: np.ndarray, env: np.ndarray, beta: float) -> tuple[np.ndarray, np.ndarray]:
         """Both ends after one planner step of length beta S (the module's formula), in the dtype of xs."""
-        if self.compiled is not None and len(self.compiled) == 1 and len(xs) <= self.small_batch:
-            one: CpuPass = self.compiled[0]
+        one = self.compiled_one(len(xs))
+        if one is not None:
             as32 = lambda a: np.ascontiguousarray(a, np.float32)  # noqa: E731
             qs, qg = _compiled_step(as32(xs), as32(xg), np.ascontiguousarray(env, np.int64), one.fourier, one.w, one.wt, one.bias, one.dims,
                                     one.n_enc, one.n_gen, one.c, np.float32(beta))
