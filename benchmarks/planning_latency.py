@@ -7,6 +7,7 @@ Run on an idle machine with one thread:
 
     OMP_NUM_THREADS=1 python benchmarks/planning_latency.py --scene c3d [--method pntfields] [--ompl 200]
         [--before COMMIT]   # also the planner of that commit, on the same model and queries
+        [--set KEY=VALUE]   # the overrides the query set was made with (pnmp queries --set ...)
 """
 
 from __future__ import annotations
@@ -197,8 +198,9 @@ def main() -> None:
     parser.add_argument("--ompl-time-limit", type=float, default=5.0)
     parser.add_argument("--throughput", type=int, default=10_000, help="queries planned at once (0: skip)")
     parser.add_argument("--before", default=None, help="a commit whose planner to time on the same queries")
+    parser.add_argument("--set", action="append", default=[], help="a config override, as the CLI's --set")
     args = parser.parse_args()
-    ctx = make_context(args.scene, args.preset, args.method)
+    ctx = make_context(args.scene, args.preset, args.method, args.set)
     field, _ = trained_field(ctx)
     queries = query_set(ctx, None)
     spec = ctx.planner
