@@ -228,3 +228,35 @@ def test_candidate_times_match_the_field_pair_by_pair(per_environment):
     env = torch.randint(0, 3, (40,), generator=gen)
     pairwise = field(cand.reshape(-1, 2), other.repeat_interleave(5, 0), env.repeat_interleave(5)).reshape(40, 5)
     assert torch.allclose(field.tau_candidates(cand, other, env), pairwise, atol=1e-6)
+
+
+@pytest.mark.parametrize("per_environment", [False, True])
+def test_planner_lookahead_decides_as_best_step(per_environment):
+    """The planner's step (both ends in one call, tau of the candidates by the compiled forward pass) picks
+    the candidate ``best_step`` picks with the field's own torch pass, given the same directions: the same
+    random stream, and the same points, to float32 rounding."""
+    from pnmp.model.bellman import best_step
+    from pnmp.model.network import build_field
+    from pnmp.planning.planner import _lookahead
+    from pnmp.planning.time_gradients import TimeGradients
+
+    scene = load_scene("maze4")   # 8 environments, walls 0.04 thick
+    cfg = ModelConfig(fourier_features=16, encoder_width=24, encoder_blocks=2, generator_blocks=2,
+                      fourier_std=2.0, per_environment=per_environment)
+    field = build_field(2, 2, cfg).eval()
+    rng = np.random.default_rng(0)
+    q = rng.uniform(-0.45, 0.45, (40, 2)).astype(np.float32)
+    other = np.concatenate([rng.uniform(-0.45, 0.45, (30, 2)), q[30:] + 0.02]).astype(np.float32)  # 10 near
+    env = rng.integers(0, 2, 40)
+    spec = PlannerSpec(beta=0.03, lookahead_directions=8)
+    passes = TimeGradients(field, small_candidates=40 * 9)   # all 40 rows' 9 candidates compiled
+    assert passes.compiled is not None
+    fast = _lookahead(passes, q, other, env, spec, SpeedOracle(scene), torch.Generator().manual_seed(3))
+    with torch.no_grad():
+        _, _, point, joined = best_step(field.travel_time_candidates, torch.from_numpy(q), torch.from_numpy(other),
+                                        torch.from_numpy(env), SpeedOracle(scene), [spec.beta], 8,
+                                        spec.beta / spec.lookahead_pieces, torch.Generator().manual_seed(3))
+    np.testing.assert_allclose(fast, point.numpy(), atol=1e-6)
+    toward = q + spec.beta * (other - q) / np.linalg.norm(other - q, axis=1, keepdims=True)
+    spread = ~np.isclose(fast, toward, atol=1e-6).all(1) & ~joined.numpy()
+    assert 0 < joined.sum() and 0 < spread.sum() < 40   # joins, spread steps and steps towards the other end

@@ -49,6 +49,21 @@ def test_passes_match_autograd_of_the_travel_time(field_type):
         np.testing.assert_allclose(g_g, j_g.numpy(), rtol=1e-4, atol=1e-5)
 
 
+@pytest.mark.parametrize("field_type", [TimeField, PerEnvironmentField])
+def test_compiled_candidate_pass_matches_the_field(field_type):
+    """tau of the lookahead planner's candidates: the compiled forward pass against the field's own."""
+    model = field_type(3, 2, CFG).eval()
+    gen = torch.Generator().manual_seed(2)
+    cand, other = torch.rand(7, 9, 3, generator=gen) - 0.5, torch.rand(7, 3, generator=gen) - 0.5
+    env = torch.randint(0, 2, (7,), generator=gen)
+    with torch.no_grad():
+        expected = model.tau_candidates(cand, other, env).numpy()
+    for passes in (TimeGradients(model), TimeGradients(model, small_candidates=0)):   # compiled, torch
+        np.testing.assert_allclose(passes.tau_candidates(cand.numpy(), other.numpy(), env.numpy()), expected,
+                                   rtol=1e-5, atol=1e-6)
+    assert expected.std() > 1e-3
+
+
 def test_passes_follow_the_weights_after_training_steps():
     model = TimeField(2, 1, CFG)
     xs, xg, env = _queries(2, 3, 1)

@@ -102,36 +102,44 @@ def _backward_blocks(g, w, first, count, slopes):
 
 
 @njit(cache=True, fastmath=True)
-def _pass(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c):
-    """tau (N,) and dtau/d(q_s, q_g) (N, 2d). Layers: 0 encoder_in, then n_enc blocks (inner, outer),
-    encoder_out, n_gen blocks, generator_hidden, generator_out."""
-    n, d = xs.shape
+def _encode(x, env, fourier, wt, bias, width, n_enc):
+    """The encodings (R, width) of points x (R, d) in environments env (R,), with what the reverse sweep
+    needs: the Fourier features [sin z, cos z] and the softplus slopes. Layers: 0 encoder_in, then n_enc
+    blocks (inner, outer), then encoder_out."""
+    rows, d = x.shape
     m = fourier.shape[2]
-    width = dims[0, 0]
-    last, hidden = 1 + 2 * n_enc, 2 + 2 * n_enc + 2 * n_gen
-    # encoder: rows 0..n-1 the starts, n..2n-1 the goals
-    feats = np.empty((2 * n, 2 * m), np.float32)
-    for r in range(2 * n):
-        x, b_e = xs[r] if r < n else xg[r - n], fourier[env[r % n]]
+    feats = np.empty((rows, 2 * m), np.float32)
+    for r in range(rows):
+        b_e = fourier[env[r]]
         for j in range(m):
             z = 0.0
             for k in range(d):
-                z += x[k] * b_e[k, j]
+                z += x[r, k] * b_e[k, j]
             feats[r, j], feats[r, m + j] = np.sin(z), np.cos(z)
-    h = np.empty((2 * n, width), np.float32)
+    h = np.empty((rows, width), np.float32)
     _dense(feats, wt, bias, 0, h)
     in_slope = np.empty_like(h)
     _softplus(h, in_slope)
-    enc_slopes = np.empty((2 * n_enc, 2 * n, width), np.float32)
+    enc_slopes = np.empty((2 * n_enc, rows, width), np.float32)
     h = _forward_blocks(h, wt, bias, 1, n_enc, enc_slopes)
-    enc = np.empty((2 * n, width), np.float32)
-    _dense(h, wt, bias, last, enc)
-    # [smax, smin] (scaled by k): smax = logaddexp(A, B), k smin = A + B - smax; p = d smax / dA
+    enc = np.empty((rows, width), np.float32)
+    _dense(h, wt, bias, 1 + 2 * n_enc, enc)
+    return enc, feats, in_slope, enc_slopes
+
+
+@njit(cache=True, fastmath=True)
+def _generate(enc, a_rows, b_rows, wt, bias, dims, n_enc, n_gen, c):
+    """tau (n,) of the pairs (enc[a_rows[r]], enc[b_rows[r]]), with what the reverse sweep needs: the
+    combination [smax, smin] (scaled by k: smax = logaddexp(A, B), k smin = A + B - smax) and its
+    p = d smax / dA, the generator blocks' slopes and the hidden layer's slope. Layers after the
+    encoder's: n_gen blocks, generator_hidden, generator_out."""
+    n, width = len(a_rows), enc.shape[1]
+    last, hidden = 1 + 2 * n_enc, 2 + 2 * n_enc + 2 * n_gen
     h = np.empty((n, 2 * width), np.float32)
     p = np.empty((n, width), np.float32)
     for r in range(n):
         for f in range(width):
-            a, b = enc[r, f], enc[n + r, f]
+            a, b = enc[a_rows[r], f], enc[b_rows[r], f]
             smax = max(a, b) + np.log1p(np.exp(-abs(a - b)))
             h[r, f], h[r, width + f] = c * smax, c * (a + b - smax)
             p[r, f] = _sigmoid(a - b)
@@ -144,10 +152,37 @@ def _pass(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c):
     y = np.empty((n, 1), np.float32)
     _dense(u, wt, bias, hidden + 1, y)
     tau = np.empty(n, np.float32)
-    g = np.empty_like(u)
     for r in range(n):
         tau[r] = _sigmoid(y[r, 0])
-        for f in range(u.shape[1]):
+    return tau, p, gen_slopes, slope
+
+
+@njit(cache=True, fastmath=True)
+def _tau_rows(x, env, a_rows, b_rows, fourier, wt, bias, dims, n_enc, n_gen, c):
+    """tau (n,) of the pairs (x[a_rows[r]], x[b_rows[r]]) of points x (R, d) in environments env (R,):
+    forward only, each point encoded once however many pairs it is in."""
+    enc = _encode(x, env, fourier, wt, bias, dims[0, 0], n_enc)[0]
+    return _generate(enc, a_rows, b_rows, wt, bias, dims, n_enc, n_gen, c)[0]
+
+
+@njit(cache=True, fastmath=True)
+def _pass(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c):
+    """tau (N,) and dtau/d(q_s, q_g) (N, 2d): the forward pass of the starts (rows 0..N-1) and goals
+    (N..2N-1) together, then the reverse sweep."""
+    n, d = xs.shape
+    m = fourier.shape[2]
+    width = dims[0, 0]
+    last, hidden = 1 + 2 * n_enc, 2 + 2 * n_enc + 2 * n_gen
+    x = np.empty((2 * n, d), np.float32)
+    x[:n], x[n:] = xs, xg
+    env2 = np.empty(2 * n, np.int64)
+    env2[:n], env2[n:] = env, env
+    rows = np.arange(n)
+    enc, feats, in_slope, enc_slopes = _encode(x, env2, fourier, wt, bias, width, n_enc)
+    tau, p, gen_slopes, slope = _generate(enc, rows, rows + n, wt, bias, dims, n_enc, n_gen, c)
+    g = np.empty_like(slope)
+    for r in range(n):
+        for f in range(slope.shape[1]):
             g[r, f] = (tau[r] - tau[r] * tau[r]) * w[hidden + 1, 0, f] * slope[r, f]
     g_h = np.empty((n, 2 * width), np.float32)
     _dense_back(g, w, hidden, g_h)
@@ -176,7 +211,8 @@ def _pass(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c):
 
 
 class CpuPass:
-    """(xs, xg, env) numpy -> tau (N,) and its gradient (N, 2d), float32, for one TimeField on the CPU.
+    """(xs, xg, env) numpy -> tau (N,) and its gradient (N, 2d), float32, for one TimeField on the CPU;
+    ``tau_candidates`` the forward pass alone, for the lookahead planner's candidates.
     Its layers are stacked zero-padded, W in one (L, out, in) array and W^T in another, so a call passes a
     few arrays, not forty."""
 
@@ -202,6 +238,17 @@ class CpuPass:
         return _pass(np.ascontiguousarray(xs, np.float32), np.ascontiguousarray(xg, np.float32),
                      np.ascontiguousarray(env, np.int64), self.fourier, self.w, self.wt, self.bias, self.dims,
                      self.n_enc, self.n_gen, self.c)
+
+    def tau_candidates(self, cand: np.ndarray, other: np.ndarray, env: np.ndarray) -> np.ndarray:
+        """tau(q'_k, other) (N, K) for candidates (N, K, d), other (N, d), env (N,); ``other`` encoded once
+        per row (``TimeField.tau_candidates``)."""
+        n, k, d = cand.shape
+        x = np.concatenate([cand.reshape(-1, d), other]).astype(np.float32)
+        env = np.asarray(env, np.int64)
+        rows = np.arange(n * k)
+        tau = _tau_rows(x, np.concatenate([env.repeat(k), env]), rows, n * k + rows // k, self.fourier,
+                        self.wt, self.bias, self.dims, self.n_enc, self.n_gen, self.c)
+        return tau.reshape(n, k)
 
 
 def cpu_passes(torch_pass) -> list[CpuPass] | None:

@@ -14,7 +14,8 @@ when the segment between them is free; every ``connect_every`` iterations they a
 ``stall_jump`` planner steps (a checked planner keeps an end whose jump is not free). With
 ``lookahead_directions`` = K > 0 and the scene's speed (``speed(points, env)``, for the Bellman term's
 segment cost), each end instead takes the best of K spread steps of length beta and the one towards the
-other end by the Bellman rule: q <- argmin_q' c(q, q') + T(q', other end).
+other end by the Bellman rule: q <- argmin_q' c(q, q') + T(q', other end), both ends' candidates in one
+call, tau of a few candidates by the compiled forward pass.
 """
 
 from __future__ import annotations
@@ -28,6 +29,7 @@ import torch
 from pnmp.config import PlannerSpec
 from pnmp.model import TimeField
 from pnmp.model.bellman import Speed, best_step
+from pnmp.model.network import travel_time_from_tau
 from pnmp.planning.time_gradients import TimeGradients
 
 SegmentTest = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]   # (a, b, env) -> (Q,) bool
@@ -47,14 +49,19 @@ def _step(q: np.ndarray, grad: np.ndarray, beta: float) -> np.ndarray:
 
 
 @torch.no_grad()
-def _lookahead(field: TimeField, q: np.ndarray, other: np.ndarray, env: np.ndarray, spec: PlannerSpec,
+def _lookahead(passes: TimeGradients, q: np.ndarray, other: np.ndarray, env: np.ndarray, spec: PlannerSpec,
                speed: Speed, gen: torch.Generator) -> np.ndarray:
     """The best step of length beta (in ``lookahead_pieces`` pieces), towards the other end or along one of
-    ``lookahead_directions`` spread directions: argmin_q' c(q, q') + T(q', other) (``best_step``)."""
-    param = next(field.parameters())
-    t = lambda a, dt=param.dtype: torch.as_tensor(a, dtype=dt, device=param.device)  # noqa: E731
-    best = best_step(field.travel_time_candidates, t(q), t(other), t(env, torch.long), speed, [spec.beta],
-                     spec.lookahead_directions, spec.beta / spec.lookahead_pieces, gen)[2]
+    ``lookahead_directions`` spread directions: argmin_q' c(q, q') + T(q', other) (``best_step``), with
+    tau of the candidates from ``passes`` (compiled for a few on the CPU)."""
+    t = lambda a, dt=passes.dtype: torch.as_tensor(a, dtype=dt, device=passes.device)  # noqa: E731
+
+    def times(cand: torch.Tensor, to: torch.Tensor, e: torch.Tensor) -> torch.Tensor:
+        tau = passes.tau_candidates(cand.cpu().numpy(), to.cpu().numpy(), e.cpu().numpy())
+        return travel_time_from_tau(cand, to[:, None], t(tau))
+
+    best = best_step(times, t(q), t(other), t(env, torch.long), speed, [spec.beta], spec.lookahead_directions,
+                     spec.beta / spec.lookahead_pieces, gen)[2]
     return best.cpu().numpy()
 
 
@@ -76,9 +83,8 @@ def _restart(qs: np.ndarray, qg: np.ndarray, stalled: np.ndarray, env: np.ndarra
 def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarray, spec: PlannerSpec,
          segment_free: SegmentTest | None = None, speed: Speed | None = None,
          seed: int = 0) -> PlanResult:
-    gradients = None if spec.lookahead_directions else TimeGradients.of(field)
-    param_dtype = next(field.parameters()).dtype if gradients is None else gradients.dtype
-    dtype = np.float32 if param_dtype == torch.float32 else np.float64
+    gradients = TimeGradients.of(field)
+    dtype = np.float32 if gradients.dtype == torch.float32 else np.float64
     qs, qg = np.array(starts, dtype), np.array(goals, dtype)
     env = np.asarray(env, np.int64)
     n = len(qs)
@@ -110,9 +116,10 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
         if len(active) == 0:
             break
         a_s, a_g, a_e = qs[active], qg[active], env[active]
-        if gradients is None:
-            qs[active] = _lookahead(field, a_s, a_g, a_e, spec, speed, gen)
-            qg[active] = _lookahead(field, a_g, a_s, a_e, spec, speed, gen)
+        if spec.lookahead_directions:   # both ends in one call: the starts' rows, then the goals'
+            moved = _lookahead(gradients, np.concatenate([a_s, a_g]), np.concatenate([a_g, a_s]),
+                               np.concatenate([a_e, a_e]), spec, speed, gen)
+            qs[active], qg[active] = moved[: len(active)], moved[len(active) :]
         else:
             g_s, g_g = gradients(a_s, a_g, a_e)
             qs[active], qg[active] = _step(a_s, g_s, spec.beta), _step(a_g, g_g, spec.beta)
