@@ -232,13 +232,15 @@ def test_candidate_times_match_the_field_pair_by_pair(per_environment):
 
 @pytest.mark.parametrize("per_environment", [False, True])
 def test_planner_lookahead_decides_as_best_step(per_environment):
-    """The planner's step (both ends in one call, tau of the candidates by the compiled forward pass) picks
-    the candidate ``best_step`` picks with the field's own torch pass, given the same directions: the same
-    random stream, and the same points, to float32 rounding."""
+    """The planner's numpy step (tau of the candidates by the compiled forward pass, the speed on arrays)
+    picks the candidate ``best_step`` picks with the field's own torch pass and the speed on tensors, given
+    the same generator: the same points, to float32 rounding, among joins, spread steps and steps towards
+    the other end."""
     from pnmp.model.bellman import best_step
     from pnmp.model.network import build_field
-    from pnmp.planning.planner import _lookahead
+    from pnmp.planning.lookahead import lookahead_step
     from pnmp.planning.time_gradients import TimeGradients
+    from pnmp.scenes.speed import speeds
 
     scene = load_scene("maze4")   # 8 environments, walls 0.04 thick
     cfg = ModelConfig(fourier_features=16, encoder_width=24, encoder_blocks=2, generator_blocks=2,
@@ -248,15 +250,15 @@ def test_planner_lookahead_decides_as_best_step(per_environment):
     q = rng.uniform(-0.45, 0.45, (40, 2)).astype(np.float32)
     other = np.concatenate([rng.uniform(-0.45, 0.45, (30, 2)), q[30:] + 0.02]).astype(np.float32)  # 10 near
     env = rng.integers(0, 2, 40)
-    spec = PlannerSpec(beta=0.03, lookahead_directions=8)
     passes = TimeGradients(field, small_candidates=40 * 9)   # all 40 rows' 9 candidates compiled
     assert passes.compiled is not None
-    fast = _lookahead(passes, q, other, env, spec, SpeedOracle(scene), torch.Generator().manual_seed(3))
+    fast = lookahead_step(passes, q, other, env, lambda p, e: speeds(scene, p, e), 0.03, 8, 4,
+                          torch.Generator().manual_seed(3))
     with torch.no_grad():
         _, _, point, joined = best_step(field.travel_time_candidates, torch.from_numpy(q), torch.from_numpy(other),
-                                        torch.from_numpy(env), SpeedOracle(scene), [spec.beta], 8,
-                                        spec.beta / spec.lookahead_pieces, torch.Generator().manual_seed(3))
+                                        torch.from_numpy(env), SpeedOracle(scene), [0.03], 8, 0.03 / 4,
+                                        torch.Generator().manual_seed(3))
     np.testing.assert_allclose(fast, point.numpy(), atol=1e-6)
-    toward = q + spec.beta * (other - q) / np.linalg.norm(other - q, axis=1, keepdims=True)
+    toward = q + 0.03 * (other - q) / np.linalg.norm(other - q, axis=1, keepdims=True)
     spread = ~np.isclose(fast, toward, atol=1e-6).all(1) & ~joined.numpy()
-    assert 0 < joined.sum() and 0 < spread.sum() < 40   # joins, spread steps and steps towards the other end
+    assert 0 < joined.sum() and 0 < spread.sum() < 40

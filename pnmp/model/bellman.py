@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 
+import numpy as np
 import torch
 from torch import Tensor
 
@@ -24,10 +25,24 @@ Speed = Callable[[Tensor, Tensor], Tensor]   # (points (N, d), env (N,)) -> sche
 CandidateTimes = Callable[[Tensor, Tensor, Tensor], Tensor]
 
 
+def piece_midpoints(a, b, pieces: int):
+    """a + t_j (b - a), t_j = (j + 1/2) / pieces: the midpoints of a segment's equal pieces, (N, pieces, d)
+    for a, b (N, d), torch tensors or numpy arrays (the planner's step, ``pnmp.planning.lookahead``)."""
+    t = (np.arange(pieces) + 0.5) / pieces
+    if isinstance(a, Tensor):
+        t = torch.as_tensor(t, dtype=a.dtype, device=a.device)
+    return a[:, None] + t[None, :, None] * (b - a)[:, None]
+
+
+def moved(q, moves, r: float):
+    """q + r u for each unit move u, kept in the box [-0.5, 0.5]^d: (N, K, d) for q (N, d), moves (N, K, d),
+    torch tensors or numpy arrays."""
+    return (q[:, None] + r * moves).clip(-0.5, 0.5)
+
+
 def segment_cost(a: Tensor, b: Tensor, env: Tensor, speed: Speed, pieces: int) -> Tensor:
     """c(a, b) = |b - a| mean_j 1/S(a + t_j (b - a)), t_j = (j + 1/2) / pieces; a, b (N, d), env (N,)."""
-    t = (torch.arange(pieces, device=a.device, dtype=a.dtype) + 0.5) / pieces
-    pts = a[:, None] + t[None, :, None] * (b - a)[:, None]
+    pts = piece_midpoints(a, b, pieces)
     inv = 1 / speed(pts.reshape(-1, a.shape[1]), env.repeat_interleave(pieces)).reshape(len(a), pieces)
     return (b - a).norm(dim=1) * inv.mean(1)
 
@@ -48,14 +63,12 @@ def unit(v: Tensor) -> Tensor:
 def candidate_steps(q: Tensor, other: Tensor, steps: list[float], directions: int,
                     gen: torch.Generator | None = None) -> list[Tensor]:
     """One (N, K, d) tensor per length in ``steps``: q moved by it straight towards ``other`` and along
-    ``directions`` spread unit vectors, kept in the
-    box [-0.5, 0.5]^d."""
+    ``directions`` spread unit vectors, kept in the box [-0.5, 0.5]^d."""
     n, d = q.shape
     toward = unit(other - q)[:, None]
     out = []
     for r in steps:
-        moves = torch.cat([toward, spread_directions(n, directions, d, q, gen)], 1)
-        out.append((q[:, None] + r * moves).clamp(-0.5, 0.5))
+        out.append(moved(q, torch.cat([toward, spread_directions(n, directions, d, q, gen)], 1), r))
     return out
 
 

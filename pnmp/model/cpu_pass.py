@@ -54,12 +54,13 @@ def _dense_back(g, w, i, out):
 
 @njit(cache=True, fastmath=True)
 def _softplus(u, slope):
-    """u <- softplus(u) = max(u, 0) + log1p(e^-|u|) in place, slope <- sigmoid(u)."""
+    """u <- softplus(u) = max(u, 0) + log1p(e^-|u|) in place, slope <- sigmoid(u), from one exponential."""
     for r in range(u.shape[0]):
         for f in range(u.shape[1]):
             x = u[r, f]
-            slope[r, f] = _sigmoid(x)
-            u[r, f] = max(x, ZERO) + np.log1p(np.exp(-abs(x)))
+            e = np.exp(-abs(x))
+            slope[r, f] = ONE / (ONE + e) if x >= 0 else e / (ONE + e)
+            u[r, f] = max(x, ZERO) + np.log1p(e)
 
 
 @njit(cache=True, fastmath=True)

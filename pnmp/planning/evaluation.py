@@ -15,7 +15,7 @@ from pnmp.planning.planner import PlanResult, plan
 from pnmp.planning.repair import repair
 from pnmp.planning.smoothing import shortcut
 from pnmp.scenes import Scene
-from pnmp.scenes.speed import SpeedOracle
+from pnmp.scenes.speed import speeds
 
 
 @dataclass
@@ -57,7 +57,7 @@ def plan_queries(scene: Scene, field: TimeField, starts: np.ndarray, goals: np.n
     tested by the success check's own rule (``segments_free``), a lookahead one costs its steps by the
     scene's speed."""
     test = (lambda a, b, e: segments_free(scene, e, a, b)) if spec.tests_segments else None
-    speed = SpeedOracle(scene) if spec.lookahead_directions else None
+    speed = (lambda points, e: speeds(scene, points, e)) if spec.lookahead_directions else None  # noqa: E731
     return plan(field, starts, goals, env, spec, test, speed)
 
 

@@ -12,10 +12,10 @@ when the segment between them is free; every ``connect_every`` iterations they a
 (line of sight, at any distance). With ``stall_window``, an end pair whose distance has not shrunk by
 ``beta`` over that many iterations is stalled, and both ends are restarted by a random jump of
 ``stall_jump`` planner steps (a checked planner keeps an end whose jump is not free). With
-``lookahead_directions`` = K > 0 and the scene's speed (``speed(points, env)``, for the Bellman term's
-segment cost), each end instead takes the best of K spread steps of length beta and the one towards the
-other end by the Bellman rule: q <- argmin_q' c(q, q') + T(q', other end), both ends' candidates in one
-call, tau of a few candidates by the compiled forward pass.
+``lookahead_directions`` = K > 0 and the scene's speed (``speed(points, env)`` on numpy arrays, for the
+Bellman term's segment cost), each end instead takes the best of K spread steps of length beta and the one
+towards the other end by the Bellman rule: q <- argmin_q' c(q, q') + T(q', other end)
+(``pnmp.planning.lookahead``: both ends of every active query in one call).
 """
 
 from __future__ import annotations
@@ -28,8 +28,8 @@ import torch
 
 from pnmp.config import PlannerSpec
 from pnmp.model import TimeField
-from pnmp.model.bellman import Speed, best_step
-from pnmp.model.network import travel_time_from_tau
+from pnmp.model.bellman import pieces_for
+from pnmp.planning.lookahead import SpeedArrays, lookahead_step
 from pnmp.planning.time_gradients import TimeGradients
 
 SegmentTest = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]   # (a, b, env) -> (Q,) bool
@@ -48,23 +48,6 @@ def _step(q: np.ndarray, grad: np.ndarray, beta: float) -> np.ndarray:
     return np.clip(q - beta * grad / np.maximum((grad * grad).sum(1, keepdims=True), 1e-12), -0.5, 0.5)
 
 
-@torch.no_grad()
-def _lookahead(passes: TimeGradients, q: np.ndarray, other: np.ndarray, env: np.ndarray, spec: PlannerSpec,
-               speed: Speed, gen: torch.Generator) -> np.ndarray:
-    """The best step of length beta (in ``lookahead_pieces`` pieces), towards the other end or along one of
-    ``lookahead_directions`` spread directions: argmin_q' c(q, q') + T(q', other) (``best_step``), with
-    tau of the candidates from ``passes`` (compiled for a few on the CPU)."""
-    t = lambda a, dt=passes.dtype: torch.as_tensor(a, dtype=dt, device=passes.device)  # noqa: E731
-
-    def times(cand: torch.Tensor, to: torch.Tensor, e: torch.Tensor) -> torch.Tensor:
-        tau = passes.tau_candidates(cand.cpu().numpy(), to.cpu().numpy(), e.cpu().numpy())
-        return travel_time_from_tau(cand, to[:, None], t(tau))
-
-    best = best_step(times, t(q), t(other), t(env, torch.long), speed, [spec.beta], spec.lookahead_directions,
-                     spec.beta / spec.lookahead_pieces, gen)[2]
-    return best.cpu().numpy()
-
-
 def _restart(qs: np.ndarray, qg: np.ndarray, stalled: np.ndarray, env: np.ndarray, spec: PlannerSpec,
              segment_free: SegmentTest | None, rng: np.random.Generator) -> None:
     """Move both ends of the ``stalled`` queries by ``stall_jump`` steps in random directions, in place; a
@@ -81,7 +64,7 @@ def _restart(qs: np.ndarray, qg: np.ndarray, stalled: np.ndarray, env: np.ndarra
 
 
 def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarray, spec: PlannerSpec,
-         segment_free: SegmentTest | None = None, speed: Speed | None = None,
+         segment_free: SegmentTest | None = None, speed: SpeedArrays | None = None,
          seed: int = 0) -> PlanResult:
     gradients = TimeGradients.of(field)
     dtype = np.float32 if gradients.dtype == torch.float32 else np.float64
@@ -89,6 +72,7 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
     env = np.asarray(env, np.int64)
     n = len(qs)
     gen = torch.Generator().manual_seed(seed)
+    pieces = pieces_for(spec.beta, spec.beta / spec.lookahead_pieces)
     rng = np.random.default_rng(seed)
     trace_s, trace_g = [qs.copy()], [qg.copy()]
     done_at = np.full(n, -1)
@@ -117,8 +101,9 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
             break
         a_s, a_g, a_e = qs[active], qg[active], env[active]
         if spec.lookahead_directions:   # both ends in one call: the starts' rows, then the goals'
-            moved = _lookahead(gradients, np.concatenate([a_s, a_g]), np.concatenate([a_g, a_s]),
-                               np.concatenate([a_e, a_e]), spec, speed, gen)
+            moved = lookahead_step(gradients, np.concatenate([a_s, a_g]), np.concatenate([a_g, a_s]),
+                                   np.concatenate([a_e, a_e]), speed, spec.beta, spec.lookahead_directions,
+                                   pieces, gen)
             qs[active], qg[active] = moved[: len(active)], moved[len(active) :]
         else:
             g_s, g_g = gradients(a_s, a_g, a_e)

@@ -1,0 +1,44 @@
+"""The lookahead planner's step on numpy arrays: ``best_step``'s rule (``pnmp.model.bellman``) for one step
+length beta, without a tensor operation per piece of it.
+
+q <- argmin_q' c(q, q') + T(q', other) over the step of length beta towards the other end and along K
+spread directions, and the other end itself (T(other, other) = 0) when it is within beta and c(q, other)
+is below every candidate's total; c(q, q') = |q' - q| mean_j 1/S at the midpoints of ``pieces`` equal
+pieces. The directions, the candidates and the pieces come from the training's own helpers (the same
+generator stream as ``best_step``); tau of the candidates from ``TimeGradients.tau_candidates`` (compiled
+for a few on the CPU), S from the scene on numpy arrays, every piece of every candidate in one call.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+import torch
+
+from pnmp.model.bellman import moved, piece_midpoints, spread_directions
+from pnmp.planning.time_gradients import TimeGradients
+
+SpeedArrays = Callable[[np.ndarray, np.ndarray], np.ndarray]   # (points (N, d), env (N,)) -> S (N,)
+
+
+def lookahead_step(passes: TimeGradients, q: np.ndarray, other: np.ndarray, env: np.ndarray,
+                   speed: SpeedArrays, beta: float, directions: int, pieces: int,
+                   gen: torch.Generator) -> np.ndarray:
+    """The chosen q' (N, d) for rows q (N, d) going to ``other`` (N, d) in environments ``env`` (N,)."""
+    n, d = q.shape
+    diff = other - q
+    dist = np.sqrt((diff * diff).sum(1))
+    toward = diff / np.maximum(dist, 1e-12)[:, None]
+    spread = spread_directions(n, directions, d, torch.from_numpy(q[:0]), gen).numpy()
+    cand = moved(q, np.concatenate([toward[:, None], spread], 1), beta)        # (N, K + 1, d)
+    ends = np.concatenate([cand, other[:, None]], 1)                           # and the join, last
+    k = ends.shape[1]
+    pts = piece_midpoints(np.repeat(q, k, 0), ends.reshape(-1, d), pieces)
+    slow = 1 / speed(pts.reshape(-1, d), np.repeat(env, k * pieces)).reshape(n, k, pieces)
+    step = ends - q[:, None]
+    total = np.sqrt((step * step).sum(2)) * slow.mean(2)                        # c(q, q')
+    rest = other[:, None] - cand
+    total[:, :-1] += np.sqrt((rest * rest).sum(2)) / passes.tau_candidates(cand, other, env)
+    total[dist > beta, -1] = np.inf
+    return ends[np.arange(n), total.argmin(1)]   # the first minimum: the join only when strictly cheaper
