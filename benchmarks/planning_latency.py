@@ -64,6 +64,17 @@ def profile_iteration(field, spec, queries, scene_name: str) -> None:
         t_comp = timed(lambda: grads.compiled[0](s, g, e), 50) if grads.compiled and len(grads.compiled) == 1 else None
         emit(benchmark="planning_latency", scene=scene_name, measure="crossover", queries=n,
              torch_pass_s=t_torch, compiled_pass_s=t_comp)
+    if spec.lookahead_directions and grads.compiled:   # tau of a lookahead step's candidates, both ends
+        k, d = spec.lookahead_directions + 1, queries["starts"].shape[1]
+        compiled, torch_only = TimeGradients(field, small_candidates=10**9), TimeGradients(field, small_candidates=0)
+        for n in (1, 2, 4, 8, 16, 32, 64):
+            rng = np.random.default_rng(n)
+            cand = rng.uniform(-0.5, 0.5, (2 * n, k, d)).astype(np.float32)
+            other = rng.uniform(-0.5, 0.5, (2 * n, d)).astype(np.float32)
+            e = np.arange(2 * n) % len(np.unique(queries["env"]))
+            emit(benchmark="planning_latency", scene=scene_name, measure="candidate_crossover", queries=n,
+                 candidates=2 * n * k, torch_pass_s=timed(lambda: torch_only.tau_candidates(cand, other, e), 50),
+                 compiled_pass_s=timed(lambda: compiled.tau_candidates(cand, other, e), 50))
 
 
 def neural(scene, field, spec, queries, single: int) -> None:
