@@ -101,9 +101,9 @@ def neural(scene, field, spec, queries, single: int) -> None:
              single_median_s=float(np.median(times)), single_mean_s=float(times.mean()),
              single_median_s_stepped=float(np.median(times[stepped])) if stepped.any() else None,
              stepped_share=float(stepped.mean()), iterations_mean=float(iters.mean()),
+             single_s_per_iteration=float(times.sum() / max(1, iters.sum())),
              single_success_rate=float(np.mean(ok)),
-             batched_queries=len(env), batched_per_query_s=batched / len(env),
-             batched_success_rate=float(np.mean([c.success for c in checks])))
+             batched_queries=len(env), batched_per_query_s=batched / len(env), **_batched_quality(checks))
 
 
 def before(scene, field, spec, queries, single: int, commit: str) -> None:
@@ -131,19 +131,27 @@ def before(scene, field, spec, queries, single: int, commit: str) -> None:
     test = (lambda a, b, e: segments_free(scene, e, a, b)) if spec.checked else None  # noqa: E731
     speed = SpeedOracle(scene) if spec.lookahead_directions else None
     starts, goals, env = queries["starts"], queries["goals"], queries["env"]
-    times = []
+    times, iters = [], []
     for i in range(min(single, len(env))):
         t0 = time.perf_counter()
-        old.plan(field, starts[i : i + 1], goals[i : i + 1], env[i : i + 1], old_spec, test, speed)
+        r = old.plan(field, starts[i : i + 1], goals[i : i + 1], env[i : i + 1], old_spec, test, speed)
         times.append(time.perf_counter() - t0)
+        iters.append(int(r.iterations[0]))
     t0 = time.perf_counter()
     batch = old.plan(field, starts, goals, env, old_spec, test, speed)
     batched = time.perf_counter() - t0
     checks = judge(scene, queries, [p if r else None for p, r in zip(batch.paths, batch.reached)])
     emit(benchmark="planning_latency", scene=scene.name, measure=f"neural_at_{commit}", queries=len(times),
          single_median_s=float(np.median(times)), iterations_mean=float(batch.iterations.mean()),
-         batched_queries=len(env), batched_per_query_s=batched / len(env),
-         batched_success_rate=float(np.mean([c.success for c in checks])))
+         single_iterations_mean=float(np.mean(iters)), single_s_per_iteration=sum(times) / max(1, sum(iters)),
+         batched_queries=len(env), batched_per_query_s=batched / len(env), **_batched_quality(checks))
+
+
+def _batched_quality(checks) -> dict:
+    """The success rate of the batched paths and the mean length of their successes."""
+    good = [c.length for c in checks if c.success]
+    return {"batched_success_rate": float(np.mean([c.success for c in checks])),
+            "batched_length_mean": float(np.mean(good)) if good else None}
 
 
 def throughput(scene, field, spec, n: int) -> None:

@@ -19,7 +19,7 @@ from pnmp.model.cpu_pass import cpu_passes
 from pnmp.model.gradient import planning_pass
 
 SMALL_BATCH = 12  # queries up to which the compiled pass is faster (benchmarks/planning_latency.py, "crossover")
-SMALL_CANDIDATES = 72  # candidates up to which the compiled forward pass is faster ("candidate_crossover")
+SMALL_CANDIDATES = 36  # candidates up to which the compiled forward pass is faster ("candidate_crossover")
 
 
 class TimeGradients:
