@@ -12,9 +12,10 @@ when the segment between them is free; every ``connect_every`` iterations they a
 (line of sight, at any distance). With ``stall_window``, an end pair whose distance has not shrunk by
 ``beta`` over that many iterations is stalled, and both ends are restarted by a random jump of
 ``stall_jump`` planner steps (a checked planner keeps an end whose jump is not free). With
-``lookahead_directions`` = K > 0 and the scene's speed (``speed(points, env)``, for the Bellman term's
-segment cost), each end instead takes the best of K spread steps of length beta and the one towards the
-other end by the Bellman rule: q <- argmin_q' c(q, q') + T(q', other end).
+``lookahead_directions`` = K > 0 and the scene's speed (``speed(points, env)`` on numpy arrays, for the
+Bellman term's segment cost), each end instead takes the best of K spread steps of length beta and the one
+towards the other end by the Bellman rule: q <- argmin_q' c(q, q') + T(q', other end)
+(``pnmp.planning.lookahead``: both ends of every active query in one call).
 """
 
 from __future__ import annotations
@@ -27,7 +28,8 @@ import torch
 
 from pnmp.config import PlannerSpec
 from pnmp.model import TimeField
-from pnmp.model.bellman import Speed, best_step
+from pnmp.model.bellman import pieces_for
+from pnmp.planning.lookahead import SpeedArrays, lookahead_step
 from pnmp.planning.time_gradients import TimeGradients
 
 SegmentTest = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]   # (a, b, env) -> (Q,) bool
@@ -41,16 +43,6 @@ class PlanResult:
     restarts: np.ndarray      # (Q,) int: stall restarts
 
 
-@torch.no_grad()
-def _lookahead(field: TimeField, q: np.ndarray, other: np.ndarray, env: np.ndarray, spec: PlannerSpec,
-               speed: Speed, gen: torch.Generator) -> np.ndarray:
-    """The best step of length beta (in ``lookahead_pieces`` pieces), towards the other end or along one of
-    ``lookahead_directions`` spread directions: argmin_q' c(q, q') + T(q', other) (``best_step``)."""
-    param = next(field.parameters())
-    t = lambda a, dt=param.dtype: torch.as_tensor(a, dtype=dt, device=param.device)  # noqa: E731
-    best = best_step(field.travel_time_candidates, t(q), t(other), t(env, torch.long), speed, [spec.beta],
-                     spec.lookahead_directions, spec.beta / spec.lookahead_pieces, gen)[2]
-    return best.cpu().numpy()
 
 
 def _restart(qs: np.ndarray, qg: np.ndarray, stalled: np.ndarray, env: np.ndarray, spec: PlannerSpec,
@@ -69,15 +61,15 @@ def _restart(qs: np.ndarray, qg: np.ndarray, stalled: np.ndarray, env: np.ndarra
 
 
 def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarray, spec: PlannerSpec,
-         segment_free: SegmentTest | None = None, speed: Speed | None = None,
+         segment_free: SegmentTest | None = None, speed: SpeedArrays | None = None,
          seed: int = 0) -> PlanResult:
-    gradients = None if spec.lookahead_directions else TimeGradients.of(field)
-    param_dtype = next(field.parameters()).dtype if gradients is None else gradients.dtype
-    dtype = np.float32 if param_dtype == torch.float32 else np.float64
+    gradients = TimeGradients.of(field)
+    dtype = np.float32 if gradients.dtype == torch.float32 else np.float64
     qs, qg = np.array(starts, dtype), np.array(goals, dtype)
     env = np.asarray(env, np.int64)
     n = len(qs)
     gen = torch.Generator().manual_seed(seed)
+    pieces = pieces_for(spec.beta, spec.beta / spec.lookahead_pieces)
     rng = np.random.default_rng(seed)
     trace_s, trace_g = [qs.copy()], [qg.copy()]
     done_at = np.full(n, -1)
@@ -101,8 +93,8 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
     met = joinable(active, history[0] < spec.d_g, spec.straight_first or spec.connect_every > 0)
     done_at[met] = 0
     active = active[~met]
-    plain = not (window or spec.connect_every or (spec.checked and segment_free is not None))
-    if gradients is not None and plain and gradients.compiled_one(len(active)) is not None:
+    plain = not (spec.lookahead_directions or window or spec.connect_every or (spec.checked and segment_free))
+    if plain and gradients.compiled_one(len(active)) is not None:
         # nothing to decide between steps but d_g: the whole descent in one compiled call
         steps_s, steps_g, met_at = gradients.descent(qs[active], qg[active], env[active], spec.beta, spec.d_g,
                                                      spec.max_iters)
@@ -116,9 +108,11 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
         if len(active) == 0:
             break
         a_s, a_g, a_e = qs[active], qg[active], env[active]
-        if gradients is None:
-            qs[active] = _lookahead(field, a_s, a_g, a_e, spec, speed, gen)
-            qg[active] = _lookahead(field, a_g, a_s, a_e, spec, speed, gen)
+        if spec.lookahead_directions:   # both ends in one call: the starts' rows, then the goals'
+            moved = lookahead_step(gradients, np.concatenate([a_s, a_g]), np.concatenate([a_g, a_s]),
+                                   np.concatenate([a_e, a_e]), speed, spec.beta, spec.lookahead_directions,
+                                   pieces, gen)
+            qs[active], qg[active] = moved[: len(active)], moved[len(active) :]
         else:
             qs[active], qg[active] = gradients.step(a_s, a_g, a_e, spec.beta)
         gap = np.linalg.norm(qs - qg, axis=1)
