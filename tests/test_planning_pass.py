@@ -12,7 +12,7 @@ from pnmp.model.network import PerEnvironmentField
 from pnmp.model.reference import autograd_tau_derivatives, autograd_time_gradients
 from pnmp.planning.metrics import segments_free
 from pnmp.planning.planner import plan
-from pnmp.planning.time_gradients import TimeGradients
+from pnmp.planning.time_gradients import SMALL_BATCH, TimeGradients
 from pnmp.scenes import build_scene
 
 CFG = ModelConfig(fourier_features=16, encoder_width=24, encoder_blocks=2, generator_blocks=2, fourier_std=2.0)
@@ -63,11 +63,12 @@ def test_the_compiled_step_is_the_planners_step_formula():
         assert (np.abs(moved[0]) == 0.5).any() == (beta > 1)   # the long steps left the box
 
 
-def test_the_compiled_descent_takes_the_loops_steps():
-    """The plain planner of a few queries (no segment tests, no stalls) descends in one compiled call: the
-    same ends at every iteration, and the same iteration of meeting, as stepping in a loop here."""
+@pytest.mark.parametrize("n", [6, 30])   # a few queries from the start; many, then the last few
+def test_the_compiled_descent_takes_the_loops_steps(n):
+    """The plain planner (no segment tests, no stalls) descends in one compiled call once a few queries are
+    left: the same ends at every iteration, and the same iteration of meeting, as stepping in a loop here."""
     model = TimeField(2, 1, CFG).eval()
-    xs, xg, env = (a.numpy() for a in _queries(2, 6, 1, seed=3))
+    xs, xg, env = (a.numpy() for a in _queries(2, n, 1, seed=3))
     spec = PlannerSpec(beta=0.03, d_g=0.05, max_iters=24, straight_first=False)
     got = plan(model, xs, xg, env, spec)
     grads, qs, qg = TimeGradients.of(model), xs.copy(), xg.copy()
@@ -81,6 +82,9 @@ def test_the_compiled_descent_takes_the_loops_steps():
         traces.append((qs.copy(), qg.copy()))
     reached = met >= 0
     assert 0 < reached.sum() < len(xs) and met.max() > 5    # some meet after several steps, some never
+    if n > SMALL_BATCH:   # the descent took over mid-way, with meetings left to it
+        switch = np.sort(met[reached])[n - SMALL_BATCH - 1]
+        assert (met[reached] > switch).any()
     np.testing.assert_array_equal(got.reached, reached)
     np.testing.assert_array_equal(got.iterations[reached], met[reached])
     for i in range(len(xs)):

@@ -94,18 +94,18 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
     done_at[met] = 0
     active = active[~met]
     plain = not (spec.lookahead_directions or window or spec.connect_every or (spec.checked and segment_free))
-    if plain and gradients.compiled_one(len(active)) is not None:
-        # nothing to decide between steps but d_g: the whole descent in one compiled call
-        steps_s, steps_g, met_at = gradients.descent(qs[active], qg[active], env[active], spec.beta, spec.d_g,
-                                                     spec.max_iters)
-        for a_s, a_g in zip(steps_s[1:], steps_g[1:]):
-            qs[active], qg[active] = a_s, a_g
-            trace_s.append(qs.copy())
-            trace_g.append(qg.copy())
-        done_at[active] = met_at
-        active = active[:0]
     for it in range(1, spec.max_iters + 1):
         if len(active) == 0:
+            break
+        if plain and gradients.compiled_one(len(active)) is not None:
+            # nothing to decide between steps but d_g: the rest of the descent in one compiled call
+            steps_s, steps_g, met_at = gradients.descent(qs[active], qg[active], env[active], spec.beta, spec.d_g,
+                                                         spec.max_iters - it + 1)
+            for a_s, a_g in zip(steps_s[1:], steps_g[1:]):
+                qs[active], qg[active] = a_s, a_g
+                trace_s.append(qs.copy())
+                trace_g.append(qg.copy())
+            done_at[active] = np.where(met_at > 0, met_at + it - 1, -1)
             break
         a_s, a_g, a_e = qs[active], qg[active], env[active]
         if spec.lookahead_directions:   # both ends in one call: the starts' rows, then the goals'
