@@ -167,7 +167,7 @@ def _tau_rows(x, env, a_rows, b_rows, fourier, wt, bias, dims, n_enc, n_gen, c):
 
 
 @njit(cache=True, fastmath=True)
-def _pass(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c):
+def tau_and_gradient(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c):
     """tau (N,) and dtau/d(q_s, q_g) (N, 2d): the forward pass of the starts (rows 0..N-1) and goals
     (N..2N-1) together, then the reverse sweep."""
     n, d = xs.shape
@@ -234,11 +234,17 @@ class CpuPass:
         self.fourier = np.ascontiguousarray(field.w.cpu().numpy(), np.float32)
         self.n_enc, self.n_gen = len(field.encoder_blocks), len(field.generator_blocks)
         self.c = np.float32(field.c.item())
+        # what every kernel taking the whole network gets after the queries (tau_and_gradient's order)
+        self.weights = (self.fourier, self.w, self.wt, self.bias, self.dims, self.n_enc, self.n_gen, self.c)
+
+    @staticmethod
+    def inputs(xs: np.ndarray, xg: np.ndarray, env: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The queries as the kernels take them: contiguous float32 ends, int64 environments."""
+        return (np.ascontiguousarray(xs, np.float32), np.ascontiguousarray(xg, np.float32),
+                np.ascontiguousarray(env, np.int64))
 
     def __call__(self, xs: np.ndarray, xg: np.ndarray, env: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        return _pass(np.ascontiguousarray(xs, np.float32), np.ascontiguousarray(xg, np.float32),
-                     np.ascontiguousarray(env, np.int64), self.fourier, self.w, self.wt, self.bias, self.dims,
-                     self.n_enc, self.n_gen, self.c)
+        return tau_and_gradient(*self.inputs(xs, xg, env), *self.weights)
 
     def tau_candidates(self, cand: np.ndarray, other: np.ndarray, env: np.ndarray) -> np.ndarray:
         """tau(q'_k, other) (N, K) for candidates (N, K, d), other (N, d), env (N,); ``other`` encoded once

@@ -43,8 +43,6 @@ class PlanResult:
     restarts: np.ndarray      # (Q,) int: stall restarts
 
 
-
-
 def _restart(qs: np.ndarray, qg: np.ndarray, stalled: np.ndarray, env: np.ndarray, spec: PlannerSpec,
              segment_free: SegmentTest | None, rng: np.random.Generator) -> None:
     """Move both ends of the ``stalled`` queries by ``stall_jump`` steps in random directions, in place; a

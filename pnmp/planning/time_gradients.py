@@ -19,7 +19,7 @@ import numpy as np
 import torch
 from numba import njit
 
-from pnmp.model.cpu_pass import CpuPass, _pass, cpu_passes
+from pnmp.model.cpu_pass import CpuPass, cpu_passes, tau_and_gradient
 from pnmp.model.gradient import planning_pass
 
 SMALL_BATCH = 12  # queries up to which the compiled pass is faster (benchmarks/planning_latency.py, "crossover")
@@ -60,7 +60,8 @@ def _descend(q, g, beta):
 
 @njit(cache=True, fastmath=True)
 def _compiled_step(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c, beta):
-    tau, grad = _pass(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c)
+    """Both ends after one step: the compiled pass, grad T (:func:`_gradients`) and the step (:func:`_descend`)."""
+    tau, grad = tau_and_gradient(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c)
     g_s, g_g = _gradients(tau, grad, xs, xg)
     return _descend(xs, g_s, beta), _descend(xg, g_g, beta)
 
@@ -116,6 +117,12 @@ class TimeGradients:
         self.compiled = cpu_passes(self.torch_pass) if on_cpu else None
         self.small_batch, self.small_candidates = small_batch, small_candidates
 
+    def _tensors(self, a: np.ndarray, b: np.ndarray, env: np.ndarray) -> tuple[torch.Tensor, ...]:
+        """Points a and b in the field's dtype and environments as long, on the field's device."""
+        return (torch.as_tensor(a, dtype=self.dtype, device=self.device),
+                torch.as_tensor(b, dtype=self.dtype, device=self.device),
+                torch.as_tensor(env, dtype=torch.long, device=self.device))
+
     def _members(self, env: np.ndarray):
         """(compiled pass, rows, their environment indices for it) per environment in ``env``: the one pass
         of a TimeField for all rows, or member e with index 0 for a PerEnvironmentField's rows of e."""
@@ -133,9 +140,8 @@ class TimeGradients:
             for compiled, sel, e in self._members(env):
                 tau[sel], grad[sel] = compiled(xs[sel], xg[sel], e)
             return tau, grad
-        as_t = lambda a, dt: torch.as_tensor(a, dtype=dt, device=self.device)  # noqa: E731
         with torch.no_grad():
-            jet = self.torch_pass(as_t(xs, self.dtype), as_t(xg, self.dtype), as_t(env, torch.long))
+            jet = self.torch_pass(*self._tensors(xs, xg, env))
         return jet.v[:, 0].cpu().numpy(), jet.g[:, :, 0].cpu().numpy()
 
     def tau_candidates(self, cand: np.ndarray, other: np.ndarray, env: np.ndarray) -> np.ndarray:
@@ -145,9 +151,8 @@ class TimeGradients:
             for compiled, sel, e in self._members(env):
                 tau[sel] = compiled.tau_candidates(cand[sel], other[sel], e)
             return tau
-        as_t = lambda a, dt: torch.as_tensor(a, dtype=dt, device=self.device)  # noqa: E731
         with torch.no_grad():
-            tau = self.field().tau_candidates(as_t(cand, self.dtype), as_t(other, self.dtype), as_t(env, torch.long))
+            tau = self.field().tau_candidates(*self._tensors(cand, other, env))
         return tau.cpu().numpy()
 
     def __call__(self, xs: np.ndarray, xg: np.ndarray, env: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -166,18 +171,13 @@ class TimeGradients:
         call (for a batch that :meth:`compiled_one` answers): the ends after each iteration, (iterations +
         1, N, d) each, and the iteration at which each query met (-1: never)."""
         one = self.compiled_one(len(xs))
-        as32 = lambda a: np.ascontiguousarray(a, np.float32)  # noqa: E731
-        return _compiled_descent(as32(xs), as32(xg), np.ascontiguousarray(env, np.int64), one.fourier, one.w,
-                                 one.wt, one.bias, one.dims, one.n_enc, one.n_gen, one.c, np.float32(beta),
-                                 float(d_g), max_iters)
+        return _compiled_descent(*one.inputs(xs, xg, env), *one.weights, np.float32(beta), float(d_g), max_iters)
 
     def step(self, xs: np.ndarray, xg: np.ndarray, env: np.ndarray, beta: float) -> tuple[np.ndarray, np.ndarray]:
         """Both ends after one planner step of length beta S (the module's formula), in the dtype of xs."""
         one = self.compiled_one(len(xs))
         if one is not None:
-            as32 = lambda a: np.ascontiguousarray(a, np.float32)  # noqa: E731
-            qs, qg = _compiled_step(as32(xs), as32(xg), np.ascontiguousarray(env, np.int64), one.fourier, one.w, one.wt, one.bias, one.dims,
-                                    one.n_enc, one.n_gen, one.c, np.float32(beta))
+            qs, qg = _compiled_step(*one.inputs(xs, xg, env), *one.weights, np.float32(beta))
         else:
             g_s, g_g = self(xs, xg, env)
             qs, qg = _descend(xs.astype(g_s.dtype), g_s, beta), _descend(xg.astype(g_g.dtype), g_g, beta)
