@@ -3,8 +3,6 @@ metrics and a path picture."""
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 
 from pnmp_app.context import StageContext, trained_field
@@ -94,16 +92,18 @@ def plotted_queries(ctx: StageContext, queries: dict[str, np.ndarray]) -> np.nda
 
 
 def save_results(ctx: StageContext, client, run_id: str, name: str, queries: dict[str, np.ndarray],
-                 ev: Evaluation) -> Path:
-    """The metrics file, the plotted queries' paths (for the comparison) and their picture, to disk and MLflow."""
+                 ev: Evaluation) -> None:
+    """The metrics file, the plotted queries' paths (for the comparison) and their picture (none when
+    ``plot_queries`` is 0), to disk and MLflow."""
     idx = plotted_queries(ctx, queries)
     save_paths(ctx.paths_file(name), idx, [ev.paths[i] for i in idx], [ev.checks[i].success for i in idx])
-    drawn = [ev.paths[i] if ev.paths[i] is not None else np.stack([queries["starts"][i], queries["goals"][i]])
-             for i in idx]
-    sr = ev.metrics["success_rate"]
-    fig = path_picture(ctx.scene, int(queries["env"][0]), drawn, [ev.checks[i].success for i in idx],
-                        f"{name}, SR {sr:.2f} (red: failed; straight if none)")
-    picture = save_png(fig, ctx.plots_dir / f"{name}_paths.png")
-    for file, folder in ((ctx.metrics_file(name), "metrics"), (ctx.paths_file(name), "paths"), (picture, "plots")):
+    files = [(ctx.metrics_file(name), "metrics"), (ctx.paths_file(name), "paths")]
+    if len(idx):
+        drawn = [ev.paths[i] if ev.paths[i] is not None else np.stack([queries["starts"][i], queries["goals"][i]])
+                 for i in idx]
+        sr = ev.metrics["success_rate"]
+        fig = path_picture(ctx.scene, int(queries["env"][0]), drawn, [ev.checks[i].success for i in idx],
+                           f"{name}, SR {sr:.2f} (red: failed; straight if none)")
+        files.append((save_png(fig, ctx.plots_dir / f"{name}_paths.png"), "plots"))
+    for file, folder in files:
         client.log_artifact(run_id, str(file), folder)
-    return picture

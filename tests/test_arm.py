@@ -101,6 +101,20 @@ def test_collision_test_agrees_with_the_distance(scene):
     assert np.array_equal(free, env.clearance(q) > 0)
 
 
+def test_the_balls_proof_of_freedom_is_sound_and_spares_fcl(scene):
+    """Points of straight segments between free configurations: every one the covering balls prove free
+    is free for fcl, the proof covers a good share of the free ones, and ``is_free`` gives fcl's verdicts."""
+    env = scene.envs[1]
+    q = np.random.default_rng(11).uniform(-0.5, 0.5, size=(200, 6))
+    q = q[env.exact.is_free(q)]
+    t = np.linspace(0, 1, 12)[None, :, None]
+    pts = (q[:-1, None] + t * (q[1:] - q[:-1])[:, None]).reshape(-1, 6)
+    exact, proven = env.exact.is_free(pts), env.certainly_free(pts)
+    assert not (proven & ~exact).any()
+    assert proven.sum() > 0.2 * exact.sum()
+    assert np.array_equal(env.is_free(pts), exact)
+
+
 def test_kinematics_matches_pytorch_kinematics(arm):
     x = np.random.default_rng(1).uniform(-0.5, 0.5, size=(200, 6))
     frames = arm.chain.forward_kinematics(torch.as_tensor(arm.joints(x), dtype=torch.float32), end_only=False)

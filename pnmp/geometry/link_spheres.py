@@ -17,6 +17,10 @@ smaller fit (``self_count`` centres per shape) and radii s_k = rho_k + ``self_to
 balls of neighbouring UR5e links overlap in every configuration. No bound holds;
 benchmarks/arm_labelling.py measures the agreement with fcl. All ball pairs are evaluated, as one dense
 pass (faster here than skipping link pairs whose enclosing balls are far apart).
+
+Proof of freedom (``certainly_free`` of ``pnmp.scenes.arm``): the same minimum over the covering balls of
+non-adjacent links, |c_i - c_j| - r_i - r_j > 0, proves that no two of those links touch, as d~ > 0 proves
+the robot clear of the scene: the balls contain the links' surfaces.
 """
 
 from __future__ import annotations
@@ -87,6 +91,8 @@ class ArmBalls:
     self_radii: torch.Tensor        # (T,) s_k = rho_k + self_tolerance
     pair_a: torch.Tensor            # (P,) indices of self balls i ...
     pair_b: torch.Tensor            # (P,) ... and j on non-adjacent links
+    cover_a: torch.Tensor           # (R,) indices of covering balls i ...
+    cover_b: torch.Tensor           # (R,) ... and j on non-adjacent links
 
     @classmethod
     def build(cls, links: list[str], shapes: dict[str, list[CollisionShape]], self_pairs: list[tuple[str, str]],
@@ -103,19 +109,23 @@ class ArmBalls:
         radii, inner = stack(cover, "radii"), stack(cover, "inner")
         self_c = stack(small, "centers")
         self_r = [i + self_tolerance for i in stack(small, "inner")]
-        owner = np.repeat(np.arange(len(links)), [len(r) for r in self_r])
         index = {link: i for i, link in enumerate(links)}
         apart = {frozenset((index[a], index[b])) for a, b in self_pairs}
-        pairs = [(i, j) for i in range(len(owner)) for j in range(i + 1, len(owner))
-                 if frozenset((owner[i], owner[j])) in apart]
-        pair_a, pair_b = (torch.tensor([p[k] for p in pairs], dtype=torch.long) for k in (0, 1))
+
+        def pairs(counts: list[int]) -> tuple[torch.Tensor, torch.Tensor]:
+            """Index pairs (i < j) of the stacked balls whose links are not adjacent."""
+            owner = np.repeat(np.arange(len(links)), counts)
+            ij = [(i, j) for i in range(len(owner)) for j in range(i + 1, len(owner))
+                  if frozenset((owner[i], owner[j])) in apart]
+            return tuple(torch.tensor([p[k] for p in ij], dtype=torch.long) for k in (0, 1))
 
         def f32(parts: list[np.ndarray]) -> torch.Tensor:
             return torch.as_tensor(np.concatenate(parts) if isinstance(parts, list) else parts, dtype=torch.float32)
 
-        return cls(links, [len(r) for r in radii], f32(stack(cover, "centers")), f32(radii),
-                   [float((r - i).max()) for r, i in zip(radii, inner)], [len(r) for r in self_r], f32(self_c),
-                   f32(self_r), pair_a, pair_b)
+        counts, self_counts = [len(r) for r in radii], [len(r) for r in self_r]
+        return cls(links, counts, f32(stack(cover, "centers")), f32(radii),
+                   [float((r - i).max()) for r, i in zip(radii, inner)], self_counts, f32(self_c),
+                   f32(self_r), *pairs(self_counts), *pairs(counts))
 
     @staticmethod
     def _slices(counts: list[int]) -> list[slice]:
@@ -139,13 +149,16 @@ class ArmBalls:
         (S, 3, N) -> (S, N)."""
         return (sdf(centers) - self.radii[:, None].to(centers.dtype)).amin(0)
 
-    def self_distance(self, centers: torch.Tensor, cap: float) -> torch.Tensor:
-        """min over the ball pairs of |c_i - c_j| - s_i - s_j at world ``centers`` (T, 3, N) of the self
-        balls, (N,), capped at ``cap``; one coordinate at a time, so the temporaries are (P, N)."""
+    def self_distance(self, centers: torch.Tensor, cap: float, which: str = "self") -> torch.Tensor:
+        """min over the ball pairs of non-adjacent links of |c_i - c_j| - s_i - s_j at world ``centers``
+        (T, 3, N), (N,), capped at ``cap``: of the self-collision balls, or of the covering balls
+        (``which``: "self" | "cover"); one coordinate at a time, so the temporaries are (P, N)."""
+        a, b, radii = (self.pair_a, self.pair_b, self.self_radii) if which == "self" else \
+            (self.cover_a, self.cover_b, self.radii)
         square = None
         for axis in range(3):
             c = centers[:, axis]
-            step = (c.index_select(0, self.pair_a) - c.index_select(0, self.pair_b)).square_()
+            step = (c.index_select(0, a) - c.index_select(0, b)).square_()
             square = step if square is None else square.add_(step)
-        reach = (self.self_radii[self.pair_a] + self.self_radii[self.pair_b]).to(centers.dtype)[:, None]
+        reach = (radii[a] + radii[b]).to(centers.dtype)[:, None]
         return (square.sqrt_() - reach).amin(0).clamp_max(cap)

@@ -3,7 +3,9 @@
 ``signed_distance`` is the fast batched approximation (balls covering the links against a grid of the
 scene's signed distance, smaller balls for self-collision; metres, ``pnmp.geometry.link_spheres``), used
 for sampling, labels and the speed oracle (``signed_distance_torch``); ``clearance`` is python-fcl's exact
-robot-scene distance, 0 where two non-adjacent links touch.
+robot-scene distance, 0 where two non-adjacent links touch. ``is_free`` is fcl's collision test, asked
+only where the covering balls cannot prove the configuration free (``certainly_free``): the same verdicts
+at a fraction of the cost away from obstacles.
 """
 
 from __future__ import annotations
@@ -29,6 +31,9 @@ class ArmEnvironment:
     grid: SdfGrid
     exact: FclArmChecker
     cap: float           # the approximation is capped at 2 d_max: beyond it only "far" matters
+    # a proof of freedom needs the covering balls this far (metres) from the scene and from each other: room
+    # for float32 kinematics against fcl's float64
+    proof_margin: float = 1e-4
     chunk: int = 4096    # configurations per pass: the temporaries stay in cache
                          # (docs/results.md#labelling-and-distance-benchmarks)
 
@@ -77,5 +82,26 @@ class ArmEnvironment:
     def clearance(self, q: np.ndarray) -> np.ndarray:
         return self.exact.clearance(np.asarray(q, dtype=np.float64))
 
+    @torch.no_grad()
+    def certainly_free(self, q: np.ndarray) -> np.ndarray:
+        """Whether the covering balls prove each configuration free, (N,) bool: every ball clear of the
+        scene (d~ is a lower bound of the distance) and of every covering ball of a non-adjacent link, by
+        ``proof_margin``. The balls contain the links' surfaces, so fcl finds these configurations free."""
+        x = torch.as_tensor(np.asarray(q, dtype=np.float32).reshape(-1, self.arm.dof))
+        out = []
+        for i in range(0, len(x), self.chunk):
+            rotations, translations = self.arm.kinematics.poses(self.arm.joints(x[i : i + self.chunk]), self.arm.links)
+            centers = self.balls.world(rotations, translations)
+            d = torch.minimum(self.balls.scene_distance(centers, self.grid),
+                              self.balls.self_distance(centers, self.cap, "cover"))
+            out.append((d > self.proof_margin).numpy())
+        return np.concatenate(out) if out else np.zeros(0, bool)
+
     def is_free(self, q: np.ndarray) -> np.ndarray:
-        return self.exact.is_free(np.asarray(q, dtype=np.float64))
+        """fcl's collision test of each configuration, (N,) bool, skipped where ``certainly_free``."""
+        q = np.asarray(q, dtype=np.float64).reshape(-1, self.arm.dof)
+        free = self.certainly_free(q)
+        rest = np.flatnonzero(~free)
+        if len(rest):
+            free[rest] = self.exact.is_free(q[rest])
+        return free
