@@ -14,10 +14,11 @@ from pnmp_app.tracking import stage_run
 from pnmp.atomic import atomic_path, write_json
 from pnmp.config import check_name
 from pnmp.errors import PnmpError
-from pnmp.planning.path_store import load_paths
+from pnmp.planning.path_store import load_outcomes, load_paths
 from pnmp.viz.compare import all_paths_figure, sr_vs_time_figure, sr_vs_train_time_figure
 from pnmp.viz.save import save_png
 
+REFERENCE = "rrt_connect"   # the classical planner whose time and path length the others are compared with
 COLUMNS = [  # (key in the metrics, header, scale, format)
     ("success_rate", "SR", 1, "{:.3f}"),
     ("success_rate_unfiltered", "SR unfiltered", 1, "{:.3f}"),
@@ -26,6 +27,7 @@ COLUMNS = [  # (key in the metrics, header, scale, format)
     ("time_s_median", "time median (ms)", 1e3, "{:.1f}"),
     ("length_mean", "length", 1, "{:.3f}"),
     ("length_mean_raw", "length unsmoothed", 1, "{:.3f}"),
+    (f"length_ratio_to_{REFERENCE}", f"length / {REFERENCE}'s (both solve)", 1, "{:.2f}"),
     ("margin_mean", "safe margin", 1, "{:.4f}"),
     ("field_mae", "T error vs FMM", 1, "{:.4f}"),
     ("data_time_s", "data time (s)", 1, "{:.1f}"),
@@ -34,7 +36,6 @@ COLUMNS = [  # (key in the metrics, header, scale, format)
     ("n_queries", "queries", 1, "{:.0f}"),
 ]
 DATA_TIMES = {"sample": "sample_time_s", "label": "label_time_s", "fmm_data": "fmm_data_time_s"}
-REFERENCE = "rrt_connect"   # the classical planner whose per-query time the learned ones are compared with
 DERIVED = {"repair_": ("+repair", " + repair")}   # metrics prefix -> (method suffix, label suffix) of its own row
 SHARED = ("field_mae", "data_time_s", "train_time_s")   # what a derived row shares with its method's row
 
@@ -62,7 +63,28 @@ def collect(ctx: StageContext, names: list[str]) -> list[dict]:
     for row in rows:
         if reference and row.get("kind") == "learned":
             row[f"time_ratio_to_{REFERENCE}"] = row["time_s_median"] / reference["time_s_median"]
+    if reference:
+        add_length_ratios(ctx, rows)
     return rows
+
+
+def add_length_ratios(ctx: StageContext, rows: list[dict]) -> None:
+    """``length_ratio_to_<REFERENCE>``: a row's mean path length over the reference's on the queries both
+    solve (from the outcomes in the paths files; rows without one, and derived rows, get none), with
+    ``both_solved``, how many queries that is."""
+    outcomes = {r["method"]: load_outcomes(ctx.paths_file(r["method"])) for r in rows
+                if r.get("supported", True) and ctx.paths_file(r["method"]).is_file()}
+    outcomes = {k: v for k, v in outcomes.items() if v is not None}
+    if REFERENCE not in outcomes:
+        return
+    ref_ok, ref_length = outcomes[REFERENCE]
+    for row in rows:
+        if row["method"] in outcomes and row["method"] != REFERENCE and len(outcomes[row["method"]][0]) == len(ref_ok):
+            ok, length = outcomes[row["method"]]
+            both = ok & ref_ok
+            row["both_solved"] = float(both.sum())
+            if both.any():
+                row[f"length_ratio_to_{REFERENCE}"] = float(length[both].mean() / ref_length[both].mean())
 
 
 def derived_rows(row: dict) -> list[dict]:

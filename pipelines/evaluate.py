@@ -96,7 +96,8 @@ def save_results(ctx: StageContext, client, run_id: str, name: str, queries: dic
     """The metrics file, the plotted queries' paths (for the comparison) and their picture (none when
     ``plot_queries`` is 0), to disk and MLflow."""
     idx = plotted_queries(ctx, queries)
-    save_paths(ctx.paths_file(name), idx, [ev.paths[i] for i in idx], [ev.checks[i].success for i in idx])
+    save_paths(ctx.paths_file(name), idx, [ev.paths[i] for i in idx], [ev.checks[i].success for i in idx],
+               np.array([c.success for c in ev.checks]), np.array([c.length for c in ev.checks]))
     files = [(ctx.metrics_file(name), "metrics"), (ctx.paths_file(name), "paths")]
     if len(idx):
         drawn = [ev.paths[i] if ev.paths[i] is not None else np.stack([queries["starts"][i], queries["goals"][i]])

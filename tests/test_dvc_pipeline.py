@@ -10,6 +10,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
+import pytest
 import yaml
 
 from conftest import copy_store
@@ -60,6 +62,11 @@ def test_dvc_repro_smoke(tmp_path, empty_store):
     assert [r["method"] for r in table] == params["methods"] + ["supervised_fmm"] + params["baselines"]
     assert all(r["n_queries"] == 10 for r in table)
     assert all(r["field_mae"] > 0 for r in table if r["kind"] == "learned")
+    outcomes = {m: np.load(project / "paths" / "demo2d" / f"{m}.npz") for m in ("pntfields", "rrt_connect")}
+    both = outcomes["pntfields"]["solved"] & outcomes["rrt_connect"]["solved"]
+    ratio = outcomes["pntfields"]["length"][both].mean() / outcomes["rrt_connect"]["length"][both].mean()
+    row = next(r for r in table if r["method"] == "pntfields")
+    assert row["both_solved"] == both.sum() > 0 and row["length_ratio_to_rrt_connect"] == pytest.approx(ratio)
     assert "| RRT-Connect + simplify |" in (report / "comparison.md").read_text()
     assert "candidates per environment that rrt_connect connects within 0.5 s" in (report / "comparison.md").read_text()
     assert (report / "comparison.csv").read_text().count("\n") == 1 + len(table)

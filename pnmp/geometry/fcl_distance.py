@@ -54,7 +54,10 @@ class FclArmChecker:
         self.robot = fcl.DynamicAABBTreeCollisionManager()
         self.robot.registerObjects([o for objs in self.objects.values() for o, _ in objs])
         self.robot.setup()
-        self._pairs = [(a, b) for la, lb in arm.self_pairs for a, _ in self.objects[la] for b, _ in self.objects[lb]]
+        # the object pairs of each pair of links that must not touch, in ``arm.self_pairs``' order
+        self._link_pairs = [[(a, b) for a, _ in self.objects[la] for b, _ in self.objects[lb]] for la, lb in arm.self_pairs]
+        self._pairs = [pair for pairs in self._link_pairs for pair in pairs]
+        self._links, self._link_names = arm.links, arm.self_pairs
 
     def _place(self, poses: dict[str, np.ndarray], i: int) -> None:
         for link, objs in self.objects.items():
@@ -97,3 +100,36 @@ class FclArmChecker:
             self.robot.collide(self.scene, data, fcl.defaultCollisionCallback)
             out[i] = not data.result.is_collision and not self._self_collides()
         return out
+
+    def is_free_where(self, q: np.ndarray, scene_links: np.ndarray, link_pairs: np.ndarray) -> np.ndarray:
+        """:meth:`is_free` with only some of its tests: configuration i is free unless a link l with
+        ``scene_links[i, l]`` (``arm.links``' order) touches the scene or a pair k with ``link_pairs[i, k]``
+        (``arm.self_pairs``' order) touches; the tests not asked for are taken as passed (a caller that
+        has proven them). Only the links tested are posed."""
+        poses = self._poses(q)
+        return np.array([not self._collides_where(poses, i, np.flatnonzero(scene_links[i]), np.flatnonzero(link_pairs[i]))
+                         for i in range(len(q))], bool)
+
+    def _collides_where(self, poses: dict[str, np.ndarray], i: int, links: np.ndarray, pairs: np.ndarray) -> bool:
+        request = fcl.CollisionRequest()
+        posed: set[str] = set()
+
+        def objects(link: str) -> list[fcl.CollisionObject]:
+            if link not in posed:
+                for obj, local in self.objects[link]:
+                    obj.setTransform(_transform(poses[link][i] @ local))
+                posed.add(link)
+            return [obj for obj, _ in self.objects[link]]
+
+        for l in links:
+            for obj in objects(self._links[l]):
+                data = fcl.CollisionData(request, fcl.CollisionResult())
+                self.scene.collide(obj, data, fcl.defaultCollisionCallback)
+                if data.result.is_collision:
+                    return True
+        for k in pairs:
+            a, b = self._link_names[k]
+            objects(a), objects(b)
+            if any(fcl.collide(x, y, request, fcl.CollisionResult()) for x, y in self._link_pairs[k]):
+                return True
+        return False

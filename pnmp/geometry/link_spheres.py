@@ -18,9 +18,10 @@ balls of neighbouring UR5e links overlap in every configuration. No bound holds;
 benchmarks/arm_labelling.py measures the agreement with fcl. All ball pairs are evaluated, as one dense
 pass (faster here than skipping link pairs whose enclosing balls are far apart).
 
-Proof of freedom (``certainly_free`` of ``pnmp.scenes.arm``): the same minimum over the covering balls of
-non-adjacent links, |c_i - c_j| - r_i - r_j > 0, proves that no two of those links touch, as d~ > 0 proves
-the robot clear of the scene: the balls contain the links' surfaces.
+Proofs of freedom (``pnmp.scenes.arm``'s ``is_free``), per link and per pair of non-adjacent links: the
+link's covering balls all clear of the scene (min_k sdf~(c_k) - r_k > 0) prove the link clear of it, and
+the two links' covering balls all apart (|c_i - c_j| - r_i - r_j > 0) prove that they do not touch: the
+balls contain the links' surfaces.
 """
 
 from __future__ import annotations
@@ -93,6 +94,9 @@ class ArmBalls:
     pair_b: torch.Tensor            # (P,) ... and j on non-adjacent links
     cover_a: torch.Tensor           # (R,) indices of covering balls i ...
     cover_b: torch.Tensor           # (R,) ... and j on non-adjacent links
+    cover_pair: torch.Tensor        # (R,) the pair of links (index into ``self_pairs``) each of those joins
+    owner: torch.Tensor             # (S,) the link (index into ``links``) of each covering ball
+    pair_count: int                 # len(self_pairs)
 
     @classmethod
     def build(cls, links: list[str], shapes: dict[str, list[CollisionShape]], self_pairs: list[tuple[str, str]],
@@ -110,14 +114,15 @@ class ArmBalls:
         self_c = stack(small, "centers")
         self_r = [i + self_tolerance for i in stack(small, "inner")]
         index = {link: i for i, link in enumerate(links)}
-        apart = {frozenset((index[a], index[b])) for a, b in self_pairs}
+        apart = {frozenset((index[a], index[b])): k for k, (a, b) in enumerate(self_pairs)}
 
-        def pairs(counts: list[int]) -> tuple[torch.Tensor, torch.Tensor]:
-            """Index pairs (i < j) of the stacked balls whose links are not adjacent."""
+        def pairs(counts: list[int]) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+            """Index pairs (i < j) of the stacked balls whose links are not adjacent, and each one's pair of
+            links (its index in ``self_pairs``)."""
             owner = np.repeat(np.arange(len(links)), counts)
-            ij = [(i, j) for i in range(len(owner)) for j in range(i + 1, len(owner))
-                  if frozenset((owner[i], owner[j])) in apart]
-            return tuple(torch.tensor([p[k] for p in ij], dtype=torch.long) for k in (0, 1))
+            ijk = [(i, j, apart[frozenset((owner[i], owner[j]))]) for i in range(len(owner))
+                   for j in range(i + 1, len(owner)) if frozenset((owner[i], owner[j])) in apart]
+            return tuple(torch.tensor([p[k] for p in ijk], dtype=torch.long) for k in (0, 1, 2))
 
         def f32(parts: list[np.ndarray]) -> torch.Tensor:
             return torch.as_tensor(np.concatenate(parts) if isinstance(parts, list) else parts, dtype=torch.float32)
@@ -125,7 +130,8 @@ class ArmBalls:
         counts, self_counts = [len(r) for r in radii], [len(r) for r in self_r]
         return cls(links, counts, f32(stack(cover, "centers")), f32(radii),
                    [float((r - i).max()) for r, i in zip(radii, inner)], self_counts, f32(self_c),
-                   f32(self_r), *pairs(self_counts), *pairs(counts))
+                   f32(self_r), *pairs(self_counts)[:2], *pairs(counts),
+                   torch.as_tensor(np.repeat(np.arange(len(links)), counts), dtype=torch.long), len(self_pairs))
 
     @staticmethod
     def _slices(counts: list[int]) -> list[slice]:
@@ -149,16 +155,32 @@ class ArmBalls:
         (S, 3, N) -> (S, N)."""
         return (sdf(centers) - self.radii[:, None].to(centers.dtype)).amin(0)
 
-    def self_distance(self, centers: torch.Tensor, cap: float, which: str = "self") -> torch.Tensor:
-        """min over the ball pairs of non-adjacent links of |c_i - c_j| - s_i - s_j at world ``centers``
-        (T, 3, N), (N,), capped at ``cap``: of the self-collision balls, or of the covering balls
-        (``which``: "self" | "cover"); one coordinate at a time, so the temporaries are (P, N)."""
-        a, b, radii = (self.pair_a, self.pair_b, self.self_radii) if which == "self" else \
-            (self.cover_a, self.cover_b, self.radii)
+    def self_distance(self, centers: torch.Tensor, cap: float) -> torch.Tensor:
+        """min over the self-collision ball pairs of non-adjacent links of |c_i - c_j| - s_i - s_j at world
+        ``centers`` (T, 3, N) of the self balls, (N,), capped at ``cap``."""
+        return self._gaps(centers, self.pair_a, self.pair_b, self.self_radii).amin(0).clamp_max(cap)
+
+    @staticmethod
+    def _gaps(centers: torch.Tensor, a: torch.Tensor, b: torch.Tensor, radii: torch.Tensor) -> torch.Tensor:
+        """|c_a - c_b| - r_a - r_b for the ball pairs (a, b), (P, N); one coordinate at a time, so the
+        temporaries are (P, N)."""
         square = None
         for axis in range(3):
             c = centers[:, axis]
             step = (c.index_select(0, a) - c.index_select(0, b)).square_()
             square = step if square is None else square.add_(step)
-        reach = (radii[a] + radii[b]).to(centers.dtype)[:, None]
-        return (square.sqrt_() - reach).amin(0).clamp_max(cap)
+        return square.sqrt_() - (radii[a] + radii[b]).to(centers.dtype)[:, None]
+
+    def proof_gaps(self, centers: torch.Tensor, sdf) -> tuple[torch.Tensor, torch.Tensor]:
+        """At world ``centers`` (S, 3, N) of the covering balls: per link, min over its balls of
+        sdf(c_k) - r_k (L, N), and per pair of non-adjacent links, min over their ball pairs of
+        |c_i - c_j| - r_i - r_j (len(self_pairs), N). A gap > 0 proves the link clear of the scene, or the
+        pair apart."""
+        n = centers.shape[-1]
+        scene = torch.full((len(self.links), n), torch.inf, dtype=centers.dtype)
+        scene.scatter_reduce_(0, self.owner[:, None].expand(-1, n),
+                              sdf(centers) - self.radii[:, None].to(centers.dtype), "amin")
+        pairs = torch.full((self.pair_count, n), torch.inf, dtype=centers.dtype)
+        pairs.scatter_reduce_(0, self.cover_pair[:, None].expand(-1, n),
+                              self._gaps(centers, self.cover_a, self.cover_b, self.radii), "amin")
+        return scene, pairs

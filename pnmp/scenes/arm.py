@@ -3,9 +3,9 @@
 ``signed_distance`` is the fast batched approximation (balls covering the links against a grid of the
 scene's signed distance, smaller balls for self-collision; metres, ``pnmp.geometry.link_spheres``), used
 for sampling, labels and the speed oracle (``signed_distance_torch``); ``clearance`` is python-fcl's exact
-robot-scene distance, 0 where two non-adjacent links touch. ``is_free`` is fcl's collision test, asked
-only where the covering balls cannot prove the configuration free (``certainly_free``): the same verdicts
-at a fraction of the cost away from obstacles.
+robot-scene distance, 0 where two non-adjacent links touch. ``is_free`` gives fcl's collision test's
+verdicts, asking fcl only about the links and link pairs that the covering balls do not prove free: the
+same verdicts at a fraction of the cost.
 """
 
 from __future__ import annotations
@@ -83,25 +83,33 @@ class ArmEnvironment:
         return self.exact.clearance(np.asarray(q, dtype=np.float64))
 
     @torch.no_grad()
-    def certainly_free(self, q: np.ndarray) -> np.ndarray:
-        """Whether the covering balls prove each configuration free, (N,) bool: every ball clear of the
-        scene (d~ is a lower bound of the distance) and of every covering ball of a non-adjacent link, by
-        ``proof_margin``. The balls contain the links' surfaces, so fcl finds these configurations free."""
+    def unproven(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """What the covering balls leave to fcl at each configuration: the links they do not prove clear of
+        the scene, (N, L) bool in ``arm.links``' order, and the pairs of links they do not prove apart,
+        (N, P) bool in ``arm.self_pairs``' order; a proof needs a gap above ``proof_margin``
+        (``ArmBalls.proof_gaps``)."""
         x = torch.as_tensor(np.asarray(q, dtype=np.float32).reshape(-1, self.arm.dof))
-        out = []
+        links, pairs = [], []
         for i in range(0, len(x), self.chunk):
             rotations, translations = self.arm.kinematics.poses(self.arm.joints(x[i : i + self.chunk]), self.arm.links)
-            centers = self.balls.world(rotations, translations)
-            d = torch.minimum(self.balls.scene_distance(centers, self.grid),
-                              self.balls.self_distance(centers, self.cap, "cover"))
-            out.append((d > self.proof_margin).numpy())
-        return np.concatenate(out) if out else np.zeros(0, bool)
+            scene, own = self.balls.proof_gaps(self.balls.world(rotations, translations), self.grid)
+            links.append((scene <= self.proof_margin).T.numpy())
+            pairs.append((own <= self.proof_margin).T.numpy())
+        if not links:
+            return np.zeros((0, len(self.arm.links)), bool), np.zeros((0, len(self.arm.self_pairs)), bool)
+        return np.concatenate(links), np.concatenate(pairs)
+
+    def certainly_free(self, q: np.ndarray) -> np.ndarray:
+        """Whether the covering balls prove each configuration free, (N,) bool."""
+        links, pairs = self.unproven(q)
+        return ~(links.any(1) | pairs.any(1))
 
     def is_free(self, q: np.ndarray) -> np.ndarray:
-        """fcl's collision test of each configuration, (N,) bool, skipped where ``certainly_free``."""
+        """fcl's collision verdict of each configuration, (N,) bool, fcl asked only what is unproven."""
         q = np.asarray(q, dtype=np.float64).reshape(-1, self.arm.dof)
-        free = self.certainly_free(q)
+        links, pairs = self.unproven(q)
+        free = ~(links.any(1) | pairs.any(1))
         rest = np.flatnonzero(~free)
         if len(rest):
-            free[rest] = self.exact.is_free(q[rest])
+            free[rest] = self.exact.is_free_where(q[rest], links[rest], pairs[rest])
         return free
