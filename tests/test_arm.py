@@ -115,6 +115,24 @@ def test_the_balls_proof_of_freedom_is_sound_and_spares_fcl(scene):
     assert np.array_equal(env.is_free(pts), exact)
 
 
+def test_the_paths_least_clearance_is_found_with_few_distance_calls(scene):
+    """``min_clearance`` (the success check's margin) equals the least fcl distance over every point of a
+    segment that is free, and is <= 0 on one that is not; the balls' bound is below each point's distance."""
+    env = scene.envs[0]
+    q = np.random.default_rng(2).uniform(-0.5, 0.5, size=(40, 6))
+    q = q[env.exact.is_free(q)]
+    t = np.linspace(0, 1, 40)[:, None]
+    kinds = set()
+    for a, b in zip(q[:-1], q[1:]):
+        pts = a + t * (b - a)
+        exact = env.clearance(pts)
+        assert (env.scene_bound(pts) <= np.where(exact > 0, exact, np.inf)).all()
+        found = env.min_clearance(pts)
+        kinds.add(bool(exact.min() > 0))
+        assert found == pytest.approx(exact.min(), abs=1e-9) if exact.min() > 0 else found <= 0
+    assert kinds == {True, False}
+
+
 def test_kinematics_matches_pytorch_kinematics(arm):
     x = np.random.default_rng(1).uniform(-0.5, 0.5, size=(200, 6))
     frames = arm.chain.forward_kinematics(torch.as_tensor(arm.joints(x), dtype=torch.float32), end_only=False)

@@ -90,7 +90,7 @@ def check_path(scene: Scene, env: int, path: np.ndarray | None, start: np.ndarra
     dense = densify(path, resolution or scene.path_resolution, scene.path_norm) if len(path) > 1 else path
     if not scene.in_workspace(dense).all():
         return PathCheck(False, length, float("nan"), "leaves the workspace")
-    margin = float(scene.clearance(env, dense).min())
+    margin = scene.min_clearance(env, dense)
     if margin <= 0:
         return PathCheck(False, length, margin, "collides")
     return PathCheck(True, length, margin, "ok")

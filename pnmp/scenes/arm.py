@@ -20,6 +20,7 @@ from pnmp.geometry.fcl_distance import FclArmChecker
 from pnmp.geometry.link_spheres import ArmBalls
 from pnmp.geometry.sdf_grid import SdfGrid
 from pnmp.robots.arm import SerialArm
+from pnmp.scenes.boxes import box_signed_distance
 from pnmp.scenes.environment import BoxEnvironment
 
 
@@ -81,6 +82,38 @@ class ArmEnvironment:
 
     def clearance(self, q: np.ndarray) -> np.ndarray:
         return self.exact.clearance(np.asarray(q, dtype=np.float64))
+
+    @torch.no_grad()
+    def scene_bound(self, q: np.ndarray) -> np.ndarray:
+        """A lower bound of the exact robot-scene distance, uncapped, (N,) metres: min_k (sdf(c_k) - r_k)
+        with the boxes' exact signed distance at the covering balls' centres, less ``proof_margin``."""
+        x = torch.as_tensor(np.asarray(q, dtype=np.float32).reshape(-1, self.arm.dof))
+        radii = self.balls.radii.double().numpy()
+        out = [np.zeros(0)]
+        for i in range(0, len(x), self.chunk):
+            rotations, translations = self.arm.kinematics.poses(self.arm.joints(x[i : i + self.chunk]), self.arm.links)
+            centers = self.balls.world(rotations, translations).permute(2, 0, 1).double().numpy()   # (N, S, 3)
+            sdf = box_signed_distance(centers.reshape(-1, 3), self.boxes.centers, self.boxes.halves)
+            out.append((sdf.reshape(len(centers), -1) - radii).min(1) - self.proof_margin)
+        return np.concatenate(out)
+
+    def min_clearance(self, q: np.ndarray, chunk: int = 32) -> float:
+        """min of :meth:`clearance` over the configurations ``q``, exactly, with fcl's distance at few of
+        them: where some collide, the least of theirs (the others' is > 0); else the configurations in
+        the order of :meth:`scene_bound`, a chunk at a time, until the next one's bound is no lower than
+        the least distance found (none after it can be lower)."""
+        q = np.asarray(q, dtype=np.float64).reshape(-1, self.arm.dof)
+        free = self.is_free(q)
+        if not free.all():
+            return float(self.clearance(q[~free]).min())
+        bound = self.scene_bound(q)
+        order = np.argsort(bound)
+        best = np.inf
+        for k in range(0, len(q), chunk):
+            if bound[order[k]] >= best:
+                break
+            best = min(best, float(self.clearance(q[order[k : k + chunk]]).min()))
+        return best
 
     @torch.no_grad()
     def unproven(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -92,6 +92,13 @@ class Scene:
         """Exact clearance of ``points`` in environment ``env`` (what the success check uses)."""
         return self.envs[env].clearance(np.asarray(points, dtype=np.float64))
 
+    def min_clearance(self, env: int, points: np.ndarray) -> float:
+        """min of :meth:`clearance` over ``points`` (N >= 1), by the environment's own search where it has
+        one (an arm's, which asks fcl's distance at few of them)."""
+        e = self.envs[env]
+        points = np.asarray(points, dtype=np.float64)
+        return float(e.min_clearance(points)) if hasattr(e, "min_clearance") else float(e.clearance(points).min())
+
     def is_free(self, env: int, points: np.ndarray) -> np.ndarray:
         """Which configurations (N, dim) are inside the workspace and out of collision, (N,) bool."""
         points = np.asarray(points, dtype=np.float64)
