@@ -55,6 +55,7 @@ def _ball_volume(env, rng: np.random.Generator, samples: int = 20000) -> dict[st
 
 def main() -> None:
     from pnmp.geometry.fcl_distance import FclArmChecker
+    from pnmp.geometry.solids import Obstacles
     from pnmp_app.conf import load_scene
 
     parser = argparse.ArgumentParser(description=__doc__)
@@ -106,7 +107,7 @@ def main() -> None:
     }
     if new:
         balls = env.balls
-        far = FclArmChecker(scene.robot, np.array([[5.0, 5.0, 5.0]]), np.array([[0.1, 0.1, 0.1]]))
+        far = FclArmChecker(scene.robot, Obstacles(np.array([[5.0, 5.0, 5.0]]), np.array([[0.1, 0.1, 0.1]])))
         collides = far.clearance(sub) <= 0
         own = env.self_distance(sub) <= 0
         accuracy.update(

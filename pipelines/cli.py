@@ -165,7 +165,7 @@ def train(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", se
 @app.command()
 @user_errors
 def evaluate(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None,
-             queries: Annotated[Optional[Path], typer.Option(help='JSON {"starts": [[...]], "goals": [[...]]}.')] = None) -> None:
+             queries: Annotated[Optional[Path], typer.Option(help='JSON {"starts": [[...]], "goals": [[...]]} or {"moveit_requests": ["request.yaml", ...]}, with "env": [...].')] = None) -> None:
     """Plan the held-out queries of `pnmp queries` (or given ones); write metrics/<scene>/<method>.json (<method>@<queries file stem>.json for --queries) and log to MLflow."""
     ctx = _context(scene, preset, method, set)
     from pnmp_app import evaluate as stage
@@ -229,12 +229,15 @@ def plan(scene: Scene, start: Annotated[str, typer.Option(help="Start, e.g. '-0.
          goal: Annotated[str, typer.Option(help="Goal, e.g. '0.4,-0.3'.")],
          env: Annotated[int, typer.Option(help="Environment index of the scene.")] = 0,
          preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None,
-         plot: Annotated[Optional[Path], typer.Option(help="Save a picture of the path (PNG).")] = None) -> None:
+         plot: Annotated[Optional[Path], typer.Option(help="Save a picture of the path (PNG).")] = None,
+         out: Annotated[Optional[Path], typer.Option(help="With a robot: write a successful path as a joint trajectory (.json or .yaml).")] = None) -> None:
     """Plan one query with the trained model; print the path and its metrics as JSON."""
     from pnmp_app import plan_one
 
     result = plan_one.run(_context(scene, preset, method, set), _point(start, "--start"), _point(goal, "--goal"),
-                          env, plot)
+                          env, plot, out)
+    if out is not None and result["trajectory"] is None:
+        typer.echo(f"warning: --out: no successful path, {out} not written", err=True)
     typer.echo(json.dumps(result, allow_nan=False))
 
 

@@ -98,6 +98,10 @@ class StageContext:
         """The paths of the first plotted queries: ``paths/<scene>/<name>.npz``."""
         return self._output("paths", self.scene.name, f"{name}.npz")
 
+    def trajectory_file(self, name: str, query: int) -> Path:
+        """A plotted query's joint trajectory: ``paths/<scene>/<name>_trajectories/query_<i>.json``."""
+        return self._output("paths", self.scene.name, f"{name}_trajectories", f"query_{query}.json")
+
     @property
     def fmm_pairs_file(self) -> Path:
         """Expert data (``fmm_data`` stage): FMM travel times of sampled pairs."""

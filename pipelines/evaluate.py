@@ -16,13 +16,18 @@ from pnmp.planning.evaluation import Evaluation, evaluate_neural
 from pnmp.planning.field_error import ReferenceTimes, field_error, field_error_supported, fmm_reference
 from pnmp.planning.path_store import save_paths
 from pnmp.planning.queries import load_queries
+from pnmp.planning.trajectory import arm_trajectory, write_trajectory
 from pnmp.viz.paths import path_picture
 from pnmp.viz.save import save_png
 
 
 def held_out(ctx: StageContext, queries_file: str | None) -> QuerySet:
-    """A user's query file, or the scene's cached query set (``pnmp queries``) with its dropped candidates."""
-    return QuerySet(load_queries(queries_file, ctx.scene)) if queries_file else load(ctx)
+    """A user's query file (its invalid queries apart), or the scene's cached query set (``pnmp queries``)
+    with its dropped candidates."""
+    if not queries_file:
+        return load(ctx)
+    user = load_queries(queries_file, ctx.scene)
+    return QuerySet(user.queries, invalid=tuple(user.invalid))
 
 
 def query_set(ctx: StageContext, queries_file: str | None) -> dict[str, np.ndarray]:
@@ -65,17 +70,21 @@ def run(ctx: StageContext, queries_file: str | None = None) -> dict[str, float]:
         solved = np.array([c.success for c in ev.checks])
         metrics.update(unfiltered_metrics(qs, solved, dropped_success(ctx, field, qs)))
         metrics["train_time_s"] = float(meta.get("train_time_s", float("nan")))
+        if queries_file:
+            metrics["n_queries_invalid"] = float(len(qs.invalid))
         name = ctx.result_name(queries_file)
         metrics_file = ctx.metrics_file(name)
         write_json(metrics_file, {"scene": ctx.scene.name, "method": ctx.method, "label": ctx.run.method.label or ctx.method,
                                   "kind": "learned", "supported": True, "preset": ctx.run.preset,
-                                  "data_stages": ctx.data_stages(),
+                                  "data_stages": ctx.data_stages(), "invalid_queries": list(qs.invalid),
                                   "queries": queries_file or "held-out", **metrics})
         log_metrics(client, run_id, metrics)
         save_results(ctx, client, run_id, name, queries, ev)
+    for line in qs.invalid:
+        print(f"invalid, not planned: {line}")
     print(f"wrote {metrics_file}: success rate {metrics['success_rate']:.3f} "
           f"(straight line {metrics['straight_line_success_rate']:.3f}) on {len(queries['env'])} queries"
-          f"{unfiltered_note(metrics)}")
+          f"{unfiltered_note(metrics)}{f'; {len(qs.invalid)} invalid' if qs.invalid else ''}")
     return metrics
 
 
@@ -93,12 +102,18 @@ def plotted_queries(ctx: StageContext, queries: dict[str, np.ndarray]) -> np.nda
 
 def save_results(ctx: StageContext, client, run_id: str, name: str, queries: dict[str, np.ndarray],
                  ev: Evaluation) -> None:
-    """The metrics file, the plotted queries' paths (for the comparison) and their picture (none when
-    ``plot_queries`` is 0), to disk and MLflow."""
+    """The metrics file, the plotted queries' paths (for the comparison), their picture (none when
+    ``plot_queries`` is 0) and, with a robot, their joint trajectories (the successful ones), to disk and
+    MLflow."""
     idx = plotted_queries(ctx, queries)
     save_paths(ctx.paths_file(name), idx, [ev.paths[i] for i in idx], [ev.checks[i].success for i in idx],
                np.array([c.success for c in ev.checks]), np.array([c.length for c in ev.checks]))
     files = [(ctx.metrics_file(name), "metrics"), (ctx.paths_file(name), "paths")]
+    if ctx.scene.robot is not None:
+        for i in (i for i in idx if ev.checks[i].success):
+            file = ctx.trajectory_file(name, int(i))
+            write_trajectory(file, arm_trajectory(ctx.scene, ev.paths[i]))
+            files.append((file, "trajectories"))
     if len(idx):
         drawn = [ev.paths[i] if ev.paths[i] is not None else np.stack([queries["starts"][i], queries["goals"][i]])
                  for i in idx]

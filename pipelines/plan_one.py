@@ -1,5 +1,5 @@
 """``pnmp plan``: one query with the trained model, smoothed (``planner.smoothing``) and judged by the shared
-success check."""
+success check; with a robot, a successful path can be written out as a joint trajectory."""
 
 from __future__ import annotations
 
@@ -15,6 +15,7 @@ from pnmp.errors import PnmpError
 from pnmp.planning.metrics import check_path
 from pnmp.planning.evaluation import plan_queries
 from pnmp.planning.smoothing import shortcut
+from pnmp.planning.trajectory import arm_trajectory, check_format, write_trajectory
 from pnmp.viz.paths import path_picture
 from pnmp.viz.save import save_png
 
@@ -30,10 +31,16 @@ def finite_or_null(value: Any) -> Any:
     return value
 
 
-def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot: Path | None) -> dict:
-    """The query's path and metrics, JSON-ready (a missing length or margin is None)."""
+def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot: Path | None,
+        out: Path | None = None) -> dict:
+    """The query's path and metrics, JSON-ready (a missing length or margin is None); a successful path
+    written to ``out`` as a joint trajectory (``trajectory``: the file, or None when none was written)."""
     if plot is not None and (plot.is_dir() or not plot.parent.is_dir()):
         raise PnmpError(f"--plot: {plot}: expected a PNG file name in an existing folder")
+    if out is not None:
+        check_format(out, "--out")
+        if ctx.scene.robot is None:
+            raise PnmpError(f"--out: scene {ctx.scene.name} has no robot: a joint trajectory needs one")
     if not 0 <= env < len(ctx.scene.envs):
         raise PnmpError(f"--env: {env} is not an environment of {ctx.scene.name} (0..{len(ctx.scene.envs) - 1})")
     s, g = np.asarray(start, float), np.asarray(goal, float)
@@ -55,10 +62,14 @@ def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot
     if plot is not None:
         shown = path if path is not None else result.paths[0]
         save_png(path_picture(ctx.scene, env, [shown], [check.success], f"{ctx.method}: {check.reason}"), plot)
+    written = out if out is not None and check.success else None
+    if written is not None:
+        write_trajectory(written, arm_trajectory(ctx.scene, path))
     return finite_or_null({
         "scene": ctx.scene.name, "env": env, "method": ctx.method, "success": check.success,
         "reason": check.reason if result.reached[0] else "planner did not converge",
         "time_s": seconds, "length": check.length, "length_raw": raw_check.length, "margin": check.margin,
         "iterations": int(result.iterations[0]),
         "path": (path if path is not None else result.paths[0]).round(6).tolist(),
+        "trajectory": str(written) if written is not None else None,
     })

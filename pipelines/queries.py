@@ -33,12 +33,14 @@ from pnmp_app.tracking import log_metrics, stage_run
 class QuerySet:
     """What a stage plans: ``queries`` (kept, for ``success_rate``) and ``dropped``, the unfiltered
     candidates that were not kept (planned too, for ``success_rate_unfiltered``); ``unfiltered`` marks
-    the kept queries that are unfiltered ones. Empty ``counts`` and no ``dropped`` for a user's file."""
+    the kept queries that are unfiltered ones. Empty ``counts`` and no ``dropped`` for a user's file, whose
+    ``invalid`` queries (MoveIt requests with an end in collision or outside the limits) are not planned."""
 
     queries: dict[str, np.ndarray]
     dropped: dict[str, np.ndarray] | None = None
     unfiltered: np.ndarray | None = None
     counts: dict[str, float] = field(default_factory=dict)
+    invalid: tuple[str, ...] = ()
 
 
 def witness_params(ctx: StageContext) -> OmplParams:

@@ -158,13 +158,20 @@ LinkPair = Annotated[tuple[str, str], StrictType(False)]   # two link names, fro
 
 
 class RobotSpec(Strict):
-    """A serial arm from a URDF: a packaged model (``airo-models:ur5e``) or a path to a URDF file.
+    """An arm from a URDF: a packaged model (``airo-models:ur5e``) or a URDF file (relative to the scene
+    file), optionally with its MoveIt SRDF.
 
-    Its joint space, normalised to [-0.5, 0.5]^dof, is the scene's C-space; the obstacles live in its
-    world frame (metres), with the URDF root placed at ``base_xyz`` / ``base_rpy``."""
+    The planned joints are ``joints``, or the SRDF's ``group``, or else every moving joint that mimics
+    none; every other joint stays at ``fixed_joints``' value (radians or metres) or 0, and a mimic joint
+    follows its joint. Their space, normalised to [-0.5, 0.5]^dof, is the scene's C-space; the obstacles
+    live in the world frame (metres), with the URDF root placed at ``base_xyz`` / ``base_rpy``."""
 
     urdf: str
-    end_link: str = "tool0"
+    srdf: str | None = None               # its <disable_collisions> pairs are allowed to touch
+    group: str | None = None              # a planning group of the SRDF
+    joints: list[str] | None = Field(None, min_length=1)
+    fixed_joints: dict[str, float] = {}
+    end_link: str | None = None           # the chain from the root to this link only (None: the whole tree)
     base_xyz: list[float] = Field([0.0, 0.0, 0.0], min_length=3, max_length=3)
     base_rpy: list[float] = Field([0.0, 0.0, 0.0], min_length=3, max_length=3)
     spheres_per_shape: int = Field(8, ge=1, le=64)   # balls covering each collision mesh (robot-scene
@@ -175,6 +182,22 @@ class RobotSpec(Strict):
     allowed_collisions: list[LinkPair] = []          # link pairs never checked (besides adjacent ones)
     sdf_resolution: float = Field(0.01, gt=0)        # metres, the grid of the scene's signed distance
     path_step_rad: float = Field(0.01, gt=0)         # largest joint motion between success checks
+    max_joint_speed: float = Field(1.0, gt=0)        # rad/s (m/s): the timing of trajectories written out
+
+    @model_validator(mode="after")
+    def _joints(self) -> RobotSpec:
+        if self.group is not None and self.srdf is None:
+            raise ValueError("group: a planning group needs the SRDF that defines it (robot.srdf)")
+        if self.group is not None and self.joints is not None:
+            raise ValueError("give either 'group' or 'joints', not both")
+        return self
+
+
+class MoveitSceneSpec(Strict):
+    """A MoveIt planning scene (YAML, as MoveIt writes it), relative to the scene file: its
+    ``world.collision_objects`` in the robot's root frame (``pnmp.scenes.moveit``)."""
+
+    moveit_scene: str
 
 
 class SceneConfig(Strict):
@@ -186,6 +209,7 @@ class SceneConfig(Strict):
     dim: int
     obstacles: list[BoxSpec] | None = Field(None, max_length=MAX_BOXES)
     generator: GeneratorSpec | None = None
+    environments: list[MoveitSceneSpec] | None = Field(None, min_length=1, max_length=MAX_ENVS)
     mesh: MeshSpec | None = None
     points: PointsSpec | None = None
     d_max: float = Field(0.1, gt=0)
@@ -207,9 +231,14 @@ class SceneConfig(Strict):
 
     @model_validator(mode="after")
     def _check(self) -> SceneConfig:
-        sources = [self.obstacles, self.generator, self.mesh, self.points]
+        sources = [self.obstacles, self.generator, self.environments, self.mesh, self.points]
         if sum(s is not None for s in sources) != 1:
-            raise ValueError("give exactly one of 'obstacles', 'generator', 'mesh' or 'points'")
+            raise ValueError("give exactly one of 'obstacles', 'generator', 'environments', 'mesh' or 'points'")
+        if self.environments is not None and self.robot is None:
+            raise ValueError("environments: MoveIt planning scenes need a robot (robot.urdf)")
+        if (self.mesh or self.points) and self.robot is not None:
+            raise ValueError("a robot's obstacles are 'obstacles', a 'generator' or 'environments' (MoveIt "
+                             "planning scenes, which may hold meshes)")
         if (self.mesh or self.points) and self.dim != 3:
             raise ValueError(f"a mesh or point cloud scene has dim 3, got {self.dim}")
         if self.d_min is not None and self.d_min >= self.d_max:

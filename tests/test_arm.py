@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,6 +14,7 @@ from scipy.spatial.transform import Rotation
 
 from pnmp.config import RobotSpec
 from pnmp.geometry.fcl_distance import FclArmChecker
+from pnmp.geometry.solids import Obstacles
 from pnmp.geometry.link_spheres import ArmBalls
 from pnmp.robots.arm import load_arm
 from pnmp.robots.urdf import origin_matrix, resolve_urdf, strip_undeclared_attributes
@@ -39,7 +41,7 @@ def test_undeclared_namespaced_attributes_are_stripped():
 
 def _hand_fk(theta: dict[str, float], end: str) -> np.ndarray:
     """The URDF's joint origins composed by hand from the root to ``end``, rotating about each joint axis."""
-    root = ET.fromstring(strip_undeclared_attributes(resolve_urdf(UR5E.urdf).read_text()))
+    root = ET.fromstring(strip_undeclared_attributes(resolve_urdf(UR5E.urdf, Path(".")).read_text()))
     by_child = {j.find("child").get("link"): j for j in root.findall("joint")}
     chain, link = [], end
     while link in by_child:
@@ -57,7 +59,7 @@ def _hand_fk(theta: dict[str, float], end: str) -> np.ndarray:
 
 
 def test_forward_kinematics_matches_the_urdf_joint_origins(arm):
-    names = arm.chain.get_joint_parameter_names()
+    names = arm.joint_names
     theta = np.array([0.3, -PI / 2, PI / 2, -PI / 2, -PI / 2, 0.7])
     x = arm.normalised(theta)
     np.testing.assert_allclose(arm.joints(x), theta, atol=1e-12)
@@ -66,7 +68,7 @@ def test_forward_kinematics_matches_the_urdf_joint_origins(arm):
     for link in ("upper_arm_link", "forearm_link", "wrist_3_link"):
         np.testing.assert_allclose(poses[link][0].double().numpy(), _hand_fk(dict(zip(names, theta)), link), atol=1e-5)
     # the UR5e's published zero pose: the arm stretched along -x of base_link_inertia, i.e. +x of base_link
-    tip = arm.chain.forward_kinematics(torch.zeros(1, 6)).get_matrix()[0, :3, 3]
+    tip = arm.chain.forward_kinematics(torch.zeros(1, 6))["tool0"].get_matrix()[0, :3, 3]
     np.testing.assert_allclose(tip.numpy(), [0.8172, 0.2329, 0.0628], atol=1e-4)
 
 
@@ -79,11 +81,11 @@ def test_joint_space_is_normalised_to_the_urdf_limits_within_pi(arm):
 
 def test_fcl_validity_on_planted_poses(arm):
     stretched = arm.normalised(np.zeros(6))                       # tool0 at (0.817, 0.233, 0.063)
-    box = FclArmChecker(arm, np.array([[0.80, 0.23, 0.06]]), np.array([[0.05, 0.05, 0.05]]))
+    box = FclArmChecker(arm, Obstacles(np.array([[0.80, 0.23, 0.06]]), np.array([[0.05, 0.05, 0.05]])))
     assert box.clearance(stretched[None])[0] <= 0                 # the hand is inside the box
     turned = arm.normalised(np.array([PI, 0, 0, 0, 0, 0]))        # the same pose, turned away from it
     assert 0.5 < box.clearance(turned[None])[0] < 0.8              # its shoulder is nearest now
-    far = FclArmChecker(arm, np.array([[5.0, 5.0, 5.0]]), np.array([[0.1, 0.1, 0.1]]))
+    far = FclArmChecker(arm, Obstacles(np.array([[5.0, 5.0, 5.0]]), np.array([[0.1, 0.1, 0.1]])))
     upper_arm_into_base = arm.normalised(np.array([0, PI / 2, 0, 0, 0, 0]))
     folded_elbow = arm.normalised(np.array([0, 0, 0.95 * PI, 0, 0, 0]))
     assert far.clearance(np.stack([upper_arm_into_base, folded_elbow])).tolist() == [0.0, 0.0]
@@ -135,7 +137,7 @@ def test_the_paths_least_clearance_is_found_with_few_distance_calls(scene):
 
 def test_kinematics_matches_pytorch_kinematics(arm):
     x = np.random.default_rng(1).uniform(-0.5, 0.5, size=(200, 6))
-    frames = arm.chain.forward_kinematics(torch.as_tensor(arm.joints(x), dtype=torch.float32), end_only=False)
+    frames = arm.chain.forward_kinematics(torch.as_tensor(arm.joints(x), dtype=torch.float32))
     for dtype in (torch.float64, torch.float32):
         poses = arm.link_poses(x, dtype)
         for link in arm.links:
@@ -173,7 +175,7 @@ def test_self_collision_agrees_with_fcl(arm, scene):
     """Far from any obstacle: the balls find most configurations where two non-adjacent links touch, and
     call few of the others colliding (docs/results.md#labelling-and-distance-benchmarks)."""
     env = scene.envs[1]
-    far = FclArmChecker(arm, np.array([[5.0, 5.0, 5.0]]), np.array([[0.1, 0.1, 0.1]]))
+    far = FclArmChecker(arm, Obstacles(np.array([[5.0, 5.0, 5.0]]), np.array([[0.1, 0.1, 0.1]])))
     q = np.random.default_rng(5).uniform(-0.5, 0.5, size=(600, 6))
     collides = far.clearance(q) <= 0
     approx = env.self_distance(q)

@@ -1,6 +1,7 @@
-"""Exact clearance of an arm among boxes with python-fcl: robot-scene distance and self-collision.
+"""Exact clearance of an arm among obstacles with python-fcl: robot-scene distance and self-collision.
 
-clearance(q) = min over links and boxes of the fcl distance (metres) when no two non-adjacent links touch,
+Boxes, cylinders and spheres are fcl's primitives (exact distance and depth), meshes its BVH models.
+clearance(q) = min over links and obstacles of the fcl distance (metres) when no two non-adjacent links touch,
 else 0. fcl gives primitives a negative penetration depth but a triangle mesh 0 when it penetrates, so
 "in collision" is clearance <= 0, never a depth.
 """
@@ -10,18 +11,18 @@ from __future__ import annotations
 import fcl
 import numpy as np
 
+from pnmp.geometry.solids import Obstacles, Solid
 from pnmp.robots.arm import SerialArm
-from pnmp.robots.urdf import CollisionShape
 
 
-def _geometry(shape: CollisionShape) -> tuple[fcl.CollisionGeometry, np.ndarray]:
-    """An fcl geometry and its pose in the link frame (meshes carry their origin in their vertices)."""
+def _geometry(shape: Solid) -> tuple[fcl.CollisionGeometry, np.ndarray]:
+    """An fcl geometry and its pose in the parent frame (meshes carry their pose in their vertices)."""
     if shape.kind == "sphere":
-        return fcl.Sphere(*shape.params), shape.origin
+        return fcl.Sphere(*shape.params), shape.pose
     if shape.kind == "box":
-        return fcl.Box(*shape.params), shape.origin
+        return fcl.Box(*shape.params), shape.pose
     if shape.kind == "cylinder":
-        return fcl.Cylinder(*shape.params), shape.origin
+        return fcl.Cylinder(*shape.params), shape.pose
     bvh = fcl.BVHModel()
     bvh.beginModel(len(shape.mesh.vertices), len(shape.mesh.faces))
     bvh.addSubModel(np.asarray(shape.mesh.vertices, float), np.asarray(shape.mesh.faces, np.int32))
@@ -34,17 +35,18 @@ def _transform(pose: np.ndarray) -> fcl.Transform:
 
 
 class FclArmChecker:
-    """The arm's collision objects and a broad-phase manager of the scene's boxes (world frame)."""
+    """The arm's collision objects and a broad-phase manager of the scene's obstacles (world frame)."""
 
-    def __init__(self, arm: SerialArm, centers: np.ndarray, halves: np.ndarray):
+    def __init__(self, arm: SerialArm, obstacles: Obstacles):
         self.arm = arm
         # keep references to every geometry: fcl objects do not own them from Python's point of view
-        self._geoms = [fcl.Box(*(2 * h)) for h in halves]
-        boxes = [fcl.CollisionObject(g, fcl.Transform(np.asarray(c, float))) for g, c in zip(self._geoms, centers)]
+        placed = [(fcl.Box(*(2 * h)), fcl.Transform(np.asarray(c, float))) for c, h in zip(obstacles.centers, obstacles.halves)]
+        placed += [(geom, _transform(pose)) for geom, pose in map(_geometry, obstacles.solids)]
+        self._geoms = [g for g, _ in placed]
+        self._obstacles = [fcl.CollisionObject(g, t) for g, t in placed]
         self.scene = fcl.DynamicAABBTreeCollisionManager()
-        self.scene.registerObjects(boxes)
+        self.scene.registerObjects(self._obstacles)
         self.scene.setup()
-        self._boxes = boxes
         self.objects: dict[str, list[tuple[fcl.CollisionObject, np.ndarray]]] = {}
         for link, shapes in arm.shapes.items():
             for shape in shapes:

@@ -33,7 +33,7 @@ import torch
 import trimesh
 from scipy.cluster.vq import kmeans2
 
-from pnmp.robots.urdf import CollisionShape
+from pnmp.geometry.solids import Solid
 
 
 @dataclass(frozen=True)
@@ -67,11 +67,11 @@ def fit_balls(mesh: trimesh.Trimesh, count: int, rng: np.random.Generator, edge:
     return Balls(centers[used], radii[used], inner[used])
 
 
-def shape_balls(shape: CollisionShape, count: int, rng: np.random.Generator, cover: bool = True) -> Balls:
+def shape_balls(shape: Solid, count: int, rng: np.random.Generator, cover: bool = True) -> Balls:
     """A sphere primitive is its own ball; other shapes get ``count`` covering balls (``cover``) or, for
     self-collision, ``count`` centres whose radii are only filled in as rho."""
     if shape.kind == "sphere":
-        return Balls(shape.origin[None, :3, 3], np.array(shape.params), np.array(shape.params))
+        return Balls(shape.pose[None, :3, 3], np.array(shape.params), np.array(shape.params))
     if cover:
         return fit_balls(shape.mesh, count, rng)
     centers, inner = interior_centers(shape.mesh, count, rng)
@@ -99,7 +99,7 @@ class ArmBalls:
     pair_count: int                 # len(self_pairs)
 
     @classmethod
-    def build(cls, links: list[str], shapes: dict[str, list[CollisionShape]], self_pairs: list[tuple[str, str]],
+    def build(cls, links: list[str], shapes: dict[str, list[Solid]], self_pairs: list[tuple[str, str]],
               count: int, self_count: int, self_tolerance: float, seed: int = 0) -> ArmBalls:
         rng = np.random.default_rng(seed)
 

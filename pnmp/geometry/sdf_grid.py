@@ -5,7 +5,8 @@ so m = margin outside it. The read at a point x takes the nearest node g (clampe
 returns m(g) - |x - g*| <= m(x), with g* the unclamped nearest node (outside the grid m(g) = margin and
 |x - g*| <= sqrt(3) h / 2): conservative, and at most 2 |x - g*| <= sqrt(3) h (``error_bound``) too low.
 One random memory read per point (the values are float16, rounded down, to halve the memory it touches),
-about 40-65 ns per point on one core of the 2-core machine. Obstacles of any shape (rotated boxes, cylinders, meshes) only change how the grid is filled.
+about 40-65 ns per point on one core of the 2-core machine. Obstacles of any shape (rotated boxes,
+cylinders, spheres, meshes: ``pnmp.geometry.solids``) only change how the grid is filled.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ import numpy as np
 import torch
 
 from pnmp.errors import PnmpError
+from pnmp.geometry.solids import Obstacles, fill_grid
 from pnmp.grid import Grid
 
 
@@ -44,14 +46,19 @@ class SdfGrid:
     margin: float
 
     @classmethod
-    def from_boxes(cls, centers: np.ndarray, halves: np.ndarray, step: float, margin: float) -> SdfGrid:
-        lower = (centers - halves).min(0) - margin
-        n = np.ceil(((centers + halves).max(0) + margin - lower) / step).astype(int) + 1
+    def from_obstacles(cls, obstacles: Obstacles, step: float, margin: float) -> SdfGrid:
+        """The grid over the obstacles' bounds widened by ``margin``: the axis-aligned boxes filled
+        separably (:func:`box_sdf_on_grid`), every other solid by its own distance (``solids.fill_grid``)."""
+        bounds = obstacles.bounds
+        lower = bounds[0] - margin
+        n = np.ceil((bounds[1] + margin - lower) / step).astype(int) + 1
         grid = Grid(tuple(lower.tolist()), tuple((lower + (n - 1) * step).tolist()), tuple(n.tolist()))
         if grid.size >= 2**24:
             raise PnmpError(f"robot.sdf_resolution: {step} m gives a grid of {grid.size} nodes around the "
                             f"obstacles, over 2^24: choose a coarser one")
-        values = box_sdf_on_grid(grid.axes, centers, halves, margin)
+        values = box_sdf_on_grid(grid.axes, obstacles.centers, obstacles.halves, margin)
+        for solid in obstacles.solids:
+            fill_grid(solid, grid.axes, values, margin)
         values[[0, -1]] = values[:, [0, -1]] = values[:, :, [0, -1]] = margin
         half = torch.as_tensor(values).half()   # rounded down: the read stays a lower bound
         half = torch.where(half.float() > torch.as_tensor(values), half.nextafter(torch.tensor(-np.inf).half()), half)

@@ -1,5 +1,9 @@
-"""A serial arm from a URDF: batched forward kinematics (``pnmp.robots.kinematics``, from the chain that
-pytorch-kinematics parses), the normalised C-space, and the collision shapes of its links posed in the world.
+"""An arm from a URDF (and its SRDF): batched forward kinematics (``pnmp.robots.kinematics``, from the tree
+that pytorch-kinematics parses), the normalised C-space of its planned joints, and the collision shapes of
+its links posed in the world.
+
+Every moving joint's value is an affine function of the planned joints' theta: theta_all = A theta + b
+(a planned joint its own value, a mimic joint m theta_j + c, any other a fixed value).
 
 A normalised configuration x in [-0.5, 0.5]^dof maps to joint angles theta = lo + (x + 0.5) (hi - lo),
 with [lo, hi] the URDF's limits intersected with [-pi, pi] (the paper's theta = 2 pi x where the URDF
@@ -9,29 +13,38 @@ allows the full turn).
 from __future__ import annotations
 
 import math
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from functools import cached_property
+from pathlib import Path
 
 import numpy as np
 import pytorch_kinematics as pk
 import torch
 
 from pnmp.config import RobotSpec
-from pnmp.errors import PnmpError
+from pnmp.errors import PnmpError, one_line
 from pnmp.files import read_text
 from pnmp.robots.kinematics import ChainKinematics
-from pnmp.robots.urdf import (CollisionShape, collision_shapes, joint_parents, pose_matrix, resolve_urdf,
-                              strip_undeclared_attributes)
+from pnmp.geometry.solids import Solid
+from pnmp.robots.srdf import Srdf, group_joints, read_srdf
+from pnmp.robots.urdf import (Joint, collision_shapes, link_names, pose_matrix, resolve_urdf,
+                              strip_undeclared_attributes, urdf_joints)
 
 
 @dataclass(frozen=True)
 class SerialArm:
-    chain: pk.SerialChain
+    chain: pk.Chain                          # the whole tree, or the chain to ``robot.end_link``
+    joint_names: list[str]                   # the planned joints, (dof,)
     lower: np.ndarray                        # (dof,) radians
     upper: np.ndarray                        # (dof,) radians
-    shapes: dict[str, list[CollisionShape]]  # collision links (in kinematic order) -> shapes in the link frame
+    shapes: dict[str, list[Solid]]           # collision links (in kinematic order) -> shapes in the link frame
     adjacent: frozenset[frozenset[str]]      # link pairs joined by a joint or allowed to touch by the config
     base_pose: np.ndarray                    # (4, 4) pose of the URDF root in the world
+    spread: np.ndarray                       # (moving joints, dof): every moving joint = spread theta + offset
+    offset: np.ndarray                       # (moving joints,)
+    full_turn: np.ndarray                    # (dof,) whether the URDF allows the joint a whole turn
+    world_frames: frozenset[str]             # names of the URDF root's frame (with the SRDF's virtual joints')
 
     @property
     def dof(self) -> int:
@@ -62,9 +75,14 @@ class SerialArm:
         """x = (theta - lo) / (hi - lo) - 0.5, the inverse of :meth:`joints`."""
         return (np.asarray(theta, float) - self.lower) / self.joint_range - 0.5
 
+    def wrapped(self, theta: np.ndarray) -> np.ndarray:
+        """Angles of the joints that may turn a whole time brought into [-pi, pi) (the same pose)."""
+        theta = np.asarray(theta, float)
+        return np.where(self.full_turn, (theta + math.pi) % (2 * math.pi) - math.pi, theta)
+
     @cached_property
     def kinematics(self) -> ChainKinematics:
-        return ChainKinematics.from_chain(self.chain, self.base_pose)
+        return ChainKinematics.from_chain(self.chain, self.base_pose, self.spread, self.offset)
 
     @torch.no_grad()
     def link_poses(self, x: np.ndarray | torch.Tensor, dtype: torch.dtype = torch.float64) -> dict[str, torch.Tensor]:
@@ -94,30 +112,94 @@ def _collision_adjacency(links: list[str], parents: dict[str, str]) -> frozenset
     return frozenset(pairs)
 
 
-def load_arm(spec: RobotSpec) -> SerialArm:
-    """Build the arm of a scene's ``robot:`` block; a bad URDF or link name is a one-line PnmpError."""
-    path = resolve_urdf(spec.urdf)
+def _planned(spec: RobotSpec, srdf: Srdf | None, joints: dict[str, Joint], moving: list[str], links: list[str],
+             source: str) -> list[str]:
+    """The planned joints (``robot.joints``, the SRDF group's, or every moving joint that mimics none),
+    each a moving joint of the chain that mimics none."""
+    if spec.joints is not None:
+        names, option = spec.joints, "robot.joints"
+    elif spec.group is not None:
+        names, option = group_joints(srdf, spec.group, joints, links), f"robot.group {spec.group!r}"
+        names = [n for n in names if joints[n].type != "fixed" and joints[n].mimic is None]
+    else:
+        return [n for n in moving if joints[n].mimic is None]
+    free = [n for n in moving if joints[n].mimic is None]
+    for i, name in enumerate(names):
+        if name not in free:
+            what = "a mimic joint" if name in joints and joints[name].mimic else "not a moving joint of the chain"
+            raise PnmpError(f"{source}: {option}: {name!r} is {what} (moving joints: {', '.join(free)})")
+    if len(set(names)) != len(names) or not names:
+        raise PnmpError(f"{source}: {option}: expected distinct joint names, got {names}")
+    return list(names)
+
+
+def _joint_map(moving: list[str], planned: list[str], joints: dict[str, Joint], fixed: dict[str, float],
+               source: str) -> tuple[np.ndarray, np.ndarray]:
+    """(A, b) with every moving joint's value A theta + b from the planned joints' theta: a planned joint
+    is its own, a mimic joint m theta_j + c of its joint's value, any other ``fixed``'s value or 0."""
+    for name in fixed:
+        if name not in moving or name in planned or joints[name].mimic is not None:
+            why = "planned" if name in planned else "a mimic joint" if name in joints and joints[name].mimic else \
+                "not a moving joint of the chain"
+            raise PnmpError(f"{source}: robot.fixed_joints.{name}: {why}")
+    spread, offset = np.zeros((len(moving), len(planned))), np.zeros(len(moving))
+
+    def value(name: str, depth: int = 0) -> tuple[np.ndarray, float]:
+        if name in planned:
+            return np.eye(len(planned))[planned.index(name)], 0.0
+        follows = joints[name].mimic
+        if follows is None:
+            return np.zeros(len(planned)), float(fixed.get(name, 0.0))
+        if follows[0] not in joints or depth > len(joints):
+            raise PnmpError(f"{source}: joint {name!r}: <mimic joint={follows[0]!r}>: no such joint (or a cycle)")
+        row, const = value(follows[0], depth + 1)
+        return follows[1] * row, follows[1] * const + follows[2]
+
+    for i, name in enumerate(moving):
+        spread[i], offset[i] = value(name)
+    return spread, offset
+
+
+def load_arm(spec: RobotSpec, base_dir: Path = Path(".")) -> SerialArm:
+    """Build the arm of a scene's ``robot:`` block (file paths relative to ``base_dir``); a bad URDF,
+    SRDF, joint or link name is a one-line PnmpError naming the file."""
+    path = resolve_urdf(spec.urdf, base_dir)
     text = strip_undeclared_attributes(read_text(path, "URDF file"))
     try:
-        chain = pk.build_serial_chain_from_urdf(text.encode(), spec.end_link)
+        joints, all_links = urdf_joints(text), link_names(text)
+    except (ET.ParseError, AttributeError) as exc:
+        raise PnmpError(f"{path}: not a valid URDF: {one_line(exc)}") from None
+    try:
+        chain = (pk.build_chain_from_urdf(text.encode()) if spec.end_link is None
+                 else pk.build_serial_chain_from_urdf(text.encode(), spec.end_link))
     except Exception as exc:  # pytorch-kinematics raises KeyError/ValueError for unknown links
-        raise PnmpError(f"robot.end_link: cannot build a chain to {spec.end_link!r} in {path.name}: {exc}") from None
-    lo, hi = (np.asarray(v, float) for v in chain.get_joint_limits())
+        raise PnmpError(f"{path}: robot.end_link: cannot build a chain to {spec.end_link!r}: {exc}") from None
+    srdf = read_srdf(base_dir / spec.srdf) if spec.srdf is not None else None
+    moving = chain.get_joint_parameter_names()
+    planned = _planned(spec, srdf, joints, moving, all_links, str(path))
+    spread, offset = _joint_map(moving, planned, joints, spec.fixed_joints, str(path))
+    lo, hi = (np.asarray(v, float)[[moving.index(n) for n in planned]] for v in chain.get_joint_limits())
     lower, upper = np.maximum(lo, -math.pi), np.minimum(hi, math.pi)
     if np.any(upper <= lower):
-        raise PnmpError(f"robot.urdf: {path.name} has an empty joint range within [-pi, pi]")
-    frames = set(chain.get_frame_names(exclude_fixed=False))
-    shapes = {link: s for link, s in collision_shapes(text, path.parent).items() if link in frames}
-    order = [f for f in chain.get_frame_names(exclude_fixed=False) if f in shapes]
-    shapes = {link: shapes[link] for link in order}
+        raise PnmpError(f"{path}: a planned joint has an empty joint range within [-pi, pi]")
+    frames = chain.get_frame_names(exclude_fixed=False)
+    shapes = collision_shapes(text, path.parent, str(path))
+    shapes = {link: shapes[link] for link in frames if link in shapes}
     if not shapes:
-        raise PnmpError(f"robot.urdf: {path.name} has no <collision> geometry on the chain to {spec.end_link}")
-    for i, pair in enumerate(spec.allowed_collisions):
-        unknown = [link for link in pair if link not in shapes]
+        raise PnmpError(f"{path}: no <collision> geometry on the chain")
+    allowed = set()
+    named = [(f"robot.allowed_collisions.{i}", pair) for i, pair in enumerate(spec.allowed_collisions)]
+    named += [(f"{srdf.path}: disable_collisions {i}", pair) for i, pair in enumerate(srdf.disabled if srdf else [])]
+    for where, pair in named:
+        unknown = [link for link in pair if link not in all_links]
         if unknown:
-            raise PnmpError(f"robot.allowed_collisions.{i}: {unknown[0]!r} is not a collision link "
-                            f"(known: {', '.join(order)})")
-    allowed = {frozenset(pair) for pair in spec.allowed_collisions}
-    return SerialArm(chain=chain, lower=lower, upper=upper, shapes=shapes,
-                     adjacent=_collision_adjacency(order, joint_parents(text)) | allowed,
-                     base_pose=pose_matrix(spec.base_xyz, spec.base_rpy))
+            raise PnmpError(f"{where}: {unknown[0]!r} is not a link of {path.name}")
+        if all(link in shapes for link in pair):   # a pair with a link without geometry never touches
+            allowed.add(frozenset(pair))
+    parents = {j.child: j.parent for j in joints.values()}
+    roots = [link for link in all_links if link not in parents]
+    return SerialArm(chain=chain, joint_names=planned, lower=lower, upper=upper, shapes=shapes,
+                     adjacent=_collision_adjacency(list(shapes), parents) | allowed,
+                     base_pose=pose_matrix(spec.base_xyz, spec.base_rpy), spread=spread, offset=offset,
+                     full_turn=(hi - lo) >= 2 * math.pi - 1e-9,
+                     world_frames=frozenset({*roots, *(srdf.world_frames if srdf else ())}))

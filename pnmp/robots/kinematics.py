@@ -7,7 +7,8 @@ link and joint offsets) and joint axis a_f (unit) turns by theta:
     R_f = R_p A_f,                   t_f = t_p + R_p b_f           (fixed)
 with Rodrigues Rot(a, theta) = I + sin(theta) K + (1 - cos(theta)) K^2, K the cross-product matrix of a, so
 A Rot = A + sin(theta) (A K) + (1 - cos(theta)) (A K^2) with the three products precomputed. The root's
-parent is the arm's base pose. Frames that no joint moves stay unbatched constants.
+parent is the arm's base pose. Frames that no joint moves stay unbatched constants. The chain's joint values
+are an affine map of the planned ones, theta_all = A theta + b (``pnmp.robots.arm``).
 """
 
 from __future__ import annotations
@@ -36,9 +37,12 @@ class ChainKinematics:
     slides: torch.Tensor                 # (F, 3) A_f a_f (prismatic)
     base: torch.Tensor                   # (4, 4) world pose of the root's parent
     frames: dict[str, int]               # frame name -> index
+    spread: torch.Tensor                 # (J, dof) A of theta_all = A theta + b
+    offset: torch.Tensor                 # (J,) b
 
     @classmethod
-    def from_chain(cls, chain: pk.SerialChain, base_pose: np.ndarray) -> ChainKinematics:
+    def from_chain(cls, chain: pk.Chain, base_pose: np.ndarray, spread: np.ndarray,
+                   offset: np.ndarray) -> ChainKinematics:
         names = [chain.idx_to_frame[i] for i in range(len(chain.idx_to_frame))]
         index = {name: i for i, name in enumerate(names)}
         parents, joint, prismatic, rotations, offsets, slides = [], [], [], [], [], []
@@ -58,17 +62,18 @@ class ChainKinematics:
             joint.append(int(chain.joint_indices[i]) if kind else -1)
             prismatic.append(kind == 2)
         return cls(parents, joint, prismatic, torch.stack(rotations), torch.stack(offsets), torch.stack(slides),
-                   torch.as_tensor(base_pose, dtype=torch.float64), index)
+                   torch.as_tensor(base_pose, dtype=torch.float64), index,
+                   torch.as_tensor(spread, dtype=torch.float64), torch.as_tensor(offset, dtype=torch.float64))
 
     def poses(self, theta: torch.Tensor, wanted: list[str]) -> tuple[list[torch.Tensor], list[torch.Tensor]]:
         """Transposed world rotations (3, 3, N) (element [k, i, n] = R[i, k] of configuration n) and
-        translations (3, N) of the ``wanted`` frames at joint values ``theta`` (N, dof), in theta's dtype.
+        translations (3, N) of the ``wanted`` frames at planned joint values ``theta`` (N, dof), in theta's dtype.
         The batch is the last axis so that every step is a contiguous elementwise op or one small matrix
         product: R_p [A | A K | A K^2] is (9, 3) x (3, 3N) in this layout."""
         like, n = theta.dtype, len(theta)
         weights = self.rotations.to(like).permute(0, 1, 3, 2).reshape(-1, 9, 3)  # per frame [A|AK|AK^2]^T
         off, slide = self.offsets.to(like), self.slides.to(like)
-        angles = theta.T.contiguous()
+        angles = torch.addmm(self.offset.to(like)[:, None], self.spread.to(like), theta.T)   # (J, N)
         sines, cosines = torch.sin(angles), 1 - torch.cos(angles)
         world_r, world_t = [], []
         for f, (p, j) in enumerate(zip(self.parents, self.joint)):

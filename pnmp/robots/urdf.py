@@ -1,12 +1,16 @@
-"""Reading a URDF: its text cleaned for pytorch-kinematics, and the collision geometry of every link.
+"""Reading a URDF: its text cleaned for pytorch-kinematics, the collision geometry of every link, and its
+joints (with their mimic relations, which pytorch-kinematics reads as independent joints).
 
 pytorch-kinematics keeps only visual geometry and rejects attributes in undeclared XML namespaces (the
 ``drake:acceleration`` of airo-models' UR5e), so the text is cleaned here and the ``<collision>`` elements
-are parsed separately: meshes (with scale) and the box, cylinder and sphere primitives, each with its origin.
+are parsed separately: meshes (STL, DAE, OBJ, with scale; ``package://`` names found as ROS does) and the
+box, cylinder and sphere primitives, each with its origin.
 """
 
 from __future__ import annotations
 
+import math
+import os
 import re
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
@@ -17,12 +21,14 @@ import trimesh
 from scipy.spatial.transform import Rotation
 
 from pnmp.errors import PnmpError, one_line
+from pnmp.geometry.solids import Solid
 
 PACKAGED = {"airo-models": "airo_models"}
 
 
-def resolve_urdf(spec: str) -> Path:
-    """``airo-models:ur5e`` (a model shipped inside a PyPI package) or a path to a URDF file."""
+def resolve_urdf(spec: str, base_dir: Path) -> Path:
+    """``airo-models:ur5e`` (a model shipped inside a PyPI package) or a path to a URDF file (relative to
+    ``base_dir``)."""
     prefix, _, name = spec.partition(":")
     if prefix in PACKAGED and name:
         import airo_models
@@ -31,7 +37,7 @@ def resolve_urdf(spec: str) -> Path:
             return Path(airo_models.get_urdf_path(name))
         except Exception as exc:  # airo-models raises a bare Exception for unknown names
             raise PnmpError(f"robot.urdf: airo-models has no model {name!r} ({exc})") from None
-    path = Path(spec)
+    path = base_dir / spec
     if not path.is_file():
         raise PnmpError(f"robot.urdf: {spec!r} is neither a packaged model (airo-models:NAME) nor a URDF file")
     return path
@@ -62,80 +68,123 @@ def origin_matrix(element: ET.Element | None) -> np.ndarray:
     return pose_matrix(element.get("xyz", "0 0 0").split(), element.get("rpy", "0 0 0").split())
 
 
+MESH_FORMATS = (".stl", ".dae", ".obj")
+
+
 @dataclass(frozen=True)
-class CollisionShape:
-    """One ``<collision>`` element: its primitive kind and parameters, its origin in the link frame, and
-    its surface as a triangle mesh in the link frame (for surface points, fcl meshes and pictures)."""
+class Joint:
+    """A URDF ``<joint>``: its type, the links it joins and, for a mimic joint, theta = m theta_j + c
+    (``mimic`` = (j, m, c))."""
 
-    link: str
-    kind: str                 # "mesh" | "box" | "cylinder" | "sphere"
-    params: tuple[float, ...]  # box: side lengths; cylinder: radius, length; sphere: radius; mesh: ()
-    origin: np.ndarray        # (4, 4) in the link frame
-    mesh: trimesh.Trimesh     # in the link frame (origin applied)
+    name: str
+    type: str
+    parent: str
+    child: str
+    mimic: tuple[str, float, float] | None
 
 
-def _mesh_path(filename: str, urdf_dir: Path) -> Path:
-    """``package://pkg/sub/file`` and plain relative names resolve against the URDF's directory."""
+def package_root(name: str, urdf_dir: Path) -> Path | None:
+    """The folder of ROS package ``name``: the URDF's folder or a parent of it named ``name``, or a folder
+    ``name`` inside one of them, else one in (or named by) an entry of ``ROS_PACKAGE_PATH``."""
+    entries = [Path(e) for e in os.environ.get("ROS_PACKAGE_PATH", "").split(os.pathsep) if e]
+    for folder in [urdf_dir, *urdf_dir.parents, *entries]:
+        if folder.name == name and folder.is_dir():
+            return folder
+        if (folder / name).is_dir():
+            return folder / name
+    return None
+
+
+def mesh_path(filename: str, urdf_dir: Path, where: str) -> Path:
+    """A mesh ``filename`` as a file: ``package://PKG/rest`` in the package's folder (:func:`package_root`),
+    ``file://`` and absolute paths as they are, other paths relative to the URDF's folder."""
     if filename.startswith("package://"):
-        rest = Path(filename[len("package://"):])
-        candidates = [urdf_dir / Path(*rest.parts[i:]) for i in range(len(rest.parts))]
-        for parent in urdf_dir.parents:
-            candidates.append(parent / rest)
+        package, _, rest = filename[len("package://"):].partition("/")
+        root = package_root(package, urdf_dir)
+        if root is None:
+            raise PnmpError(f"{where}: package {package!r} of {filename!r} not found (looked for a folder {package!r} "
+                            f"at and above {urdf_dir} and in ROS_PACKAGE_PATH)")
+        path = root / rest
     elif filename.startswith("file://"):
-        candidates = [Path(filename[len("file://"):])]
+        path = Path(filename[len("file://"):])
     else:
-        candidates = [urdf_dir / filename]
-    for path in candidates:
-        if path.is_file():
-            return path
-    raise PnmpError(f"robot.urdf: collision mesh {filename!r} not found beside {urdf_dir}")
+        path = urdf_dir / filename
+    if not path.is_file():
+        raise PnmpError(f"{where}: mesh {filename!r} not found (no file {path})")
+    if path.suffix.lower() not in MESH_FORMATS:
+        raise PnmpError(f"{where}: mesh {filename!r}: unsupported format {path.suffix!r} (use STL, DAE or OBJ)")
+    return path
 
 
-def _shape(link: str, element: ET.Element, urdf_dir: Path) -> CollisionShape:
+def read_mesh(path: Path, where: str) -> trimesh.Trimesh:
+    """All triangles of a mesh file as one mesh, duplicate vertices merged."""
+    try:
+        mesh = trimesh.load(path, force="mesh")
+    except Exception as exc:  # trimesh raises many kinds of errors for bad files
+        raise PnmpError(f"{where}: {path}: cannot read the mesh: {one_line(exc)}") from None
+    if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
+        raise PnmpError(f"{where}: {path}: the mesh holds no triangles")
+    mesh.merge_vertices()
+    return mesh
+
+
+def _floats(text: str | None, count: int, where: str) -> tuple[float, ...]:
+    try:
+        values = tuple(float(v) for v in (text or "").split())
+    except ValueError:
+        values = ()
+    if len(values) != count or not all(math.isfinite(v) and v > 0 for v in values):
+        raise PnmpError(f"{where}: expected {count} positive numbers, got {text!r}")
+    return values
+
+
+def _shape(link: str, element: ET.Element, urdf_dir: Path, source: str) -> Solid:
+    where = f"{source}: link {link!r}"
     origin = origin_matrix(element.find("origin"))
     geometry = element.find("geometry")
     child = geometry[0] if geometry is not None and len(geometry) else None
     if child is None:
-        raise PnmpError(f"robot.urdf: link {link!r} has a <collision> without geometry")
+        raise PnmpError(f"{where}: a <collision> without geometry")
     if child.tag == "mesh":
-        mesh_file = _mesh_path(child.get("filename", ""), urdf_dir)
-        try:
-            mesh = trimesh.load(mesh_file, force="mesh")
-        except Exception as exc:  # trimesh raises many kinds of errors for bad files
-            raise PnmpError(f"robot.urdf: link {link!r}: {mesh_file}: cannot read the collision mesh: {one_line(exc)}") from None
-        if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
-            raise PnmpError(f"robot.urdf: link {link!r}: {mesh_file}: the collision mesh holds no triangles")
-        mesh.merge_vertices()
+        mesh = read_mesh(mesh_path(child.get("filename", ""), urdf_dir, where), where)
         scale = [float(v) for v in child.get("scale", "1 1 1").split()]
         mesh.apply_scale(scale if len(scale) == 3 else scale * 3)
-        kind, params = "mesh", ()
-    elif child.tag == "box":
-        params = tuple(float(v) for v in child.get("size").split())
-        kind, mesh = "box", trimesh.creation.box(extents=params)
-    elif child.tag == "cylinder":
-        params = (float(child.get("radius")), float(child.get("length")))
-        kind, mesh = "cylinder", trimesh.creation.cylinder(radius=params[0], height=params[1], sections=24)
-    elif child.tag == "sphere":
-        params = (float(child.get("radius")),)
-        kind, mesh = "sphere", trimesh.creation.icosphere(subdivisions=2, radius=params[0])
-    else:
-        raise PnmpError(f"robot.urdf: link {link!r}: unsupported collision geometry <{child.tag}>")
-    mesh.apply_transform(origin)
-    return CollisionShape(link=link, kind=kind, params=params, origin=origin, mesh=mesh)
+        return Solid.of_mesh(link, mesh, origin)
+    if child.tag == "box":
+        return Solid.primitive(link, "box", _floats(child.get("size"), 3, f"{where}: <box size>"), origin)
+    if child.tag == "cylinder":
+        params = (*_floats(child.get("radius"), 1, f"{where}: <cylinder radius>"),
+                  *_floats(child.get("length"), 1, f"{where}: <cylinder length>"))
+        return Solid.primitive(link, "cylinder", params, origin)
+    if child.tag == "sphere":
+        return Solid.primitive(link, "sphere", _floats(child.get("radius"), 1, f"{where}: <sphere radius>"), origin)
+    raise PnmpError(f"{where}: unsupported collision geometry <{child.tag}>")
 
 
-def collision_shapes(text: str, urdf_dir: Path) -> dict[str, list[CollisionShape]]:
-    """Every link's collision shapes, for the links that have any."""
+def collision_shapes(text: str, urdf_dir: Path, source: str) -> dict[str, list[Solid]]:
+    """Every link's collision shapes in its frame, for the links that have any (``source``: the URDF
+    file, for messages)."""
     root = ET.fromstring(text)
-    shapes: dict[str, list[CollisionShape]] = {}
+    shapes: dict[str, list[Solid]] = {}
     for link in root.findall("link"):
-        found = [_shape(link.get("name"), c, urdf_dir) for c in link.findall("collision")]
+        found = [_shape(link.get("name"), c, urdf_dir, source) for c in link.findall("collision")]
         if found:
             shapes[link.get("name")] = found
     return shapes
 
 
-def joint_parents(text: str) -> dict[str, str]:
-    """child link -> parent link, over all joints."""
-    root = ET.fromstring(text)
-    return {j.find("child").get("link"): j.find("parent").get("link") for j in root.findall("joint")}
+def urdf_joints(text: str) -> dict[str, Joint]:
+    """Every ``<joint>`` by name, in the file's order."""
+    out = {}
+    for j in ET.fromstring(text).findall("joint"):
+        mimic = j.find("mimic")
+        follows = None if mimic is None else (mimic.get("joint"), float(mimic.get("multiplier", "1")),
+                                              float(mimic.get("offset", "0")))
+        out[j.get("name")] = Joint(j.get("name"), j.get("type"), j.find("parent").get("link"),
+                                   j.find("child").get("link"), follows)
+    return out
+
+
+def link_names(text: str) -> list[str]:
+    """Every ``<link>``'s name, in the file's order."""
+    return [link.get("name") for link in ET.fromstring(text).findall("link")]

@@ -1,4 +1,5 @@
-"""An arm among boxes as an Environment: configurations are the arm's normalised joint angles.
+"""An arm among obstacles (``pnmp.geometry.solids``) as an Environment: configurations are the arm's
+normalised joint angles.
 
 ``signed_distance`` is the fast batched approximation (balls covering the links against a grid of the
 scene's signed distance, smaller balls for self-collision; metres, ``pnmp.geometry.link_spheres``), used
@@ -19,15 +20,14 @@ from pnmp.config import RobotSpec
 from pnmp.geometry.fcl_distance import FclArmChecker
 from pnmp.geometry.link_spheres import ArmBalls
 from pnmp.geometry.sdf_grid import SdfGrid
+from pnmp.geometry.solids import Obstacles
 from pnmp.robots.arm import SerialArm
-from pnmp.scenes.boxes import box_signed_distance
-from pnmp.scenes.environment import BoxEnvironment
 
 
 @dataclass(frozen=True)
 class ArmEnvironment:
     arm: SerialArm
-    boxes: BoxEnvironment          # world frame, metres
+    obstacles: Obstacles           # world frame, metres
     balls: ArmBalls
     grid: SdfGrid
     exact: FclArmChecker
@@ -39,13 +39,13 @@ class ArmEnvironment:
                          # (docs/results.md#labelling-and-distance-benchmarks)
 
     @classmethod
-    def build(cls, arm: SerialArm, boxes: BoxEnvironment, balls: ArmBalls, spec: RobotSpec,
+    def build(cls, arm: SerialArm, obstacles: Obstacles, balls: ArmBalls, spec: RobotSpec,
               d_max: float) -> ArmEnvironment:
         # the grid resolves distances up to the cap plus the largest ball's radius, so that no ball nearer
         # than the cap reads a saturated value
         margin = 2 * d_max + float(balls.radii.max())
-        grid = SdfGrid.from_boxes(boxes.centers, boxes.halves, spec.sdf_resolution, margin=margin)
-        return cls(arm, boxes, balls, grid, FclArmChecker(arm, boxes.centers, boxes.halves), 2 * d_max)
+        grid = SdfGrid.from_obstacles(obstacles, spec.sdf_resolution, margin=margin)
+        return cls(arm, obstacles, balls, grid, FclArmChecker(arm, obstacles), 2 * d_max)
 
     def scene_distance(self, q: np.ndarray) -> np.ndarray:
         """Robot-scene part of the approximation alone, (N,) metres."""
@@ -85,16 +85,21 @@ class ArmEnvironment:
 
     @torch.no_grad()
     def scene_bound(self, q: np.ndarray) -> np.ndarray:
-        """A lower bound of the exact robot-scene distance, uncapped, (N,) metres: min_k (sdf(c_k) - r_k)
-        with the boxes' exact signed distance at the covering balls' centres, less ``proof_margin``."""
+        """A lower bound of the exact robot-scene distance, (N,) metres: min_k (sdf(c_k) - r_k) with the
+        obstacles' exact signed distance at the covering balls' centres (uncapped), or, where meshes have
+        no exact one, the grid's read (a lower bound, capped at its margin), less ``proof_margin``."""
         x = torch.as_tensor(np.asarray(q, dtype=np.float32).reshape(-1, self.arm.dof))
         radii = self.balls.radii.double().numpy()
         out = [np.zeros(0)]
         for i in range(0, len(x), self.chunk):
             rotations, translations = self.arm.kinematics.poses(self.arm.joints(x[i : i + self.chunk]), self.arm.links)
-            centers = self.balls.world(rotations, translations).permute(2, 0, 1).double().numpy()   # (N, S, 3)
-            sdf = box_signed_distance(centers.reshape(-1, 3), self.boxes.centers, self.boxes.halves)
-            out.append((sdf.reshape(len(centers), -1) - radii).min(1) - self.proof_margin)
+            world = self.balls.world(rotations, translations)                                   # (S, 3, N)
+            if self.obstacles.analytic:
+                centers = world.permute(2, 0, 1).double().numpy()                                  # (N, S, 3)
+                sdf = self.obstacles.signed_distance(centers.reshape(-1, 3)).reshape(len(centers), -1)
+            else:
+                sdf = self.grid(world).T.double().numpy()
+            out.append((sdf - radii).min(1) - self.proof_margin)
         return np.concatenate(out)
 
     def min_clearance(self, q: np.ndarray, chunk: int = 32) -> float:

@@ -143,31 +143,43 @@ def _explicit_env(config: SceneConfig, path: Path, dim: int) -> BoxEnvironment:
     return BoxEnvironment(np.array(centers, float).reshape(-1, dim), np.array(halves, float).reshape(-1, dim))
 
 
-def build_scene(config: SceneConfig, path: Path, cache_dir: Path | None = None) -> Scene:
-    """The environments of a scene read from ``path``; with ``robot:``, its boxes (a 3-D world, metres)
-    around the arm. Distance grids of meshes and point clouds are cached in ``cache_dir`` when given."""
+def _point_envs(config: SceneConfig, path: Path, cache_dir: Path | None) -> tuple[Environment, ...]:
+    """The environments of a scene without a robot, or the box worlds of a robot's generator or obstacles."""
     dim = 3 if config.robot is not None else config.dim
     if config.generator is not None:
-        envs = tuple(generate(config.generator, dim, f"{path}: generator"))
-    elif config.mesh is not None:
-        envs = (mesh_environment(config.mesh, path.parent, cache_dir),)
-    elif config.points is not None:
-        envs = (points_environment(config.points, path.parent, cache_dir),)
-    else:
-        envs = (_explicit_env(config, path, dim),)
+        return tuple(generate(config.generator, dim, f"{path}: generator"))
+    if config.mesh is not None:
+        return (mesh_environment(config.mesh, path.parent, cache_dir),)
+    if config.points is not None:
+        return (points_environment(config.points, path.parent, cache_dir),)
+    return (_explicit_env(config, path, dim),)
+
+
+def build_scene(config: SceneConfig, path: Path, cache_dir: Path | None = None) -> Scene:
+    """The environments of a scene read from ``path``; with ``robot:``, its obstacles (a 3-D world, metres)
+    around the arm: boxes, or MoveIt planning scenes (``environments``). Distance grids of meshes and point
+    clouds are cached in ``cache_dir`` when given."""
     if config.robot is None:
-        return Scene(config=config, envs=envs, source=path, cache_dir=cache_dir)
+        return Scene(config=config, envs=_point_envs(config, path, cache_dir), source=path, cache_dir=cache_dir)
     from pnmp.geometry.link_spheres import ArmBalls   # the arm's stack (torch, fcl) only when needed
+    from pnmp.geometry.solids import Obstacles
     from pnmp.robots.arm import load_arm
     from pnmp.scenes.arm import ArmEnvironment
+    from pnmp.scenes.moveit import planning_scene_obstacles
 
-    arm = load_arm(config.robot)
-    if arm.dof != config.dim:
-        raise PnmpError(f"{path}: dim: the robot has {arm.dof} joints, got dim {config.dim}")
     robot = config.robot
+    arm = load_arm(robot, path.parent)
+    if arm.dof != config.dim:
+        raise PnmpError(f"{path}: dim: the robot has {arm.dof} planned joints ({', '.join(arm.joint_names)}), "
+                        f"got dim {config.dim}")
+    if config.environments is not None:
+        worlds = [planning_scene_obstacles(path.parent / e.moveit_scene, arm.world_frames, arm.base_pose)
+                  for e in config.environments]
+    else:
+        worlds = [Obstacles(e.centers, e.halves) for e in _point_envs(config, path, cache_dir)]
     balls = ArmBalls.build(arm.links, arm.shapes, arm.self_pairs, robot.spheres_per_shape,
                            robot.self_spheres_per_shape, robot.sphere_tolerance)
-    envs = tuple(ArmEnvironment.build(arm, e, balls, config.robot, config.d_max) for e in envs)
+    envs = tuple(ArmEnvironment.build(arm, w, balls, robot, config.d_max) for w in worlds)
     return Scene(config=config, envs=envs, source=path, robot=arm, cache_dir=cache_dir)
 
 

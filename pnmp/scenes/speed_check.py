@@ -265,8 +265,8 @@ def arm_tests(scene: Scene, seed: int = 0) -> Tests:
     jacobian_sq = sum((centres(x + step * torch.eye(arm.dof, dtype=x.dtype)[j]) - base).square().sum(1)
                       for j in range(arm.dof)) / step**2
     k = float(jacobian_sq.max().sqrt())
-    boxes = box_thickness(tuple(e.boxes for e in scene.envs), half=None)
-    w_box = boxes + 2 * float(env.balls.radii.min())
+    thinnest = min((e.obstacles.thickness for e in scene.envs if e.obstacles.count), default=math.inf)
+    w_box = thinnest + 2 * float(env.balls.radii.min())
     w_self = 2 * float(env.balls.self_radii.min())
     return Tests(math.sqrt(arm.dof), min(w_box, w_self) / k, scene.d_max / (2 * k))
 
@@ -301,8 +301,8 @@ def _digest(scene: Scene) -> str | None:
     h = hashlib.sha256(f"{CHECK_VERSION}".encode())
     h.update(scene.config.model_dump_json(include={"dim", "robot", "d_max", "d_min", "speed_check"}).encode())
     for env in scene.envs:
-        boxes = getattr(env, "boxes", env)   # an arm's environment holds its boxes
-        arrays = [getattr(boxes, k) for k in ("centers", "halves", "distances") if hasattr(boxes, k)]
+        arrays = (env.obstacles.fingerprint() if hasattr(env, "obstacles")   # an arm's environment
+                  else [getattr(env, k) for k in ("centers", "halves", "distances") if hasattr(env, k)])
         if not arrays:
             return None
         for a in arrays:

@@ -12,7 +12,6 @@ from matplotlib.figure import Figure
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from pnmp.scenes import Scene
-from pnmp.viz.paths import box_faces
 
 
 def _link_meshes(scene: Scene, max_faces: int = 400) -> dict[str, trimesh.Trimesh]:
@@ -27,13 +26,13 @@ def _link_meshes(scene: Scene, max_faces: int = 400) -> dict[str, trimesh.Trimes
 def arm_motion_figure(scene: Scene, env: int, paths: list[np.ndarray], success: list[bool], title: str = "",
                       frames: int = 6, rows: int = 2) -> Figure:
     """One row per path (the first ``rows``, successful ones first): ``frames`` configurations evenly along
-    it, the links green on a successful path and red otherwise, the cabinet in grey, and the trace of the
+    it, the links green on a successful path and red otherwise, the obstacles in grey, and the trace of the
     end of the chain over the whole path."""
     order = sorted(range(len(paths)), key=lambda i: not success[i])[:rows]
     meshes = _link_meshes(scene)
-    boxes = scene.envs[env].boxes
-    lo = np.minimum((boxes.centers - boxes.halves).min(0), -0.6)
-    hi = np.maximum((boxes.centers + boxes.halves).max(0), 0.9)
+    obstacles = scene.envs[env].obstacles
+    bounds = obstacles.bounds
+    lo, hi = np.minimum(bounds[0], -0.6), np.maximum(bounds[1], 0.9)
     fig = plt.figure(figsize=(3.2 * frames, 3.4 * len(order)))
     for row, i in enumerate(order):
         path = np.asarray(paths[i])
@@ -42,8 +41,8 @@ def arm_motion_figure(scene: Scene, env: int, paths: list[np.ndarray], success: 
         color = "tab:green" if success[i] else "tab:red"
         for col, k in enumerate(np.linspace(0, len(path) - 1, frames).round().astype(int)):
             ax = fig.add_subplot(len(order), frames, row * frames + col + 1, projection="3d")
-            for c, h in zip(boxes.centers, boxes.halves):
-                ax.add_collection3d(Poly3DCollection(box_faces(c, h), facecolor="0.6", edgecolor="0.4",
+            for surface in obstacles.surfaces:
+                ax.add_collection3d(Poly3DCollection(surface.triangles, facecolor="0.6", edgecolor="0.4",
                                                      alpha=0.15, linewidths=0.3))
             for link, mesh in meshes.items():
                 tris = trimesh.transform_points(mesh.vertices, poses[link][k])[mesh.faces]

@@ -1,0 +1,68 @@
+"""Queries from MoveIt motion-plan requests (``moveit_msgs/MotionPlanRequest`` as YAML).
+
+The start is ``start_state.joint_state`` (``name`` and ``position`` lists), the goal the first entry of
+``goal_constraints`` with its ``joint_constraints`` (``joint_name``, ``position``); both by joint name, in
+radians. Joints that are not planned are ignored; a planned joint missing from either is an error. A joint
+that may turn a whole time is brought into [-pi, pi) first (``SerialArm.wrapped``).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from pnmp.errors import PnmpError, short_repr
+from pnmp.files import read_yaml
+from pnmp.robots.arm import SerialArm
+
+
+def _by_name(names: Any, values: Any, arm: SerialArm, where: str) -> dict[str, float]:
+    """{joint: value} of parallel lists, every name a moving joint of the robot."""
+    if not (isinstance(names, list) and isinstance(values, list) and len(names) == len(values)):
+        raise PnmpError(f"{where}: expected lists of joint names and values of one length, got "
+                        f"{short_repr(names)} and {short_repr(values)}")
+    moving = arm.chain.get_joint_parameter_names()
+    out = {}
+    for k, (name, value) in enumerate(zip(names, values)):
+        if name not in moving:
+            raise PnmpError(f"{where}.{k}: unknown joint {short_repr(name)} (moving joints: {', '.join(moving)})")
+        if type(value) not in (int, float) or not np.isfinite(value):
+            raise PnmpError(f"{where}.{k}: joint {name!r}: expected a finite number, got {short_repr(value)}")
+        out[name] = float(value)
+    return out
+
+
+def _planned(values: dict[str, float], arm: SerialArm, where: str) -> np.ndarray:
+    """The planned joints' values (dof,) in radians."""
+    missing = [n for n in arm.joint_names if n not in values]
+    if missing:
+        raise PnmpError(f"{where}: no value for the planned joint {missing[0]!r}")
+    return arm.wrapped(np.array([values[n] for n in arm.joint_names]))
+
+
+def _mapping(value: Any, where: str) -> dict:
+    if not isinstance(value, dict):
+        raise PnmpError(f"{where}: expected a mapping, got {short_repr(value)}")
+    return value
+
+
+def read_request(path: Path, arm: SerialArm) -> tuple[np.ndarray, np.ndarray]:
+    """(start, goal) joint values (dof,) of a motion-plan request file (module docstring)."""
+    request = read_yaml(path)
+    state = _mapping(_mapping(request.get("start_state"), f"{path}: start_state").get("joint_state"),
+                     f"{path}: start_state.joint_state")
+    start = _planned(_by_name(state.get("name"), state.get("position"), arm, f"{path}: start_state.joint_state.name"),
+                     arm, f"{path}: start_state.joint_state")
+    goals = request.get("goal_constraints")
+    if not isinstance(goals, list) or not goals:
+        raise PnmpError(f"{path}: goal_constraints: expected a non-empty list, got {short_repr(goals)}")
+    constraints = _mapping(goals[0], f"{path}: goal_constraints.0").get("joint_constraints")
+    if not isinstance(constraints, list) or not all(isinstance(c, dict) for c in constraints):
+        raise PnmpError(f"{path}: goal_constraints.0.joint_constraints: expected a list of joint constraints "
+                        f"(other constraints are not supported), got {short_repr(constraints)}")
+    where = f"{path}: goal_constraints.0.joint_constraints"
+    goal = _planned(_by_name([c.get("joint_name") for c in constraints], [c.get("position") for c in constraints],
+                             arm, where), arm, where)
+    return start, goal

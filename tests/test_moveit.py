@@ -1,0 +1,239 @@
+"""A user's MoveIt world on disk: a 3-link arm (URDF with a ``package://`` STL mesh, a mimic finger, a fixed
+tool frame), its SRDF, two planning scenes with a rotated box, a cylinder and a sphere (the second with a
+mesh too, and with poses as maps), two motion-plan requests; loaded as a scene, checked against analytic
+distances, run through the pipeline, and its paths written out as joint trajectories."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+import trimesh
+import yaml
+from typer.testing import CliRunner
+
+from pnmp.errors import PnmpError
+from pnmp.planning.queries import load_queries
+from pnmp.planning.trajectory import joint_trajectory, read_trajectory, write_trajectory
+from pnmp.scenes.scene import load_scene_file
+from pnmp_app.cli import app
+
+URDF = """<?xml version="1.0"?>
+<robot name="arm3">
+  <link name="base_link">
+    <collision><origin xyz="0 0 0.05"/><geometry><box size="0.2 0.2 0.1"/></geometry></collision>
+  </link>
+  <link name="link1">
+    <collision><origin xyz="0 0 0.15"/><geometry><cylinder radius="0.04" length="0.3"/></geometry></collision>
+  </link>
+  <link name="link2">
+    <collision><origin xyz="0.15 0 0"/><geometry><box size="0.3 0.06 0.06"/></geometry></collision>
+  </link>
+  <link name="link3">
+    <collision><geometry><mesh filename="package://arm3_description/meshes/link3.stl"/></geometry></collision>
+  </link>
+  <link name="finger">
+    <collision><origin xyz="0.1 0 0"/><geometry><sphere radius="0.03"/></geometry></collision>
+  </link>
+  <link name="tool"/>
+  <joint name="joint1" type="revolute">
+    <parent link="base_link"/><child link="link1"/><origin xyz="0 0 0.1"/><axis xyz="0 0 1"/>
+    <limit lower="-3.14159" upper="3.14159" effort="1" velocity="1"/>
+  </joint>
+  <joint name="joint2" type="revolute">
+    <parent link="link1"/><child link="link2"/><origin xyz="0 0 0.3"/><axis xyz="0 1 0"/>
+    <limit lower="-1.5" upper="1.5" effort="1" velocity="1"/>
+  </joint>
+  <joint name="joint3" type="revolute">
+    <parent link="link2"/><child link="link3"/><origin xyz="0.3 0 0"/><axis xyz="0 1 0"/>
+    <limit lower="-2" upper="2" effort="1" velocity="1"/>
+  </joint>
+  <joint name="finger_joint" type="revolute">
+    <parent link="link3"/><child link="finger"/><origin xyz="0.2 0 0"/><axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/>
+    <mimic joint="joint3" multiplier="0.5" offset="0.1"/>
+  </joint>
+  <joint name="tool_joint" type="fixed">
+    <parent link="finger"/><child link="tool"/><origin xyz="0.13 0 0"/>
+  </joint>
+</robot>
+"""
+
+SRDF = """<?xml version="1.0"?>
+<robot name="arm3">
+  <virtual_joint name="virtual_joint" type="fixed" parent_frame="world" child_link="base_link"/>
+  <group name="arm"><chain base_link="base_link" tip_link="link3"/></group>
+  <group name="wrist"><joint name="joint3"/></group>
+  <disable_collisions link1="base_link" link2="link2" reason="Never"/>
+  <disable_collisions link1="tool" link2="link1" reason="Never"/>
+</robot>
+"""
+
+# the finger ball's centre at joint1 = 0, joint2 = joint3 = 0 (the finger turned by the mimic's offset, 0.1)
+TIP_R, TIP_Z = 0.5 + 0.1 * math.cos(0.1), 0.4 - 0.1 * math.sin(0.1)
+D, A, R_TIP = 0.15, 0.05, 0.03    # the rotated cube's centre distance and half side, the finger ball's radius
+Q45Z = [0.0, 0.0, math.sin(math.pi / 8), math.cos(math.pi / 8)]   # 45 degrees about z
+Q90Y = [0.0, math.sin(math.pi / 4), 0.0, math.cos(math.pi / 4)]   # the cylinder's axis along world x
+SHIFT = np.array([0.1, -0.2, 0.05])   # scene 1's objects: scene 0's moved by this object pose
+
+
+def _primitives() -> list[dict]:
+    """The three primitives of scene 0 (poses as lists) near the finger ball at joint1 = 0, pi/2, -pi/2:
+    a cube turned 45 degrees about z with a vertical edge facing the ball at D - A sqrt 2, a cylinder
+    lying along x 0.12 below the ball (0.12 - 0.04), a sphere 0.15 above it (0.15 - 0.05)."""
+    return [
+        {"id": "rotated_box", "header": {"frame_id": "base_link"},
+         "primitives": [{"type": "box", "dimensions": [2 * A] * 3}],
+         "primitive_poses": [{"position": [TIP_R + D, 0.0, TIP_Z], "orientation": Q45Z}]},
+        {"id": "cylinder", "primitives": [{"type": 3, "dimensions": [0.3, 0.04]}],
+         "primitive_poses": [{"position": [0.0, TIP_R, TIP_Z - 0.12], "orientation": Q90Y}]},
+        {"id": "ball", "header": {"frame_id": "world"}, "primitives": [{"type": "sphere", "dimensions": [0.05]}],
+         "primitive_poses": [{"position": [0.0, -TIP_R, TIP_Z + 0.15]}]},
+    ]
+ANALYTIC = ((0.0, D - A * math.sqrt(2)), (math.pi / 2, 0.12 - 0.04), (-math.pi / 2, 0.15 - 0.05))
+
+
+def _as_maps(obj: dict, offset: list[float]) -> dict:
+    """The same object moved by an object pose ``offset`` (composed with its primitive poses), as maps."""
+    out = dict(obj, pose={"position": dict(zip("xyz", offset)), "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}})
+    out["primitive_poses"] = [{"position": dict(zip("xyz", p["position"])),
+                               **({"orientation": dict(zip("xyzw", p["orientation"]))} if "orientation" in p else {})}
+                              for p in obj["primitive_poses"]]
+    return out
+
+
+def _mesh_object() -> dict:
+    """A 0.1 m cube as a shape_msgs/Mesh where link3 is at joint1 = pi."""
+    cube = trimesh.creation.box(extents=[0.1, 0.1, 0.1])
+    return {"id": "crate", "meshes": [{"vertices": [dict(zip("xyz", v)) for v in cube.vertices.tolist()],
+                                      "triangles": [{"vertex_indices": f} for f in cube.faces.tolist()]}],
+            "mesh_poses": [{"position": [-0.4, 0.0, 0.4], "orientation": [0, 0, 0, 1]}]}
+
+
+def _request(start: list[float], goal: list[float]) -> dict:
+    names = ["joint1", "joint2", "joint3", "finger_joint"]
+    return {"group_name": "arm",
+            "start_state": {"joint_state": {"name": names, "position": [*start, 0.7]}},
+            "goal_constraints": [{"joint_constraints": [
+                {"joint_name": n, "position": v, "tolerance_above": 0.01, "tolerance_below": 0.01, "weight": 1.0}
+                for n, v in zip(names[:3], goal)]}]}
+
+
+SCENE = """\
+name: arm3
+dim: 3
+robot: {urdf: robot/arm3_description/urdf/arm3.urdf, srdf: robot/arm3.srdf, group: arm, sdf_resolution: 0.02,
+        spheres_per_shape: 4, self_spheres_per_shape: 2, max_joint_speed: 0.5}
+environments:
+  - {moveit_scene: scenes/scene0000.yaml}
+  - {moveit_scene: scenes/scene0001.yaml}
+d_max: 0.041666666666666664
+speed_check: false
+planner: {beta: 0.02, d_g: 0.04, max_iters: 300, straight_first: false}
+presets:
+  smoke:
+    data: {pairs_per_env: 600, candidate_batch: 5000}
+    train: {epochs: 2, steps_per_epoch: 2, batch_size: 128, field_images_every: 100}
+    evaluate: {queries_per_env: 2, single_query_samples: 1, plot_queries: 2, feasible: {enabled: false}}
+"""
+
+
+def write_world(root: Path) -> Path:
+    """The files of the module docstring under ``root``; returns the scene file."""
+    description = root / "robot" / "arm3_description"
+    (description / "urdf").mkdir(parents=True)
+    (description / "meshes").mkdir()
+    (description / "urdf" / "arm3.urdf").write_text(URDF)
+    link3 = trimesh.creation.box(extents=[0.2, 0.05, 0.05])
+    link3.apply_translation([0.1, 0.0, 0.0])
+    link3.export(description / "meshes" / "link3.stl")
+    (root / "robot" / "arm3.srdf").write_text(SRDF)
+    (root / "scenes").mkdir()
+    (root / "requests").mkdir()
+    first = {"name": "scene0000", "world": {"collision_objects": _primitives()}}
+    second = {"name": "scene0001", "world": {"collision_objects": [_as_maps(o, SHIFT.tolist()) for o in _primitives()]
+                                             + [_mesh_object()]}}
+    for i, scene in enumerate((first, second)):
+        (root / "scenes" / f"scene000{i}.yaml").write_text(yaml.safe_dump(scene))
+    (root / "requests" / "request0000.yaml").write_text(yaml.safe_dump(_request([1.0, -0.6, 0.4], [-1.0, -0.4, 0.8])))
+    (root / "requests" / "request0001.yaml").write_text(yaml.safe_dump(_request([3.1, 0.0, 0.0], [0.5, -0.5, 0.5])))
+    (root / "queries.json").write_text(json.dumps({"moveit_requests": ["requests/request0000.yaml",
+                                                                      "requests/request0001.yaml"], "env": [0, 1]}))
+    (root / "arm3.yaml").write_text(SCENE)
+    return root / "arm3.yaml"
+
+
+@pytest.fixture(scope="module")
+def world(tmp_path_factory) -> Path:
+    return write_world(tmp_path_factory.mktemp("moveit"))
+
+
+@pytest.fixture(scope="module")
+def scene(world):
+    return load_scene_file(world)
+
+
+def test_the_arm_comes_from_the_urdf_and_the_srdf(scene):
+    """The group's chain gives the planned joints; the mimic finger follows joint3 (0.5 theta_3 + 0.1); the
+    SRDF's pair with a link that has geometry is allowed, the other one dropped."""
+    arm = scene.robot
+    assert arm.joint_names == ["joint1", "joint2", "joint3"] and scene.dim == 3
+    np.testing.assert_allclose(arm.lower, [-3.14159, -1.5, -2])
+    assert arm.links == ["base_link", "link1", "link2", "link3", "finger"]
+    assert frozenset(("base_link", "link2")) in arm.adjacent
+    assert ("base_link", "link3") in arm.self_pairs and ("link1", "finger") in arm.self_pairs
+    assert arm.world_frames == {"base_link", "world"}
+    theta = np.array([0.3, -0.4, 0.8])
+    pose = arm.link_poses(arm.normalised(theta)[None])["finger"][0].numpy()
+    c1, s1 = math.cos(0.3), math.sin(0.3)
+    a2, a3 = -0.4, -0.4 + 0.8   # pitch about y: x' = x cos a + z sin a, z' = -x sin a + z cos a
+    reach = 0.3 * np.array([math.cos(a2), -math.sin(a2)]) + 0.2 * np.array([math.cos(a3), -math.sin(a3)])
+    np.testing.assert_allclose(pose[:3, 3], [c1 * reach[0], s1 * reach[0], 0.4 + reach[1]], atol=1e-6)
+    finger = a3 + 0.5 * 0.8 + 0.1
+    np.testing.assert_allclose(pose[0, 0], c1 * math.cos(finger), atol=1e-6)   # the finger's own x axis
+    np.testing.assert_allclose(pose[2, 0], -math.sin(finger), atol=1e-6)
+
+
+def _tip_config(scene, yaw: float) -> tuple[np.ndarray, np.ndarray]:
+    """The normalised configuration with joint1 = ``yaw`` and the rest 0, and the finger ball's centre."""
+    x = scene.robot.normalised(np.array([yaw, 0.0, 0.0]))
+    finger = scene.robot.link_poses(x[None])["finger"][0].numpy()
+    return x, (finger @ np.array([0.1, 0, 0, 1]))[:3]
+
+
+def test_rotated_primitives_against_analytic_distances(scene):
+    """Scene 0: fcl's clearance is the analytic distance less the finger ball's radius, and the fast
+    distance a lower bound of it within the grid's error (a sphere link is its own ball). Scene 1 (object
+    poses composed with primitive poses, as maps): the exact distance at the moved points is the same, and
+    the grid reads below it within its error."""
+    near, far = scene.envs
+    for yaw, analytic in ANALYTIC:
+        x, tip = _tip_config(scene, yaw)
+        clearance = near.clearance(x[None])[0]
+        assert clearance == pytest.approx(analytic - R_TIP, abs=1e-6)
+        assert near.exact.is_free(x[None])[0] and near.is_free(x[None])[0]
+        fast = near.scene_distance(x[None])[0]
+        assert clearance - near.grid.error_bound - 1e-6 <= fast <= clearance + 1e-6
+        assert near.scene_bound(x[None])[0] <= clearance
+        np.testing.assert_allclose(tip, [TIP_R * math.cos(yaw), TIP_R * math.sin(yaw), TIP_Z], atol=1e-6)
+        moved = np.array([TIP_R * math.cos(yaw), TIP_R * math.sin(yaw), TIP_Z]) + SHIFT
+        primitives = [solid for solid in far.obstacles.solids if solid.kind != "mesh"]
+        assert min(solid.signed_distance(moved[None])[0] for solid in primitives) == pytest.approx(analytic, abs=1e-9)
+        read = float(far.grid(torch.as_tensor(moved[:, None])))
+        assert analytic - far.grid.error_bound <= read <= analytic + 1e-9
+
+
+def test_a_planning_scene_mesh_collides_through_fcl_and_the_grid(scene):
+    """The crate (a shape_msgs/Mesh) holds link3 at joint1 = 3.1 in scene 1 only: fcl says so, the grid's
+    distance is negative there, and the exact bound falls back to the grid (meshes have no closed form)."""
+    near, far = scene.envs
+    x = scene.robot.normalised(np.array([3.1, 0.0, 0.0]))[None]
+    assert near.is_free(x).tolist() == [True] and far.is_free(x).tolist() == [False]
+    assert far.clearance(x)[0] <= 0 < near.clearance(x)[0]
+    assert far.scene_distance(x)[0] < 0 and not far.obstacles.analytic
+    assert far.scene_bound(x)[0] <= 0
+    assert len(near.obstacles.centers) == 0 and len(near.obstacles.solids) == 3   # all three rotated or round
