@@ -237,3 +237,97 @@ def test_a_planning_scene_mesh_collides_through_fcl_and_the_grid(scene):
     assert far.scene_distance(x)[0] < 0 and not far.obstacles.analytic
     assert far.scene_bound(x)[0] <= 0
     assert len(near.obstacles.centers) == 0 and len(near.obstacles.solids) == 3   # all three rotated or round
+
+
+def test_requests_give_the_queries_and_report_the_invalid_ones(scene, world):
+    """request0000 (env 0) is a query at its joint values (the finger's ignored); request0001 starts with
+    link3 inside the crate of env 1: reported, not planned."""
+    user = load_queries(world.parent / "queries.json", scene)
+    arm = scene.robot
+    np.testing.assert_allclose(arm.joints(user.queries["starts"]), [[1.0, -0.6, 0.4]], atol=1e-12)
+    np.testing.assert_allclose(arm.joints(user.queries["goals"]), [[-1.0, -0.4, 0.8]], atol=1e-12)
+    assert user.queries["env"].tolist() == [0]
+    assert user.invalid == ["query 1 (requests/request0001.yaml, env 1): start in collision"]
+
+
+def test_a_trajectory_is_timed_by_the_largest_joint_step_and_reads_back(tmp_path):
+    theta = np.array([[0.0, 0.0, 0.0], [0.5, -0.25, 0.0], [0.5, 0.75, 1.0]])
+    trajectory = joint_trajectory(["a", "b", "c"], theta, max_speed=0.5)
+    assert [p["time_from_start"] for p in trajectory["points"]] == [
+        {"sec": 0, "nanosec": 0}, {"sec": 1, "nanosec": 0}, {"sec": 3, "nanosec": 0}]
+    for name in ("t.json", "t.yaml"):
+        write_trajectory(tmp_path / name, trajectory)
+        names, positions, times = read_trajectory(tmp_path / name)
+        assert names == ["a", "b", "c"] and times.tolist() == [0.0, 1.0, 3.0]
+        np.testing.assert_array_equal(positions, theta)
+    assert yaml.safe_load((tmp_path / "t.yaml").read_text()) == json.loads((tmp_path / "t.json").read_text())
+
+
+def _ok(result) -> None:
+    assert result.exit_code == 0, result.output
+
+
+def test_sample_label_train_evaluate_and_plan_on_the_moveit_world(world, tmp_path):
+    """The stages at the smoke preset on the MoveIt scene file; evaluate plans the valid request and counts
+    the invalid one apart; ``plan --out`` writes the path as a trajectory of the planned joints."""
+    runner = CliRunner()
+    for stage in ("sample", "label", "train"):
+        _ok(runner.invoke(app, [stage, "--scene", str(world), "--preset", "smoke"]))
+    result = runner.invoke(app, ["evaluate", "--scene", str(world), "--preset", "smoke",
+                                 "--queries", str(world.parent / "queries.json")])
+    _ok(result)
+    assert "invalid, not planned: query 1 (requests/request0001.yaml, env 1): start in collision" in result.output
+    metrics = json.loads((tmp_path / "metrics" / "arm3" / "pntfields@queries.json").read_text())
+    assert metrics["n_queries"] == 1 and metrics["n_queries_invalid"] == 1
+    assert metrics["invalid_queries"] == ["query 1 (requests/request0001.yaml, env 1): start in collision"]
+
+    arm = load_scene_file(world).robot
+    start, goal = arm.normalised([1.0, -0.6, 0.4]), arm.normalised([-1.0, -0.4, 0.8])
+    out = tmp_path / "path.yaml"
+    result = runner.invoke(app, ["plan", "--scene", str(world), "--preset", "smoke", "--out", str(out),
+                                 "--start", ",".join(map(str, start)), "--goal", ",".join(map(str, goal)),
+                                 "--set", "evaluate.planner.straight_first=true"])
+    _ok(result)
+    planned = json.loads(result.output.splitlines()[-1])
+    assert planned["success"] and planned["trajectory"] == str(out)
+    names, positions, times = read_trajectory(out)
+    assert names == ["joint1", "joint2", "joint3"]
+    np.testing.assert_allclose(positions, arm.joints(np.array(planned["path"])), atol=1e-5)
+    np.testing.assert_allclose(positions[[0, -1]], [[1.0, -0.6, 0.4], [-1.0, -0.4, 0.8]], atol=1e-5)
+    assert times[-1] == pytest.approx(np.abs(np.diff(positions, axis=0)).max(1).sum() / 0.5, abs=1e-6)
+
+
+def _broken(tmp_path: Path, file: str, old: str, new: str) -> Path:
+    """The world with ``old`` replaced by ``new`` in one of its files."""
+    scene = write_world(tmp_path / "broken")
+    path = scene.parent / file
+    assert old in path.read_text()
+    path.write_text(path.read_text().replace(old, new))
+    return scene
+
+
+@pytest.mark.parametrize("file, old, new, needle", [
+    ("robot/arm3_description/urdf/arm3.urdf", "package://arm3_description/", "package://arm9_description/",
+     "arm3.urdf: link 'link3': package 'arm9_description' of 'package://arm9_description/meshes/link3.stl' not found"),
+    ("robot/arm3_description/urdf/arm3.urdf", "meshes/link3.stl", "meshes/link4.stl", "link 'link3': mesh"),
+    ("arm3.yaml", "group: arm,", "joints: [joint1, elbow, joint3],",
+     "robot.joints: 'elbow' is not a moving joint of the chain"),
+    ("arm3.yaml", "group: arm,", "joints: [joint1, finger_joint, joint3],", "'finger_joint' is a mimic joint"),
+    ("robot/arm3.srdf", 'link2="link2"', 'link2="link7"', "arm3.srdf: disable_collisions 0: 'link7' is not a link"),
+    ("scenes/scene0000.yaml", "type: sphere", "type: cone",
+     "scene0000.yaml: world.collision_objects.2 ('ball').primitives.0.type: unsupported primitive 'cone'"),
+    ("scenes/scene0000.yaml", "frame_id: world", "frame_id: camera_link",
+     "world.collision_objects.2 ('ball').header.frame_id: 'camera_link' is not the robot's root frame"),
+    ("requests/request0000.yaml", "- joint2", "- elbow", "request0000.yaml: start_state.joint_state.name.1: unknown joint 'elbow'"),
+    ("requests/request0000.yaml", "joint_name: joint3", "joint_name: finger_joint",
+     "request0000.yaml: goal_constraints.0.joint_constraints: no value for the planned joint 'joint3'"),
+])
+def test_bad_moveit_input_is_one_line_naming_the_file_and_element(tmp_path, file, old, new, needle):
+    scene = _broken(tmp_path, file, old, new)
+    args = ["sample", "--scene", str(scene), "--preset", "smoke"]
+    if file.startswith("requests/"):
+        args = ["evaluate", "--scene", str(scene), "--preset", "smoke", "--queries", str(scene.parent / "queries.json")]
+    result = CliRunner().invoke(app, args)
+    assert result.exit_code == 2, result.output
+    lines = result.output.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: ") and needle in lines[0], lines
