@@ -14,10 +14,10 @@ from scipy.spatial.transform import Rotation
 
 from pnmp.config import RobotSpec
 from pnmp.geometry.fcl_distance import FclArmChecker
-from pnmp.geometry.solids import Obstacles
 from pnmp.geometry.link_spheres import ArmBalls
 from pnmp.robots.arm import load_arm
 from pnmp.robots.urdf import origin_matrix, resolve_urdf, strip_undeclared_attributes
+from pnmp.solids import Obstacles
 from pnmp_app.conf import load_scene
 
 PI = math.pi

@@ -46,7 +46,7 @@ def test_queries_have_clearance():
 
 
 def test_box_signed_distance_is_exact():
-    from pnmp.scenes.boxes import box_signed_distance
+    from pnmp.boxes import box_signed_distance
 
     c, h = np.zeros((1, 2)), np.full((1, 2), 0.5)
     pts = np.array([[1.0, 0.0], [1.0, 1.0], [0.4, 0.0], [0.0, 0.0]])

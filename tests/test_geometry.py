@@ -11,7 +11,7 @@ from scipy import ndimage
 from typer.testing import CliRunner
 
 from pnmp_app.cli import app
-from pnmp.scenes.boxes import box_signed_distance
+from pnmp.boxes import box_signed_distance
 from pnmp.scenes.generators.floor_plan import floor_plan_layout, to_environment
 from pnmp_app.conf import load_scene
 

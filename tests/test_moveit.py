@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 from pathlib import Path
 
 import numpy as np
@@ -16,9 +17,12 @@ import trimesh
 import yaml
 from typer.testing import CliRunner
 
+from pnmp.config import RobotSpec
 from pnmp.errors import PnmpError
 from pnmp.planning.queries import load_queries
 from pnmp.planning.trajectory import joint_trajectory, read_trajectory, write_trajectory
+from pnmp.robots.arm import load_arm
+from pnmp.robots.urdf import mesh_path, read_mesh
 from pnmp.scenes.scene import load_scene_file
 from pnmp_app.cli import app
 
@@ -198,6 +202,41 @@ def test_the_arm_comes_from_the_urdf_and_the_srdf(scene):
     np.testing.assert_allclose(pose[2, 0], -math.sin(finger), atol=1e-6)
 
 
+def test_joints_by_list_with_the_others_fixed(world):
+    """``robot.joints`` plans joint1 and joint2; joint3 stays at its ``fixed_joints`` value and the finger
+    follows it (0.5 * 0.5 + 0.1)."""
+    spec = RobotSpec(urdf="robot/arm3_description/urdf/arm3.urdf", joints=["joint2", "joint1"], fixed_joints={"joint3": 0.5})
+    arm = load_arm(spec, world.parent)
+    assert arm.joint_names == ["joint2", "joint1"] and arm.dof == 2
+    poses = arm.link_poses(arm.normalised(np.array([-0.4, 0.0]))[None])
+    pitch = lambda pose: math.atan2(-pose[2, 0], pose[0, 0])   # noqa: E731 (rotation about y)
+    assert pitch(poses["link3"][0].numpy()) == pytest.approx(-0.4 + 0.5, abs=1e-6)
+    assert pitch(poses["finger"][0].numpy()) == pytest.approx(-0.4 + 0.5 + 0.35, abs=1e-6)
+    with pytest.raises(PnmpError, match="robot.fixed_joints.joint1: planned"):
+        load_arm(spec.model_copy(update={"fixed_joints": {"joint1": 0.1}}), world.parent)
+
+
+def test_meshes_are_found_by_package_or_path_and_read_as_stl_dae_and_obj(tmp_path, monkeypatch):
+    box = trimesh.creation.box(extents=[0.2, 0.1, 0.05])
+    meshes = tmp_path / "share" / "parts_pkg" / "meshes"
+    meshes.mkdir(parents=True)
+    urdf_dir = tmp_path / "elsewhere" / "urdf"
+    urdf_dir.mkdir(parents=True)
+    monkeypatch.delenv("ROS_PACKAGE_PATH", raising=False)
+    with pytest.raises(PnmpError, match="r.urdf: package 'parts_pkg' of 'package://parts_pkg/meshes/part.stl' not found"):
+        mesh_path("package://parts_pkg/meshes/part.stl", urdf_dir, "r.urdf")
+    monkeypatch.setenv("ROS_PACKAGE_PATH", f"{tmp_path / 'nothing'}{os.pathsep}{tmp_path / 'share'}")
+    for ext in ("stl", "dae", "obj"):
+        box.export(meshes / f"part.{ext}")
+        found = [mesh_path(name, urdf_dir, "r.urdf") for name in
+                 (f"package://parts_pkg/meshes/part.{ext}", f"../../share/parts_pkg/meshes/part.{ext}", str(meshes / f"part.{ext}"))]
+        assert all(f.resolve() == (meshes / f"part.{ext}").resolve() for f in found)
+        np.testing.assert_allclose(read_mesh(found[0], "r.urdf").extents, [0.2, 0.1, 0.05], atol=1e-6)
+    (meshes / "part.ply").write_text("ply")
+    with pytest.raises(PnmpError, match="unsupported format '.ply'"):
+        mesh_path("package://parts_pkg/meshes/part.ply", urdf_dir, "r.urdf")
+
+
 def _tip_config(scene, yaw: float) -> tuple[np.ndarray, np.ndarray]:
     """The normalised configuration with joint1 = ``yaw`` and the rest 0, and the finger ball's centre."""
     x = scene.robot.normalised(np.array([yaw, 0.0, 0.0]))
@@ -313,9 +352,13 @@ def _broken(tmp_path: Path, file: str, old: str, new: str) -> Path:
     ("arm3.yaml", "group: arm,", "joints: [joint1, elbow, joint3],",
      "robot.joints: 'elbow' is not a moving joint of the chain"),
     ("arm3.yaml", "group: arm,", "joints: [joint1, finger_joint, joint3],", "'finger_joint' is a mimic joint"),
+    ("robot/arm3_description/urdf/arm3.urdf", '"tool_joint" type="fixed"', '"tool_joint" type="floating"',
+     "arm3.urdf: joint 'tool_joint': type 'floating' is not supported"),
     ("robot/arm3.srdf", 'link2="link2"', 'link2="link7"', "arm3.srdf: disable_collisions 0: 'link7' is not a link"),
     ("scenes/scene0000.yaml", "type: sphere", "type: cone",
      "scene0000.yaml: world.collision_objects.2 ('ball').primitives.0.type: unsupported primitive 'cone'"),
+    ("scenes/scene0000.yaml", "name: scene0000", "name: scene0000\nlink_padding: [{link_name: link1, padding: 0.01}]",
+     "scene0000.yaml: link_padding: {'link_name': 'link1', 'padding': 0.01}: a link padding other than 0 is not supported"),
     ("scenes/scene0000.yaml", "frame_id: world", "frame_id: camera_link",
      "world.collision_objects.2 ('ball').header.frame_id: 'camera_link' is not the robot's root frame"),
     ("requests/request0000.yaml", "- joint2", "- elbow", "request0000.yaml: start_state.joint_state.name.1: unknown joint 'elbow'"),

@@ -11,8 +11,8 @@ from __future__ import annotations
 import fcl
 import numpy as np
 
-from pnmp.geometry.solids import Obstacles, Solid
 from pnmp.robots.arm import SerialArm
+from pnmp.solids import Obstacles, Solid
 
 
 def _geometry(shape: Solid) -> tuple[fcl.CollisionGeometry, np.ndarray]:

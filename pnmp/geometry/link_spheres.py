@@ -33,7 +33,7 @@ import torch
 import trimesh
 from scipy.cluster.vq import kmeans2
 
-from pnmp.geometry.solids import Solid
+from pnmp.solids import Solid
 
 
 @dataclass(frozen=True)

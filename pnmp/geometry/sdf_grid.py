@@ -6,7 +6,7 @@ returns m(g) - |x - g*| <= m(x), with g* the unclamped nearest node (outside the
 |x - g*| <= sqrt(3) h / 2): conservative, and at most 2 |x - g*| <= sqrt(3) h (``error_bound``) too low.
 One random memory read per point (the values are float16, rounded down, to halve the memory it touches),
 about 40-65 ns per point on one core of the 2-core machine. Obstacles of any shape (rotated boxes,
-cylinders, spheres, meshes: ``pnmp.geometry.solids``) only change how the grid is filled.
+cylinders, spheres, meshes: ``pnmp.solids``) only change how the grid is filled.
 """
 
 from __future__ import annotations
@@ -17,12 +17,13 @@ import numpy as np
 import torch
 
 from pnmp.errors import PnmpError
-from pnmp.geometry.solids import Obstacles, fill_grid
+from pnmp.geometry.surface import SurfaceDistance, inside_test
 from pnmp.grid import Grid
+from pnmp.solids import Obstacles, Solid
 
 
 def box_sdf_on_grid(axes: list[np.ndarray], centers: np.ndarray, halves: np.ndarray, cap: float = np.inf) -> np.ndarray:
-    """min(cap, the union-of-boxes signed distance of ``pnmp.scenes.boxes``) on the grid axes[0] x axes[1] x
+    """min(cap, the union-of-boxes signed distance of ``pnmp.boxes``) on the grid axes[0] x axes[1] x
     axes[2], shape (nx, ny, nz), evaluated separably (q_i = |x_i - c_i| - h_i is one vector per axis and
     box) over the block of nodes within ``cap`` of each box, in float32."""
     out = np.full([len(a) for a in axes], cap, dtype=np.float32)
@@ -37,6 +38,28 @@ def box_sdf_on_grid(axes: list[np.ndarray], centers: np.ndarray, halves: np.ndar
         inside = np.minimum(np.maximum(np.maximum(qx, qy), qz), 0)
         np.minimum(out[block], outside + inside, out=out[block])
     return out
+
+
+def fill_grid(solid: Solid, axes: list[np.ndarray], out: np.ndarray, cap: float) -> None:
+    """out = min(out, the solid's signed distance) on the block of grid nodes within ``cap`` of its
+    bounds (the others are at least ``cap`` away). A primitive's is exact; a mesh's is its surface
+    distance, exact within ``cap`` of it, negated inside (ray parity when watertight, else winding)."""
+    lo, hi = solid.bounds
+    block = tuple(slice(int(np.searchsorted(a, l - cap)), int(np.searchsorted(a, h + cap, side="right")))
+                  for a, l, h in zip(axes, lo, hi))
+    if any(b.stop <= b.start for b in block):
+        return
+    nodes = np.stack(np.meshgrid(*[a[b] for a, b in zip(axes, block)], indexing="ij"), -1).reshape(-1, 3)
+    if solid.kind == "mesh":
+        spacing = float(min(a[1] - a[0] for a in axes))
+        surface = SurfaceDistance.of_mesh(solid.mesh, spacing, refine=cap + spacing)
+        inside = inside_test(solid.mesh, "parity" if solid.mesh.is_watertight else "winding")
+        d = surface(nodes)
+        values = np.where(inside(nodes), -d, d)
+    else:
+        values = solid.signed_distance(nodes)
+    shape = tuple(b.stop - b.start for b in block)
+    np.minimum(out[block], values.reshape(shape).astype(np.float32), out=out[block])
 
 
 @dataclass(frozen=True)

@@ -26,10 +26,12 @@ from pnmp.config import RobotSpec
 from pnmp.errors import PnmpError, one_line
 from pnmp.files import read_text
 from pnmp.robots.kinematics import ChainKinematics
-from pnmp.geometry.solids import Solid
 from pnmp.robots.srdf import Srdf, group_joints, read_srdf
 from pnmp.robots.urdf import (Joint, collision_shapes, link_names, pose_matrix, resolve_urdf,
                               strip_undeclared_attributes, urdf_joints)
+from pnmp.solids import Solid
+
+SUPPORTED_JOINTS = ("revolute", "continuous", "prismatic", "fixed")
 
 
 @dataclass(frozen=True)
@@ -169,11 +171,16 @@ def load_arm(spec: RobotSpec, base_dir: Path = Path(".")) -> SerialArm:
         joints, all_links = urdf_joints(text), link_names(text)
     except (ET.ParseError, AttributeError) as exc:
         raise PnmpError(f"{path}: not a valid URDF: {one_line(exc)}") from None
+    for joint in joints.values():
+        if joint.type not in SUPPORTED_JOINTS:
+            raise PnmpError(f"{path}: joint {joint.name!r}: type {joint.type!r} is not supported "
+                            f"({', '.join(SUPPORTED_JOINTS)})")
     try:
         chain = (pk.build_chain_from_urdf(text.encode()) if spec.end_link is None
                  else pk.build_serial_chain_from_urdf(text.encode(), spec.end_link))
     except Exception as exc:  # pytorch-kinematics raises KeyError/ValueError for unknown links
-        raise PnmpError(f"{path}: robot.end_link: cannot build a chain to {spec.end_link!r}: {exc}") from None
+        what = "the kinematic tree" if spec.end_link is None else f"robot.end_link: a chain to {spec.end_link!r}"
+        raise PnmpError(f"{path}: cannot build {what}: {one_line(exc)}") from None
     srdf = read_srdf(base_dir / spec.srdf) if spec.srdf is not None else None
     moving = chain.get_joint_parameter_names()
     planned = _planned(spec, srdf, joints, moving, all_links, str(path))

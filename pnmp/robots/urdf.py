@@ -21,7 +21,7 @@ import trimesh
 from scipy.spatial.transform import Rotation
 
 from pnmp.errors import PnmpError, one_line
-from pnmp.geometry.solids import Solid
+from pnmp.solids import Solid
 
 PACKAGED = {"airo-models": "airo_models"}
 

@@ -1,4 +1,4 @@
-"""An arm among obstacles (``pnmp.geometry.solids``) as an Environment: configurations are the arm's
+"""An arm among obstacles (``pnmp.solids``) as an Environment: configurations are the arm's
 normalised joint angles.
 
 ``signed_distance`` is the fast batched approximation (balls covering the links against a grid of the
@@ -20,8 +20,8 @@ from pnmp.config import RobotSpec
 from pnmp.geometry.fcl_distance import FclArmChecker
 from pnmp.geometry.link_spheres import ArmBalls
 from pnmp.geometry.sdf_grid import SdfGrid
-from pnmp.geometry.solids import Obstacles
 from pnmp.robots.arm import SerialArm
+from pnmp.solids import Obstacles
 
 
 @dataclass(frozen=True)

@@ -13,7 +13,7 @@ from typing import Protocol
 
 import numpy as np
 
-from pnmp.scenes.boxes import box_signed_distance
+from pnmp.boxes import box_signed_distance
 
 
 class Environment(Protocol):

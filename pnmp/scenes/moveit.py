@@ -8,7 +8,8 @@ box ``dimensions: [x, y, z]``, sphere ``[radius]``, cylinder ``[height, radius]`
 name or by number (1, 2, 3). Meshes (``shape_msgs/Mesh``): ``vertices`` and ``triangles``
 (``vertex_indices``). Positions are ``[x, y, z]`` or ``{x, y, z}``, orientations quaternions
 ``[x, y, z, w]`` or ``{x, y, z, w}`` (normalised). Refused with a one-line error: other frames, cones,
-planes, octomaps, attached objects and operations other than ADD.
+planes, octomaps, attached objects, operations other than ADD, link padding other than 0 and link scale
+other than 1. Ignored: the allowed collision matrix (every pair is checked: conservative), colours, names.
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ from scipy.spatial.transform import Rotation
 from pnmp.config import MAX_BOXES
 from pnmp.errors import PnmpError, short_repr
 from pnmp.files import read_yaml
-from pnmp.geometry.solids import Obstacles, Solid
+from pnmp.solids import Obstacles, Solid
 
 PRIMITIVE_TYPES = {1: "box", 2: "sphere", 3: "cylinder", 4: "cone"}   # shape_msgs/SolidPrimitive
 DIMENSIONS = {"box": 3, "sphere": 1, "cylinder": 2}
@@ -146,6 +147,11 @@ def planning_scene_obstacles(path: Path, frames: frozenset[str], base: np.ndarra
     if _mapping(scene.get("robot_state"), f"{path}: robot_state").get("attached_collision_objects"):
         raise PnmpError(f"{path}: robot_state.attached_collision_objects: attached objects are not supported")
     world = _mapping(scene.get("world"), f"{path}: world")
+    for key, field, neutral in (("link_padding", "padding", 0.0), ("link_scale", "scale", 1.0)):
+        changed = [e for e in _list(scene.get(key), f"{path}: {key}")
+                   if not (isinstance(e, dict) and e.get(field) == neutral)]
+        if changed:
+            raise PnmpError(f"{path}: {key}: {short_repr(changed[0])}: a link {field} other than {neutral:g} is not supported")
     octomap = _mapping(_mapping(world.get("octomap"), f"{path}: world.octomap").get("octomap"), f"{path}: world.octomap.octomap")
     if octomap.get("data"):
         raise PnmpError(f"{path}: world.octomap: octomaps are not supported")

@@ -162,7 +162,7 @@ def build_scene(config: SceneConfig, path: Path, cache_dir: Path | None = None) 
     if config.robot is None:
         return Scene(config=config, envs=_point_envs(config, path, cache_dir), source=path, cache_dir=cache_dir)
     from pnmp.geometry.link_spheres import ArmBalls   # the arm's stack (torch, fcl) only when needed
-    from pnmp.geometry.solids import Obstacles
+    from pnmp.solids import Obstacles
     from pnmp.robots.arm import load_arm
     from pnmp.scenes.arm import ArmEnvironment
     from pnmp.scenes.moveit import planning_scene_obstacles

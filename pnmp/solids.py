@@ -6,10 +6,10 @@ of the primitives at a point p, with u = R^T (p - t) the point in the solid's fr
     cylinder (radius r, length l, axis z):  q = (|u_xy| - r, |u_z| - l / 2), the same formula in 2-D
     sphere (radius r):         sdf = |u| - r
 A mesh has no closed form: the world's exact distance covers its primitives only (``analytic``), and a
-mesh's distance is read from its surface (``pnmp.geometry.surface``) where a grid is filled.
+mesh's distance is read from its surface where a grid is filled (``pnmp.geometry.sdf_grid``).
 
 :class:`Obstacles` keeps the axis-aligned boxes apart as arrays (centres, half sides): their distance is
-the compiled box kernel (``pnmp.scenes.boxes``) and their grid is filled separably; every other solid
+the compiled box kernel (``pnmp.boxes``) and their grid is filled separably; every other solid
 goes through its own formula above.
 """
 
@@ -21,8 +21,7 @@ from functools import cached_property
 import numpy as np
 import trimesh
 
-from pnmp.geometry.surface import SurfaceDistance, inside_test
-from pnmp.scenes.boxes import box_signed_distance
+from pnmp.boxes import box_signed_distance
 
 PRIMITIVES = ("box", "cylinder", "sphere")
 CYLINDER_SECTIONS = 24   # of a cylinder's drawn and ball-fitted surface (its distance is exact)
@@ -116,8 +115,9 @@ class Obstacles:
     @classmethod
     def of(cls, solids: list[Solid]) -> Obstacles:
         """The solids, the unrotated boxes among them moved to the arrays."""
-        aligned = [s for s in solids if s.kind == "box" and np.allclose(s.pose[:3, :3], np.eye(3), atol=1e-12)]
-        rest = tuple(s for s in solids if not any(s is a for a in aligned))
+        is_aligned = [s.kind == "box" and np.allclose(s.pose[:3, :3], np.eye(3), atol=1e-12) for s in solids]
+        aligned = [s for s, a in zip(solids, is_aligned) if a]
+        rest = tuple(s for s, a in zip(solids, is_aligned) if not a)
         return cls(np.array([s.pose[:3, 3] for s in aligned], float).reshape(-1, 3),
                    np.array([s.params for s in aligned], float).reshape(-1, 3) / 2, rest)
 
@@ -168,25 +168,3 @@ class Obstacles:
         for s in self.solids:
             out += [s.pose, np.asarray(s.params, float), np.asarray(s.mesh.vertices), np.asarray(s.mesh.faces)]
         return out
-
-
-def fill_grid(solid: Solid, axes: list[np.ndarray], out: np.ndarray, cap: float) -> None:
-    """out = min(out, the solid's signed distance) on the block of grid nodes within ``cap`` of its
-    bounds (the others are at least ``cap`` away). A primitive's is exact; a mesh's is its surface
-    distance, exact within ``cap`` of it, negated inside (ray parity when watertight, else winding)."""
-    lo, hi = solid.bounds
-    block = tuple(slice(int(np.searchsorted(a, l - cap)), int(np.searchsorted(a, h + cap, side="right")))
-                  for a, l, h in zip(axes, lo, hi))
-    if any(b.stop <= b.start for b in block):
-        return
-    nodes = np.stack(np.meshgrid(*[a[b] for a, b in zip(axes, block)], indexing="ij"), -1).reshape(-1, 3)
-    if solid.kind == "mesh":
-        spacing = float(min(a[1] - a[0] for a in axes))
-        surface = SurfaceDistance.of_mesh(solid.mesh, spacing, refine=cap + spacing)
-        inside = inside_test(solid.mesh, "parity" if solid.mesh.is_watertight else "winding")
-        d = surface(nodes)
-        values = np.where(inside(nodes), -d, d)
-    else:
-        values = solid.signed_distance(nodes)
-    shape = tuple(b.stop - b.start for b in block)
-    np.minimum(out[block], values.reshape(shape).astype(np.float32), out=out[block])
