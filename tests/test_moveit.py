@@ -278,6 +278,16 @@ def test_a_planning_scene_mesh_collides_through_fcl_and_the_grid(scene):
     assert len(near.obstacles.centers) == 0 and len(near.obstacles.solids) == 3   # all three rotated or round
 
 
+def test_a_grid_with_meshes_is_cached(world, scene, tmp_path):
+    """Scene 1's grid (it holds the crate) is written to the cache and read back the same; scene 0's, of
+    primitives only, is not cached."""
+    first = load_scene_file(world, tmp_path / "cache")
+    assert len(list((tmp_path / "cache").glob("arm-grid-*.npz"))) == 1
+    again = load_scene_file(world, tmp_path / "cache")
+    for a, b, c in zip(scene.envs, first.envs, again.envs):
+        assert torch.equal(a.grid.values, b.grid.values) and torch.equal(b.grid.values, c.grid.values)
+
+
 def test_requests_give_the_queries_and_report_the_invalid_ones(scene, world):
     """request0000 (env 0) is a query at its joint values (the finger's ignored); request0001 starts with
     link3 inside the crate of env 1: reported, not planned."""

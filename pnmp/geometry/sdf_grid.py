@@ -11,11 +11,14 @@ cylinders, spheres, meshes: ``pnmp.solids``) only change how the grid is filled.
 
 from __future__ import annotations
 
+import hashlib
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import torch
 
+from pnmp.atomic import write_npz
 from pnmp.errors import PnmpError
 from pnmp.geometry.surface import SurfaceDistance, inside_test
 from pnmp.grid import Grid
@@ -62,6 +65,9 @@ def fill_grid(solid: Solid, axes: list[np.ndarray], out: np.ndarray, cap: float)
     np.minimum(out[block], values.reshape(shape).astype(np.float32), out=out[block])
 
 
+CACHE_VERSION = 1   # part of a cached grid's key: raise it when the way grids are filled changes
+
+
 @dataclass(frozen=True)
 class SdfGrid:
     grid: Grid              # world frame, step ``sdf_resolution`` on every axis
@@ -69,9 +75,11 @@ class SdfGrid:
     margin: float
 
     @classmethod
-    def from_obstacles(cls, obstacles: Obstacles, step: float, margin: float) -> SdfGrid:
+    def from_obstacles(cls, obstacles: Obstacles, step: float, margin: float, cache_dir: Path | None = None) -> SdfGrid:
         """The grid over the obstacles' bounds widened by ``margin``: the axis-aligned boxes filled
-        separably (:func:`box_sdf_on_grid`), every other solid by its own distance (``solids.fill_grid``)."""
+        separably (:func:`box_sdf_on_grid`), every other solid by its own distance (:func:`fill_grid`).
+        With meshes (slow to sample) and a ``cache_dir``, its values are cached there under a hash of the
+        obstacles, the step, the margin and CACHE_VERSION."""
         bounds = obstacles.bounds
         lower = bounds[0] - margin
         n = np.ceil((bounds[1] + margin - lower) / step).astype(int) + 1
@@ -79,12 +87,23 @@ class SdfGrid:
         if grid.size >= 2**24:
             raise PnmpError(f"robot.sdf_resolution: {step} m gives a grid of {grid.size} nodes around the "
                             f"obstacles, over 2^24: choose a coarser one")
+        path = None
+        if cache_dir is not None and not obstacles.analytic:
+            key = hashlib.sha256(f"{CACHE_VERSION} {step!r} {margin!r}".encode())
+            for array in obstacles.fingerprint():
+                key.update(np.ascontiguousarray(array).tobytes())
+            path = cache_dir / f"arm-grid-{key.hexdigest()[:16]}.npz"
+            if path.is_file():
+                with np.load(path) as cached:
+                    return cls(grid, torch.as_tensor(cached["values"]), float(margin))
         values = box_sdf_on_grid(grid.axes, obstacles.centers, obstacles.halves, margin)
         for solid in obstacles.solids:
             fill_grid(solid, grid.axes, values, margin)
         values[[0, -1]] = values[:, [0, -1]] = values[:, :, [0, -1]] = margin
         half = torch.as_tensor(values).half()   # rounded down: the read stays a lower bound
         half = torch.where(half.float() > torch.as_tensor(values), half.nextafter(torch.tensor(-np.inf).half()), half)
+        if path is not None:
+            write_npz(path, values=half.numpy())
         return cls(grid, half, float(margin))
 
     @property

@@ -45,7 +45,7 @@ class SerialArm:
     base_pose: np.ndarray                    # (4, 4) pose of the URDF root in the world
     spread: np.ndarray                       # (moving joints, dof): every moving joint = spread theta + offset
     offset: np.ndarray                       # (moving joints,)
-    full_turn: np.ndarray                    # (dof,) whether the URDF allows the joint a whole turn
+    full_turn: np.ndarray                    # (dof,) whether the URDF allows the (revolute) joint a whole turn
     world_frames: frozenset[str]             # names of the URDF root's frame (with the SRDF's virtual joints')
 
     @property
@@ -169,7 +169,7 @@ def load_arm(spec: RobotSpec, base_dir: Path = Path(".")) -> SerialArm:
     text = strip_undeclared_attributes(read_text(path, "URDF file"))
     try:
         joints, all_links = urdf_joints(text), link_names(text)
-    except (ET.ParseError, AttributeError) as exc:
+    except (ET.ParseError, AttributeError, ValueError) as exc:
         raise PnmpError(f"{path}: not a valid URDF: {one_line(exc)}") from None
     for joint in joints.values():
         if joint.type not in SUPPORTED_JOINTS:
@@ -208,5 +208,5 @@ def load_arm(spec: RobotSpec, base_dir: Path = Path(".")) -> SerialArm:
     return SerialArm(chain=chain, joint_names=planned, lower=lower, upper=upper, shapes=shapes,
                      adjacent=_collision_adjacency(list(shapes), parents) | allowed,
                      base_pose=pose_matrix(spec.base_xyz, spec.base_rpy), spread=spread, offset=offset,
-                     full_turn=(hi - lo) >= 2 * math.pi - 1e-9,
+                     full_turn=((hi - lo) >= 2 * math.pi - 1e-9) & np.array([joints[n].type != "prismatic" for n in planned]),
                      world_frames=frozenset({*roots, *(srdf.world_frames if srdf else ())}))

@@ -147,7 +147,12 @@ def _shape(link: str, element: ET.Element, urdf_dir: Path, source: str) -> Solid
         raise PnmpError(f"{where}: a <collision> without geometry")
     if child.tag == "mesh":
         mesh = read_mesh(mesh_path(child.get("filename", ""), urdf_dir, where), where)
-        scale = [float(v) for v in child.get("scale", "1 1 1").split()]
+        try:
+            scale = [float(v) for v in child.get("scale", "1 1 1").split()]
+        except ValueError:
+            scale = []
+        if len(scale) not in (1, 3):
+            raise PnmpError(f"{where}: <mesh scale>: expected 1 or 3 numbers, got {child.get('scale')!r}")
         mesh.apply_scale(scale if len(scale) == 3 else scale * 3)
         return Solid.of_mesh(link, mesh, origin)
     if child.tag == "box":

@@ -12,6 +12,7 @@ same verdicts at a fraction of the cost.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import torch
@@ -40,11 +41,12 @@ class ArmEnvironment:
 
     @classmethod
     def build(cls, arm: SerialArm, obstacles: Obstacles, balls: ArmBalls, spec: RobotSpec,
-              d_max: float) -> ArmEnvironment:
+              d_max: float, cache_dir: Path | None = None) -> ArmEnvironment:
+        """The environment of ``obstacles``; a grid with meshes is cached in ``cache_dir`` when given."""
         # the grid resolves distances up to the cap plus the largest ball's radius, so that no ball nearer
         # than the cap reads a saturated value
         margin = 2 * d_max + float(balls.radii.max())
-        grid = SdfGrid.from_obstacles(obstacles, spec.sdf_resolution, margin=margin)
+        grid = SdfGrid.from_obstacles(obstacles, spec.sdf_resolution, margin, cache_dir)
         return cls(arm, obstacles, balls, grid, FclArmChecker(arm, obstacles), 2 * d_max)
 
     def scene_distance(self, q: np.ndarray) -> np.ndarray:

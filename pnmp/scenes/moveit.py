@@ -122,8 +122,8 @@ def _object(obj: Any, i: int, frames: frozenset[str], base: np.ndarray, where: s
         raise PnmpError(f"{where}: expected a collision object, got {short_repr(obj)}")
     name = str(obj.get("id", i))
     where = f"{where} ({name!r})"
-    frame = _mapping(obj.get("header"), f"{where}.header").get("frame_id", "")
-    if frame not in ("", None, *frames):
+    frame = _mapping(obj.get("header"), f"{where}.header").get("frame_id") or ""
+    if not isinstance(frame, str) or frame.lstrip("/") not in ("", *frames):   # ROS 1 names may start with /
         raise PnmpError(f"{where}.header.frame_id: {short_repr(frame)} is not the robot's root frame "
                         f"({', '.join(sorted(frames))}); other frames are not supported")
     if obj.get("operation", 0) not in ADD:

@@ -158,7 +158,7 @@ def _point_envs(config: SceneConfig, path: Path, cache_dir: Path | None) -> tupl
 def build_scene(config: SceneConfig, path: Path, cache_dir: Path | None = None) -> Scene:
     """The environments of a scene read from ``path``; with ``robot:``, its obstacles (a 3-D world, metres)
     around the arm: boxes, or MoveIt planning scenes (``environments``). Distance grids of meshes and point
-    clouds are cached in ``cache_dir`` when given."""
+    clouds (and an arm's grids of scenes with meshes) are cached in ``cache_dir`` when given."""
     if config.robot is None:
         return Scene(config=config, envs=_point_envs(config, path, cache_dir), source=path, cache_dir=cache_dir)
     from pnmp.geometry.link_spheres import ArmBalls   # the arm's stack (torch, fcl) only when needed
@@ -179,7 +179,7 @@ def build_scene(config: SceneConfig, path: Path, cache_dir: Path | None = None) 
         worlds = [Obstacles(e.centers, e.halves) for e in _point_envs(config, path, cache_dir)]
     balls = ArmBalls.build(arm.links, arm.shapes, arm.self_pairs, robot.spheres_per_shape,
                            robot.self_spheres_per_shape, robot.sphere_tolerance)
-    envs = tuple(ArmEnvironment.build(arm, w, balls, robot, config.d_max) for w in worlds)
+    envs = tuple(ArmEnvironment.build(arm, w, balls, robot, config.d_max, cache_dir) for w in worlds)
     return Scene(config=config, envs=envs, source=path, robot=arm, cache_dir=cache_dir)
 
 
