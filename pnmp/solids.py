@@ -28,11 +28,14 @@ CYLINDER_SECTIONS = 24   # of a cylinder's drawn and ball-fitted surface (its di
 
 
 def primitive_mesh(kind: str, params: tuple[float, ...]) -> trimesh.Trimesh:
-    """The surface of a primitive in its own frame (box: sides; cylinder: radius, length; sphere: radius)."""
+    """The surface of a primitive in its own frame (box: sides; cylinder: radius, length; sphere: radius).
+    A cylinder's prism circumscribes it (radius r / cos(pi / sections)), so that balls covering the prism
+    cover the cylinder that fcl tests."""
     if kind == "box":
         return trimesh.creation.box(extents=params)
     if kind == "cylinder":
-        return trimesh.creation.cylinder(radius=params[0], height=params[1], sections=CYLINDER_SECTIONS)
+        outer = params[0] / np.cos(np.pi / CYLINDER_SECTIONS)
+        return trimesh.creation.cylinder(radius=outer, height=params[1], sections=CYLINDER_SECTIONS)
     return trimesh.creation.icosphere(subdivisions=2, radius=params[0])
 
 

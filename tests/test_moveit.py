@@ -278,6 +278,33 @@ def test_a_planning_scene_mesh_collides_through_fcl_and_the_grid(scene):
     assert len(near.obstacles.centers) == 0 and len(near.obstacles.solids) == 3   # all three rotated or round
 
 
+def test_the_fast_distance_and_the_bound_stay_below_fcl_on_random_configurations(scene):
+    """In both scenes (rotated primitives; with the mesh too): the labels' distance and the balls' bound
+    are below fcl's clearance, fcl's collision test agrees with its distance, and ``is_free`` (balls, then
+    fcl) gives fcl's verdicts."""
+    q = np.random.default_rng(4).uniform(-0.5, 0.5, size=(300, 3))
+    for env in scene.envs:
+        exact = env.clearance(q)
+        free = exact > 0
+        assert 0.2 < free.mean() < 0.98
+        assert (env.scene_distance(q)[free] <= exact[free] + 1e-5).all()
+        assert (env.scene_bound(q)[free] <= exact[free]).all()
+        assert np.array_equal(env.exact.is_free(q), free) and np.array_equal(env.is_free(q), free)
+
+
+def test_the_balls_cover_a_cylinder_link_not_only_its_prism(scene):
+    """link1 is a URDF cylinder (radius 0.04, length 0.3, centred 0.15 up): every point of the true
+    cylinder's surface, which fcl tests, lies in one of link1's covering balls."""
+    balls = scene.envs[0].balls
+    start = sum(balls.counts[: balls.links.index("link1")])
+    centers = balls.centers[start : start + balls.counts[balls.links.index("link1")]].double().numpy()
+    radii = balls.radii[start : start + len(centers)].double().numpy()
+    angle, height = np.meshgrid(np.linspace(0, 2 * math.pi, 720), np.linspace(0, 0.3, 31))
+    side = np.stack([0.04 * np.cos(angle), 0.04 * np.sin(angle), height], -1).reshape(-1, 3)
+    reach = (np.linalg.norm(side[:, None] - centers[None], axis=-1) - radii).min(1)
+    assert reach.max() <= 1e-9
+
+
 def test_a_grid_with_meshes_is_cached(world, scene, tmp_path):
     """Scene 1's grid (it holds the crate) is written to the cache and read back the same; scene 0's, of
     primitives only, is not cached."""
