@@ -225,8 +225,9 @@ def _point(text: str, option: str) -> list[float]:
 
 @app.command()
 @user_errors
-def plan(scene: Scene, start: Annotated[str, typer.Option(help="Start, e.g. '-0.4,0.3'.")],
-         goal: Annotated[str, typer.Option(help="Goal, e.g. '0.4,-0.3'.")],
+def plan(scene: Scene, start: Annotated[Optional[str], typer.Option(help="Start, e.g. '-0.4,0.3' (normalised joints for an arm).")] = None,
+         goal: Annotated[Optional[str], typer.Option(help="Goal, e.g. '0.4,-0.3'.")] = None,
+         request: Annotated[Optional[Path], typer.Option(help="With a robot: start and goal from a MoveIt motion-plan request (YAML) instead.")] = None,
          env: Annotated[int, typer.Option(help="Environment index of the scene.")] = 0,
          preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None,
          plot: Annotated[Optional[Path], typer.Option(help="Save a picture of the path (PNG).")] = None,
@@ -234,8 +235,12 @@ def plan(scene: Scene, start: Annotated[str, typer.Option(help="Start, e.g. '-0.
     """Plan one query with the trained model; print the path and its metrics as JSON."""
     from pnmp_app import plan_one
 
-    result = plan_one.run(_context(scene, preset, method, set), _point(start, "--start"), _point(goal, "--goal"),
-                          env, plot, out)
+    by_points = start is not None or goal is not None
+    if (request is not None) == by_points or (by_points and (start is None or goal is None)):
+        raise PnmpError("--start and --goal, or --request: give one of the two")
+    ctx = _context(scene, preset, method, set)
+    ends = plan_one.request_ends(ctx, request) if request is not None else (_point(start, "--start"), _point(goal, "--goal"))
+    result = plan_one.run(ctx, *ends, env, plot, out)
     if out is not None and result["trajectory"] is None:
         typer.echo(f"warning: --out: no successful path, {out} not written", err=True)
     typer.echo(json.dumps(result, allow_nan=False))

@@ -13,6 +13,7 @@ import numpy as np
 from pnmp_app.context import StageContext, trained_field
 from pnmp.errors import PnmpError
 from pnmp.planning.metrics import check_path
+from pnmp.planning.moveit_requests import read_request
 from pnmp.planning.evaluation import plan_queries
 from pnmp.planning.smoothing import shortcut
 from pnmp.planning.trajectory import arm_trajectory, check_format, write_trajectory
@@ -29,6 +30,14 @@ def finite_or_null(value: Any) -> Any:
     if isinstance(value, list):
         return [finite_or_null(v) for v in value]
     return value
+
+
+def request_ends(ctx: StageContext, request: Path) -> tuple[list[float], list[float]]:
+    """The normalised start and goal of a MoveIt motion-plan request file (``pnmp.planning.moveit_requests``)."""
+    if ctx.scene.robot is None:
+        raise PnmpError(f"--request: scene {ctx.scene.name} has no robot: a motion-plan request needs one")
+    arm = ctx.scene.robot
+    return tuple(arm.normalised(theta).tolist() for theta in read_request(request, arm))
 
 
 def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot: Path | None,

@@ -345,7 +345,7 @@ def _ok(result) -> None:
 
 def test_sample_label_train_evaluate_and_plan_on_the_moveit_world(world, tmp_path):
     """The stages at the smoke preset on the MoveIt scene file; evaluate plans the valid request and counts
-    the invalid one apart; ``plan --out`` writes the path as a trajectory of the planned joints."""
+    the invalid one apart; ``plan --request --out`` writes the path as a trajectory of the planned joints."""
     runner = CliRunner()
     for stage in ("sample", "label", "train"):
         _ok(runner.invoke(app, [stage, "--scene", str(world), "--preset", "smoke"]))
@@ -358,11 +358,11 @@ def test_sample_label_train_evaluate_and_plan_on_the_moveit_world(world, tmp_pat
     assert metrics["invalid_queries"] == ["query 1 (requests/request0001.yaml, env 1): start in collision"]
 
     arm = load_scene_file(world).robot
-    start, goal = arm.normalised([1.0, -0.6, 0.4]), arm.normalised([-1.0, -0.4, 0.8])
-    out = tmp_path / "path.yaml"
+    out, request = tmp_path / "path.yaml", str(world.parent / "requests" / "request0000.yaml")
+    both = runner.invoke(app, ["plan", "--scene", str(world), "--preset", "smoke", "--request", request, "--start", "0,0,0"])
+    assert both.exit_code == 2 and "--start and --goal, or --request" in both.output
     result = runner.invoke(app, ["plan", "--scene", str(world), "--preset", "smoke", "--out", str(out),
-                                 "--start", ",".join(map(str, start)), "--goal", ",".join(map(str, goal)),
-                                 "--set", "evaluate.planner.straight_first=true"])
+                                 "--request", request, "--set", "evaluate.planner.straight_first=true"])
     _ok(result)
     planned = json.loads(result.output.splitlines()[-1])
     assert planned["success"] and planned["trajectory"] == str(out)
