@@ -344,11 +344,15 @@ def _ok(result) -> None:
 
 
 def test_sample_label_train_evaluate_and_plan_on_the_moveit_world(world, tmp_path):
-    """The stages at the smoke preset on the MoveIt scene file; evaluate plans the valid request and counts
-    the invalid one apart; ``plan --request --out`` writes the path as a trajectory of the planned joints."""
+    """The stages at the smoke preset on the MoveIt scene file, the held-out queries filtered by
+    RRT-Connect; evaluate plans the valid request and counts the invalid one apart; ``plan --request --out`` writes the path as a trajectory of the planned joints."""
     runner = CliRunner()
     for stage in ("sample", "label", "train"):
         _ok(runner.invoke(app, [stage, "--scene", str(world), "--preset", "smoke"]))
+    _ok(runner.invoke(app, ["queries", "--scene", str(world), "--preset", "smoke", "--set", "evaluate.queries_per_env=1",
+                            "--set", "evaluate.feasible.enabled=true"]))   # the held-out queries RRT-Connect connects
+    held_out = json.loads((tmp_path / "metrics" / "arm3" / "queries.json").read_text())
+    assert held_out["n_queries"] == 2 and held_out["settings"]["witness"] == "rrt_connect"
     result = runner.invoke(app, ["evaluate", "--scene", str(world), "--preset", "smoke",
                                  "--queries", str(world.parent / "queries.json")])
     _ok(result)
