@@ -402,6 +402,10 @@ def _broken(tmp_path: Path, file: str, old: str, new: str) -> Path:
      "scene0000.yaml: link_padding: {'link_name': 'link1', 'padding': 0.01}: a link padding other than 0 is not supported"),
     ("scenes/scene0000.yaml", "frame_id: world", "frame_id: camera_link",
      "world.collision_objects.2 ('ball').header.frame_id: 'camera_link' is not the robot's root frame"),
+    ("arm3.yaml", "srdf: robot/arm3.srdf", "srdf: robot/nope.srdf", "nope.srdf: SRDF file not found"),
+    ("robot/arm3.srdf", "<robot name", "<robot <name", "arm3.srdf: not valid XML"),
+    ("arm3.yaml", "scene0001.yaml", "scene0009.yaml", "scene0009.yaml: file not found"),
+    ("queries.json", "request0001.yaml", "request0009.yaml", "request0009.yaml: file not found"),
     ("requests/request0000.yaml", "- joint2", "- elbow", "request0000.yaml: start_state.joint_state.name.1: unknown joint 'elbow'"),
     ("requests/request0000.yaml", "joint_name: joint3", "joint_name: finger_joint",
      "request0000.yaml: goal_constraints.0.joint_constraints: no value for the planned joint 'joint3'"),
@@ -409,7 +413,7 @@ def _broken(tmp_path: Path, file: str, old: str, new: str) -> Path:
 def test_bad_moveit_input_is_one_line_naming_the_file_and_element(tmp_path, file, old, new, needle):
     scene = _broken(tmp_path, file, old, new)
     args = ["sample", "--scene", str(scene), "--preset", "smoke"]
-    if file.startswith("requests/"):
+    if file.startswith("requests/") or file == "queries.json":
         args = ["evaluate", "--scene", str(scene), "--preset", "smoke", "--queries", str(scene.parent / "queries.json")]
     result = CliRunner().invoke(app, args)
     assert result.exit_code == 2, result.output
