@@ -305,11 +305,10 @@ def test_the_balls_cover_a_cylinder_link_not_only_its_prism(scene):
     assert reach.max() <= 1e-9
 
 
-def test_a_grid_with_meshes_is_cached(world, scene, tmp_path):
-    """Scene 1's grid (it holds the crate) is written to the cache and read back the same; scene 0's, of
-    primitives only, is not cached."""
+def test_the_grids_of_rotated_solids_and_meshes_are_cached(world, scene, tmp_path):
+    """Both scenes' grids are written to the cache and read back the same."""
     first = load_scene_file(world, tmp_path / "cache")
-    assert len(list((tmp_path / "cache").glob("arm-grid-*.npz"))) == 1
+    assert len(list((tmp_path / "cache").glob("arm-grid-*.npz"))) == 2
     again = load_scene_file(world, tmp_path / "cache")
     for a, b, c in zip(scene.envs, first.envs, again.envs):
         assert torch.equal(a.grid.values, b.grid.values) and torch.equal(b.grid.values, c.grid.values)

@@ -78,8 +78,9 @@ class SdfGrid:
     def from_obstacles(cls, obstacles: Obstacles, step: float, margin: float, cache_dir: Path | None = None) -> SdfGrid:
         """The grid over the obstacles' bounds widened by ``margin``: the axis-aligned boxes filled
         separably (:func:`box_sdf_on_grid`), every other solid by its own distance (:func:`fill_grid`).
-        With meshes (slow to sample) and a ``cache_dir``, its values are cached there under a hash of the
-        obstacles, the step, the margin and CACHE_VERSION."""
+        With solids other than axis-aligned boxes (seconds to fill at 5 mm, a mesh more: docs/results.md)
+        and a ``cache_dir``, its values are cached there under a hash of the obstacles, the step, the margin
+        and CACHE_VERSION."""
         bounds = obstacles.bounds
         lower = bounds[0] - margin
         n = np.ceil((bounds[1] + margin - lower) / step).astype(int) + 1
@@ -88,7 +89,7 @@ class SdfGrid:
             raise PnmpError(f"robot.sdf_resolution: {step} m gives a grid of {grid.size} nodes around the "
                             f"obstacles, over 2^24: choose a coarser one")
         path = None
-        if cache_dir is not None and not obstacles.analytic:
+        if cache_dir is not None and obstacles.solids:
             key = hashlib.sha256(f"{CACHE_VERSION} {step!r} {margin!r}".encode())
             for array in obstacles.fingerprint():
                 key.update(np.ascontiguousarray(array).tobytes())

@@ -42,7 +42,8 @@ class ArmEnvironment:
     @classmethod
     def build(cls, arm: SerialArm, obstacles: Obstacles, balls: ArmBalls, spec: RobotSpec,
               d_max: float, cache_dir: Path | None = None) -> ArmEnvironment:
-        """The environment of ``obstacles``; a grid with meshes is cached in ``cache_dir`` when given."""
+        """The environment of ``obstacles``; a grid with rotated or round solids or meshes is cached in
+        ``cache_dir`` when given (``SdfGrid.from_obstacles``)."""
         # the grid resolves distances up to the cap plus the largest ball's radius, so that no ball nearer
         # than the cap reads a saturated value
         margin = 2 * d_max + float(balls.radii.max())

@@ -158,7 +158,7 @@ def _point_envs(config: SceneConfig, path: Path, cache_dir: Path | None) -> tupl
 def build_scene(config: SceneConfig, path: Path, cache_dir: Path | None = None) -> Scene:
     """The environments of a scene read from ``path``; with ``robot:``, its obstacles (a 3-D world, metres)
     around the arm: boxes, or MoveIt planning scenes (``environments``). Distance grids of meshes and point
-    clouds (and an arm's grids of scenes with meshes) are cached in ``cache_dir`` when given."""
+    clouds (and an arm's grids of planning scenes) are cached in ``cache_dir`` when given."""
     if config.robot is None:
         return Scene(config=config, envs=_point_envs(config, path, cache_dir), source=path, cache_dir=cache_dir)
     from pnmp.geometry.link_spheres import ArmBalls   # the arm's stack (torch, fcl) only when needed
