@@ -183,12 +183,12 @@ def scene(world):
 
 def test_the_arm_comes_from_the_urdf_and_the_srdf(scene):
     """The group's chain gives the planned joints; the mimic finger follows joint3 (0.5 theta_3 + 0.1); the
-    SRDF's pair with a link that has geometry is allowed, the other one dropped."""
+    SRDF's disabled pair base_link/link2 is never checked; the virtual joint's frame names the root."""
     arm = scene.robot
     assert arm.joint_names == ["joint1", "joint2", "joint3"] and scene.dim == 3
     np.testing.assert_allclose(arm.lower, [-3.14159, -1.5, -2])
     assert arm.links == ["base_link", "link1", "link2", "link3", "finger"]
-    assert frozenset(("base_link", "link2")) in arm.adjacent
+    assert frozenset(("base_link", "link2")) in arm.adjacent and ("base_link", "link2") not in arm.self_pairs
     assert ("base_link", "link3") in arm.self_pairs and ("link1", "finger") in arm.self_pairs
     assert arm.world_frames == {"base_link", "world"}
     theta = np.array([0.3, -0.4, 0.8])
