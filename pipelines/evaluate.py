@@ -70,13 +70,14 @@ def run(ctx: StageContext, queries_file: str | None = None) -> dict[str, float]:
         solved = np.array([c.success for c in ev.checks])
         metrics.update(unfiltered_metrics(qs, solved, dropped_success(ctx, field, qs)))
         metrics["train_time_s"] = float(meta.get("train_time_s", float("nan")))
+        user = {"invalid_queries": list(qs.invalid)} if queries_file else {}   # requests not planned, and why
         if queries_file:
             metrics["n_queries_invalid"] = float(len(qs.invalid))
         name = ctx.result_name(queries_file)
         metrics_file = ctx.metrics_file(name)
         write_json(metrics_file, {"scene": ctx.scene.name, "method": ctx.method, "label": ctx.run.method.label or ctx.method,
                                   "kind": "learned", "supported": True, "preset": ctx.run.preset,
-                                  "data_stages": ctx.data_stages(), "invalid_queries": list(qs.invalid),
+                                  "data_stages": ctx.data_stages(), **user,
                                   "queries": queries_file or "held-out", **metrics})
         log_metrics(client, run_id, metrics)
         save_results(ctx, client, run_id, name, queries, ev)

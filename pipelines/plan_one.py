@@ -41,9 +41,10 @@ def request_ends(ctx: StageContext, request: Path) -> tuple[list[float], list[fl
 
 
 def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot: Path | None,
-        out: Path | None = None) -> dict:
+        out: Path | None = None, given_by: tuple[str, str] = ("--start", "--goal")) -> dict:
     """The query's path and metrics, JSON-ready (a missing length or margin is None); a successful path
-    written to ``out`` as a joint trajectory (``trajectory``: the file, or None when none was written)."""
+    written to ``out`` as a joint trajectory (``trajectory``: the file, or None when none was written).
+    ``given_by`` names the ends in messages."""
     if plot is not None and (plot.is_dir() or not plot.parent.is_dir()):
         raise PnmpError(f"--plot: {plot}: expected a PNG file name in an existing folder")
     if out is not None:
@@ -53,8 +54,8 @@ def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot
     if not 0 <= env < len(ctx.scene.envs):
         raise PnmpError(f"--env: {env} is not an environment of {ctx.scene.name} (0..{len(ctx.scene.envs) - 1})")
     s, g = np.asarray(start, float), np.asarray(goal, float)
-    ctx.scene.check_point(env, s, "--start")
-    ctx.scene.check_point(env, g, "--goal")
+    ctx.scene.check_point(env, s, given_by[0])
+    ctx.scene.check_point(env, g, given_by[1])
     field, _ = trained_field(ctx)
     spec = ctx.planner
     t0 = time.perf_counter()
