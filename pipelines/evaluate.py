@@ -11,6 +11,7 @@ from pnmp.atomic import write_json
 from pnmp.baselines import make_baseline
 from pnmp_app.conf import load_baseline_config
 from pnmp_app.queries import QuerySet, load, unfiltered_metrics, unfiltered_note
+from pnmp.config import PlannerSpec
 from pnmp.model import TimeField
 from pnmp.planning.evaluation import Evaluation, evaluate_neural
 from pnmp.planning.field_error import ReferenceTimes, field_error, field_error_supported, fmm_reference
@@ -35,11 +36,20 @@ def field_reference(ctx: StageContext) -> list[ReferenceTimes] | None:
     return fmm_reference(ctx.scene, ctx.run.field_error, fmm_grid(ctx)) if field_error_supported(ctx.scene) else None
 
 
+def without_repair(planner: PlannerSpec, smoothing: bool = True) -> PlannerSpec:
+    """``planner`` without the repairing planner (and without smoothing when ``smoothing`` is False): what
+    success alone needs, since neither changes the method's own verdicts."""
+    smooth = smoothing and planner.smoothing.enabled
+    return planner.model_copy(update={"repair": planner.repair.model_copy(update={"enabled": False}),
+                                      "smoothing": planner.smoothing.model_copy(update={"enabled": smooth})})
+
+
 def measure(ctx: StageContext, field: TimeField, queries: dict[str, np.ndarray], single_query_samples: int,
-            reference: list[ReferenceTimes] | None, progress: bool = False) -> tuple[Evaluation, dict[str, float]]:
-    """Plan ``queries`` with ``field`` and judge the paths (``evaluate_neural``), plus the field error
-    ``field_mae`` against ``reference`` when given."""
-    ev = evaluate_neural(ctx.scene, field, queries, ctx.planner, single_query_samples, progress)
+            reference: list[ReferenceTimes] | None, progress: bool = False,
+            planner: PlannerSpec | None = None) -> tuple[Evaluation, dict[str, float]]:
+    """Plan ``queries`` with ``field`` by ``planner`` (default: the run's) and judge the paths
+    (``evaluate_neural``), plus the field error ``field_mae`` against ``reference`` when given."""
+    ev = evaluate_neural(ctx.scene, field, queries, planner or ctx.planner, single_query_samples, progress)
     metrics = dict(ev.metrics)
     if reference is not None:
         metrics["field_mae"] = field_error(field, reference)
@@ -50,7 +60,7 @@ def dropped_success(ctx: StageContext, field: TimeField, qs: QuerySet) -> np.nda
     """Which of the set's dropped candidates ``field`` solves (for ``success_rate_unfiltered``)."""
     if qs.dropped is None or not len(qs.dropped["env"]):
         return np.zeros(0, bool)
-    ev, _ = measure(ctx, field, qs.dropped, 0, None)
+    ev, _ = measure(ctx, field, qs.dropped, 0, None, planner=without_repair(ctx.planner, smoothing=False))
     return np.array([c.success for c in ev.checks])
 
 

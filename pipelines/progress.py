@@ -2,9 +2,10 @@
 training writes every ``train.snapshot_every_s`` seconds (``pnmp.training.snapshots``).
 
 Every snapshot is measured by the evaluate stage's own :func:`pipelines.evaluate.measure` on the same
-held-out queries and the same FMM reference for the field error; per-query latency is the batched time
-(single-query timing is the evaluate stage's job). Rows go to ``metrics/<scene>/<method>_progress.json``
-and to MLflow as ``<metric>_vs_train_s`` at step = training seconds, in a ``<method>/progress`` run.
+held-out queries and the same FMM reference for the field error, smoothing included and the repairing
+planner left out; per-query latency is the batched time (single-query timing is the evaluate stage's
+job). Rows go to ``metrics/<scene>/<method>_progress.json`` and to MLflow as ``<metric>_vs_train_s`` at
+step = training seconds, in a ``<method>/progress`` run.
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ from pathlib import Path
 from rich.progress import track
 
 from pnmp_app.context import StageContext, trained_field
-from pnmp_app.evaluate import field_reference, measure, query_set
+from pnmp_app.evaluate import field_reference, measure, query_set, without_repair
 from pnmp_app.tracking import log_metrics, stage_run
 from pnmp.atomic import write_json
 from pnmp.errors import PnmpError
@@ -42,7 +43,7 @@ def run(ctx: StageContext) -> list[dict[str, float]]:
     with stage_run(ctx, "progress") as (client, run_id):
         for path in track(files, description=f"evaluating {len(files)} snapshots of {ctx.method}"):
             field, meta = trained_field(ctx, path)
-            ev, metrics = measure(ctx, field, queries, 0, reference)
+            ev, metrics = measure(ctx, field, queries, 0, reference, planner=without_repair(ctx.planner))
             row = {"snapshot": path.name, **{k: meta[k] for k in SNAPSHOT_KEYS},
                    **{k: metrics[k] for k in METRIC_KEYS if k in metrics}}
             rows.append(row)

@@ -20,8 +20,13 @@ generator:
   n_envs: 2
   params: {doors: [false, true], shelves: [2, 3]}
 # straight_first off: the arm's segment test is fcl every 0.01 rad, hundreds of exact tests per straight
-# segment, more than planning the query costs
-planner: {beta: 0.02, d_g: 0.04, max_iters: 500, straight_first: false}
+# segment, more than planning the query costs; repair adds the repairing planner's row (repair_* metrics)
+planner: {beta: 0.02, d_g: 0.04, max_iters: 500, straight_first: false, repair: {enabled: true}}
+# bellman reads S* from the arm's ball distance itself (a grid of 6-D configurations is out of reach); its
+# steps, directions and piece length are the method file's (the levers measured on the arm:
+# docs/results.md#bellman-on-the-arm)
+methods:
+  bellman: {speed_grid: null}
 presets:
   smoke:
     data: {candidate_batch: 20000}
@@ -32,5 +37,7 @@ presets:
     data: {pairs_per_env: 50000, band_fraction: 0.5, candidate_batch: 50000}
     model: {fourier_std: 0.5}   # as c3d: a larger std starts with a Laplacian term far too large
     # alpha reaches its cap 0.9 at epoch 180 (SR against the number of epochs: docs/results.md#the-arm-ur5e)
-    train: {epochs: 320, steps_per_epoch: 5, alpha: {period_epochs: 112}, field_images_every: 80}
+    # snapshots every 300 s of training for SR against training time (pnmp progress)
+    train: {epochs: 320, steps_per_epoch: 5, alpha: {period_epochs: 112}, field_images_every: 80,
+            snapshot_every_s: 300}
     evaluate: {queries_per_env: 100}
