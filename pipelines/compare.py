@@ -25,6 +25,7 @@ COLUMNS = [  # (key in the metrics, header, scale, format)
     ("time_s_mean", "time mean (ms)", 1e3, "{:.1f}"),
     ("time_s_std", "time std (ms)", 1e3, "{:.1f}"),
     ("time_s_median", "time median (ms)", 1e3, "{:.1f}"),
+    ("time_s_median_raw", "time median unsmoothed (ms)", 1e3, "{:.1f}"),
     ("length_mean", "length", 1, "{:.3f}"),
     ("length_mean_raw", "length unsmoothed", 1, "{:.3f}"),
     (f"length_ratio_to_{REFERENCE}", f"length / {REFERENCE}'s (both solve)", 1, "{:.2f}"),
