@@ -219,3 +219,14 @@ def test_the_arms_speed_check_bounds_how_fast_its_balls_move(scene):
     assert chosen is not None and chosen[1] == "sufficient" and tests.excess == pytest.approx(6 ** 0.5)
     assert tests.sufficient(MARGIN * chosen[0]) and not tests.sufficient(0.1)
     assert scene.speed_model.source == "paper" and scene.d_min == pytest.approx(scene.d_max / 10)   # speed_check: false
+
+
+def test_the_arms_motion_frames_are_evenly_spaced_along_the_path():
+    from pnmp.viz.arm import evenly_along
+
+    path = np.array([[0.0, 0, 0, 0, 0, 0], [0.3, 0, 0, 0, 0, 0], [0.3, 0.1, 0, 0, 0, 0]])   # length 0.4
+    dense, at = evenly_along(path, 5, step=0.005)
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(dense, axis=0), axis=1))])
+    assert at[0] == 0 and at[-1] == len(dense) - 1
+    np.testing.assert_allclose(arc[at], [0.0, 0.1, 0.2, 0.3, 0.4], atol=0.005 + 1e-9)   # within a step
+    np.testing.assert_allclose(dense[at[3]], [0.3, 0, 0, 0, 0, 0], atol=0.005 + 1e-9)   # the corner, 3/4 along

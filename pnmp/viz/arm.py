@@ -11,6 +11,7 @@ import trimesh
 from matplotlib.figure import Figure
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
+from pnmp.polyline import densify
 from pnmp.scenes import Scene
 
 
@@ -21,6 +22,14 @@ def _link_meshes(scene: Scene, max_faces: int = 400) -> dict[str, trimesh.Trimes
         mesh = trimesh.util.concatenate([s.mesh for s in shapes])
         out[link] = mesh.convex_hull if len(mesh.faces) > max_faces else mesh
     return out
+
+
+def evenly_along(path: np.ndarray, frames: int, step: float = 0.005) -> tuple[np.ndarray, np.ndarray]:
+    """``path`` densified to pieces of at most ``step`` (so the end's trace follows the motion between
+    vertices) and the indices of ``frames`` of its points at evenly spaced arc lengths s_k = k L / (frames - 1)."""
+    dense = densify(path, step)
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(dense, axis=0), axis=1))])
+    return dense, np.searchsorted(arc, np.linspace(0.0, arc[-1], frames)).clip(0, len(dense) - 1)
 
 
 def arm_motion_figure(scene: Scene, env: int, paths: list[np.ndarray], success: list[bool], title: str = "",
@@ -35,11 +44,11 @@ def arm_motion_figure(scene: Scene, env: int, paths: list[np.ndarray], success: 
     lo, hi = np.minimum(bounds[0], -0.6), np.maximum(bounds[1], 0.9)
     fig = plt.figure(figsize=(3.2 * frames, 3.4 * len(order)))
     for row, i in enumerate(order):
-        path = np.asarray(paths[i])
+        path, at = evenly_along(np.asarray(paths[i]), frames)
         poses = {k: v.double().numpy() for k, v in scene.robot.link_poses(path).items()}
         tip = poses[scene.robot.links[-1]][:, :3, 3]
         color = "tab:green" if success[i] else "tab:red"
-        for col, k in enumerate(np.linspace(0, len(path) - 1, frames).round().astype(int)):
+        for col, k in enumerate(at):
             ax = fig.add_subplot(len(order), frames, row * frames + col + 1, projection="3d")
             for surface in obstacles.surfaces:
                 ax.add_collection3d(Poly3DCollection(surface.triangles, facecolor="0.6", edgecolor="0.4",
@@ -52,6 +61,6 @@ def arm_motion_figure(scene: Scene, env: int, paths: list[np.ndarray], success: 
             ax.set(xlim=(lo[0], hi[0]), ylim=(lo[1], hi[1]), zlim=(lo[2], hi[2]), xticks=[], yticks=[], zticks=[])
             ax.set_box_aspect(hi - lo)
             ax.view_init(elev=25, azim=-140)
-            ax.set_title(f"query {i}, step {k}/{len(path) - 1}", fontsize=8)
+            ax.set_title(f"query {i}, {col / max(frames - 1, 1):.0%} of the path", fontsize=8)
     fig.suptitle(f"{scene.name} env {env}: {title}")
     return fig
