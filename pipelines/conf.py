@@ -53,6 +53,12 @@ def config_file(folder: str, name: str, option: str) -> Path:
     return path
 
 
+def config_argument(folder: str, path: Path) -> str:
+    """How the command line names the config file ``path``: its name when it is ``conf/<folder>/<name>.yaml``,
+    else the path itself."""
+    return path.stem if path.parent.resolve() == (conf_dir() / folder).resolve() else str(path)
+
+
 def load_scene_config(scene: str) -> tuple[SceneConfig, Path]:
     path = config_file("scenes", scene, "--scene")
     try:

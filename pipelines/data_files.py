@@ -19,6 +19,7 @@ import numpy as np
 
 from pnmp.atomic import write_npz
 from pnmp.errors import PnmpError, short_repr
+from pnmp_app.conf import config_argument
 from pnmp_app.context import StageContext
 
 FORMAT = "pnmp-data/1"
@@ -40,7 +41,7 @@ Header = tuple[tuple[int, ...], np.dtype]
 
 def command(ctx: StageContext, stage: str) -> str:
     """The command line that writes ``stage``'s file for this scene and preset."""
-    return f"pnmp {stage.replace('_', '-')} --scene {ctx.scene.source} --preset {ctx.run.preset}"
+    return f"pnmp {stage.replace('_', '-')} --scene {config_argument('scenes', ctx.scene.source)} --preset {ctx.run.preset}"
 
 
 def data_meta(ctx: StageContext, stage: str, settings: dict[str, Any] | None = None) -> dict[str, Any]:

@@ -116,3 +116,9 @@ def test_a_missing_query_set_and_a_witness_that_is_no_planner_are_one_line_error
     assert bad.exit_code == 2 and "evaluate.feasible.planner: 'fmm' is a baseline of type 'fmm'" in bad.output
     bad = runner.invoke(app, ["queries", "-s", str(wall_scene), "-p", "smoke", "--set", "evaluate.feasible.time_limit=0"])
     assert bad.exit_code == 2 and "evaluate.feasible.time_limit" in bad.output
+
+
+def test_the_command_an_error_names_calls_the_scene_as_the_user_did(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)   # a project without data: the packaged conf/, an empty data/
+    out = CliRunner().invoke(app, ["train", "-s", "demo2d", "-p", "smoke"])
+    assert out.exit_code == 2 and "(run `pnmp sample --scene demo2d --preset smoke` first)" in out.output, out.output
