@@ -33,12 +33,13 @@ STEPS_PER_RANK = 5
 COMMON = ["data.pairs_per_env=20000", "train.steps_per_epoch=9", "train.batch_size=250", "train.lr=3e-3",
           "train.field_images_every=1000"]
 RUNS = {   # method: (its overrides, the epoch whose first try rank 0 spikes)
-    "pntfields": (["train.epochs=60", "train.alpha.period_epochs=20"], 1),
+    "pntfields": (["train.epochs=100", "train.alpha.period_epochs=33", "train.lr=6e-3"], 1),
     "bellman": (["train.epochs=30"], None),
 }
 TIMEOUT_S = 300   # a run takes 20-40 s here; a rank left waiting would hang for gloo's 30 minutes
 # The wall at the paper's d_min = d_max / 10 (checked: it passes the sufficient condition). The default,
-# d_max / 20 (the check's margin), needs more than these 540 steps for P-NTFields to go round the wall.
+# d_max / 20 (the check's margin), needs more steps for P-NTFields to go round the wall; at 60 epochs of
+# 9 steps and lr 3e-3 its path went through the wall after a fresh install of the same pins.
 PAPER_WALL_SCENE = WALL_SCENE.replace("d_max: 0.1\n", "d_max: 0.1\nd_min: 0.01\n")
 LAUNCHER_VARIABLES = ("RANK", "LOCAL_RANK", "NODE_RANK", "GROUP_RANK", "WORLD_SIZE", "MASTER_ADDR",
                       "MASTER_PORT", "PNMP_MLFLOW_RUN_ID")
