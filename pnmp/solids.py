@@ -16,7 +16,6 @@ goes through its own formula above.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import cached_property
 
 import numpy as np
 import trimesh
@@ -157,13 +156,6 @@ class Obstacles:
         """The thinnest extent of any obstacle (``Solid.thickness``; a box's smallest side)."""
         sides = [float(self.halves.min() * 2)] if len(self.halves) else []
         return min(sides + [s.thickness for s in self.solids])
-
-    @cached_property
-    def surfaces(self) -> list[trimesh.Trimesh]:
-        """Every obstacle's surface in the world (for pictures)."""
-        boxes = [trimesh.creation.box(extents=2 * h, transform=trimesh.transformations.translation_matrix(c))
-                 for c, h in zip(self.centers, self.halves)]
-        return boxes + [s.mesh for s in self.solids]
 
     def fingerprint(self) -> list[np.ndarray]:
         """Arrays that determine the obstacles (for cache keys)."""

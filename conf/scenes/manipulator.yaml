@@ -23,8 +23,7 @@ generator:
 # segment, more than planning the query costs; repair adds the repairing planner's row (repair_* metrics)
 planner: {beta: 0.02, d_g: 0.04, max_iters: 500, straight_first: false, repair: {enabled: true}}
 # bellman reads S* from the arm's ball distance itself (a grid of 6-D configurations is out of reach); its
-# steps, directions and piece length are the method file's (the levers measured on the arm:
-# docs/results.md#bellman-on-the-arm)
+# steps, directions and piece length are the method file's (docs/results.md#bellman-on-the-arm)
 methods:
   bellman: {speed_grid: null}
 presets:

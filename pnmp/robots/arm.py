@@ -118,14 +118,14 @@ def _planned(spec: RobotSpec, srdf: Srdf | None, joints: dict[str, Joint], movin
              source: str) -> list[str]:
     """The planned joints (``robot.joints``, the SRDF group's, or every moving joint that mimics none),
     each a moving joint of the chain that mimics none."""
+    free = [n for n in moving if joints[n].mimic is None]
     if spec.joints is not None:
         names, option = spec.joints, "robot.joints"
     elif spec.group is not None:
         names, option = group_joints(srdf, spec.group, joints, links), f"robot.group {spec.group!r}"
         names = [n for n in names if joints[n].type != "fixed" and joints[n].mimic is None]
     else:
-        return [n for n in moving if joints[n].mimic is None]
-    free = [n for n in moving if joints[n].mimic is None]
+        return free
     for i, name in enumerate(names):
         if name not in free:
             what = "a mimic joint" if name in joints and joints[name].mimic else "not a moving joint of the chain"

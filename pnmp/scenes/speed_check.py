@@ -145,18 +145,17 @@ class Tests:
 
 
 # ------------------------------------------------------------------------------------- point robots
-def box_thickness(envs: tuple, half: float | None = 0.5) -> float | None:
+def box_thickness(envs: tuple, half: float = 0.5) -> float | None:
     """The smallest side of any box, over the axes along which a path can pass through it: those on
     which the box, cut to the workspace [-half, half]^dim, ends inside it at both sides (inf without such
-    a side; ``half`` None: no workspace bound). None when an environment is not made of boxes."""
+    a side). None when an environment is not made of boxes."""
     sides = [math.inf]
     for env in envs:
         if not hasattr(env, "halves"):
             return None
-        lo, hi = env.centers - env.halves, env.centers + env.halves
-        if half is not None:
-            lo, hi = np.clip(lo, -half, half), np.clip(hi, -half, half)
-        inner = (lo > -half) & (hi < half) if half is not None else np.ones(lo.shape, bool)
+        lo = np.clip(env.centers - env.halves, -half, half)
+        hi = np.clip(env.centers + env.halves, -half, half)
+        inner = (lo > -half) & (hi < half)
         sides.extend((hi - lo)[inner & (hi > lo).all(axis=1, keepdims=True)])
     return float(min(sides))
 

@@ -13,6 +13,7 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from pnmp.polyline import densify
 from pnmp.scenes import Scene
+from pnmp.viz.paths import box_faces
 
 
 def _link_meshes(scene: Scene, max_faces: int = 400) -> dict[str, trimesh.Trimesh]:
@@ -42,6 +43,8 @@ def arm_motion_figure(scene: Scene, env: int, paths: list[np.ndarray], success: 
     obstacles = scene.envs[env].obstacles
     bounds = obstacles.bounds
     lo, hi = np.minimum(bounds[0], -0.6), np.maximum(bounds[1], 0.9)
+    faces = [f for c, h in zip(obstacles.centers, obstacles.halves) for f in box_faces(c, h)]
+    faces += [t for solid in obstacles.solids for t in solid.mesh.triangles]
     fig = plt.figure(figsize=(3.2 * frames, 3.4 * len(order)))
     for row, i in enumerate(order):
         path, at = evenly_along(np.asarray(paths[i]), frames)
@@ -50,9 +53,7 @@ def arm_motion_figure(scene: Scene, env: int, paths: list[np.ndarray], success: 
         color = "tab:green" if success[i] else "tab:red"
         for col, k in enumerate(at):
             ax = fig.add_subplot(len(order), frames, row * frames + col + 1, projection="3d")
-            for surface in obstacles.surfaces:
-                ax.add_collection3d(Poly3DCollection(surface.triangles, facecolor="0.6", edgecolor="0.4",
-                                                     alpha=0.15, linewidths=0.3))
+            ax.add_collection3d(Poly3DCollection(faces, facecolor="0.6", edgecolor="0.4", alpha=0.15, linewidths=0.3))
             for link, mesh in meshes.items():
                 tris = trimesh.transform_points(mesh.vertices, poses[link][k])[mesh.faces]
                 ax.add_collection3d(Poly3DCollection(tris, facecolor=color, edgecolor="none", alpha=0.8))
