@@ -14,6 +14,7 @@ from pnmp.baselines import Baseline, make_baseline
 from pnmp_app.conf import load_baseline_config
 from pnmp.planning.evaluation import Evaluation, judge, summarise
 from pnmp_app.queries import QuerySet, unfiltered_metrics, unfiltered_note
+from pnmp_app.summary import write_summary
 
 
 def dropped_success(ctx: StageContext, baseline: Baseline, params: BaseModel, qs: QuerySet) -> np.ndarray:
@@ -32,6 +33,7 @@ def run(ctx: StageContext, name: str) -> dict[str, float]:
     reason = baseline.supports(ctx.scene)
     if reason is not None:
         write_json(ctx.metrics_file(name), {**header, "supported": False, "reason": reason})
+        write_summary(ctx, name, {})
         print(f"skipped {name} on {ctx.scene.name}: {reason}")
         return {}
     qs = held_out(ctx, None)
@@ -45,6 +47,7 @@ def run(ctx: StageContext, name: str) -> dict[str, float]:
         metrics.update(unfiltered_metrics(qs, np.array([c.success for c in checks]),
                                           dropped_success(ctx, baseline, params, qs)))
         write_json(ctx.metrics_file(name), {**header, "supported": True, **metrics})
+        write_summary(ctx, name, metrics)
         log_metrics(client, run_id, metrics)
         save_results(ctx, client, run_id, name, queries, Evaluation(metrics, result.paths, checks))
     print(f"wrote {ctx.metrics_file(name)}: {name} success rate {metrics['success_rate']:.3f}"

@@ -54,7 +54,7 @@ app = typer.Typer(cls=OneLineErrors, add_completion=False, no_args_is_help=True,
                   help="Physics-informed neural motion planning (P-NTFields): sample, label, queries, train, evaluate, progress, baseline, compare, plan.")
 
 Scene = Annotated[str, typer.Option("--scene", "-s", help="Scene name in conf/scenes, or a path to a scene YAML.")]
-Preset = Annotated[str, typer.Option("--preset", "-p", help="smoke | cpu | paper (conf/presets).")]
+Preset = Annotated[str, typer.Option("--preset", "-p", help="A preset in conf/presets: quick, smoke, cpu, paper.")]
 Method = Annotated[str, typer.Option("--method", "-m", help="Method config in conf/methods, or a path to a method YAML.")]
 Sets = Annotated[Optional[list[str]], typer.Option("--set", help="Override a config key: --set train.epochs=10.")]
 
@@ -196,9 +196,9 @@ def baseline(scene: Scene, name: Annotated[str, typer.Option("--baseline", "-b",
 
 @app.command("fmm-data")
 @user_errors
-def fmm_data(scene: Scene, preset: Preset = "cpu", set: Sets = None) -> None:
-    """Expert FMM travel times for methods that train on them, such as supervised_fmm (and the time they cost)."""
-    ctx = _context(scene, preset, None, set)
+def fmm_data(scene: Scene, preset: Preset = "cpu", method: Method = "supervised_fmm", set: Sets = None) -> None:
+    """Expert FMM travel times for a method that trains on them, such as supervised_fmm (and the time they cost)."""
+    ctx = _context(scene, preset, method, set)
     from pnmp_app import fmm_data as stage
 
     stage.run(ctx)
@@ -207,7 +207,7 @@ def fmm_data(scene: Scene, preset: Preset = "cpu", set: Sets = None) -> None:
 @app.command()
 @user_errors
 def compare(scene: Scene, preset: Preset = "cpu",
-            methods: Annotated[Optional[list[str]], typer.Option("--method", "-m", help="Rows, in order (default: params.yaml's methods, supervised_fmm on expert_scenes, baselines).")] = None) -> None:
+            methods: Annotated[Optional[list[str]], typer.Option("--method", "-m", help="Rows, in order (default: params.yaml's methods, expert_methods, baselines).")] = None) -> None:
     """Side-by-side table (Markdown, CSV, JSON), SR-against-time plot and every method's paths; logged to MLflow."""
     from pnmp_app import compare as stage
     from pnmp_app.context import pipeline_rows

@@ -10,6 +10,7 @@ import json
 import math
 
 from pnmp_app.context import StageContext
+from pnmp_app.summary import write_plot_data
 from pnmp_app.tracking import stage_run
 from pnmp.atomic import atomic_path, write_json
 from pnmp.config import check_name
@@ -48,9 +49,14 @@ def _read(path) -> dict:
         raise PnmpError(f"{path}: not a readable metrics file ({type(exc).__name__})") from None
 
 
+def data_time(ctx: StageContext, stage: str, method: str) -> float:
+    """What data stage ``stage`` cost for ``method``, from its stats file (NaN without one)."""
+    path = ctx.stats_file(stage, method)
+    return _read(path).get(DATA_TIMES[stage], math.nan) if path.is_file() else math.nan
+
+
 def collect(ctx: StageContext, names: list[str]) -> list[dict]:
     """One row per method, in the order given; data-generation time added to the learned methods."""
-    data = {k: _read(ctx.metrics_file(k)).get(v, math.nan) for k, v in DATA_TIMES.items() if ctx.metrics_file(k).is_file()}
     rows = []
     for name in names:
         path = ctx.metrics_file(check_name(name, "--method"))
@@ -58,7 +64,7 @@ def collect(ctx: StageContext, names: list[str]) -> list[dict]:
             raise PnmpError(f"{path}: no metrics for {name!r} (run its evaluate or baseline stage first)")
         row = _read(path)
         if "data_stages" in row:
-            row["data_time_s"] = sum(data.get(stage, math.nan) for stage in row["data_stages"])
+            row["data_time_s"] = sum(data_time(ctx, stage, name) for stage in row["data_stages"])
         rows += [row, *derived_rows(row)]
     reference = next((r for r in rows if r["method"] == REFERENCE and r.get("supported", True)), None)
     for row in rows:
@@ -162,7 +168,7 @@ def run(ctx: StageContext, names: list[str]) -> list[dict]:
     rows = collect(ctx, names)
     report = ctx.report_dir
     supported = [r for r in rows if r.get("supported", True)]
-    queries = _read(ctx.metrics_file("queries")) if ctx.metrics_file("queries").is_file() else None
+    queries = _read(ctx.stats_file("queries")) if ctx.stats_file("queries").is_file() else None
     with stage_run(ctx, "compare", method="compare") as (client, run_id):
         for suffix, text in (("md", markdown_table(rows, ctx.scene.name, queries)), ("csv", csv_table(rows))):
             with atomic_path(report / f"comparison.{suffix}") as tmp:
@@ -170,6 +176,7 @@ def run(ctx: StageContext, names: list[str]) -> list[dict]:
         write_json(report / "comparison.json", {"scene": ctx.scene.name, "methods": rows})
         save_png(sr_vs_time_figure(supported, ctx.scene.name), report / "sr_vs_time.png")
         progress = [_read(path) for path in ctx.progress_files()]
+        write_plot_data(ctx, rows, progress)
         if progress:
             save_png(sr_vs_train_time_figure(progress, ctx.scene.name), report / "sr_vs_train_time.png")
         paths = {r["method"]: load_paths(ctx.paths_file(r["method"])) for r in supported

@@ -104,8 +104,23 @@ class StageContext:
 
     @property
     def fmm_pairs_file(self) -> Path:
-        """Expert data (``fmm_data`` stage): FMM travel times of sampled pairs."""
-        return self._output("data", self.scene.name, "fmm_pairs.npz")
+        """Expert data (``fmm_data`` stage) of the method that trains on it: FMM travel times of sampled
+        pairs, ``data/<scene>/<method>/fmm_pairs.npz``."""
+        return self._output("data", self.scene.name, self.method, "fmm_pairs.npz")
+
+    def stats_file(self, stage: str, method: str | None = None) -> Path:
+        """What a data stage cost and wrote: ``metrics/<scene>/<stage>.json``; for ``fmm_data``, whose data is
+        a method's (``method``, default this run's), ``metrics/<scene>/<method>_fmm_data.json``."""
+        return self.metrics_file(f"{method or self.method}_{stage}" if stage == "fmm_data" else stage)
+
+    def summary_file(self, name: str) -> Path:
+        """A method's or baseline's headline numbers, one row of ``dvc metrics show``: ``summary/<scene>/<name>.json``."""
+        return self._output("summary", self.scene.name, f"{name}.json")
+
+    @property
+    def summary_dir(self) -> Path:
+        """The scene's files for ``dvc metrics show`` and ``dvc plots show``."""
+        return self._output("summary", self.scene.name)
 
     def data_stages(self) -> list[str]:
         """The stages whose output the method trains on (their time is the method's data-generation time)."""
@@ -119,8 +134,8 @@ class StageContext:
 
     def data_file(self, stage: str) -> Path:
         """The file a data stage writes (what a learned method's ``data_stages`` name, and the queries)."""
-        return {"sample": self.pairs_file, "label": self.labels_file, "fmm_data": self.fmm_pairs_file,
-                "queries": self.queries_file}[stage]
+        files = {"sample": "pairs_file", "label": "labels_file", "fmm_data": "fmm_pairs_file", "queries": "queries_file"}
+        return getattr(self, files[stage])
 
     @property
     def report_dir(self) -> Path:
@@ -141,11 +156,10 @@ def make_context(scene: str, preset: str = "cpu", method: str | None = None, ove
 
 
 def pipeline_rows(scene: str, params_file: str | Path = "params.yaml") -> list[str]:
-    """The comparison's rows for ``scene``: ``methods``, the ``expert_methods`` when the scene is one of the
-    ``expert_scenes``, then ``baselines``, from the pipeline's params file."""
+    """The comparison's rows for ``scene``: ``methods``, ``expert_methods``, then ``baselines``, from the
+    pipeline's params file."""
     params = read_yaml(Path(params_file))
-    expert = params.get("expert_methods", []) if scene in params.get("expert_scenes", []) else []
-    rows = [*params.get("methods", []), *expert, *params.get("baselines", [])]
+    rows = [*params.get("methods", []), *params.get("expert_methods", []), *params.get("baselines", [])]
     if not rows or not all(isinstance(r, str) for r in rows):
         raise PnmpError(f"{params_file}: methods, baselines: expected lists of config names, got {rows!r}")
     return rows

@@ -41,7 +41,9 @@ Header = tuple[tuple[int, ...], np.dtype]
 
 def command(ctx: StageContext, stage: str) -> str:
     """The command line that writes ``stage``'s file for this scene and preset."""
-    return f"pnmp {stage.replace('_', '-')} --scene {config_argument('scenes', ctx.scene.source)} --preset {ctx.run.preset}"
+    method = f" --method {ctx.method}" if stage == "fmm_data" else ""   # the expert data is the method's
+    return (f"pnmp {stage.replace('_', '-')} --scene {config_argument('scenes', ctx.scene.source)} "
+            f"--preset {ctx.run.preset}{method}")
 
 
 def data_meta(ctx: StageContext, stage: str, settings: dict[str, Any] | None = None) -> dict[str, Any]:

@@ -11,6 +11,7 @@ from pnmp.atomic import write_json
 from pnmp.baselines import make_baseline
 from pnmp_app.conf import load_baseline_config
 from pnmp_app.queries import QuerySet, load, unfiltered_metrics, unfiltered_note
+from pnmp_app.summary import write_summary
 from pnmp.config import PlannerSpec
 from pnmp.model import TimeField
 from pnmp.planning.evaluation import Evaluation, evaluate_neural
@@ -89,6 +90,7 @@ def run(ctx: StageContext, queries_file: str | None = None) -> dict[str, float]:
                                   "kind": "learned", "supported": True, "preset": ctx.run.preset,
                                   "data_stages": ctx.data_stages(), **user,
                                   "queries": queries_file or "held-out", **metrics})
+        write_summary(ctx, name, metrics)
         log_metrics(client, run_id, metrics)
         save_results(ctx, client, run_id, name, queries, ev)
     for line in qs.invalid:

@@ -24,5 +24,5 @@ def run(ctx: StageContext) -> None:
         write_data(ctx, "fmm_data", arrays)
         metrics = {"fmm_data_time_s": seconds, "n_pairs": len(arrays["env"])}
         log_metrics(client, run_id, metrics)
-        write_json(ctx.metrics_file("fmm_data"), {"scene": ctx.scene.name, "kind": "data", **metrics})
+        write_json(ctx.stats_file("fmm_data"), {"scene": ctx.scene.name, "kind": "data", **metrics})
     print(f"wrote {ctx.fmm_pairs_file}: {len(arrays['env'])} FMM-labelled pairs in {seconds:.1f} s")

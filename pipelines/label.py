@@ -31,5 +31,5 @@ def run(ctx: StageContext) -> None:
             "fraction_at_min_speed": float(np.mean(speeds <= ctx.scene.d_min / ctx.scene.d_max + 1e-6)),
         }
         log_metrics(client, run_id, metrics)
-        write_json(ctx.metrics_file("label"), {"scene": ctx.scene.name, "kind": "data", **metrics})
+        write_json(ctx.stats_file("label"), {"scene": ctx.scene.name, "kind": "data", **metrics})
     print(f"wrote {ctx.labels_file}: {n} speeds in {seconds:.2f} s")

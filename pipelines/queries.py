@@ -109,7 +109,7 @@ def run(ctx: StageContext) -> dict[str, float]:
     with stage_run(ctx, "queries", method="data") as (client, run_id):
         write_data(ctx, "queries", arrays, record)
         log_metrics(client, run_id, metrics)
-        write_json(ctx.metrics_file("queries"),
+        write_json(ctx.stats_file("queries"),
                    {"scene": ctx.scene.name, "kind": "data", "settings": record, **metrics})
     print(f"wrote {ctx.queries_file}: {int(metrics['n_queries'])} queries, {int(metrics['queries_dropped'])} of "
           f"{int(metrics['queries_candidates'])} candidates dropped, in {seconds:.1f} s")

@@ -40,5 +40,5 @@ def run(ctx: StageContext) -> None:
         write_data(ctx, "sample", arrays)
         metrics = {"n_pairs": len(arrays["env"]), "sample_time_s": seconds, "d_min": speed.d_min}
         log_metrics(client, run_id, metrics)
-        write_json(ctx.metrics_file("sample"), {"scene": ctx.scene.name, "kind": "data", **metrics})
+        write_json(ctx.stats_file("sample"), {"scene": ctx.scene.name, "kind": "data", **metrics})
     print(f"wrote {ctx.pairs_file}: {len(arrays['env'])} pairs in {seconds:.1f} s")

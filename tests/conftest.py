@@ -19,8 +19,15 @@ from pathlib import Path
 import pytest
 
 # One thread per test worker (pytest runs two, see pyproject.toml) and per process a test starts.
-for _var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+for _var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
+
+
+def pytest_configure(config) -> None:
+    """The test process's own torch threads too (the variables above reach the processes a test starts)."""
+    import torch
+
+    torch.set_num_threads(int(os.environ["OMP_NUM_THREADS"]))
 
 REPO = Path(__file__).resolve().parent.parent
 

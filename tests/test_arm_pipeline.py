@@ -12,6 +12,7 @@ from pnmp_app.tracking import tracking_uri
 from pnmp_app.cli import app
 
 
+@pytest.mark.slow
 def test_manipulator_stages_run_end_to_end(tmp_path):
     runner = CliRunner()
     for stage in ("sample", "label", "queries", "train", "evaluate"):

@@ -65,6 +65,7 @@ def _train_ddp(scene: Path, method: str, sets: list[str], out: Path, spike_at: i
     return text
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("method", list(RUNS))
 def test_two_ranks_end_with_one_model_that_plans(method, tmp_path):
     wall_scene = tmp_path / "wall.yaml"

@@ -25,6 +25,7 @@ def _sh(args: list[str], cwd: Path, env: dict) -> str:
     return out.stdout
 
 
+@pytest.mark.slow
 def test_dvc_repro_smoke(tmp_path, empty_store):
     project = tmp_path / "project"
     project.mkdir()
@@ -34,7 +35,7 @@ def test_dvc_repro_smoke(tmp_path, empty_store):
     for name in ("dvc.yaml", ".gitignore"):
         shutil.copy(REPO / name, project / name)
     params = yaml.safe_load((REPO / "params.yaml").read_text())
-    params.update(preset="smoke", scenes=["demo2d"], methods=["pntfields"], expert_scenes=["demo2d"],
+    params.update(preset="smoke", scenes=["demo2d"], methods=["pntfields"], expert_methods=["supervised_fmm"],
                   baselines=["rrt_connect"])
     (project / "params.yaml").write_text(yaml.safe_dump(params))
 
@@ -44,6 +45,7 @@ def test_dvc_repro_smoke(tmp_path, empty_store):
     _sh(["git", "init", "-q"], project, env)
     _sh(["git", "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-q", "--allow-empty", "-m", "init"], project, env)
     _sh([sys.executable, "-m", "dvc", "init", "-q"], project, env)
+    shutil.copytree(REPO / ".dvc" / "plots", project / ".dvc" / "plots")   # the plot templates dvc.yaml names
     _sh([sys.executable, "-m", "dvc", "repro"], project, env)
 
     metrics = json.loads((project / "metrics" / "demo2d" / "pntfields.json").read_text())
@@ -54,8 +56,22 @@ def test_dvc_repro_smoke(tmp_path, empty_store):
     status = _sh([sys.executable, "-m", "dvc", "status"], project, env)
     assert "up to date" in status, status
     lock = yaml.safe_load((project / "dvc.lock").read_text())
-    assert {"sample@demo2d", "label@demo2d", "queries@demo2d", "fmm_data@demo2d", "train@demo2d-pntfields",
+    assert {"sample@demo2d", "label@demo2d", "queries@demo2d", "fmm_data@demo2d-supervised_fmm", "train@demo2d-pntfields",
             "evaluate_expert@demo2d-supervised_fmm", "baseline@demo2d-rrt_connect", "compare@demo2d"} <= set(lock["stages"])
+    # every key of the preset and method files is a param of the stages that read them
+    assert lock["stages"]["train@demo2d-pntfields"]["params"]["conf/presets/smoke.yaml"]["train"]["epochs"] == 4
+    assert "conf/methods/pntfields.yaml" in lock["stages"]["train@demo2d-pntfields"]["params"]
+
+    shown = json.loads(_sh([sys.executable, "-m", "dvc", "metrics", "show", "--json"], project, env))
+    rows = shown[0]["data"]["metrics"] if isinstance(shown, list) else next(iter(shown.values()))["data"]
+    headline = {Path(path).stem: entry["data"] for path, entry in rows.items()}
+    assert set(headline) == {"pntfields", "supervised_fmm", "rrt_connect"}   # one row per method, nothing else
+    assert headline["pntfields"]["success_rate"] == metrics["success_rate"]
+    assert headline["rrt_connect"]["time_ms_median"] > 0 and set(headline["rrt_connect"]) == {
+        "success_rate", "time_ms_median", "length_mean"}
+    _sh([sys.executable, "-m", "dvc", "plots", "show", "-o", "dvc_plots"], project, env)
+    page = (project / "dvc_plots" / "index.html").read_text()
+    assert "success rate against training time" in page and "success rate on the held-out queries" in page
 
     report = project / "reports" / "demo2d"
     table = json.loads((report / "comparison.json").read_text())["methods"]

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pytest
+
 import numpy as np
 import trimesh
 
@@ -29,6 +31,7 @@ TINY = [   # a small network (32 features, width 32), so that the test stays sho
 ]
 
 
+@pytest.mark.slow
 def test_mesh_scene_plans_through_the_doorway(tmp_path):
     mesh = trimesh.util.concatenate([trimesh.creation.box(bounds=np.array(b, float)) for b in ROOMS])
     mesh.export(tmp_path / "rooms.obj")

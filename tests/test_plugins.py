@@ -4,6 +4,8 @@ the CLI without touching any other file."""
 
 from __future__ import annotations
 
+import pytest
+
 import json
 import os
 import shutil
@@ -41,6 +43,7 @@ def _pnmp(args: list[str], cwd: Path, env: dict) -> subprocess.CompletedProcess:
                           text=True, timeout=300)
 
 
+@pytest.mark.slow
 def test_a_new_method_is_one_module_plus_one_yaml(tmp_path, wall_scene):
     code = tmp_path / "code"
     shutil.copytree(REPO / "pnmp", code / "pnmp")   # with numba's cached kernels (they key on the sources' mtimes)

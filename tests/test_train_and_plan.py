@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pytest
+
 import json
 
 import numpy as np
@@ -22,6 +24,7 @@ TINY = [
 ]
 
 
+@pytest.mark.slow
 def test_trained_model_plans_around_the_wall(wall_scene, tmp_path):
     ctx = make_context(str(wall_scene), "cpu", "pntfields", TINY, root=tmp_path)
     for stage in (sample, label, train, queries):

@@ -15,3 +15,6 @@ presets:
     model: {fourier_std: 0.5}
     train: {epochs: 160, steps_per_epoch: 10, alpha: {period_epochs: 56}}
     evaluate: {queries_per_env: 100}
+  quick:   # 25 queries per environment: 200 in all, as demo2d
+    model: {fourier_std: 0.5}
+    evaluate: {queries_per_env: 25}
