@@ -8,6 +8,7 @@ import csv
 import io
 import math
 from collections.abc import Iterable
+from pathlib import Path
 from typing import Any
 
 from pnmp.atomic import atomic_path, write_json
@@ -36,7 +37,7 @@ def write_summary(ctx: StageContext, name: str, metrics: dict[str, Any]) -> None
     write_json(ctx.summary_file(name), headline(metrics))
 
 
-def _write_csv(path, header: list[str], rows: Iterable[list[Any]]) -> None:
+def _write_csv(path: Path, header: list[str], rows: Iterable[list[Any]]) -> None:
     out = io.StringIO()
     writer = csv.writer(out)
     writer.writerow(header)
