@@ -12,8 +12,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from rich.progress import track
-
+from pnmp.bars import track
 from pnmp_app.context import StageContext, trained_field
 from pnmp_app.evaluate import field_reference, measure, query_set, without_repair
 from pnmp_app.tracking import log_metrics, stage_run

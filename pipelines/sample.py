@@ -5,8 +5,8 @@ from __future__ import annotations
 import time
 
 import numpy as np
-from rich.progress import track
 
+from pnmp.bars import track
 from pnmp.errors import PnmpError
 from pnmp_app.context import StageContext
 from pnmp_app.data_files import memory_bytes, write_data

@@ -18,8 +18,9 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import DTypeLike
-from rich.progress import track
 from scipy.ndimage import map_coordinates
+
+from pnmp.bars import track
 
 if TYPE_CHECKING:
     from torch import Tensor
@@ -73,7 +74,7 @@ class Grid:
 
     def sample(self, fn: Callable[[np.ndarray], np.ndarray], dtype: DTypeLike = np.float64, chunk: int = 262_144,
                progress: bool = False, description: str = "grid") -> np.ndarray:
-        """fn at every node, ``chunk`` nodes per call, as an array of ``shape`` (a rich progress bar with
+        """fn at every node, ``chunk`` nodes per call, as an array of ``shape`` (a progress bar with
         ``progress``)."""
         nodes = self.nodes()
         values = np.empty(len(nodes), dtype)

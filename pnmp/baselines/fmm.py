@@ -12,8 +12,8 @@ import time
 
 import numpy as np
 from pydantic import Field
-from rich.progress import track
 
+from pnmp.bars import track
 from pnmp.baselines import BaselineResult, register
 from pnmp.config import Strict
 from pnmp.grid import Grid

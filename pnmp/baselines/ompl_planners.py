@@ -23,8 +23,8 @@ from typing import Literal
 
 import numpy as np
 from pydantic import Field
-from rich.progress import Progress
 
+from pnmp.bars import Bar
 from pnmp.baselines import BaselineResult, register
 from pnmp.config import Seed, Strict
 from pnmp.polyline import densify
@@ -220,8 +220,8 @@ class Ompl:
         paths: list[np.ndarray | None] = [None] * n
         times, firsts = np.full(n, np.nan), np.full(n, np.nan)
         roadmaps: list[float] = []
-        with worker_pool(scene, params.workers, params.seed) as pool, Progress(disable=not progress) as bar:
-            job = bar.add_task(f"OMPL {params.planner}", total=n)
+        with (worker_pool(scene, params.workers, params.seed) as pool,
+              Bar(f"OMPL {params.planner}", n, disable=not progress) as bar):
             futures = [pool.submit(_run_task, e, idx, queries["starts"][idx], queries["goals"][idx],
                                    params.model_dump()) for e, idx in tasks]
             for fut in as_completed(futures):
@@ -229,7 +229,7 @@ class Ompl:
                 roadmaps.append(roadmap)
                 for i, path, seconds, first in results:
                     paths[i], times[i], firsts[i] = path, seconds, first
-                bar.advance(job, len(results))
+                bar.advance(len(results))
         extra = {"first_solution_time_s": float(np.nanmean(firsts)) if np.isfinite(firsts).any() else float("nan")}
         if params.planner == "PRMstar":
             extra["roadmap_time_s"] = float(np.mean(roadmaps))

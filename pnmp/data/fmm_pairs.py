@@ -7,8 +7,8 @@ FMM from each gives T(source, node) on the grid, and ``pairs_per_source`` free n
 from __future__ import annotations
 
 import numpy as np
-from rich.progress import Progress
 
+from pnmp.bars import Bar
 from pnmp.config import SupervisedConfig
 from pnmp.data.sampling import grid_nodes_where
 from pnmp.grid import Grid
@@ -21,8 +21,8 @@ def fmm_pairs(scene: Scene, cfg: SupervisedConfig, grid: int, progress: bool = F
     cube = Grid.cube(grid, scene.dim)
     nodes = cube.nodes()
     out: dict[str, list[np.ndarray]] = {"starts": [], "goals": [], "env": [], "time": []}
-    with Progress(disable=not progress) as bar:
-        job = bar.add_task(f"FMM labels on a {grid}^{scene.dim} grid", total=len(scene.envs) * cfg.sources_per_env)
+    total = len(scene.envs) * cfg.sources_per_env
+    with Bar(f"FMM labels on a {grid}^{scene.dim} grid", total, disable=not progress) as bar:
         for env in range(len(scene.envs)):
             rng = np.random.default_rng([cfg.seed, env])
             free = grid_nodes_where(scene.clearance(env, nodes) > scene.d_min, scene, env,
@@ -36,7 +36,7 @@ def fmm_pairs(scene: Scene, cfg: SupervisedConfig, grid: int, progress: bool = F
                 out["goals"].append(nodes[goals[keep]])
                 out["time"].append(t[keep])
                 out["env"].append(np.full(keep.sum(), env, dtype=np.int64))
-                bar.advance(job)
+                bar.advance()
     arrays = {k: np.concatenate(v) for k, v in out.items()}
     for k in ("starts", "goals", "time"):
         arrays[k] = arrays[k].astype(np.float32)

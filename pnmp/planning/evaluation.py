@@ -6,8 +6,8 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-from rich.progress import track
 
+from pnmp.bars import track
 from pnmp.config import PlannerSpec
 from pnmp.model import TimeField
 from pnmp.planning.metrics import PathCheck, check_path, segments_free

@@ -25,8 +25,8 @@ from concurrent.futures import FIRST_COMPLETED, Future, wait
 from dataclasses import dataclass
 
 import numpy as np
-from rich.progress import Progress
 
+from pnmp.bars import Bar
 from pnmp.baselines.ompl_planners import OmplParams, solve_seeded, warm_up, worker_pool, worker_scene
 from pnmp.errors import PnmpError
 from pnmp.planning.metrics import check_path
@@ -104,8 +104,7 @@ def feasible_queries(scene: Scene, starts: list[np.ndarray], goals: list[np.ndar
 
     pending = tasks()
     pool = worker_pool(scene, params.workers, params.seed) if params.workers > 1 else InProcess(scene)
-    with pool, Progress(disable=not progress) as bar:
-        job = bar.add_task(f"feasible queries ({params.planner})", total=n * n_envs)
+    with pool, Bar(f"feasible queries ({params.planner})", n * n_envs, disable=not progress) as bar:
         running: dict[Future, tuple[int, int]] = {}
         while True:
             while len(running) < params.workers and (task := next(pending, None)) is not None:
@@ -120,7 +119,7 @@ def feasible_queries(scene: Scene, starts: list[np.ndarray], goals: list[np.ndar
                 verdicts[e][i] = future.result()
             kept = [min(n, sum(v.connected for v in by_index.values())) for by_index in verdicts]
             dropped = sum(not v.connected for by_index in verdicts for v in by_index.values())
-            bar.update(job, completed=sum(kept), description=f"feasible queries ({params.planner}, {dropped} dropped)")
+            bar.update(completed=sum(kept), description=f"feasible queries ({params.planner}, {dropped} dropped)")
     return [_first_n(scene, e, verdicts[e], n, len(starts[e]), params) for e in range(n_envs)]
 
 

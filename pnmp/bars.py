@@ -1,0 +1,79 @@
+"""Progress bars that also show in a log: a rich bar on a terminal, plain lines elsewhere.
+
+Rich draws nothing when its stream is not a terminal (``dvc repro``'s logs, a pipe), so a long stage would be
+silent there. :class:`Bar` draws rich's bar on a terminal and otherwise prints ``<description>: <done>/<total>
+(<seconds> s)`` lines, one per :data:`LINE_FRACTION` of the total or per :data:`LINE_SECONDS`, whichever comes
+first, and one at the end. Both go to stderr, so that a command's results on stdout stay clean.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from collections.abc import Iterable, Iterator
+from typing import TypeVar
+
+from rich.console import Console
+from rich.progress import Progress
+
+LINE_FRACTION = 0.1   # a plain line each time another tenth of the total is done
+LINE_SECONDS = 15.0   # and at least one every 15 s while something is done
+
+T = TypeVar("T")
+
+
+class Bar:
+    """One progress bar of ``total`` steps (a context manager); nothing at all with ``disable``."""
+
+    def __init__(self, description: str, total: float, disable: bool = False):
+        self.description, self.total, self.disable = description, total, disable
+        self.completed = 0.0
+        self.terminal = sys.stderr.isatty()
+        self._rich: Progress | None = None
+        self._t0 = self._last_time = time.perf_counter()
+        self._last_done = 0.0
+
+    def __enter__(self) -> Bar:
+        if not self.disable and self.terminal:
+            self._rich = Progress(console=Console(stderr=True))
+            self._task = self._rich.add_task(self.description, total=self.total)
+            self._rich.__enter__()
+        return self
+
+    def __exit__(self, *exc_info) -> None:
+        if self._rich is not None:
+            self._rich.__exit__(*exc_info)
+        elif not self.disable and exc_info[0] is None and self.completed != self._last_done:
+            self._line()
+
+    def advance(self, steps: float = 1) -> None:
+        self.update(completed=self.completed + steps)
+
+    def update(self, completed: float | None = None, description: str | None = None) -> None:
+        """Set how much is done and (optionally) a new description."""
+        self.completed = self.completed if completed is None else completed
+        self.description = description or self.description
+        if self._rich is not None:
+            self._rich.update(self._task, completed=self.completed, description=self.description)
+        elif not self.disable and self._due():
+            self._line()
+
+    def _due(self) -> bool:
+        step = LINE_FRACTION * self.total if self.total else 0
+        return (self.completed >= self.total or self.completed - self._last_done >= step
+                or time.perf_counter() - self._last_time >= LINE_SECONDS) and self.completed != self._last_done
+
+    def _line(self) -> None:
+        now = time.perf_counter()
+        print(f"{self.description}: {self.completed:g}/{self.total:g} ({now - self._t0:.0f} s)", file=sys.stderr,
+              flush=True)
+        self._last_time, self._last_done = now, self.completed
+
+
+def track(items: Iterable[T], description: str, disable: bool = False) -> Iterator[T]:
+    """``items`` one by one, with a :class:`Bar` over them (``items`` must have a length)."""
+    items = list(items)
+    with Bar(description, len(items), disable) as bar:
+        for item in items:
+            yield item
+            bar.advance()
