@@ -1,14 +1,31 @@
 """Lightning's MLflow logger through the stages' :class:`~pnmp_app.tracking.Tracker`, in its own module so
-that only training imports Lightning (about 10 s of a CLI process's start on a 2-core machine)."""
+that only training imports Lightning (about 10 s of a CLI process's start on a 2-core machine); and the
+two lines of Lightning's that are not the stage's output, filtered out when this module is imported."""
 
 from __future__ import annotations
 
+import logging
+import warnings
 from typing import Any
 
 from lightning.pytorch.loggers import MLFlowLogger
 from typing_extensions import override
 
 from pnmp_app.tracking import Tracker
+
+
+class _NoLitLoggerTip(logging.Filter):
+    """Drops Lightning's advertisement for its cloud logger, logged at every Trainer's start without one."""
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        return "litlogger" not in record.getMessage()
+
+
+# rank_zero_info logs through whichever of these two loggers Lightning's modules set up last.
+for _name in ("lightning.pytorch.utilities.rank_zero", "lightning_fabric.utilities.rank_zero"):
+    logging.getLogger(_name).addFilter(_NoLitLoggerTip())
+# Lightning 2.6's pytree helper builds torch's deprecated LeafSpec (torch >= 2.10 warns at each construction).
+warnings.filterwarnings("ignore", message=r"`isinstance\(treespec, LeafSpec\)` is deprecated", category=FutureWarning)
 
 
 class TrackedLogger(MLFlowLogger):

@@ -24,6 +24,7 @@ from pnmp.model.checkpoint import nonfinite_weights, save_time_field, snapshot_f
 from pnmp.model.network import build_field
 from pnmp.training.callbacks import FieldImages, last_good_loss, training_callbacks
 from pnmp.training.clock import TrainingClock
+from pnmp.training.epoch_bar import EpochBar
 from pnmp.training.module import TimeFieldModule
 from pnmp.training.resume import CheckpointIdentity, check_checkpoint
 from pnmp.training.snapshots import FieldSnapshots
@@ -140,7 +141,9 @@ def fit(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ())
     if resume:   # before the MLflow run is reopened: a checkpoint that cannot continue leaves it as it was
         check_checkpoint(last, run_identity(ctx), module.state_dict())
     data = PairDataModule(arrays, cfg.batch_size, cfg.steps_per_epoch, cfg.seed)
-    with rank_zero_stage_run(ctx, "train", run_id=run_id) as (client, run_id):
+    note = (f"training of {ctx.method} on {ctx.scene.name}: {cfg.epochs} epochs of {cfg.steps_per_epoch} batches "
+            f"of {cfg.batch_size} pairs, {ctx.run.preset} preset")
+    with rank_zero_stage_run(ctx, "train", run_id=run_id, note=note) as (client, run_id):
         ckpt_dir.mkdir(parents=True, exist_ok=True)
         if client is not None:   # rank 0
             record_run(client, run_id_file, run_id)
@@ -155,7 +158,8 @@ def fit(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ())
                                      save_top_k=1, every_n_epochs=1)
         trainer = L.Trainer(
             **trainer_options(ctx), logger=logger or False,
-            callbacks=[*own, *callbacks, CheckpointIdentity(run_identity(ctx)), checkpoint],
+            callbacks=[*own, *callbacks, EpochBar(f"training {ctx.method} on {ctx.scene.name}", cfg.epochs),
+                       CheckpointIdentity(run_identity(ctx)), checkpoint],
             use_distributed_sampler=False, enable_model_summary=False, num_sanity_val_steps=0,
             log_every_n_steps=1, deterministic=False,   # the module logs per epoch itself (EpochMetrics)
         )
