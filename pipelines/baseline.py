@@ -40,7 +40,9 @@ def run(ctx: StageContext, name: str) -> dict[str, float]:
     queries = qs.queries
     logged = {"preset": ctx.run.preset, "evaluate": ctx.run.evaluate.model_dump(),
               "baseline": {"name": name, "type": cfg.type, "params": params.model_dump()}}
-    with stage_run(ctx, "baseline", method=name, params=logged) as (client, run_id):
+    note = (f"{cfg.label or name} (baseline) on {ctx.scene.name}: {len(queries['env'])} held-out queries, "
+            f"{ctx.run.preset} preset")
+    with stage_run(ctx, "baseline", method=name, params=logged, note=note) as (client, run_id):
         result = baseline.solve(ctx.scene, queries, params, progress=True)
         checks = judge(ctx.scene, queries, result.paths)
         metrics = {**summarise(checks, queries["env"], result.times), **result.extra}

@@ -94,6 +94,21 @@ def _signals_stop_the_stage() -> Iterator[None]:
             signal.signal(sig, handler)
 
 
+@contextlib.contextmanager
+def _run_links_at_the_end() -> Iterator[None]:
+    """After the stage, whether it succeeds or fails, one ``MLflow run: <link>`` line per run it ended (none
+    when it opened none, or tracking failed)."""
+    tracking = sys.modules.get("pnmp_app.tracking")
+    if tracking is not None:   # in a process that ran commands before (a test's): their links are not this one's
+        tracking.take_run_links()
+    try:
+        yield
+    finally:
+        tracking = sys.modules.get("pnmp_app.tracking")   # not imported: the command opened no run
+        for line in tracking.take_run_links() if tracking is not None else []:
+            typer.echo(line)
+
+
 def user_errors(fn):
     """Turn a PnmpError, or an operating-system error on a file (a folder that is a file, a full or
     read-only disk), into one line on stderr and exit code 2, and a stopping signal into one line and exit
@@ -101,7 +116,7 @@ def user_errors(fn):
     @functools.wraps(fn)
     def wrapper(*args, **kwargs):
         try:
-            with _signals_stop_the_stage():
+            with _signals_stop_the_stage(), _run_links_at_the_end():
                 return fn(*args, **kwargs)
         except PnmpError as exc:
             typer.echo(f"error: {exc}", err=True)
@@ -252,8 +267,11 @@ def plan(scene: Scene, start: Annotated[Optional[str], typer.Option(help="Start,
 @app.command()
 def ui(port: Annotated[int, typer.Option(help="Port of the MLflow UI.")] = 5000) -> None:
     """Open the MLflow UI on the project's tracking store (sqlite:///mlflow.db unless MLFLOW_TRACKING_URI)."""
+    from pnmp_app.mlflow_view import WORKFLOW
     from pnmp_app.tracking import tracking_uri
 
+    typer.echo(f"MLflow UI: http://127.0.0.1:{port}/#/experiments?workflowType={WORKFLOW['workflowType']} "
+               f"(the runs' links that the stages print open their runs)")
     cmd = [sys.executable, "-m", "mlflow", "ui", "--backend-store-uri", tracking_uri(), "--port", str(port)]
     raise typer.Exit(subprocess.call(cmd, env=os.environ.copy()))
 

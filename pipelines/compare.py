@@ -169,7 +169,8 @@ def run(ctx: StageContext, names: list[str]) -> list[dict]:
     report = ctx.report_dir
     supported = [r for r in rows if r.get("supported", True)]
     queries = _read(ctx.stats_file("queries")) if ctx.stats_file("queries").is_file() else None
-    with stage_run(ctx, "compare", method="compare") as (client, run_id):
+    note = f"every method on {ctx.scene.name} side by side: {', '.join(r['label'] for r in rows)}"
+    with stage_run(ctx, "compare", method="compare", note=note) as (client, run_id):
         for suffix, text in (("md", markdown_table(rows, ctx.scene.name, queries)), ("csv", csv_table(rows))):
             with atomic_path(report / f"comparison.{suffix}") as tmp:
                 tmp.write_text(text)

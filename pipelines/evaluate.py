@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from pnmp_app.context import StageContext, trained_field
-from pnmp_app.tracking import log_metrics, stage_run
+from pnmp_app.tracking import log_artifact_as, log_metrics, stage_run
 from pnmp.atomic import write_json
 from pnmp.baselines import make_baseline
 from pnmp_app.conf import load_baseline_config
@@ -75,7 +75,9 @@ def run(ctx: StageContext, queries_file: str | None = None) -> dict[str, float]:
     field, meta = trained_field(ctx)
     qs = qs or held_out(ctx, None)
     queries = qs.queries
-    with stage_run(ctx, "evaluate") as (client, run_id):
+    note = (f"{ctx.run.method.label or ctx.method} evaluated on {ctx.scene.name}: {len(queries['env'])} "
+            f"{'queries from ' + queries_file if queries_file else 'held-out queries'}, {ctx.run.preset} preset")
+    with stage_run(ctx, "evaluate", note=note) as (client, run_id):
         reference = field_reference(ctx) if queries_file is None else None
         ev, metrics = measure(ctx, field, queries, ctx.run.evaluate.single_query_samples, reference, progress=True)
         solved = np.array([c.success for c in ev.checks])
@@ -121,18 +123,18 @@ def save_results(ctx: StageContext, client, run_id: str, name: str, queries: dic
     idx = plotted_queries(ctx, queries)
     save_paths(ctx.paths_file(name), idx, [ev.paths[i] for i in idx], [ev.checks[i].success for i in idx],
                np.array([c.success for c in ev.checks]), np.array([c.length for c in ev.checks]))
-    files = [(ctx.metrics_file(name), "metrics"), (ctx.paths_file(name), "paths")]
+    files = [(ctx.metrics_file(name), "metrics/metrics.json"), (ctx.paths_file(name), "paths/paths.npz")]
     if ctx.scene.robot is not None:
         for i in (i for i in idx if ev.checks[i].success):
             file = ctx.trajectory_file(name, int(i))
             write_trajectory(file, arm_trajectory(ctx.scene, ev.paths[i]))
-            files.append((file, "trajectories"))
+            files.append((file, f"trajectories/{file.name}"))
     if len(idx):
         drawn = [ev.paths[i] if ev.paths[i] is not None else np.stack([queries["starts"][i], queries["goals"][i]])
                  for i in idx]
         sr = ev.metrics["success_rate"]
         fig = path_picture(ctx.scene, int(queries["env"][0]), drawn, [ev.checks[i].success for i in idx],
                            f"{name}, SR {sr:.2f} (red: failed; straight if none)")
-        files.append((save_png(fig, ctx.plots_dir / f"{name}_paths.png"), "plots"))
-    for file, folder in files:
-        client.log_artifact(run_id, str(file), folder)
+        files.append((save_png(fig, ctx.plots_dir / f"{name}_paths.png"), "plots/paths.png"))
+    for file, artifact in files:   # the same artifact names in every method's run
+        log_artifact_as(client, run_id, file, artifact)

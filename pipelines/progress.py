@@ -15,7 +15,7 @@ from pathlib import Path
 from pnmp.bars import track
 from pnmp_app.context import StageContext, trained_field
 from pnmp_app.evaluate import field_reference, measure, query_set, without_repair
-from pnmp_app.tracking import log_metrics, stage_run
+from pnmp_app.tracking import log_artifact_as, log_metrics, stage_run
 from pnmp.atomic import write_json
 from pnmp.errors import PnmpError
 from pnmp.model.checkpoint import snapshot_files
@@ -39,7 +39,9 @@ def run(ctx: StageContext) -> list[dict[str, float]]:
     queries = query_set(ctx, None)
     reference = field_reference(ctx)
     rows = []
-    with stage_run(ctx, "progress") as (client, run_id):
+    note = (f"{ctx.method}'s {len(files)} training snapshots evaluated on {ctx.scene.name}: "
+            f"{len(queries['env'])} held-out queries, {ctx.run.preset} preset")
+    with stage_run(ctx, "progress", note=note) as (client, run_id):
         for path in track(files, description=f"evaluating {len(files)} snapshots of {ctx.method}"):
             field, meta = trained_field(ctx, path)
             ev, metrics = measure(ctx, field, queries, 0, reference, planner=without_repair(ctx.planner))
@@ -52,7 +54,7 @@ def run(ctx: StageContext) -> list[dict[str, float]]:
         write_json(out, {"scene": ctx.scene.name, "method": ctx.method, "label": ctx.run.method.label or ctx.method,
                          "preset": ctx.run.preset, "n_queries": len(queries["env"]),
                          "straight_line_success_rate": ev.metrics["straight_line_success_rate"], "snapshots": rows})
-        client.log_artifact(run_id, str(out), "metrics")
+        log_artifact_as(client, run_id, out, "metrics/progress.json")
     best = max(rows, key=lambda r: r["success_rate"])
     print(f"wrote {out}: {len(rows)} snapshots, success rate {rows[0]['success_rate']:.3f} at "
           f"{rows[0]['train_time_s']:.0f} s to {rows[-1]['success_rate']:.3f} at {rows[-1]['train_time_s']:.0f} s "

@@ -6,9 +6,11 @@ from __future__ import annotations
 import contextlib
 import functools
 import os
+import shutil
 import sqlite3
 import subprocess
 import sys
+import tempfile
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -34,6 +36,7 @@ from mlflow.tracking import MlflowClient  # noqa: E402
 from pnmp.errors import one_line
 from pnmp_app.context import StageContext
 from pnmp_app.locks import waiting_lock
+from pnmp_app.mlflow_view import experiment_tags, run_url
 
 DEFAULT_TRACKING_URI = "sqlite:///mlflow.db"
 RUN_ID_ENV = "PNMP_MLFLOW_RUN_ID"   # the run of a multi-process stage, for the processes of its other ranks
@@ -67,17 +70,22 @@ def flatten(d: dict[str, Any], prefix: str = "") -> dict[str, Any]:
 
 
 def experiment_id(client: MlflowClient, name: str) -> str:
-    """The experiment ``name``, created when missing; one that another process created meanwhile (a
-    tracking server answers RESOURCE_ALREADY_EXISTS) is read back."""
+    """The experiment ``name``, created when missing (with :func:`~pnmp_app.mlflow_view.experiment_tags`,
+    which an existing one gets where it lacks them); one that another process created meanwhile (a tracking
+    server answers RESOURCE_ALREADY_EXISTS) is read back."""
     exp = client.get_experiment_by_name(name)
-    if exp is not None:
-        return exp.experiment_id
-    try:
-        return client.create_experiment(name, artifact_location=local_artifact_root(tracking_uri(), name))
-    except MlflowException as exc:
-        if exc.error_code != ErrorCode.Name(RESOURCE_ALREADY_EXISTS):
-            raise
-        return client.get_experiment_by_name(name).experiment_id
+    if exp is None:
+        try:
+            return client.create_experiment(name, artifact_location=local_artifact_root(tracking_uri(), name),
+                                            tags=experiment_tags())
+        except MlflowException as exc:
+            if exc.error_code != ErrorCode.Name(RESOURCE_ALREADY_EXISTS):
+                raise
+            exp = client.get_experiment_by_name(name)
+    for key, value in experiment_tags().items():
+        if exp.tags.get(key) != value:
+            client.set_experiment_tag(exp.experiment_id, key, value)
+    return exp.experiment_id
 
 
 def _sqlite_file(uri: str) -> Path | None:
@@ -162,12 +170,20 @@ def run_status(tracker: Tracker, run_id: str) -> str | None:
     return tracker.call(status)
 
 
-def _open_run(client: MlflowClient, ctx: StageContext, stage: str, method: str, params: dict[str, Any] | None) -> str:
-    """A new run of ``stage`` for ``method``, tagged, with the scene and the run config (or ``params``) as params."""
+def default_note(ctx: StageContext, stage: str, method: str) -> str:
+    """A run's description where its stage gives none."""
+    subject = f"{ctx.scene.name}'s data" if method == "data" else f"{method} on {ctx.scene.name}"
+    return f"pnmp {stage}: {subject}, {ctx.run.preset} preset"
+
+
+def _open_run(client: MlflowClient, ctx: StageContext, stage: str, method: str, params: dict[str, Any] | None,
+              note: str | None) -> str:
+    """A new run of ``stage`` for ``method``, tagged and described (``note``, or :func:`default_note`), with
+    the scene and the run config (or ``params``) as params."""
     tags = {
         "scene": ctx.scene.name, "method": method, "stage": stage, "preset": ctx.run.preset,
         "git_commit": _git_commit(), "dvc_stage": os.environ.get("DVC_STAGE", "none (run from the CLI)"),
-        "mlflow.runName": f"{method}/{stage}",
+        "mlflow.runName": f"{method}/{stage}", "mlflow.note.content": note or default_note(ctx, stage, method),
     }
     with store_lock(tracking_uri()):
         experiment = experiment_id(client, ctx.scene.name)
@@ -186,26 +202,48 @@ def _resume_run(client: MlflowClient, run_id: str) -> str:
     return run_id
 
 
+ENDED_RUNS: list[str] = []   # the UI links of the runs ended, for the CLI to print after the command
+
+
+def _end(tracker: Tracker, run_id: str | None, status: str) -> None:
+    """End the run and, when tracking worked throughout, note its link in :data:`ENDED_RUNS`."""
+    if run_id is None:
+        return
+    tracker.set_terminated(run_id, status=status)
+    run = tracker.get_run(run_id)
+    link = run_url(tracker.uri, run.info.experiment_id, run_id) if run is not None else None
+    if link is not None and tracker.failure is None:
+        ENDED_RUNS.append(link)
+
+
+def take_run_links() -> list[str]:
+    """``MLflow run: <link>`` (and how to open a local store's UI) for each run ended since the last call."""
+    how = " (open the UI with `pnmp ui`)" if tracking_uri().startswith("sqlite:///") else ""
+    lines = [f"MLflow run: {link}{how}" for link in ENDED_RUNS]
+    ENDED_RUNS.clear()
+    return lines
+
+
 @contextlib.contextmanager
 def stage_run(ctx: StageContext, stage: str, method: str | None = None, run_id: str | None = None,
-              params: dict[str, Any] | None = None) -> Iterator[tuple[Tracker, str | None]]:
+              params: dict[str, Any] | None = None, note: str | None = None) -> Iterator[tuple[Tracker, str | None]]:
     """An MLflow run for one stage (resumed when ``run_id`` is given); ends FAILED on an exception (a signal
     included, see the CLI). Its params are the scene and the resolved run config, or ``params`` when the
-    stage gives its own (a baseline has no model or training config). Yields a :class:`Tracker` and the run
-    id, None when tracking failed at the start."""
+    stage gives its own (a baseline has no model or training config); ``note`` is a new run's description.
+    Yields a :class:`Tracker` and the run id, None when tracking failed at the start."""
     uri = tracking_uri()
     mlflow.set_tracking_uri(uri)
     tracker = Tracker(uri)
     method = method or ctx.method
-    opened = (functools.partial(_open_run, ctx=ctx, stage=stage, method=method, params=params) if run_id is None
-              else functools.partial(_resume_run, run_id=run_id))
+    opened = (functools.partial(_open_run, ctx=ctx, stage=stage, method=method, params=params, note=note)
+              if run_id is None else functools.partial(_resume_run, run_id=run_id))
     run_id = tracker.call(lambda: opened(tracker.connect()))
     try:
         yield tracker, run_id
     except BaseException:
-        tracker.set_terminated(run_id, status="FAILED")
+        _end(tracker, run_id, "FAILED")
         raise
-    tracker.set_terminated(run_id, status="FINISHED")
+    _end(tracker, run_id, "FINISHED")
 
 
 def launched_as_rank_zero() -> bool:
@@ -216,7 +254,7 @@ def launched_as_rank_zero() -> bool:
 
 
 @contextlib.contextmanager
-def rank_zero_stage_run(ctx: StageContext, stage: str, run_id: str | None = None
+def rank_zero_stage_run(ctx: StageContext, stage: str, run_id: str | None = None, note: str | None = None
                         ) -> Iterator[tuple[Tracker | None, str | None]]:
     """:func:`stage_run` for a stage that a distributed strategy may run in several processes. Rank 0 (or
     the only process) opens the run and, while it is open, names it in ``PNMP_MLFLOW_RUN_ID``, which the
@@ -227,7 +265,7 @@ def rank_zero_stage_run(ctx: StageContext, stage: str, run_id: str | None = None
     if not launched_as_rank_zero():
         yield None, os.environ.get(RUN_ID_ENV) or None
         return
-    with stage_run(ctx, stage, run_id=run_id) as (client, run_id):
+    with stage_run(ctx, stage, run_id=run_id, note=note) as (client, run_id):
         previous = os.environ.get(RUN_ID_ENV)
         os.environ[RUN_ID_ENV] = run_id or ""
         try:
@@ -237,6 +275,19 @@ def rank_zero_stage_run(ctx: StageContext, stage: str, run_id: str | None = None
                 os.environ.pop(RUN_ID_ENV, None)
             else:
                 os.environ[RUN_ID_ENV] = previous
+
+
+def log_artifact_as(client: Tracker, run_id: str | None, file: Path, artifact: str) -> None:
+    """Log ``file`` as the artifact ``artifact`` (``plots/paths.png``): the same name in every method's run,
+    whatever the local file is called, so that the UI's compare view lines the runs' files up."""
+    folder, name = os.path.split(artifact)
+    if Path(file).name == name:
+        client.log_artifact(run_id, str(file), folder or None)
+        return
+    with tempfile.TemporaryDirectory() as tmp:
+        copy = Path(tmp) / name
+        shutil.copyfile(file, copy)
+        client.log_artifact(run_id, str(copy), folder or None)
 
 
 def log_metrics(client: Tracker, run_id: str | None, metrics: dict[str, float], step: int = 0) -> None:
