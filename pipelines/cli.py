@@ -96,17 +96,15 @@ def _signals_stop_the_stage() -> Iterator[None]:
 
 @contextlib.contextmanager
 def _run_links_at_the_end() -> Iterator[None]:
-    """After the stage, whether it succeeds or fails, one ``MLflow run: <link>`` line per run it ended (none
-    when it opened none, or tracking failed)."""
+    """After a stage that succeeds, one ``MLflow run: <link>`` line per run it ended (none when it opened
+    none, or tracking failed); a failing one keeps to its one error line."""
     tracking = sys.modules.get("pnmp_app.tracking")
     if tracking is not None:   # in a process that ran commands before (a test's): their links are not this one's
         tracking.take_run_links()
-    try:
-        yield
-    finally:
-        tracking = sys.modules.get("pnmp_app.tracking")   # not imported: the command opened no run
-        for line in tracking.take_run_links() if tracking is not None else []:
-            typer.echo(line)
+    yield
+    tracking = sys.modules.get("pnmp_app.tracking")   # not imported: the command opened no run
+    for line in tracking.take_run_links() if tracking is not None else []:
+        typer.echo(line)
 
 
 def user_errors(fn):

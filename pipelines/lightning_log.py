@@ -1,11 +1,13 @@
 """Lightning's MLflow logger through the stages' :class:`~pnmp_app.tracking.Tracker`, in its own module so
 that only training imports Lightning (about 10 s of a CLI process's start on a 2-core machine); and the
-two lines of Lightning's that are not the stage's output, filtered out when this module is imported."""
+two lines of Lightning's that are not the stage's output left out."""
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import warnings
+from collections.abc import Iterator
 from typing import Any
 
 from lightning.pytorch.loggers import MLFlowLogger
@@ -24,8 +26,16 @@ class _NoLitLoggerTip(logging.Filter):
 # rank_zero_info logs through whichever of these two loggers Lightning's modules set up last.
 for _name in ("lightning.pytorch.utilities.rank_zero", "lightning_fabric.utilities.rank_zero"):
     logging.getLogger(_name).addFilter(_NoLitLoggerTip())
-# Lightning 2.6's pytree helper builds torch's deprecated LeafSpec (torch >= 2.10 warns at each construction).
-warnings.filterwarnings("ignore", message=r"`isinstance\(treespec, LeafSpec\)` is deprecated", category=FutureWarning)
+
+
+@contextlib.contextmanager
+def without_leafspec_warning() -> Iterator[None]:
+    """A block (a ``trainer.fit``) without the FutureWarning that torch gives at each construction of its
+    deprecated ``LeafSpec``, which Lightning 2.6's pytree helper builds."""
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message=r"`isinstance\(treespec, LeafSpec\)` is deprecated",
+                                category=FutureWarning)
+        yield
 
 
 class TrackedLogger(MLFlowLogger):

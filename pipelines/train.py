@@ -32,7 +32,7 @@ from pnmp.viz.fields import field_figure
 from pnmp_app.context import StageContext
 from pnmp_app.data_files import command, read_data
 from pnmp_app.locks import owner_lock
-from pnmp_app.lightning_log import lightning_logger
+from pnmp_app.lightning_log import lightning_logger, without_leafspec_warning
 from pnmp_app.tracking import Tracker, launched_as_rank_zero, log_metrics, rank_zero_stage_run, run_status, tracking_uri
 
 LAST = "last.ckpt"
@@ -163,7 +163,8 @@ def fit(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ())
             use_distributed_sampler=False, enable_model_summary=False, num_sanity_val_steps=0,
             log_every_n_steps=1, deterministic=False,   # the module logs per epoch itself (EpochMetrics)
         )
-        trainer.fit(module, datamodule=data, ckpt_path=str(last) if resume else None, weights_only=True)
+        with without_leafspec_warning():
+            trainer.fit(module, datamodule=data, ckpt_path=str(last) if resume else None, weights_only=True)
         metrics = {"train_time_s": clock.seconds(), "n_parameters": float(sum(p.numel() for p in field.parameters())),
                    **module.epoch_metrics}
         model_file = None

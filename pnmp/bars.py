@@ -3,7 +3,7 @@
 Rich draws nothing when its stream is not a terminal (``dvc repro``'s logs, a pipe), so a long stage would be
 silent there. :class:`Bar` draws rich's bar on a terminal and otherwise prints ``<description>: <done>/<total>
 (<seconds> s)`` lines, one per :data:`LINE_FRACTION` of the total or per :data:`LINE_SECONDS`, whichever comes
-first, and one at the end. Both go to stderr, so that a command's results on stdout stay clean.
+first, and one at the end. Both go to stdout, with the stage's other lines (rich's default).
 """
 
 from __future__ import annotations
@@ -13,7 +13,6 @@ import time
 from collections.abc import Iterable, Iterator
 from typing import TypeVar
 
-from rich.console import Console
 from rich.progress import Progress
 
 LINE_FRACTION = 0.1   # a plain line each time another tenth of the total is done
@@ -28,14 +27,14 @@ class Bar:
     def __init__(self, description: str, total: float, disable: bool = False):
         self.description, self.total, self.disable = description, total, disable
         self.completed = 0.0
-        self.terminal = sys.stderr.isatty()
+        self.terminal = sys.stdout.isatty()
         self._rich: Progress | None = None
         self._t0 = self._last_time = time.perf_counter()
         self._last_done = 0.0
 
     def __enter__(self) -> Bar:
         if not self.disable and self.terminal:
-            self._rich = Progress(console=Console(stderr=True))
+            self._rich = Progress()
             self._task = self._rich.add_task(self.description, total=self.total)
             self._rich.__enter__()
         return self
@@ -65,8 +64,7 @@ class Bar:
 
     def _line(self) -> None:
         now = time.perf_counter()
-        print(f"{self.description}: {self.completed:g}/{self.total:g} ({now - self._t0:.0f} s)", file=sys.stderr,
-              flush=True)
+        print(f"{self.description}: {self.completed:g}/{self.total:g} ({now - self._t0:.0f} s)", flush=True)
         self._last_time, self._last_done = now, self.completed
 
 
