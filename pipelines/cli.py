@@ -265,11 +265,11 @@ def plan(scene: Scene, start: Annotated[Optional[str], typer.Option(help="Start,
 @app.command()
 def ui(port: Annotated[int, typer.Option(help="Port of the MLflow UI.")] = 5000) -> None:
     """Open the MLflow UI on the project's tracking store (sqlite:///mlflow.db unless MLFLOW_TRACKING_URI)."""
-    from pnmp_app.mlflow_view import WORKFLOW
-    from pnmp_app.tracking import tracking_uri
+    from pnmp_app.mlflow_view import runs_table_url
+    from pnmp_app.tracking import Tracker, tagged_experiments, tracking_uri
 
-    typer.echo(f"MLflow UI: http://127.0.0.1:{port}/#/experiments?workflowType={WORKFLOW['workflowType']} "
-               f"(the runs' links that the stages print open their runs)")
+    for name, exp_id in tagged_experiments(Tracker(tracking_uri())):   # each scene's runs, headline columns first
+        typer.echo(f"{name}: {runs_table_url(f'http://127.0.0.1:{port}', exp_id)}")
     cmd = [sys.executable, "-m", "mlflow", "ui", "--backend-store-uri", tracking_uri(), "--port", str(port)]
     raise typer.Exit(subprocess.call(cmd, env=os.environ.copy()))
 

@@ -170,6 +170,15 @@ def run_status(tracker: Tracker, run_id: str) -> str | None:
     return tracker.call(status)
 
 
+def tagged_experiments(tracker: Tracker) -> list[tuple[str, str]]:
+    """The store's experiments but Default, as (name, id), each with the project's tags (added where missing);
+    none when tracking fails."""
+    def tagged() -> list[tuple[str, str]]:
+        client = tracker.connect()
+        return [(e.name, experiment_id(client, e.name)) for e in client.search_experiments() if e.name != "Default"]
+    return tracker.call(tagged) or []
+
+
 def default_note(ctx: StageContext, stage: str, method: str) -> str:
     """A run's description where its stage gives none."""
     subject = f"{ctx.scene.name}'s data" if method == "data" else f"{method} on {ctx.scene.name}"

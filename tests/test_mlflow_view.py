@@ -7,6 +7,7 @@ from __future__ import annotations
 import json
 import logging
 import re
+import subprocess
 import warnings
 
 from mlflow.tracking import MlflowClient
@@ -50,6 +51,16 @@ def test_experiments_are_of_the_machine_learning_kind_with_the_headline_columns(
     old = client.create_experiment("made before")   # an existing experiment without the tags gets them
     assert experiment_id(client, "made before") == old
     assert {k: client.get_experiment(old).tags.get(k) for k in experiment_tags()} == experiment_tags()
+
+
+def test_pnmp_ui_names_each_experiments_runs_table(monkeypatch):
+    client = MlflowClient()
+    old = client.create_experiment("wall")
+    monkeypatch.setattr(subprocess, "call", lambda cmd, env: 0)   # no UI started
+    out = _cli("ui", "--port", "5001")
+    assert out.splitlines() == [f"wall: http://127.0.0.1:5001/#/experiments/{old}/runs?workflowType=machine_learning"
+                                f"&viewStateShareKey=pnmp-headline"]
+    assert client.get_experiment(old).tags[VIEW_TAG] == experiment_tags()[VIEW_TAG]   # the view the link names
 
 
 def test_a_stage_prints_its_run_link_and_describes_its_run(wall_scene):
