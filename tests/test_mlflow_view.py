@@ -10,6 +10,7 @@ import re
 import subprocess
 import warnings
 
+import pytest
 from mlflow.tracking import MlflowClient
 from typer.testing import CliRunner
 
@@ -76,6 +77,7 @@ def test_a_stage_prints_its_run_link_and_describes_its_run(wall_scene):
     assert run_url("http://tracking:5000/", "3", "ab") == "http://tracking:5000/#/experiments/3/runs/ab?workflowType=machine_learning"
 
 
+@pytest.mark.slow
 def test_every_method_logs_its_picture_as_plots_paths_png_and_training_is_quiet(wall_scene):
     for stage in ("sample", "label", "queries"):
         _cli(stage, "--scene", str(wall_scene), "--preset", "smoke")
