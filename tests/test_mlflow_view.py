@@ -16,7 +16,7 @@ from typer.testing import CliRunner
 
 from pnmp_app.cli import app
 from pnmp_app.mlflow_view import EXPERIMENT_KIND_TAG, VIEW_TAG, experiment_tags, run_url
-from pnmp_app.tracking import experiment_id
+from pnmp_app.tracking import experiment_id, tracking_uri
 
 RANK_ZERO_LOGGERS = ("lightning.pytorch.utilities.rank_zero", "lightning_fabric.utilities.rank_zero")
 LINK = re.compile(r"^MLflow run: http://127\.0\.0\.1:5000/#/experiments/(\d+)/runs/(\w+)\?workflowType=machine_learning "
@@ -44,7 +44,7 @@ class _Records(logging.Handler):
 
 
 def test_experiments_are_of_the_machine_learning_kind_with_the_headline_columns():
-    client = MlflowClient()
+    client = MlflowClient(tracking_uri())
     new = client.get_experiment(experiment_id(client, "fresh"))
     assert new.tags[EXPERIMENT_KIND_TAG] == "custom_model_development"
     view = json.loads(new.tags[VIEW_TAG])
@@ -55,7 +55,7 @@ def test_experiments_are_of_the_machine_learning_kind_with_the_headline_columns(
 
 
 def test_pnmp_ui_names_each_experiments_runs_table(monkeypatch):
-    client = MlflowClient()
+    client = MlflowClient(tracking_uri())
     old = client.create_experiment("wall")
     monkeypatch.setattr(subprocess, "call", lambda cmd, env: 0)   # no UI started
     out = _cli("ui", "--port", "5001")
@@ -65,7 +65,7 @@ def test_pnmp_ui_names_each_experiments_runs_table(monkeypatch):
 
 
 def test_a_stage_prints_its_run_link_and_describes_its_run(wall_scene):
-    client = MlflowClient()
+    client = MlflowClient(tracking_uri())
     links = []
     for stage in ("sample", "label"):
         links += LINK.findall(_cli(stage, "--scene", str(wall_scene), "--preset", "smoke"))
@@ -97,7 +97,7 @@ def test_every_method_logs_its_picture_as_plots_paths_png_and_training_is_quiet(
     _cli("evaluate", "--scene", str(wall_scene), "--preset", "smoke")
     _cli("baseline", "--scene", str(wall_scene), "--preset", "smoke", "--baseline", "straight_line")
 
-    client = MlflowClient()
+    client = MlflowClient(tracking_uri())
     runs = {r.data.tags["stage"]: r for r in client.search_runs([client.get_experiment_by_name("wall").experiment_id])}
     assert runs["train"].data.tags["mlflow.note.content"].startswith("training of pntfields on wall: 4 epochs")
     assert runs["evaluate"].data.tags["mlflow.note.content"] == "P-NTFields evaluated on wall: 10 held-out queries, smoke preset"
