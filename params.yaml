@@ -1,5 +1,5 @@
-# What `dvc repro` runs. The default is the `quick` preset on two scenes: every method and three baselines in
-# about half an hour on a 2-core CPU. The paper-sized tables, the mazes and the arm are each one
+# What `dvc repro` runs. The default is the `quick` preset on two scenes: four learned methods and three
+# baselines in under half an hour on a 2-core CPU. The paper-sized tables, the mazes and the arm are each one
 # `dvc exp run -S ...` command (README, "The pipeline").
 preset: quick                       # conf/presets/<preset>.yaml
 scenes: [demo2d, c3d]               # conf/scenes/<scene>.yaml

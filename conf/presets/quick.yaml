@@ -1,4 +1,4 @@
-# The default `dvc repro` (params.yaml): every method on demo2d and C3D in about half an hour on a 2-core CPU.
+# The default `dvc repro` (params.yaml): every method on demo2d and C3D in under half an hour on a 2-core CPU.
 # The cpu preset's network, batch and schedule shape, with a quarter of its training steps.
 data: {pairs_per_env: 50000, seed: 0}
 model: {fourier_features: 64, fourier_std: 1.0, encoder_width: 64, encoder_blocks: 2, generator_blocks: 3}
