@@ -14,14 +14,16 @@ import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from pnmp.atomic import write_npz
 from pnmp.config import MeshSpec, PointsSpec
-from pnmp.geometry.loading import load_mesh, load_points, normalisation
-from pnmp.geometry.surface import SurfaceDistance, inside_test
 from pnmp.grid import Grid
+
+if TYPE_CHECKING:   # the mesh modules import trimesh (about 1 s), which scenes of boxes never need
+    from pnmp.geometry.surface import SurfaceDistance
 
 GRID_VERSION = 1   # part of the cache key: raise it when the way grids are computed changes
 
@@ -72,6 +74,9 @@ def _gridded(source: Path, spec: MeshSpec | PointsSpec, exact: Callable[[np.ndar
 
 
 def mesh_environment(spec: MeshSpec, scene_dir: Path, cache_dir: Path | None = None) -> MeshEnvironment:
+    from pnmp.geometry.loading import load_mesh, normalisation
+    from pnmp.geometry.surface import SurfaceDistance, inside_test
+
     path = scene_dir / spec.path
     mesh = load_mesh(path)
     centre, scale = normalisation(path, np.asarray(mesh.vertices), spec.squash_axes)
@@ -86,6 +91,9 @@ def mesh_environment(spec: MeshSpec, scene_dir: Path, cache_dir: Path | None = N
 
 
 def points_environment(spec: PointsSpec, scene_dir: Path, cache_dir: Path | None = None) -> MeshEnvironment:
+    from pnmp.geometry.loading import load_points, normalisation
+    from pnmp.geometry.surface import SurfaceDistance
+
     path = scene_dir / spec.path
     points = load_points(path)
     centre, scale = normalisation(path, points, spec.squash_axes)

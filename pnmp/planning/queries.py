@@ -12,7 +12,6 @@ import numpy as np
 
 from pnmp.errors import PnmpError, short_repr
 from pnmp.files import read_json
-from pnmp.planning.moveit_requests import read_request
 from pnmp.scenes import Scene
 
 
@@ -63,6 +62,8 @@ def _points(path: Path, data: dict[str, Any], scene: Scene) -> UserQueries:
 def _requests(path: Path, data: dict[str, Any], scene: Scene) -> UserQueries:
     """``{"moveit_requests": ["a.yaml", ...] (relative to the file), "env": [...] (optional)}``: each
     request's ends normalised; a query whose end is outside the joint limits or in collision is invalid."""
+    from pnmp.planning.moveit_requests import read_request   # the robot stack (trimesh, fcl) for arms only
+
     unknown = sorted(set(data) - {"moveit_requests", "env"})
     if unknown:
         raise PnmpError(f"{path}: {unknown[0]}: unknown key (expected moveit_requests, env)")
