@@ -4,13 +4,11 @@ success rate against training time for every method with a progress file; all lo
 
 from __future__ import annotations
 
-import csv
-import io
 import json
 import math
 
 from pnmp_app.context import StageContext
-from pnmp_app.summary import write_plot_data
+from pnmp_app.summary import csv_text, write_plot_data
 from pnmp_app.tracking import stage_run
 from pnmp.atomic import atomic_path, write_json
 from pnmp.config import check_name
@@ -146,12 +144,9 @@ def markdown_table(rows: list[dict], scene: str, queries: dict | None = None) ->
 
 
 def csv_table(rows: list[dict]) -> str:
-    out = io.StringIO()
-    writer = csv.writer(out)
-    writer.writerow(["method", "label", "kind", *[c[0] for c in COLUMNS]])
-    for row in rows:
-        writer.writerow([row["method"], row["label"], row.get("kind", ""), *[row.get(c[0], "") for c in COLUMNS]])
-    return out.getvalue()
+    return csv_text(["method", "label", "kind", *[c[0] for c in COLUMNS]],
+                    ([row["method"], row["label"], row.get("kind", ""), *[row.get(c[0], "") for c in COLUMNS]]
+                     for row in rows))
 
 
 def shown_queries(paths: dict[str, dict[int, tuple]], n: int = 4) -> list[int]:

@@ -92,7 +92,8 @@ def run(ctx: StageContext, queries_file: str | None = None) -> dict[str, float]:
                                   "kind": "learned", "supported": True, "preset": ctx.run.preset,
                                   "data_stages": ctx.data_stages(), **user,
                                   "queries": queries_file or "held-out", **metrics})
-        write_summary(ctx, name, metrics)
+        if queries_file is None:   # the held-out queries' row of `dvc metrics show`
+            write_summary(ctx, name, metrics)
         log_metrics(client, run_id, metrics)
         save_results(ctx, client, run_id, name, queries, ev)
     for line in qs.invalid:

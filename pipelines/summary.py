@@ -37,13 +37,18 @@ def write_summary(ctx: StageContext, name: str, metrics: dict[str, Any]) -> None
     write_json(ctx.summary_file(name), headline(metrics))
 
 
-def _write_csv(path: Path, header: list[str], rows: Iterable[list[Any]]) -> None:
+def csv_text(header: list[str], rows: Iterable[list[Any]]) -> str:
+    """A CSV table: the header line, then one line per row."""
     out = io.StringIO()
     writer = csv.writer(out)
     writer.writerow(header)
     writer.writerows(rows)
+    return out.getvalue()
+
+
+def _write_csv(path: Path, header: list[str], rows: Iterable[list[Any]]) -> None:
     with atomic_path(path) as tmp:
-        tmp.write_text(out.getvalue())
+        tmp.write_text(csv_text(header, rows))
 
 
 def write_plot_data(ctx: StageContext, rows: list[dict], progress: list[dict]) -> None:
