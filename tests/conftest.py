@@ -29,6 +29,12 @@ def pytest_configure(config) -> None:
 
     torch.set_num_threads(int(os.environ["OMP_NUM_THREADS"]))
 
+
+def pytest_collection_modifyitems(config, items) -> None:
+    """The slow tests first (a stable sort, the same order on every worker): the two workers then share out
+    the long ones while short ones are left to fill in, instead of one worker finishing on a long test alone."""
+    items.sort(key=lambda item: item.get_closest_marker("slow") is None)
+
 REPO = Path(__file__).resolve().parent.parent
 
 

@@ -231,6 +231,7 @@ def test_bad_files_are_one_line_errors(project, monkeypatch):
     assert run_status(project) == "FINISHED"
 
 
+@pytest.mark.slow
 def test_kill_training_past_epochs_then_resume(trained, tmp_path, wall_scene):
     """Forced rollbacks push training past ``train.epochs``; kill -9 mid-epoch there, then ``--resume``
     finishes and the model records more epochs than ``train.epochs``."""

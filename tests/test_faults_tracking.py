@@ -86,6 +86,7 @@ def test_server_stopped_mid_training_costs_seconds_and_keeps_the_model(labelled,
     assert field.dim == 2 and meta["run_id"] == _run_id(tmp_path)
 
 
+@pytest.mark.slow
 def test_a_second_training_of_one_scene_and_method_stops_at_the_lock(labelled, tmp_path):
     fresh = {"MLFLOW_TRACKING_URI": f"sqlite:///{tmp_path / 'fresh.db'}"}
     procs = [_start("train", labelled, *LONG, cwd=tmp_path, **fresh) for _ in range(2)]
@@ -114,6 +115,7 @@ def test_processes_creating_a_fresh_store_at_once(wall_scene, tmp_path):
     assert sorted(r.info.status for r in runs) == ["FINISHED"] * 2
 
 
+@pytest.mark.slow
 def test_a_stopped_training_ends_failed_and_a_killed_one_is_failed_at_the_next_start(labelled, tmp_path):
     proc = _start("train", labelled, *LONG, cwd=tmp_path)
     _wait_for_epoch(tmp_path, proc)
