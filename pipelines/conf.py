@@ -20,7 +20,6 @@ from pydantic import ValidationError
 from pnmp.config import BaselineConfig, MethodConfig, RunConfig, SceneConfig, check_name, validation_error
 from pnmp.errors import PnmpError, short_repr
 from pnmp.files import is_file, parse_yaml, read_yaml
-from pnmp.methods import method_type
 from pnmp.scenes import Scene
 from pnmp.scenes.scene import build_scene
 
@@ -117,6 +116,8 @@ def _method(section: dict[str, Any], sources: dict[tuple, str], default: str) ->
     where = _source(sources, ("method", "type"), default)
     if not isinstance(kind, str):
         raise PnmpError(f"{where}: method.type: expected the name of a registered method type, got {short_repr(kind)}")
+    from pnmp.methods import method_type   # the registry's modules import torch: only runs with a method do
+
     cls = method_type(kind, f"{where}: method.type")
     try:
         return cls.Config.model_validate(section)

@@ -1,20 +1,15 @@
-"""What every stage needs: the scene, the resolved run config, the project's file layout and the device."""
+"""What every stage needs: the scene, the resolved run config and the project's file layout (without torch:
+the stages of data, queries and comparison do not import it; a trained field is ``pnmp_app.trained``'s)."""
 
 from __future__ import annotations
 
 import os
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
-
-import torch
 
 from pnmp.config import PlannerSpec, RunConfig, planner_spec
-from pnmp.errors import PnmpError, short_repr
+from pnmp.errors import PnmpError
 from pnmp.files import read_yaml
-from pnmp.methods import method_type
-from pnmp.model import TimeField
-from pnmp.model.checkpoint import load_time_field
 from pnmp.scenes import Scene, build_scene
 from pnmp_app.conf import load_run_config, load_scene_config
 
@@ -124,6 +119,8 @@ class StageContext:
 
     def data_stages(self) -> list[str]:
         """The stages whose output the method trains on (their time is the method's data-generation time)."""
+        from pnmp.methods import method_type   # the registry imports torch, which stages of data do without
+
         where = f"method {self.method}: type"   # a one-line error for a context without a method
         return list(method_type(self.run.method.type, where).data_stages)
 
@@ -163,25 +160,3 @@ def pipeline_rows(scene: str, params_file: str | Path = "params.yaml") -> list[s
     if not rows or not all(isinstance(r, str) for r in rows):
         raise PnmpError(f"{params_file}: methods, baselines: expected lists of config names, got {rows!r}")
     return rows
-
-
-def device() -> torch.device:
-    """CUDA when present, else CPU."""
-    return torch.device("cuda" if torch.cuda.is_available() else "cpu")
-
-
-def trained_field(ctx: StageContext, path: Path | None = None) -> tuple[TimeField, dict[str, Any]]:
-    """The field in ``path`` (default: the method's model file) on :func:`device`, and its metadata; a
-    one-line error when it was trained for another dimension or number of environments than the scene's."""
-    path = path or ctx.model_file
-    field, meta = load_time_field(path, device())
-    scene = ctx.scene
-    if (field.dim, field.n_envs) != (scene.dim, len(scene.envs)):
-        raise PnmpError(f"{path}: a model of {field.dim}-D configurations in {field.n_envs} environment(s), but "
-                        f"scene {scene.name} ({scene.source}) is {scene.dim}-D with {len(scene.envs)} "
-                        f"(train this method on this scene again)")
-    if meta.get("scene") != scene.name:
-        raise PnmpError(f"{path}: meta.scene: a model trained on scene {short_repr(meta.get('scene'))}, not "
-                        f"{scene.name} (train this method on this scene again)")
-    return field, meta
-

@@ -5,7 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from pnmp_app.context import StageContext, trained_field
+from pnmp_app.context import StageContext
+from pnmp_app.trained import trained_field
 from pnmp_app.tracking import log_artifact_as, log_metrics, stage_run
 from pnmp.atomic import write_json
 from pnmp.baselines import make_baseline

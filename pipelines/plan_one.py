@@ -10,7 +10,8 @@ from typing import Any
 
 import numpy as np
 
-from pnmp_app.context import StageContext, trained_field
+from pnmp_app.context import StageContext
+from pnmp_app.trained import trained_field
 from pnmp.errors import PnmpError
 from pnmp.planning.metrics import check_path
 from pnmp.planning.moveit_requests import read_request

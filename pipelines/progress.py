@@ -13,7 +13,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from pnmp.bars import track
-from pnmp_app.context import StageContext, trained_field
+from pnmp_app.context import StageContext
+from pnmp_app.trained import trained_field
 from pnmp_app.evaluate import field_reference, measure, query_set, without_repair
 from pnmp_app.tracking import log_artifact_as, log_metrics, stage_run
 from pnmp.atomic import write_json

@@ -16,7 +16,7 @@ from pnmp.planning.metrics import check_path, segments_free
 from pnmp.planning.planner import plan
 from pnmp.methods.bellman import Bellman
 from pnmp.model.network import TimeField
-from pnmp.scenes.speed import SpeedOracle
+from pnmp.scenes.speed_oracle import SpeedOracle
 from pnmp.training.module import TimeFieldModule
 from pnmp_app.conf import load_scene
 

@@ -8,7 +8,8 @@ import numpy as np
 import trimesh
 
 from pnmp_app import label, sample, train
-from pnmp_app.context import make_context, device
+from pnmp_app.context import make_context
+from pnmp_app.trained import device
 from pnmp.model.checkpoint import load_time_field
 from pnmp.planning.metrics import check_path
 from pnmp.planning.planner import plan

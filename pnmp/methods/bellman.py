@@ -19,7 +19,7 @@ from pnmp.config import MethodConfig, TrainConfig
 from pnmp.methods import Batch, LearnedMethod, ratio_penalty, register, scheduled_speed
 from pnmp.model.bellman import bellman_target
 from pnmp.scenes import Scene
-from pnmp.scenes.speed import SpeedOracle
+from pnmp.scenes.speed_oracle import SpeedOracle
 
 
 @register("bellman")
