@@ -25,7 +25,8 @@ VARIANTS = {
 
 
 def main() -> None:
-    from pnmp_app.context import device, make_context
+    from pnmp_app.context import make_context
+    from pnmp_app.trained import device
     from pnmp_app.evaluate import query_set
     from pnmp_app.tracking import log_metrics, stage_run
     from pnmp.atomic import atomic_path

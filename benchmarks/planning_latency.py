@@ -118,7 +118,7 @@ def before(scene, field, spec, queries, single: int, commit: str) -> None:
 
     from pnmp.planning.evaluation import judge
     from pnmp.planning.metrics import segments_free
-    from pnmp.scenes.speed import SpeedOracle
+    from pnmp.scenes.speed_oracle import SpeedOracle
 
     source = subprocess.run(["git", "show", f"{commit}:pnmp/planning/planner.py"], check=True,
                             capture_output=True, text=True).stdout
@@ -205,7 +205,8 @@ def classical(scene, queries, n: int, time_limit: float) -> None:
 
 
 def main() -> None:
-    from pnmp_app.context import make_context, trained_field
+    from pnmp_app.context import make_context
+    from pnmp_app.trained import trained_field
     from pnmp_app.evaluate import query_set
 
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)

@@ -30,17 +30,21 @@ from pnmp.training.callbacks import AlphaScheduler, ReshuffleOnSpike
 
 
 class PlantSpike(Callback):
-    """On rank 0, at the first try of epoch ``at``: its first batch's speed labels times 1000 (the scheduled
-    target alpha S* + 1 - alpha, and with it the loss S*/S + S/S* - 2, grows by two orders of magnitude)
-    and its weights nudged by 1e-3."""
+    """On rank 0, at the first try of epoch ``at``: its first batch's loss times 1000 (whatever the method's
+    loss) and its weights nudged by 1e-3."""
 
     def __init__(self, at: int):
         self.at, self.planted = at, False
 
     def on_train_batch_start(self, trainer, pl_module, batch, batch_idx):
         if trainer.global_rank == 0 and trainer.current_epoch == self.at and not self.planted:
-            batch["speed_start"].mul_(1000.0)
-            batch["speed_goal"].mul_(1000.0)
+            method = pl_module.method
+
+            def spiked(*args):
+                del method.loss   # the class's loss again from the next batch on
+                return 1000.0 * type(method).loss(method, *args)
+
+            method.loss = spiked
             with torch.no_grad():
                 for p in pl_module.field.parameters():
                     p.add_(1e-3)

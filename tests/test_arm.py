@@ -187,7 +187,7 @@ def test_self_collision_agrees_with_fcl(arm, scene):
 
 def test_speed_oracle_reads_the_arm_on_tensors(scene):
     """The oracle's tensor path gives the labels' S* (the same fast distance, one formula)."""
-    from pnmp.scenes.speed import SpeedOracle
+    from pnmp.scenes.speed_oracle import SpeedOracle
 
     x = torch.rand(300, 6, dtype=torch.float64) - 0.5
     env = torch.arange(300) % 2

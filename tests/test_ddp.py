@@ -1,7 +1,8 @@
 """Two-process training (DDP, gloo on the CPU) ends with one model: both ranks take the same steps, roll
 back the same epochs and end with the same weights and alpha; rank 0 alone owns the MLflow run and the
-files; the exported model plans around the wall (`bellman`'s, which goes round it in 30 epochs; P-NTFields'
-run is the rollback's, whose field needs 100 epochs of these steps to go round it)."""
+files; the exported model plans around the wall. The run is `bellman`'s, whose field goes round the wall in
+30 epochs of these steps (P-NTFields' needs about 100): what DDP adds (the sampler, the reduced epoch
+loss, the rollbacks' agreement, rank 0's run) does not depend on the method's loss."""
 
 from __future__ import annotations
 
@@ -33,10 +34,8 @@ DDP = ["train.devices=2", "train.strategy=ddp", "train.accelerator=cpu"]
 STEPS_PER_RANK = 5
 COMMON = ["data.pairs_per_env=20000", "train.steps_per_epoch=9", "train.batch_size=250", "train.lr=3e-3",
           "train.field_images_every=1000"]
-RUNS = {   # method: (its overrides, the epoch whose first try rank 0 spikes, whether its model must plan)
-    "pntfields": (["train.epochs=8", "train.alpha.period_epochs=3", "train.lr=6e-3"], 1, False),
-    "bellman": (["train.epochs=30"], None, True),
-}
+SETS = ["train.epochs=30"]
+SPIKE_AT = 1   # the epoch whose first try rank 0 spikes
 TIMEOUT_S = 300   # a run takes 20-40 s here; a rank left waiting would hang for gloo's 30 minutes
 # The wall at the paper's d_min = d_max / 10 (checked: it passes the sufficient condition).
 PAPER_WALL_SCENE = WALL_SCENE.replace("d_max: 0.1\n", "d_max: 0.1\nd_min: 0.01\n")
@@ -65,18 +64,16 @@ def _train_ddp(scene: Path, method: str, sets: list[str], out: Path, spike_at: i
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("method", list(RUNS))
-def test_two_ranks_end_with_one_model_that_plans(method, tmp_path):
+def test_two_ranks_end_with_one_model_that_plans(tmp_path):
     wall_scene = tmp_path / "wall.yaml"
     wall_scene.write_text(PAPER_WALL_SCENE)
-    own, spike_at, plans = RUNS[method]
-    sets = [*COMMON, *own, *DDP]
-    epochs = int(next(s for s in own if s.startswith("train.epochs=")).split("=")[1])
+    method, sets = "bellman", [*COMMON, *SETS, *DDP]
+    epochs = int(SETS[0].split("=")[1])
     ctx = make_context(str(wall_scene), "smoke", method, sets, root=tmp_path)
     sample.run(ctx)
     label.run(ctx)
     out = tmp_path / "ranks"
-    log = _train_ddp(wall_scene, method, sets, out, spike_at)
+    log = _train_ddp(wall_scene, method, sets, out, SPIKE_AT)
 
     # Both ranks took the same steps, decided the same at every epoch end and ended with the same model.
     zero, one = (json.loads((out / f"rank{r}.json").read_text()) for r in (0, 1))
@@ -86,11 +83,11 @@ def test_two_ranks_end_with_one_model_that_plans(method, tmp_path):
     assert zero["epochs_done"] == epochs
     assert zero["current_epoch"] == epochs + zero["rollbacks"]         # each rollback added an epoch
     assert zero["global_step"] == STEPS_PER_RANK * zero["current_epoch"]
-    if spike_at is not None:   # both rejected the spiked epoch and retried it at the same alpha
-        before, spiked, retry = zero["epochs"][spike_at - 1 : spike_at + 2]
-        assert spiked["rejected"] and spiked["loss"] > 20 * before["loss"], zero["epochs"][:4]
-        assert not before["rejected"] and retry["alpha"] == spiked["alpha"]
-        assert zero["rollbacks"] >= 1
+    # both rejected the spiked epoch and retried it at the same alpha
+    before, spiked, retry = zero["epochs"][SPIKE_AT - 1 : SPIKE_AT + 2]
+    assert spiked["rejected"] and spiked["loss"] > 20 * before["loss"], zero["epochs"][:4]
+    assert not before["rejected"] and retry["alpha"] == spiked["alpha"]
+    assert zero["rollbacks"] >= 1
     # RankAgreement saw the same on both ranks: no spread, the same weight sums.
     for record in (zero, one):
         assert set(record["spreads"].values()) == {0.0}, record["spreads"]
@@ -113,8 +110,6 @@ def test_two_ranks_end_with_one_model_that_plans(method, tmp_path):
     payload = torch.load(ctx.model_file, weights_only=True)
     assert payload["meta"]["run_id"] == run.info.run_id
     assert weights_sha256(payload["state_dict"]) == zero["weights_sha256"]
-    if not plans:
-        return
     start, goal = np.array([-0.3, -0.2]), np.array([0.3, -0.2])
     assert not check_path(ctx.scene, 0, np.stack([start, goal]), start, goal).success
     result = plan_one.run(ctx, start.tolist(), goal.tolist(), 0, None)

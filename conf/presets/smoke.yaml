@@ -6,7 +6,7 @@ train:
   steps_per_epoch: 4
   batch_size: 256
   alpha: {period_epochs: 2}
-  field_images_every: 2
+  field_images_every: 4   # the last epoch's picture only
 evaluate:
   queries_per_env: 10
   single_query_samples: 2
