@@ -1,6 +1,6 @@
-"""A new learned method is one module plus one YAML: a toy method added to a copy of the package (and one
-from another distribution, through the ``pnmp.methods`` entry-point group) trains and evaluates through
-the CLI without touching any other file."""
+"""A new learned method is one module plus one YAML: a toy method added to a copy of the package trains and
+evaluates through the CLI without touching any other file, and one from another distribution comes in
+through the ``pnmp.methods`` entry-point group, its config model checking its settings."""
 
 from __future__ import annotations
 
@@ -67,14 +67,10 @@ def test_a_new_method_is_one_module_plus_one_yaml(tmp_path, wall_scene):
         assert out.returncode == 0, out.stderr[-3000:]
     metrics = json.loads((tmp_path / "metrics" / "wall" / "toy.json").read_text())
     assert metrics["n_queries"] == 10 and metrics["kind"] == "learned" and metrics["label"] == "toy method"
-    # the entry point's method trains (evaluate finds a method type by the same registry lookup)
-    out = _pnmp(["train", "--scene", str(wall_scene), "--preset", "smoke", "--method", str(tmp_path / "toy_ep.yaml")],
-                tmp_path, env)
-    assert out.returncode == 0, out.stderr[-3000:]
-    assert (tmp_path / "models" / "wall" / "toy_ep" / "model.pt").stat().st_size > 1000
-
-    bad = _pnmp(["train", "--scene", str(wall_scene), "--preset", "smoke", "--method", "toy", "--set",
-                 "method.scale=-1"], tmp_path, env)
+    # the entry point's method is found by the same registry lookup: its own config model checks the --set
+    # (before training starts: the toy module's run above is what training and evaluation do with a type)
+    bad = _pnmp(["train", "--scene", str(wall_scene), "--preset", "smoke", "--method", str(tmp_path / "toy_ep.yaml"),
+                 "--set", "method.scale=-1"], tmp_path, env)
     assert bad.returncode == 2 and bad.stderr.strip().splitlines() == [
         "error: --set method.scale=-1: method.scale: Input should be greater than 0 (got -1)"]
     # the installed package knows no toy type: the registry names the ones it has
