@@ -82,8 +82,11 @@ def neural(scene, field, spec, queries, single: int) -> None:
     from pnmp.planning.evaluation import judge, plan_queries
 
     starts, goals, env = queries["starts"], queries["goals"], queries["env"]
-    plan_queries(scene, field, starts[:1], goals[:1], env[:1], spec)   # compile / warm up
-    for label, s in (("neural", spec), ("neural_no_straight_first", spec.model_copy(update={"straight_first": False}))):
+    for n in (1, 64):   # load the compiled code of both passes (a few queries; many, the torch pass's steps)
+        plan_queries(scene, field, starts[:n], goals[:n], env[:n], spec)
+    variants = {"neural": spec, "neural_no_straight_first": spec.model_copy(update={"straight_first": False}),
+                "neural_no_line_of_sight": spec.model_copy(update={"connect_every": 0})}
+    for label, s in variants.items():
         times, iters, ok = [], [], []
         for i in range(min(single, len(env))):
             t0 = time.perf_counter()
@@ -94,9 +97,8 @@ def neural(scene, field, spec, queries, single: int) -> None:
                                                    [r.paths[0]])[0].success)
         times, iters = np.array(times), np.array(iters)
         stepped = iters > 0
-        t0 = time.perf_counter()
+        batched = timed(lambda: plan_queries(scene, field, starts, goals, env, s), 3)
         batch = plan_queries(scene, field, starts, goals, env, s)
-        batched = time.perf_counter() - t0
         checks = judge(scene, queries, [p if r else None for p, r in zip(batch.paths, batch.reached)])
         emit(benchmark="planning_latency", scene=scene.name, measure=label, queries=len(times),
              single_median_s=float(np.median(times)), single_mean_s=float(times.mean()),

@@ -36,3 +36,53 @@ def box_signed_distance(points: np.ndarray, centers: np.ndarray, halves: np.ndar
     out = np.empty(len(points))
     _union_distance(points, as_boxes(centers), as_boxes(halves), out)
     return out
+
+
+@njit(cache=True)
+def _advance_free(a, b, resolution, bound, centers, halves, free):
+    """Per segment i: whether both ends lie in the box |q| <= bound and every one of its check points
+    t_k = k / (n - 1), n = max(1, ceil(L / resolution)) + 1, has positive distance to the boxes, visited by
+    conservative advancement: from point k the next one tested is k + max(1, ceil(c / step)), step =
+    L / (n - 1), c the distance at k shrunk for rounding (the distance is 1-Lipschitz, so the skipped points
+    are free). The distance is :func:`_union_distance`'s, term by term."""
+    dim = a.shape[1]
+    for i in range(a.shape[0]):
+        length, inside_bound = 0.0, True
+        for d in range(dim):
+            length += (b[i, d] - a[i, d]) ** 2
+            inside_bound = inside_bound and abs(a[i, d]) <= bound and abs(b[i, d]) <= bound
+        length = math.sqrt(length)
+        free[i] = inside_bound
+        if not inside_bound:
+            continue
+        last = max(1.0, math.ceil(length / resolution))
+        per_length = last / length if length > 0 else 1.0
+        k = 0.0
+        while k <= last:
+            t = k / last
+            best = math.inf
+            for m in range(centers.shape[0]):
+                outside, inside = 0.0, -math.inf
+                for d in range(dim):
+                    q = abs(a[i, d] + t * (b[i, d] - a[i, d]) - centers[m, d]) - halves[m, d]
+                    if q > 0:
+                        outside += q * q
+                    inside = max(inside, q)
+                best = min(best, math.sqrt(outside) + min(inside, 0.0))
+            if best <= 0:
+                free[i] = False
+                break
+            safe = max(best * (1 - 1e-9) - 1e-12, 0.0)   # rounding of |t_j - t_k| L
+            k += max(1.0, math.ceil(safe * per_length))
+
+
+def boxes_segments_free(a: np.ndarray, b: np.ndarray, resolution: float, bound: float, centers: np.ndarray,
+                        halves: np.ndarray) -> np.ndarray:
+    """Whether each segment a_i -> b_i (N, d) stays in |q| <= bound with its check points, ``resolution``
+    apart at most, out of the union of boxes: :func:`_advance_free`'s compiled walk."""
+    d = a.shape[1]
+    free = np.empty(len(a), np.bool_)
+    _advance_free(np.ascontiguousarray(a, np.float64), np.ascontiguousarray(b, np.float64), float(resolution),
+                  float(bound), np.ascontiguousarray(centers, np.float64).reshape(-1, d),
+                  np.ascontiguousarray(halves, np.float64).reshape(-1, d), free)
+    return free

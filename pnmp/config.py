@@ -140,7 +140,7 @@ class PlannerSpec(Strict):
     max_iters: int = Field(400, ge=1, le=100_000)
     straight_first: bool = True
     checked: bool = False
-    connect_every: int = Field(0, ge=0)
+    connect_every: int = Field(2, ge=0)
     stall_window: int = Field(0, ge=0)
     stall_jump: float = Field(5.0, gt=0)
     lookahead_directions: int = Field(0, ge=0, le=1024)   # > 0: steps by the Bellman rule with the scene's speed

@@ -135,5 +135,52 @@ def test_straight_segment_first_answers_free_queries_at_iteration_zero():
     assert result.iterations.tolist()[0] == 0 and result.iterations.tolist()[2] == 0
     assert result.iterations[1] > 0
     np.testing.assert_allclose(result.paths[0], np.stack([starts[0], goals[0]]).astype(np.float32))
-    off = plan(model, starts, goals, env, spec.model_copy(update={"straight_first": False}), test)
+    off = plan(model, starts, goals, env, spec.model_copy(update={"straight_first": False, "connect_every": 0}), test)
     assert (off.iterations > 0).all()
+
+
+def test_line_of_sight_in_compiled_chunks_decides_as_the_loop(monkeypatch):
+    """With ``connect_every`` k, a few queries descend in compiled calls of up to k steps and are joined at
+    every k-th iteration when their segment is free: the same iterations and paths as the loop that steps
+    one iteration at a time (the torch pass) and tests the segment at the same iterations."""
+    scene = build_scene(SceneConfig.model_validate(
+        {"name": "wall", "dim": 2, "d_max": 0.1, "obstacles": [{"type": "box", "center": [0.0, 0.0], "size": [0.1, 0.6]}]}),
+        None, None)
+    rng = np.random.default_rng(5)
+    y = rng.uniform(-0.25, 0.25, (2, 10))
+    xs = np.stack([rng.uniform(-0.45, -0.15, 10), y[0]], 1).astype(np.float32)   # the wall between each start
+    xg = np.stack([rng.uniform(0.15, 0.45, 10), y[1]], 1).astype(np.float32)     # and its goal
+    env = np.zeros(10, int)
+    test = lambda a, b, e: segments_free(scene, e, a, b)  # noqa: E731
+    model = TimeField(2, 1, CFG).eval()
+    spec = PlannerSpec(beta=0.03, d_g=0.05, max_iters=60, connect_every=3)
+    chunked = plan(model, xs, xg, env, spec, test)
+    monkeypatch.setattr(TimeGradients, "compiled_one", lambda self, n: None)
+    looped = plan(model, xs, xg, env, spec, test)
+    joined = chunked.reached & (chunked.iterations > 0) & (chunked.iterations % 3 == 0)
+    assert joined.any() and (chunked.iterations % 3 > 0).any()   # joined by line of sight, and met within d_g
+    np.testing.assert_array_equal(chunked.reached, looped.reached)
+    np.testing.assert_array_equal(chunked.iterations, looped.iterations)
+    for got, want in zip(chunked.paths, looped.paths):
+        np.testing.assert_allclose(got, want, atol=1e-4)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_the_compiled_segment_walk_gives_the_verdicts_of_every_check_point(dim):
+    """Among boxes, ``segments_free`` walks each segment by conservative advancement in compiled code: the
+    same verdicts as testing all of its check points (n = ceil(L / resolution) + 1, both ends in the
+    workspace), on random segments, some leaving the workspace."""
+    rng = np.random.default_rng(dim)
+    boxes = [{"type": "box", "center": rng.uniform(-0.4, 0.4, dim).tolist(), "size": rng.uniform(0.02, 0.2, dim).tolist()}
+             for _ in range(12)]
+    scene = build_scene(SceneConfig.model_validate({"name": "boxes", "dim": dim, "d_max": 0.1, "obstacles": boxes}),
+                        None, None)
+    a, b = rng.uniform(-0.52, 0.52, (2, 600, dim))
+    env = np.zeros(600, int)
+    got = segments_free(scene, env, a, b)
+    n = np.maximum(1, np.ceil(np.linalg.norm(b - a, axis=1) / scene.path_resolution)).astype(int) + 1
+    every = [scene.in_workspace(a[i : i + 1])[0] and scene.in_workspace(b[i : i + 1])[0]
+             and bool((scene.clearance(0, a[i] + np.linspace(0, 1, n[i])[:, None] * (b[i] - a[i])) > 0).all())
+             for i in range(len(a))]
+    np.testing.assert_array_equal(got, every)
+    assert 0.1 < got.mean() < 0.9

@@ -19,9 +19,9 @@ generator:
   seed: 0
   n_envs: 2
   params: {doors: [false, true], shelves: [2, 3]}
-# straight_first off: the arm's segment test is fcl every 0.01 rad, hundreds of exact tests per straight
-# segment, more than planning the query costs; repair adds the repairing planner's row (repair_* metrics)
-planner: {beta: 0.02, d_g: 0.04, max_iters: 500, straight_first: false, repair: {enabled: true}}
+# straight_first and line of sight off: the arm's segment test is fcl every 0.01 rad, hundreds of exact
+# tests per straight segment, more than planning the query costs; repair adds the repairing planner's row
+planner: {beta: 0.02, d_g: 0.04, max_iters: 500, straight_first: false, connect_every: 0, repair: {enabled: true}}
 # bellman reads S* from the arm's ball distance itself (a grid of 6-D configurations is out of reach); its
 # steps, directions and piece length are the method file's (docs/results.md#bellman-on-the-arm)
 methods:

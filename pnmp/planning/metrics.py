@@ -8,6 +8,7 @@ import numpy as np
 
 from pnmp.polyline import densify
 from pnmp.scenes import Scene
+from pnmp.scenes.scene import WORKSPACE_HALF
 
 
 def segments_free(scene: Scene, env: np.ndarray, a: np.ndarray, b: np.ndarray, coarse: int = 16) -> np.ndarray:
@@ -38,32 +39,19 @@ def segments_free(scene: Scene, env: np.ndarray, a: np.ndarray, b: np.ndarray, c
 
 def _advance(scene: Scene, env: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """The check's points t_k = k / (n - 1) of each segment, n = ceil(L / resolution) + 1, visited by
-    conservative advancement: a point of clearance c > 0 frees every point closer than c (the clearance is
-    a distance, so 1-Lipschitz), so from point k the next one tested is k + ceil(c / step), step = L / (n - 1).
-    The same verdicts as testing every point, in a few tests per segment away from obstacles. Both ends in
-    the workspace put the whole segment in it (the workspace is convex)."""
-    seg = b - a
-    length = np.linalg.norm(seg, axis=1)
-    n = np.maximum(1, np.ceil(length / scene.path_resolution)).astype(int) + 1
-    per_length = np.divide(n - 1, length, out=np.ones(len(a)), where=length > 0)   # 1 / step
-    free = scene.in_workspace(a) & scene.in_workspace(b)
-    k = np.zeros(len(a))
-    active = np.flatnonzero(free)
-    envs = np.unique(env[active])
-    while len(active):
-        pts = a[active] + (k[active] / (n[active] - 1))[:, None] * seg[active]
-        if len(envs) == 1:
-            c = scene.clearance(int(envs[0]), pts)
-        else:
-            c = np.empty(len(active))
-            for e in envs:
-                sel = env[active] == e
-                c[sel] = scene.clearance(int(e), pts[sel])
-        blocked = c <= 0
-        free[active[blocked]] = False
-        safe = np.maximum(c * (1 - 1e-9) - 1e-12, 0.0)   # rounding of |t_j - t_k| L
-        k[active] += np.maximum(1, np.ceil(safe * per_length[active]))
-        active = active[~blocked & (k[active] <= n[active] - 1)]
+    conservative advancement in the environment's compiled walk (``segments_free`` of an environment whose
+    clearance is a distance): a point of clearance c > 0 frees every point closer than c (the clearance is
+    1-Lipschitz), so from point k the next one tested is k + ceil(c / step), step = L / (n - 1). The same
+    verdicts as testing every point, in a few tests per segment away from obstacles. Both ends in the
+    workspace put the whole segment in it (the workspace is convex)."""
+    bound = WORKSPACE_HALF + 1e-9   # Scene.in_workspace's tolerance
+    envs = np.unique(env)
+    if len(envs) == 1:
+        return scene.envs[int(envs[0])].segments_free(a, b, scene.path_resolution, bound)
+    free = np.empty(len(a), bool)
+    for e in envs:
+        sel = env == e
+        free[sel] = scene.envs[int(e)].segments_free(a[sel], b[sel], scene.path_resolution, bound)
     return free
 
 

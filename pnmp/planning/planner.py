@@ -43,6 +43,29 @@ class PlanResult:
     restarts: np.ndarray      # (Q,) int: stall restarts
 
 
+class _Traces:
+    """Both ends of each query after every iteration it planned in, recorded for the queries still active
+    only: memory in proportion to the paths' own length, whatever the number of queries and iterations."""
+
+    def __init__(self, qs: np.ndarray, qg: np.ndarray):
+        self.rows, self.ends_s, self.ends_g = [np.arange(len(qs))], [qs.copy()], [qg.copy()]
+
+    def add(self, rows: np.ndarray, ends_s: np.ndarray, ends_g: np.ndarray) -> None:
+        self.rows.append(rows)
+        self.ends_s.append(ends_s)
+        self.ends_g.append(ends_g)
+
+    def paths(self) -> tuple[list[np.ndarray], np.ndarray]:
+        """Each query's path (the start's trace, then the goal's reversed) and its last iteration."""
+        rows = np.concatenate(self.rows)
+        order = np.argsort(rows, kind="stable")   # by query, each in iteration order
+        counts = np.bincount(rows, minlength=len(self.rows[0]))
+        cuts = np.cumsum(counts)[:-1]
+        ends_s = np.split(np.concatenate(self.ends_s)[order], cuts)
+        ends_g = np.split(np.concatenate(self.ends_g)[order], cuts)
+        return [np.concatenate([a, b[::-1]]) for a, b in zip(ends_s, ends_g)], counts - 1
+
+
 def _restart(qs: np.ndarray, qg: np.ndarray, stalled: np.ndarray, env: np.ndarray, spec: PlannerSpec,
              segment_free: SegmentTest | None, rng: np.random.Generator) -> None:
     """Move both ends of the ``stalled`` queries by ``stall_jump`` steps in random directions, in place; a
@@ -69,7 +92,7 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
     gen = torch.Generator().manual_seed(seed)
     pieces = pieces_for(spec.beta, spec.beta / spec.lookahead_pieces)
     rng = np.random.default_rng(seed)
-    trace_s, trace_g = [qs.copy()], [qg.copy()]
+    traces = _Traces(qs, qg)
     done_at = np.full(n, -1)
     restarts = np.zeros(n, int)
     window = spec.stall_window
@@ -91,20 +114,28 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
     met = joinable(active, history[0] < spec.d_g, spec.straight_first or spec.connect_every > 0)
     done_at[met] = 0
     active = active[~met]
-    plain = not (spec.lookahead_directions or window or spec.connect_every or (spec.checked and segment_free))
-    for it in range(1, spec.max_iters + 1):
-        if len(active) == 0:
-            break
+    every = spec.connect_every if segment_free is not None else 0
+    plain = not (spec.lookahead_directions or window or (spec.checked and segment_free))
+    it = 1
+    while it <= spec.max_iters and len(active):
         if plain and gradients.compiled_one(len(active)) is not None:
-            # nothing to decide between steps but d_g: the rest of the descent in one compiled call
+            # nothing to decide between steps but d_g: the descent up to the next line-of-sight iteration
+            # (or to the end) in one compiled call
+            chunk = min(every - (it - 1) % every if every else spec.max_iters, spec.max_iters - it + 1)
             steps_s, steps_g, met_at = gradients.descent(qs[active], qg[active], env[active], spec.beta, spec.d_g,
-                                                         spec.max_iters - it + 1)
-            for a_s, a_g in zip(steps_s[1:], steps_g[1:]):
-                qs[active], qg[active] = a_s, a_g
-                trace_s.append(qs.copy())
-                trace_g.append(qg.copy())
-            done_at[active] = np.where(met_at > 0, met_at + it - 1, -1)
-            break
+                                                         chunk)
+            for j, (a_s, a_g) in enumerate(zip(steps_s[1:], steps_g[1:]), 1):
+                planning = (met_at < 0) | (met_at >= j)   # the queries that had not met before iteration j
+                traces.add(active[planning], a_s[planning], a_g[planning])
+            qs[active], qg[active] = steps_s[-1], steps_g[-1]
+            done_at[active[met_at > 0]] = met_at[met_at > 0] + it - 1
+            active = active[met_at <= 0]
+            it += chunk
+            if every and (it - 1) % every == 0 and len(active):
+                met = joinable(active, np.zeros(len(active), bool), True)
+                done_at[active[met]] = it - 1
+                active = active[~met]
+            continue
         a_s, a_g, a_e = qs[active], qg[active], env[active]
         if spec.lookahead_directions:   # both ends in one call: the starts' rows, then the goals'
             moved = lookahead_step(gradients, np.concatenate([a_s, a_g]), np.concatenate([a_g, a_s]),
@@ -124,13 +155,11 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
                     history[-1][stalled] = np.linalg.norm(qs[stalled] - qg[stalled], axis=1)
                     for h in history[-window - 1 : -1]:
                         h[stalled] = np.inf
-        trace_s.append(qs.copy())
-        trace_g.append(qg.copy())
-        met = joinable(active, gap[active] < spec.d_g, spec.connect_every > 0 and it % spec.connect_every == 0)
+        traces.add(active, qs[active], qg[active])
+        met = joinable(active, gap[active] < spec.d_g, every > 0 and it % every == 0)
         done_at[active[met]] = it
         active = active[~met]
-    ts, tg = np.stack(trace_s, 1), np.stack(trace_g, 1)
+        it += 1
+    paths, last = traces.paths()
     reached = done_at >= 0
-    last = np.where(reached, done_at, len(trace_s) - 1)
-    paths = [np.concatenate([ts[i, : last[i] + 1], tg[i, : last[i] + 1][::-1]]) for i in range(n)]
     return PlanResult(paths=paths, reached=reached, iterations=last, restarts=restarts)

@@ -13,7 +13,7 @@ from typing import Protocol
 
 import numpy as np
 
-from pnmp.boxes import box_signed_distance
+from pnmp.boxes import box_signed_distance, boxes_segments_free
 
 
 class Environment(Protocol):
@@ -34,6 +34,11 @@ class BoxEnvironment:
     centers: np.ndarray
     halves: np.ndarray
     clearance_is_distance = True   # the exact Euclidean distance (pnmp.scenes.scene.Scene.clearance_is_distance)
+
+    def segments_free(self, a: np.ndarray, b: np.ndarray, resolution: float, bound: float) -> np.ndarray:
+        """Whether segments a_i -> b_i stay in |q| <= bound and keep their check points, ``resolution``
+        apart, out of the boxes (a compiled conservative advancement, ``pnmp.boxes.boxes_segments_free``)."""
+        return boxes_segments_free(a, b, resolution, bound, self.centers, self.halves)
 
     def signed_distance(self, q: np.ndarray) -> np.ndarray:
         return box_signed_distance(q, self.centers, self.halves)

@@ -77,7 +77,8 @@ class Scene:
     @property
     def clearance_is_distance(self) -> bool:
         """Whether :meth:`clearance` is the exact Euclidean distance to the obstacles in C-space, hence
-        1-Lipschitz (a point robot among boxes), which lets a segment test skip points (``segments_free``)."""
+        1-Lipschitz (a point robot among boxes), which lets a segment test skip points: such an environment
+        offers ``segments_free(a, b, resolution, bound)``, the walk of ``pnmp.planning.metrics.segments_free``."""
         return self.robot is None and all(getattr(e, "clearance_is_distance", False) for e in self.envs)
 
     @property
