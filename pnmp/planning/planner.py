@@ -56,14 +56,19 @@ class _Traces:
         self.ends_g.append(ends_g)
 
     def paths(self) -> tuple[list[np.ndarray], np.ndarray]:
-        """Each query's path (the start's trace, then the goal's reversed) and its last iteration."""
+        """Each query's path (the start's trace, then the goal's reversed) and its last iteration, laid out
+        in one array by index arithmetic (no per-query concatenation) and split into views."""
         rows = np.concatenate(self.rows)
         order = np.argsort(rows, kind="stable")   # by query, each in iteration order
         counts = np.bincount(rows, minlength=len(self.rows[0]))
-        cuts = np.cumsum(counts)[:-1]
-        ends_s = np.split(np.concatenate(self.ends_s)[order], cuts)
-        ends_g = np.split(np.concatenate(self.ends_g)[order], cuts)
-        return [np.concatenate([a, b[::-1]]) for a, b in zip(ends_s, ends_g)], counts - 1
+        first = np.cumsum(counts) - counts        # each query's first entry in the sorted order
+        owner = rows[order]
+        pos = np.arange(len(rows))
+        ends_s, ends_g = np.concatenate(self.ends_s)[order], np.concatenate(self.ends_g)[order]
+        out = np.empty((2 * len(rows), ends_s.shape[1]), ends_s.dtype)
+        out[pos + first[owner]] = ends_s                                        # query i's path starts at 2 first_i
+        out[2 * first[owner] + 2 * counts[owner] - 1 - (pos - first[owner])] = ends_g   # its goal trace, reversed
+        return np.split(out, np.cumsum(2 * counts)[:-1]), counts - 1
 
 
 def _restart(qs: np.ndarray, qg: np.ndarray, stalled: np.ndarray, env: np.ndarray, spec: PlannerSpec,
