@@ -10,7 +10,6 @@ import contextlib
 import functools
 import json
 import os
-import signal
 import subprocess
 import sys
 from collections.abc import Iterator
@@ -23,6 +22,7 @@ from typer._click.exceptions import NoArgsIsHelpError, UsageError   # typer 0.29
 from typer.core import TyperGroup
 
 from pnmp.errors import PnmpError
+from pnmp_app.stop_signals import signals_stop_the_stage
 
 
 @contextlib.contextmanager
@@ -59,41 +59,6 @@ Method = Annotated[str, typer.Option("--method", "-m", help="Method config in co
 Sets = Annotated[Optional[list[str]], typer.Option("--set", help="Override a config key: --set train.epochs=10.")]
 
 
-STOP_SIGNALS = (signal.SIGTERM, signal.SIGINT, signal.SIGHUP)
-
-
-class Stopped(BaseException):
-    """A stage stopped by a signal: a BaseException, so that no ``except Exception`` on the way swallows it
-    and the stage's MLflow run ends FAILED."""
-
-    def __init__(self, signum: int):
-        super().__init__(signal.Signals(signum).name)
-        self.signum = signum
-
-
-def _stop(signum: int, _frame) -> None:
-    """Stop the stage at the first signal; a second one ends the process at once."""
-    for sig in STOP_SIGNALS:
-        signal.signal(sig, signal.SIG_DFL)
-    raise Stopped(signum)
-
-
-@contextlib.contextmanager
-def _signals_stop_the_stage() -> Iterator[None]:
-    """SIGTERM, SIGINT and SIGHUP stop the stage as an exception (its MLflow run ends FAILED), then one line
-    on stderr and exit code 128 + the signal's number."""
-    previous = {sig: signal.signal(sig, _stop) for sig in STOP_SIGNALS}
-    try:
-        yield
-    except Stopped as exc:
-        typer.echo(f"error: stopped by {exc}; the stage's MLflow run is marked FAILED and its outputs may be "
-                   f"incomplete (a training continues with --resume)", err=True)
-        raise typer.Exit(128 + exc.signum) from None
-    finally:
-        for sig, handler in previous.items():
-            signal.signal(sig, handler)
-
-
 @contextlib.contextmanager
 def _run_links_at_the_end() -> Iterator[None]:
     """After a stage that succeeds, one ``MLflow run: <link>`` line per run it ended (none when it opened
@@ -114,7 +79,7 @@ def user_errors(fn):
     @functools.wraps(fn)
     def wrapper(*args, **kwargs):
         try:
-            with _signals_stop_the_stage(), _run_links_at_the_end():
+            with signals_stop_the_stage(), _run_links_at_the_end():
                 return fn(*args, **kwargs)
         except PnmpError as exc:
             typer.echo(f"error: {exc}", err=True)

@@ -37,6 +37,7 @@ from pnmp.errors import one_line
 from pnmp_app.context import StageContext
 from pnmp_app.locks import waiting_lock
 from pnmp_app.mlflow_view import experiment_tags, run_url
+from pnmp_app.stop_signals import signals_deferred
 
 DEFAULT_TRACKING_URI = "sqlite:///mlflow.db"
 RUN_ID_ENV = "PNMP_MLFLOW_RUN_ID"   # the run of a multi-process stage, for the processes of its other ranks
@@ -140,11 +141,13 @@ class Tracker:
         return self.client
 
     def call(self, fn: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:
-        """``fn(*args, **kwargs)``, or None when tracking is off or this call fails (which turns it off)."""
+        """``fn(*args, **kwargs)``, or None when tracking is off or this call fails (which turns it off); a
+        stopping signal waits for the call to return (an SQLite store's transaction then completes)."""
         if self.failure is not None:
             return None
         try:
-            return fn(*args, **kwargs)
+            with signals_deferred():
+                return fn(*args, **kwargs)
         except Exception as exc:   # any failure of the tracker: the stage goes on without it
             self.failure = f"{type(exc).__name__}: {one_line(exc)}"
             print(f"warning: MLflow tracking at {self.uri} failed ({self.failure}); tracking is off for the rest "
