@@ -12,23 +12,22 @@ import typer
 from pnmp_app.stop_signals import signals_deferred, signals_stop_the_stage
 
 
-def test_a_signal_during_a_write_stops_the_stage_when_the_write_returns():
+def _signalled_write(sig: int, times: int) -> tuple[list[str], int]:
+    """Send ``sig`` ``times`` times inside a tracking write of a stage: the steps that ran, the exit code."""
     done = []
     with pytest.raises(typer.Exit) as stopped, signals_stop_the_stage():
         with signals_deferred():
-            os.kill(os.getpid(), signal.SIGTERM)
-            done.append("the write went on")
-        done.append("after the write")   # never reached: the stage stops here
-    assert done == ["the write went on"] and stopped.value.exit_code == 128 + signal.SIGTERM
+            for k in range(times):
+                os.kill(os.getpid(), sig)
+                done.append(f"after signal {k + 1}")
+        done.append("after the write")   # never reached: the stage stops before
+    return done, stopped.value.exit_code
+
+
+def test_a_signal_during_a_write_stops_the_stage_when_the_write_returns():
+    assert _signalled_write(signal.SIGTERM, 1) == (["after signal 1"], 128 + signal.SIGTERM)
 
 
 def test_a_second_signal_during_the_write_stops_it_at_once():
-    done = []
-    with pytest.raises(typer.Exit) as stopped, signals_stop_the_stage():
-        with signals_deferred():
-            os.kill(os.getpid(), signal.SIGINT)
-            done.append("first")
-            os.kill(os.getpid(), signal.SIGINT)
-            done.append("second")   # never reached
-    assert done == ["first"] and stopped.value.exit_code == 128 + signal.SIGINT
+    assert _signalled_write(signal.SIGINT, 2) == (["after signal 1"], 128 + signal.SIGINT)
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler   # the handlers are given back
