@@ -9,18 +9,24 @@ from numba import njit
 
 
 @njit(cache=True)
+def _point_distance(p, centers, halves):
+    """min over boxes of |max(q, 0)| + min(max_k q_k, 0), q = |p - c| - h, for one point p (d,)."""
+    best = math.inf
+    for b in range(centers.shape[0]):
+        outside, inside = 0.0, -math.inf
+        for k in range(p.shape[0]):
+            q = abs(p[k] - centers[b, k]) - halves[b, k]
+            if q > 0:
+                outside += q * q
+            inside = max(inside, q)
+        best = min(best, math.sqrt(outside) + min(inside, 0.0))
+    return best
+
+
+@njit(cache=True)
 def _union_distance(points, centers, halves, out):
     for i in range(points.shape[0]):
-        best = math.inf
-        for b in range(centers.shape[0]):
-            outside, inside = 0.0, -math.inf
-            for k in range(points.shape[1]):
-                q = abs(points[i, k] - centers[b, k]) - halves[b, k]
-                if q > 0:
-                    outside += q * q
-                inside = max(inside, q)
-            best = min(best, math.sqrt(outside) + min(inside, 0.0))
-        out[i] = best
+        out[i] = _point_distance(points[i], centers, halves)
 
 
 def box_signed_distance(points: np.ndarray, centers: np.ndarray, halves: np.ndarray) -> np.ndarray:
@@ -44,8 +50,9 @@ def _advance_free(a, b, resolution, bound, centers, halves, free):
     t_k = k / (n - 1), n = max(1, ceil(L / resolution)) + 1, has positive distance to the boxes, visited by
     conservative advancement: from point k the next one tested is k + max(1, ceil(c / step)), step =
     L / (n - 1), c the distance at k shrunk for rounding (the distance is 1-Lipschitz, so the skipped points
-    are free). The distance is :func:`_union_distance`'s, term by term."""
+    are free). The distance is :func:`_point_distance`, as for :func:`box_signed_distance`."""
     dim = a.shape[1]
+    p = np.empty(dim)
     for i in range(a.shape[0]):
         length, inside_bound = 0.0, True
         for d in range(dim):
@@ -60,15 +67,9 @@ def _advance_free(a, b, resolution, bound, centers, halves, free):
         k = 0.0
         while k <= last:
             t = k / last
-            best = math.inf
-            for m in range(centers.shape[0]):
-                outside, inside = 0.0, -math.inf
-                for d in range(dim):
-                    q = abs(a[i, d] + t * (b[i, d] - a[i, d]) - centers[m, d]) - halves[m, d]
-                    if q > 0:
-                        outside += q * q
-                    inside = max(inside, q)
-                best = min(best, math.sqrt(outside) + min(inside, 0.0))
+            for d in range(dim):
+                p[d] = a[i, d] + t * (b[i, d] - a[i, d])
+            best = _point_distance(p, centers, halves)
             if best <= 0:
                 free[i] = False
                 break

@@ -34,7 +34,7 @@ DDP = ["train.devices=2", "train.strategy=ddp", "train.accelerator=cpu"]
 STEPS_PER_RANK = 5
 COMMON = ["data.pairs_per_env=20000", "train.steps_per_epoch=9", "train.batch_size=250", "train.lr=3e-3",
           "train.field_images_every=1000"]
-SETS = ["train.epochs=30"]
+EPOCHS = 30
 SPIKE_AT = 1   # the epoch whose first try rank 0 spikes
 TIMEOUT_S = 300   # a run takes 20-40 s here; a rank left waiting would hang for gloo's 30 minutes
 # The wall at the paper's d_min = d_max / 10 (checked: it passes the sufficient condition).
@@ -67,8 +67,7 @@ def _train_ddp(scene: Path, method: str, sets: list[str], out: Path, spike_at: i
 def test_two_ranks_end_with_one_model_that_plans(tmp_path):
     wall_scene = tmp_path / "wall.yaml"
     wall_scene.write_text(PAPER_WALL_SCENE)
-    method, sets = "bellman", [*COMMON, *SETS, *DDP]
-    epochs = int(SETS[0].split("=")[1])
+    method, sets, epochs = "bellman", [*COMMON, f"train.epochs={EPOCHS}", *DDP], EPOCHS
     ctx = make_context(str(wall_scene), "smoke", method, sets, root=tmp_path)
     sample.run(ctx)
     label.run(ctx)

@@ -45,11 +45,8 @@ def _advance(scene: Scene, env: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.
     verdicts as testing every point, in a few tests per segment away from obstacles. Both ends in the
     workspace put the whole segment in it (the workspace is convex)."""
     bound = WORKSPACE_HALF + 1e-9   # Scene.in_workspace's tolerance
-    envs = np.unique(env)
-    if len(envs) == 1:
-        return scene.envs[int(envs[0])].segments_free(a, b, scene.path_resolution, bound)
     free = np.empty(len(a), bool)
-    for e in envs:
+    for e in np.unique(env):
         sel = env == e
         free[sel] = scene.envs[int(e)].segments_free(a[sel], b[sel], scene.path_resolution, bound)
     return free
