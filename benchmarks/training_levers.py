@@ -3,10 +3,11 @@
 Each lever (``benchmarks/training_levers.yaml``) trains in its own root ``runs/levers/<scene>/<slug>/``
 (the project's ``data/<scene>`` linked in, its own MLflow store) with ``pnmp train`` for the file's
 budget, snapshots every ``snapshot_every_s``, then ``pnmp progress``; a lever whose progress file is
-already there is not rerun (delete its root to rerun it). Then one MLflow run ``levers/training_levers``
+already there is not rerun (delete its root to rerun it). Then one MLflow run ``levers/<file stem>``
 in the project's store gets each lever's SR and field error at every snapshot (step = seconds of
-training), the table ``reports/<scene>/training_levers.md`` and the plot of every curve. Usage:
-python benchmarks/training_levers.py [benchmarks/training_levers.yaml]
+training), the table ``reports/<scene>/<file stem>.md`` and the plot of every curve. ``--jobs 2``
+trains two levers at once (side by side, in the same conditions; on 2 cores with OMP_NUM_THREADS=1). Usage:
+python benchmarks/training_levers.py [benchmarks/training_levers.yaml] [--jobs N]
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ import os
 import re
 import subprocess
 import sys
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import yaml
@@ -41,7 +43,7 @@ def run_lever(scene: str, lever: dict, cfg: dict, root: Path) -> Path:
             "train.snapshot_every_s": cfg["snapshot_every_s"], **lever.get("set", {})}
     args = [arg for key, value in sets.items() for arg in ("--set", f"{key}={value}")]
     env = {**os.environ, "PNMP_CONF_DIR": str(ROOT / "conf"), "MLFLOW_TRACKING_URI": "sqlite:///mlflow.db"}
-    pnmp = [sys.executable, "-m", "pnmp.cli"]
+    pnmp = [sys.executable, "-m", "pnmp_app.cli"]
     for command in (["train", *args], ["progress"]):
         subprocess.run([*pnmp, *command, "--scene", scene, "--method", lever["method"]], cwd=root, env=env,
                        check=True)
@@ -69,20 +71,24 @@ def main() -> None:
 
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("levers", nargs="?", default=str(ROOT / "benchmarks" / "training_levers.yaml"))
-    cfg = yaml.safe_load(Path(parser.parse_args().levers).read_text())
+    parser.add_argument("--jobs", type=int, default=1, help="levers trained at once")
+    args = parser.parse_args()
+    cfg = yaml.safe_load(Path(args.levers).read_text())
     scene = cfg["scene"]
-    rows = []
-    for lever in cfg["levers"]:
-        path = run_lever(scene, lever, cfg, ROOT / "runs" / "levers" / scene / slug(lever["name"]))
-        rows.append((lever["name"], {**json.loads(path.read_text()), "label": lever["name"]}))
+    with ThreadPoolExecutor(max(1, args.jobs)) as pool:
+        paths = list(pool.map(lambda lever: run_lever(scene, lever, cfg, ROOT / "runs" / "levers" / scene / slug(lever["name"])),
+                              cfg["levers"]))
+    rows = [(lever["name"], {**json.loads(path.read_text()), "label": lever["name"]})
+            for lever, path in zip(cfg["levers"], paths)]
     ctx = make_context(scene)
     ctx.report_dir.mkdir(parents=True, exist_ok=True)
-    out = ctx.report_dir / "training_levers.md"
+    study = Path(args.levers).stem   # the report's name: one study per YAML file
+    out = ctx.report_dir / f"{study}.md"
     with atomic_path(out) as tmp:
         tmp.write_text(table(scene, rows))
     figure = save_png(sr_vs_train_time_figure([p for _, p in rows], f"{scene}, training levers"),
-                      ctx.report_dir / "training_levers.png")
-    with stage_run(ctx, "training_levers", method="levers",
+                      ctx.report_dir / f"{study}.png")
+    with stage_run(ctx, study, method="levers",
                    params={"levers": json.dumps(cfg["levers"])}) as (client, run_id):
         for name, progress in rows:
             for snap in progress["snapshots"]:
