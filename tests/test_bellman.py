@@ -16,6 +16,7 @@ from pnmp.planning.metrics import check_path, segments_free
 from pnmp.planning.planner import plan
 from pnmp.methods.bellman import Bellman
 from pnmp.model.network import TimeField
+from pnmp.scenes.speed import speeds
 from pnmp.scenes.speed_oracle import SpeedOracle
 from pnmp.training.module import TimeFieldModule
 from pnmp_app.conf import load_scene
@@ -147,6 +148,30 @@ def test_checked_planner_joins_only_through_free_segments_and_restarts_stalls():
     assert plan(_Still(), starts, goals, env, restarting, test).restarts.sum() > 0
 
 
+def test_free_steps_and_restarts_leave_every_edge_of_a_path_free():
+    """A lookahead planner with ``free_steps`` that restarts stalled pairs: every edge of every reached path
+    passes the segment test (a restart records where its jump starts, so the path holds the tested
+    jump, not a step and a jump in one edge); the iterations count iterations, not recorded points."""
+    scene = load_scene("maze4")
+    rng = np.random.default_rng(1)
+    a, b = rng.uniform(-0.45, 0.45, (400, 2)), rng.uniform(-0.45, 0.45, (400, 2))
+    env = np.zeros(400, int)
+    keep = segments_free(scene, env, a, a) & segments_free(scene, env, b, b) & ~segments_free(scene, env, a, b)
+    starts, goals, env = a[keep][:30], b[keep][:30], env[:30]
+    spec = PlannerSpec(beta=0.05, d_g=0.07, max_iters=120, checked=True, free_steps=True, stall_window=10,
+                       stall_jump=3, lookahead_directions=8, lookahead_pieces=5)
+    result = plan(_Still(), starts, goals, env, spec, lambda s, g, e: segments_free(scene, e, s, g),
+                  lambda p, e: speeds(scene, p, e))
+    assert result.restarts.sum() > 0 and result.reached.any()
+    edges = [(p[:-1], p[1:], np.full(len(p) - 1, e)) for p, e, ok in zip(result.paths, env, result.reached) if ok]
+    a, b, e = (np.concatenate(part) for part in zip(*edges))
+    assert segments_free(scene, e, a, b).all()
+    lengths = np.concatenate([np.linalg.norm(np.diff(p, axis=0), axis=1) for p in result.paths])
+    jumps = np.abs(lengths - spec.stall_jump * spec.beta) < 1e-5   # the jumps themselves are edges
+    assert jumps.sum() >= result.restarts.sum() / 2   # each restart jumps both ends (unless blocked or clipped)
+    assert (result.iterations[~result.reached] == spec.max_iters).all()
+
+
 EMPTY = "name: empty\ndim: 2\nd_max: 0.1\nobstacles: []\n"
 
 
@@ -240,7 +265,6 @@ def test_planner_lookahead_decides_as_best_step(per_environment):
     from pnmp.model.network import build_field
     from pnmp.planning.lookahead import lookahead_step
     from pnmp.planning.time_gradients import TimeGradients
-    from pnmp.scenes.speed import speeds
 
     scene = load_scene("maze4")   # 8 environments, walls 0.04 thick
     cfg = ModelConfig(fourier_features=16, encoder_width=24, encoder_blocks=2, generator_blocks=2,
