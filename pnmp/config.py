@@ -132,7 +132,8 @@ class PlannerSpec(Strict):
     segment; every ``connect_every`` iterations (0: never) they are joined as soon as the segment between
     them is free; ``stall_window`` iterations (0: off) without the ends closing by beta restart them by a
     jump of ``stall_jump`` steps; with ``lookahead_directions`` K > 0 each step is the best of K spread
-    steps of length beta and the one towards the other end, by c(q, q') + T(q', other). ``smoothing`` and
+    steps of length beta and the one towards the other end, by c(q, q') + T(q', other), with ``free_steps``
+    only those along a segment the scene's test passes. ``smoothing`` and
     ``repair`` post-process the paths in evaluation (``pnmp.planning.evaluation.postprocess``)."""
 
     beta: float = Field(0.03, gt=0)
@@ -145,13 +146,14 @@ class PlannerSpec(Strict):
     stall_jump: float = Field(5.0, gt=0)
     lookahead_directions: int = Field(0, ge=0, le=1024)   # > 0: steps by the Bellman rule with the scene's speed
     lookahead_pieces: int = Field(4, ge=1, le=1024)
+    free_steps: bool = False   # lookahead: only steps along free segments (the scene's segment test per candidate)
     smoothing: SmoothingSpec = SmoothingSpec()
     repair: RepairSpec = RepairSpec()
 
     @property
     def tests_segments(self) -> bool:
         """Whether the planner needs the scene's segment test."""
-        return self.straight_first or self.checked or self.connect_every > 0
+        return self.straight_first or self.checked or self.connect_every > 0 or self.free_steps
 
 
 LinkPair = Annotated[tuple[str, str], StrictType(False)]   # two link names, from a YAML list

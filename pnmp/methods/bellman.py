@@ -17,7 +17,8 @@ from torch import Tensor, nn
 
 from pnmp.config import MethodConfig, TrainConfig
 from pnmp.methods import Batch, LearnedMethod, ratio_penalty, register, scheduled_speed
-from pnmp.model.bellman import bellman_target
+from pnmp.model.bellman import Speed, bellman_target
+from pnmp.model.roadmap import Roadmap
 from pnmp.scenes import Scene
 from pnmp.scenes.speed_oracle import SpeedOracle
 
@@ -38,11 +39,27 @@ class Bellman(LearnedMethod):
         reuse: int = Field(1, ge=1)
         horizon: int = Field(1, ge=1)
         speed_grid: int | None = Field(None, ge=9)
+        roadmap_nodes: int | None = Field(None, ge=2)
+        roadmap_neighbours: int = Field(12, ge=1)
+        roadmap_connect: int = Field(4, ge=1)
+        roadmap_slack: float | None = Field(None, ge=0)
 
     def __init__(self, cfg: Config, train: TrainConfig, scene: Scene):
         super().__init__(cfg, train, scene)
         self.speed = SpeedOracle(scene, cfg.speed_grid)
         self.pool: list[tuple[Tensor, ...]] = []   # the targets of the last ``reuse`` steps
+        self.rho = scene.d_min / scene.d_max
+        self.n_envs, self.dim = len(scene.envs), scene.dim
+        self.roadmap: tuple[float, Roadmap] | None = None   # (the alpha it was built at, the roadmap)
+
+    def _roadmap(self, speed: Speed, alpha: float) -> Roadmap:
+        """The roadmap on the speed of this alpha, built again when alpha has moved by more than 0.01."""
+        if self.roadmap is None or abs(self.roadmap[0] - alpha) > 0.01:
+            cfg = self.cfg
+            self.roadmap = alpha, Roadmap(speed, self.n_envs, self.dim, scheduled_speed(self.rho, alpha),
+                                          cfg.roadmap_nodes, cfg.roadmap_neighbours, cfg.roadmap_connect,
+                                          cfg.piece_length)
+        return self.roadmap[1]
 
     def loss(self, field: nn.Module, batch: Batch, alpha: float) -> Tensor:
         cfg = self.cfg
@@ -57,6 +74,8 @@ class Bellman(LearnedMethod):
 
         target = bellman_target(field.travel_time_candidates, q, other, env, speed, cfg.steps, cfg.directions, cfg.piece_length,
                                 cfg.horizon)
+        if cfg.roadmap_nodes is not None:
+            target = self._roadmap(speed, alpha).bracket(target, q, other, env, cfg.roadmap_slack)
         self.pool = (self.pool + [(q, other, env, target)])[-cfg.reuse:]
         q, other, env, target = (torch.cat(part) for part in zip(*self.pool))
         t = field.travel_time(q, other, env)

@@ -20,12 +20,15 @@ from pnmp.model.bellman import moved, piece_midpoints, spread_directions
 from pnmp.planning.time_gradients import TimeGradients
 
 SpeedArrays = Callable[[np.ndarray, np.ndarray], np.ndarray]   # (points (N, d), env (N,)) -> S (N,)
+SegmentTest = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]   # (a, b, env) -> (N,) bool
 
 
 def lookahead_step(passes: TimeGradients, q: np.ndarray, other: np.ndarray, env: np.ndarray,
                    speed: SpeedArrays, beta: float, directions: int, pieces: int,
-                   gen: torch.Generator) -> np.ndarray:
-    """The chosen q' (N, d) for rows q (N, d) going to ``other`` (N, d) in environments ``env`` (N,)."""
+                   gen: torch.Generator, segment_free: SegmentTest | None = None) -> np.ndarray:
+    """The chosen q' (N, d) for rows q (N, d) going to ``other`` (N, d) in environments ``env`` (N,). With
+    ``segment_free`` (``free_steps``) only candidates along free segments are taken; a row with none stays
+    where it is."""
     n, d = q.shape
     diff = other - q
     dist = np.sqrt((diff * diff).sum(1))
@@ -41,4 +44,11 @@ def lookahead_step(passes: TimeGradients, q: np.ndarray, other: np.ndarray, env:
     rest = other[:, None] - cand
     total[:, :-1] += np.sqrt((rest * rest).sum(2)) / passes.tau_candidates(cand, other, env)
     total[dist > beta, -1] = np.inf
-    return ends[np.arange(n), total.argmin(1)]   # the first minimum: the join only when strictly cheaper
+    if segment_free is not None:
+        free = segment_free(np.repeat(q, k, 0), ends.reshape(-1, d), np.repeat(env, k)).reshape(n, k)
+        total[~free] = np.inf
+    best = total.argmin(1)   # the first minimum: the join only when strictly cheaper
+    chosen = ends[np.arange(n), best]
+    stuck = ~np.isfinite(total[np.arange(n), best])
+    chosen[stuck] = q[stuck]
+    return chosen

@@ -20,7 +20,6 @@ towards the other end by the Bellman rule: q <- argmin_q' c(q, q') + T(q', other
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -29,10 +28,9 @@ import torch
 from pnmp.config import PlannerSpec
 from pnmp.model import TimeField
 from pnmp.model.bellman import pieces_for
-from pnmp.planning.lookahead import SpeedArrays, lookahead_step
+from pnmp.planning.lookahead import SegmentTest, SpeedArrays, lookahead_step
 from pnmp.planning.time_gradients import TimeGradients
 
-SegmentTest = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]   # (a, b, env) -> (Q,) bool
 
 
 @dataclass
@@ -44,8 +42,9 @@ class PlanResult:
 
 
 class _Traces:
-    """Both ends of each query after every iteration it planned in, recorded for the queries still active
-    only: memory in proportion to the paths' own length, whatever the number of queries and iterations."""
+    """Both ends of each query after every iteration it planned in (and, in an iteration that restarts it,
+    also where its jump starts), recorded for the queries still active only: memory in proportion to the
+    paths' own length, whatever the number of queries and iterations."""
 
     def __init__(self, qs: np.ndarray, qg: np.ndarray):
         self.rows, self.ends_s, self.ends_g = [np.arange(len(qs))], [qs.copy()], [qg.copy()]
@@ -56,7 +55,7 @@ class _Traces:
         self.ends_g.append(ends_g)
 
     def paths(self) -> tuple[list[np.ndarray], np.ndarray]:
-        """Each query's path (the start's trace, then the goal's reversed) and its last iteration, laid out
+        """Each query's path (the start's trace, then the goal's reversed) and its entries after the first, laid out
         in one array by index arithmetic (no per-query concatenation) and split into views."""
         rows = np.concatenate(self.rows)
         order = np.argsort(rows, kind="stable")   # by query, each in iteration order
@@ -145,7 +144,7 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
         if spec.lookahead_directions:   # both ends in one call: the starts' rows, then the goals'
             moved = lookahead_step(gradients, np.concatenate([a_s, a_g]), np.concatenate([a_g, a_s]),
                                    np.concatenate([a_e, a_e]), speed, spec.beta, spec.lookahead_directions,
-                                   pieces, gen)
+                                   pieces, gen, segment_free if spec.free_steps else None)
             qs[active], qg[active] = moved[: len(active)], moved[len(active) :]
         else:
             qs[active], qg[active] = gradients.step(a_s, a_g, a_e, spec.beta)
@@ -155,6 +154,7 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
             if len(history) > window:
                 stalled = active[history[-window - 1][active] - gap[active] < spec.beta]
                 if len(stalled):
+                    traces.add(stalled, qs[stalled], qg[stalled])   # the step's end, where the jump starts
                     _restart(qs, qg, stalled, env, spec, segment_free, rng)
                     restarts[stalled] += 1
                     history[-1][stalled] = np.linalg.norm(qs[stalled] - qg[stalled], axis=1)
@@ -165,6 +165,7 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
         done_at[active[met]] = it
         active = active[~met]
         it += 1
-    paths, last = traces.paths()
+    paths, entries = traces.paths()
+    last = entries - restarts   # a restart's iteration records two points: the step's end and the jump's
     reached = done_at >= 0
     return PlanResult(paths=paths, reached=reached, iterations=last, restarts=restarts)
