@@ -1,8 +1,11 @@
 """The planner's levers on trained fields: every learned method's model of a scene planned with each
 planner variant on the evaluate stage's held-out queries, judged by the shared success check.
 
-Variants: the scene's gradient planner; joining by checked segments only; + line-of-sight joins every 5
-iterations; + stall restarts (window 50, jumps of 15 steps); + lookahead steps (the Bellman rule on S*, 8 directions). Writes
+Variants, each adding to the one before, on the scene's own planner (its beta and d_g): the gradient
+planner; joining by checked segments only; + line-of-sight joins every 5 iterations; + stall restarts
+(window 50, jumps of 15 steps); + lookahead steps (the Bellman rule on S*, 8 directions); + the
+training's step (beta 0.1, `bellman`'s shortest, d_g 0.15, 5 pieces, jumps of 1.5 steps: the same 0.15);
++ free steps (only candidates along free segments: `bellman`'s planner). Writes
 ``reports/<scene>/planner_levers.md`` and logs it, with one metric per method and variant, to an MLflow run
 ``planner_levers`` in the scene's experiment. Usage:
 python benchmarks/planner_levers.py --scene maze4 -m pntfields -m bellman
@@ -13,15 +16,28 @@ from __future__ import annotations
 import argparse
 import time
 
-VARIANTS = {
-    "gradient": {"checked": False, "connect_every": 0, "stall_window": 0, "lookahead_directions": 0},
-    "checked": {"checked": True, "connect_every": 0, "stall_window": 0, "lookahead_directions": 0},
-    "+ line of sight": {"checked": True, "connect_every": 5, "stall_window": 0, "lookahead_directions": 0},
-    "+ stall restarts": {"checked": True, "connect_every": 5, "stall_window": 50, "stall_jump": 15.0,
-                         "lookahead_directions": 0},
-    "+ lookahead": {"checked": True, "connect_every": 5, "stall_window": 50, "stall_jump": 15.0,
-                    "lookahead_directions": 8},
+LEVERS = {
+    "gradient": {"checked": False, "connect_every": 0, "stall_window": 0, "lookahead_directions": 0,
+                 "free_steps": False},
+    "checked": {"checked": True},
+    "+ line of sight": {"connect_every": 5},
+    "+ stall restarts": {"stall_window": 50, "stall_jump": 15.0},
+    "+ lookahead": {"lookahead_directions": 8, "lookahead_pieces": 4},
+    "+ training's step": {"beta": 0.1, "d_g": 0.15, "lookahead_pieces": 5, "stall_jump": 1.5},
+    "+ free steps": {"free_steps": True},
 }
+
+
+def cumulative(levers: dict[str, dict]) -> dict[str, dict]:
+    """Each lever's variant: the changes of every lever up to it."""
+    out, so_far = {}, {}
+    for name, change in levers.items():
+        so_far = {**so_far, **change}
+        out[name] = so_far
+    return out
+
+
+VARIANTS = cumulative(LEVERS)
 
 
 def main() -> None:
@@ -47,7 +63,7 @@ def main() -> None:
         cells = []
         for name, change in VARIANTS.items():
             t0 = time.perf_counter()
-            ev = evaluate_neural(ctx.scene, field, queries, mctx.planner.model_copy(update=change), 0)
+            ev = evaluate_neural(ctx.scene, field, queries, ctx.planner.model_copy(update=change), 0)
             sr = ev.metrics["success_rate"]
             cells.append(f"{sr:.3f}")
             key = name.replace("+ ", "").replace(" ", "_")

@@ -67,7 +67,8 @@ def _train_ddp(scene: Path, method: str, sets: list[str], out: Path, spike_at: i
 def test_two_ranks_end_with_one_model_that_plans(tmp_path):
     wall_scene = tmp_path / "wall.yaml"
     wall_scene.write_text(PAPER_WALL_SCENE)
-    method, sets, epochs = "bellman", [*COMMON, f"train.epochs={EPOCHS}", *DDP], EPOCHS
+    # a roadmap of 1024 nodes: each rank builds its own, the same (seeded), in a second
+    method, sets, epochs = "bellman", [*COMMON, f"train.epochs={EPOCHS}", "method.roadmap_nodes=1024", *DDP], EPOCHS
     ctx = make_context(str(wall_scene), "smoke", method, sets, root=tmp_path)
     sample.run(ctx)
     label.run(ctx)
