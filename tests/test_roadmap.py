@@ -58,3 +58,17 @@ def test_the_measured_stretch_shrinks_as_the_graph_grows():
     denser graph."""
     sparse, dense = roadmap(300).stretch, roadmap(2000).stretch
     assert 1 < dense < sparse < 1.5
+
+
+def test_a_roadmap_too_large_for_memory_is_a_one_line_error(tmp_path):
+    """8 environments of 9000 nodes would hold 2.4 GiB of all-pairs times: refused, naming the key."""
+    import pytest
+
+    from pnmp.config import TrainConfig
+    from pnmp.errors import PnmpError
+    from pnmp.methods.bellman import Bellman
+    from pnmp_app.conf import load_scene
+
+    cfg = Bellman.Config(name="bellman", type="bellman", roadmap_nodes=9000)
+    with pytest.raises(PnmpError, match=r"roadmap_nodes \(9000\).*2\.4 GiB for 8 environments"):
+        Bellman(cfg, TrainConfig.model_construct(), load_scene("maze4"))

@@ -16,11 +16,15 @@ from pydantic import Field, PositiveFloat
 from torch import Tensor, nn
 
 from pnmp.config import MethodConfig, TrainConfig
+from pnmp.errors import PnmpError
 from pnmp.methods import Batch, LearnedMethod, ratio_penalty, register, scheduled_speed
 from pnmp.model.bellman import Speed, bellman_target
 from pnmp.model.roadmap import Roadmap
 from pnmp.scenes import Scene
 from pnmp.scenes.speed_oracle import SpeedOracle
+
+
+ROADMAP_BYTES = 2 * 2**30   # the roadmap's all-pairs travel times, float32, summed over environments
 
 
 @register("bellman")
@@ -51,6 +55,12 @@ class Bellman(LearnedMethod):
         self.rho = scene.d_min / scene.d_max
         self.n_envs, self.dim = len(scene.envs), scene.dim
         self.roadmap: tuple[float, Roadmap] | None = None   # (the alpha it was built at, the roadmap)
+        if cfg.roadmap_nodes is not None:
+            table = self.n_envs * cfg.roadmap_nodes ** 2 * 4
+            if table > ROADMAP_BYTES:
+                raise PnmpError(f"method {cfg.name}: roadmap_nodes ({cfg.roadmap_nodes}): the all-pairs table would "
+                                f"take {table / 2**30:.1f} GiB for {self.n_envs} environments (at most "
+                                f"{ROADMAP_BYTES / 2**30:.0f} GiB): set a smaller roadmap_nodes, or null")
 
     def _roadmap(self, speed: Speed, alpha: float) -> Roadmap:
         """The roadmap on the speed of this alpha, built again when alpha has moved by more than 0.01."""
