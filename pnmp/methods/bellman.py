@@ -11,6 +11,8 @@ it the lookahead planner, which steps by the same rule.
 
 from __future__ import annotations
 
+import time
+
 import torch
 from pydantic import Field, PositiveFloat
 from torch import Tensor, nn
@@ -66,9 +68,17 @@ class Bellman(LearnedMethod):
         """The roadmap on the speed of this alpha, built again when alpha has moved by more than 0.01."""
         if self.roadmap is None or abs(self.roadmap[0] - alpha) > 0.01:
             cfg = self.cfg
+            say = not (torch.distributed.is_initialized() and torch.distributed.get_rank() > 0)   # rank 0 only
+            t0 = time.perf_counter()
+            if say:
+                print(f"bellman: a roadmap of {cfg.roadmap_nodes} nodes in each of {self.n_envs} environments "
+                      f"(alpha {alpha:g})...", flush=True)
             self.roadmap = alpha, Roadmap(speed, self.n_envs, self.dim, scheduled_speed(self.rho, alpha),
                                           cfg.roadmap_nodes, cfg.roadmap_neighbours, cfg.roadmap_connect,
                                           cfg.piece_length)
+            if say:
+                print(f"bellman: roadmap built in {time.perf_counter() - t0:.0f} s, stretch "
+                      f"{self.roadmap[1].stretch:.3f}", flush=True)
         return self.roadmap[1]
 
     def loss(self, field: nn.Module, batch: Batch, alpha: float) -> Tensor:
