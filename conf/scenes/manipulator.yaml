@@ -25,8 +25,7 @@ planner: {beta: 0.02, d_g: 0.04, max_iters: 500, straight_first: false, connect_
 # bellman reads S* from the arm's ball distance itself (a grid of 6-D configurations is out of reach); its
 # steps, directions and piece length are the method file's (docs/results.md#bellman-on-the-arm). Its
 # planner keeps the arm's own step (the scene's beta and d_g, 4 pieces, jumps of 15 steps) and takes
-# steps without a segment test (each is hundreds of fcl tests here); it trains without the roadmap (the
-# arm's figures were measured so; a roadmap in 6-D is not measured)
+# steps without a segment test (each is hundreds of fcl tests here); it trains without the roadmap
 methods:
   bellman: {speed_grid: null, roadmap_nodes: null,
             planner: {beta: 0.02, d_g: 0.04, lookahead_pieces: 4, free_steps: false, stall_jump: 15}}

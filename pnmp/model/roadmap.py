@@ -103,13 +103,14 @@ class Roadmap:
         out = torch.full((len(q),), float("inf"), device=q.device, dtype=q.dtype)
         for e in env.unique().tolist():
             sel = (env == e).nonzero().squeeze(1)
-            tree, pts = self.trees[e], self.points[e]
-            k = min(self.connect, len(pts))
+            tree = self.trees[e]
+            nodes = torch.from_numpy(self.points[e]).to(device=q.device, dtype=q.dtype)   # once per call
+            k = min(self.connect, len(nodes))
             ends = []
             for x in (q[sel], g[sel]):
                 _, idx = tree.query(x.detach().cpu().float().numpy(), k)
                 idx = torch.from_numpy(idx.reshape(len(x), k)).to(q.device)
-                near = torch.from_numpy(pts).to(device=q.device, dtype=q.dtype)[idx.ravel()]
+                near = nodes[idx.ravel()]
                 cost = _costs(x.repeat_interleave(k, 0), near, env[sel].repeat_interleave(k), self.speed,
                               self.piece_length).reshape(len(x), k)
                 ends.append((idx, cost))
