@@ -154,8 +154,9 @@ def fit(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ())
         images = (FieldImages(cfg.field_images_every, functools.partial(field_figure, ctx.scene),
                               functools.partial(client.log_figure, run_id)) if client is not None else None)
         own = training_callbacks(cfg.alpha, cfg.spike, cfg.batch_size, images, clock, snapshots)
-        checkpoint = ModelCheckpoint(dirpath=ckpt_dir, filename="epoch{epoch:04d}", save_last=True,
-                                     save_top_k=1, every_n_epochs=1)
+        # one file, last.ckpt, written once per epoch (Lightning writes it to a temporary file and renames it)
+        checkpoint = ModelCheckpoint(dirpath=ckpt_dir, filename=LAST.removesuffix(".ckpt"), save_top_k=1,
+                                     every_n_epochs=1, enable_version_counter=False)
         trainer = L.Trainer(
             **trainer_options(ctx), logger=logger or False,
             callbacks=[*own, *callbacks, EpochBar(f"training {ctx.method} on {ctx.scene.name}", cfg.epochs),

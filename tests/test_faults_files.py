@@ -53,6 +53,12 @@ def kill_when(proc: subprocess.Popen, ready, timeout: float = 120, after: float 
     proc.wait()
 
 
+def checkpoint_epoch(path: Path) -> int:
+    """The epoch index that the checkpoint at ``path`` holds, -1 while there is none (Lightning renames a
+    complete file into place)."""
+    return torch.load(path, weights_only=False)["epoch"] if path.is_file() else -1
+
+
 def temps(folder: Path) -> list[Path]:
     return sorted(folder.rglob(".*.tmp"))
 
@@ -238,9 +244,7 @@ def test_kill_training_past_epochs_then_resume(trained, tmp_path, wall_scene):
     shutil.copytree(trained / "data", tmp_path / "data")
     args = (*TRAIN, "--set", "train.spike.eta=1.0001", "--set", "train.epochs=3", "--set", "train.steps_per_epoch=8",
             "--set", "train.field_images_every=1000")
-    ckpt_dir = tmp_path / CKPT.parent
-    past = lambda: any(int(p.stem.split("=")[-1]) >= 3 for p in ckpt_dir.glob("epoch*.ckpt"))   # noqa: E731
-    kill_when(start(*args), past, after=0.5)
+    kill_when(start(*args), lambda: checkpoint_epoch(tmp_path / CKPT) >= 3, after=0.5)
     assert not (tmp_path / MODEL).exists(), "training ended before the kill"
     resumed = cli(*args, "--resume")
     assert resumed.returncode == 0, resumed.stderr[-2000:]

@@ -16,8 +16,8 @@ from pnmp.planning.metrics import check_path
 
 # The cpu preset, shortened, with a quarter of its network (34k parameters, a third of the time per step).
 TINY = [
-    "data.pairs_per_env=40000", "train.epochs=150", "train.steps_per_epoch=4", "train.batch_size=1000",
-    "train.alpha.period_epochs=50", "train.field_images_every=1000",
+    "data.pairs_per_env=40000", "train.epochs=90", "train.steps_per_epoch=4", "train.batch_size=1000",
+    "train.alpha.period_epochs=30", "train.field_images_every=1000",
     "model.fourier_features=32", "model.encoder_width=32",
     "evaluate.queries_per_env=40", "evaluate.single_query_samples=3",
     "evaluate.feasible.time_limit=2", "evaluate.feasible.workers=1",
