@@ -11,7 +11,6 @@ import torch
 from pnmp.config import ModelConfig, PlannerSpec
 from pnmp.errors import PnmpError
 from pnmp.model.bellman import bellman_target, pieces_for, segment_cost
-from pnmp.model.network import TravelTimes
 from pnmp.planning.metrics import check_path, segments_free
 from pnmp.planning.planner import plan
 from pnmp.methods.bellman import Bellman
@@ -20,6 +19,8 @@ from pnmp.scenes.speed import speeds
 from pnmp.scenes.speed_oracle import SpeedOracle
 from pnmp.training.module import TimeFieldModule
 from pnmp_app.conf import load_scene
+
+from unit_tau import UnitTau
 
 
 def euclidean(cand: torch.Tensor, other: torch.Tensor, env: torch.Tensor) -> torch.Tensor:
@@ -105,25 +106,6 @@ def test_segment_test_agrees_with_the_success_check():
     assert 0 < free.sum() < 300
 
 
-class _Still(TravelTimes, torch.nn.Module):
-    """tau = 1 and a zero gradient of tau: T = |q_g - q_s|, whose gradient points the ends at each other."""
-
-    def __init__(self):
-        super().__init__()
-        self.w = torch.nn.Parameter(torch.zeros(1))
-
-    def tau_jet(self, xs, xg, env, order=1):
-        from pnmp.model.jets import Jet
-        n = len(xs)
-        return Jet(torch.ones(n, 1) + 0 * self.w, torch.zeros(n, 4, 1))
-
-    def forward(self, xs, xg, env):
-        return torch.ones(len(xs)) + 0 * self.w
-
-    def tau_candidates(self, cand, other, env):
-        return torch.ones(cand.shape[:2]) + 0 * self.w
-
-
 def _joins(result) -> tuple[np.ndarray, np.ndarray]:
     """The segment by which each reached path joins its two traces."""
     k = result.iterations[result.reached]
@@ -140,12 +122,12 @@ def test_checked_planner_joins_only_through_free_segments_and_restarts_stalls():
     spec = PlannerSpec(beta=0.01, d_g=0.02, max_iters=200)
     test = lambda s, g, e: segments_free(scene, e, s, g)
     # T = |q_g - q_s| walks both ends along the blocked straight line; unchecked, some meet inside a wall
-    unchecked = plan(_Still(), starts, goals, env, spec)
+    unchecked = plan(UnitTau(), starts, goals, env, spec)
     assert not segments_free(scene, env[unchecked.reached], *_joins(unchecked)).all()
-    checked = plan(_Still(), starts, goals, env, spec.model_copy(update={"checked": True}), test)
+    checked = plan(UnitTau(), starts, goals, env, spec.model_copy(update={"checked": True}), test)
     assert checked.reached.any() and segments_free(scene, env[checked.reached], *_joins(checked)).all()
     restarting = spec.model_copy(update={"checked": True, "stall_window": 20})
-    assert plan(_Still(), starts, goals, env, restarting, test).restarts.sum() > 0
+    assert plan(UnitTau(), starts, goals, env, restarting, test).restarts.sum() > 0
 
 
 def test_free_steps_and_restarts_leave_every_edge_of_a_path_free():
@@ -160,7 +142,7 @@ def test_free_steps_and_restarts_leave_every_edge_of_a_path_free():
     starts, goals, env = a[keep][:30], b[keep][:30], env[:30]
     spec = PlannerSpec(beta=0.05, d_g=0.07, max_iters=120, checked=True, free_steps=True, stall_window=10,
                        stall_jump=3, lookahead_directions=8, lookahead_pieces=5)
-    result = plan(_Still(), starts, goals, env, spec, lambda s, g, e: segments_free(scene, e, s, g),
+    result = plan(UnitTau(), starts, goals, env, spec, lambda s, g, e: segments_free(scene, e, s, g),
                   lambda p, e: speeds(scene, p, e))
     assert result.restarts.sum() > 0 and result.reached.any()
     edges = [(p[:-1], p[1:], np.full(len(p) - 1, e)) for p, e, ok in zip(result.paths, env, result.reached) if ok]
@@ -214,9 +196,9 @@ def test_lookahead_steps_around_what_the_gradient_walks_into(wall_scene):
     scene = load_scene(str(wall_scene))
     start, goal = np.array([[-0.08, -0.3]]), np.array([[0.25, -0.3]])   # the wall spans -0.06 < x < 0.06
     spec = PlannerSpec(beta=0.03, d_g=0.05, max_iters=1)
-    gradient = plan_queries(scene, _Still(), start, goal, np.zeros(1, int), spec)
+    gradient = plan_queries(scene, UnitTau(), start, goal, np.zeros(1, int), spec)
     assert not scene.is_free(0, gradient.paths[0][1:2])[0]        # one step of -grad T lands in the wall
-    lookahead = plan_queries(scene, _Still(), start, goal, np.zeros(1, int),
+    lookahead = plan_queries(scene, UnitTau(), start, goal, np.zeros(1, int),
                              spec.model_copy(update={"lookahead_directions": 8}))
     step = lookahead.paths[0][1]
     assert scene.is_free(0, step[None])[0] and abs(np.linalg.norm(step - start[0]) - 0.03) < 1e-6

@@ -15,6 +15,8 @@ from pnmp.planning.planner import plan
 from pnmp.planning.time_gradients import SMALL_BATCH, TimeGradients
 from pnmp.scenes import build_scene
 
+from unit_tau import UnitTau
+
 CFG = ModelConfig(fourier_features=16, encoder_width=24, encoder_blocks=2, generator_blocks=2, fourier_std=2.0)
 
 
@@ -137,6 +139,31 @@ def test_straight_segment_first_answers_free_queries_at_iteration_zero():
     np.testing.assert_allclose(result.paths[0], np.stack([starts[0], goals[0]]).astype(np.float32))
     off = plan(model, starts, goals, env, spec.model_copy(update={"straight_first": False, "connect_every": 0}), test)
     assert (off.iterations > 0).all()
+
+
+def test_long_steps_are_taken_along_free_segments_only():
+    """With ``free_beta``, a step is free_beta long where its segment is free and beta long where it is not:
+    ends pointed at each other (tau = 1, so every step is the step length) step long in the open and short
+    at a wall; in the open they meet in a third of the iterations that steps of beta take."""
+    scene = build_scene(SceneConfig.model_validate(
+        {"name": "wall", "dim": 2, "d_max": 0.1, "obstacles": [{"type": "box", "center": [0.0, -0.25], "size": [0.12, 0.5]}]}),
+        None, None)
+    starts, goals = np.array([[-0.4, -0.2], [-0.4, 0.3]]), np.array([[0.4, -0.2], [0.4, 0.3]])   # across the wall; in the open
+    env = np.zeros(2, int)
+    test = lambda a, b, e: segments_free(scene, e, a, b)  # noqa: E731
+    spec = PlannerSpec(beta=0.02, free_beta=0.06, d_g=0.07, max_iters=30, straight_first=False, connect_every=0)
+    result = plan(UnitTau(), starts, goals, env, spec, test)
+    trace = result.paths[0][: result.iterations[0] + 1]              # the start's end, across the wall
+    lengths = np.linalg.norm(np.diff(trace, axis=0), axis=1)
+    long = np.isclose(lengths, 0.06, atol=1e-6)
+    assert (long | np.isclose(lengths, 0.02, atol=1e-6)).all() and long.any() and not long.all()
+    assert test(trace[:-1][long], trace[1:][long], env[:1].repeat(long.sum())).all()
+    short = trace[:-1][~long]                                         # where a long step would not be free
+    assert not test(short, short + [0.06, 0.0], env[:1].repeat(len(short))).any()
+    plain = plan(UnitTau(), starts[1:], goals[1:], env[1:], spec.model_copy(update={"free_beta": None}), test)
+    assert result.iterations[1] == 7 and plain.iterations[0] == 19   # gaps 0.8 - 0.12 k and 0.8 - 0.04 k below 0.07
+    with pytest.raises(ValueError, match="free_beta"):
+        PlannerSpec(beta=0.03, free_beta=0.03)
 
 
 def test_line_of_sight_in_compiled_chunks_decides_as_the_loop(monkeypatch):

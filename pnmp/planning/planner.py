@@ -15,7 +15,9 @@ when the segment between them is free; every ``connect_every`` iterations they a
 ``lookahead_directions`` = K > 0 and the scene's speed (``speed(points, env)`` on numpy arrays, for the
 Bellman term's segment cost), each end instead takes the best of K spread steps of length beta and the one
 towards the other end by the Bellman rule: q <- argmin_q' c(q, q') + T(q', other end)
-(``pnmp.planning.lookahead``: both ends of every active query in one call).
+(``pnmp.planning.lookahead``: both ends of every active query in one call). With ``free_beta``, a gradient
+step is free_beta S long where the scene's test passes its segment, and beta S long where it does not: long
+steps in open space at the cost of one segment test per end and iteration.
 """
 
 from __future__ import annotations
@@ -119,7 +121,8 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
     done_at[met] = 0
     active = active[~met]
     every = spec.connect_every if segment_free is not None else 0
-    plain = not (spec.lookahead_directions or window or (spec.checked and segment_free))
+    long_steps = spec.free_beta is not None and segment_free is not None
+    plain = not (spec.lookahead_directions or window or long_steps or (spec.checked and segment_free))
     it = 1
     while it <= spec.max_iters and len(active):
         if plain and gradients.compiled_one(len(active)) is not None:
@@ -145,6 +148,12 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
             moved = lookahead_step(gradients, np.concatenate([a_s, a_g]), np.concatenate([a_g, a_s]),
                                    np.concatenate([a_e, a_e]), speed, spec.beta, spec.lookahead_directions,
                                    pieces, gen, segment_free if spec.free_steps else None)
+            qs[active], qg[active] = moved[: len(active)], moved[len(active) :]
+        elif long_steps:   # a step of free_beta where its segment is free, else of beta along the same line
+            here = np.concatenate([a_s, a_g])
+            moved = np.concatenate(gradients.step(a_s, a_g, a_e, spec.free_beta))
+            blocked = ~segment_free(here, moved, np.concatenate([a_e, a_e]))
+            moved[blocked] = here[blocked] + (spec.beta / spec.free_beta) * (moved[blocked] - here[blocked])
             qs[active], qg[active] = moved[: len(active)], moved[len(active) :]
         else:
             qs[active], qg[active] = gradients.step(a_s, a_g, a_e, spec.beta)

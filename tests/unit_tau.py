@@ -1,0 +1,26 @@
+"""A travel-time field with known steps, for planner tests."""
+
+from __future__ import annotations
+
+import torch
+
+from pnmp.model.jets import Jet
+from pnmp.model.network import TravelTimes
+
+
+class UnitTau(TravelTimes, torch.nn.Module):
+    """tau = 1 and a zero gradient of tau: T = |q_g - q_s|, whose gradient points the ends at each other,
+    so that every planner step is beta long."""
+
+    def __init__(self):
+        super().__init__()
+        self.w = torch.nn.Parameter(torch.zeros(1))
+
+    def tau_jet(self, xs, xg, env, order=1):
+        return Jet(torch.ones(len(xs), 1) + 0 * self.w, torch.zeros(len(xs), 2 * xs.shape[1], 1))
+
+    def forward(self, xs, xg, env):
+        return torch.ones(len(xs)) + 0 * self.w
+
+    def tau_candidates(self, cand, other, env):
+        return torch.ones(cand.shape[:2]) + 0 * self.w
