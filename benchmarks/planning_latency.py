@@ -86,6 +86,8 @@ def neural(scene, field, spec, queries, single: int) -> None:
         plan_queries(scene, field, starts[:n], goals[:n], env[:n], spec)
     variants = {"neural": spec, "neural_no_straight_first": spec.model_copy(update={"straight_first": False}),
                 "neural_no_line_of_sight": spec.model_copy(update={"connect_every": 0})}
+    if spec.free_beta is not None:   # every step beta S long, as before free_beta
+        variants["neural_short_steps_only"] = spec.model_copy(update={"free_beta": None})
     for label, s in variants.items():
         times, iters, ok = [], [], []
         for i in range(min(single, len(env))):

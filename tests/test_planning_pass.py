@@ -26,10 +26,10 @@ def _queries(dim: int, n: int, envs: int, seed: int = 0):
     return xs, xg, torch.randint(0, envs, (n,), generator=gen)
 
 
-@pytest.mark.parametrize("dim", [2, 3, 6])
-def test_torch_pass_matches_autograd_in_float64(dim):
-    model = TimeField(dim, n_envs=3, cfg=CFG).double()
-    xs, xg, env = _queries(dim, 9, 3)
+@pytest.mark.parametrize("dim, envs", [(2, 1), (2, 3), (3, 3), (6, 3)])   # one environment: one feature matrix
+def test_torch_pass_matches_autograd_in_float64(dim, envs):
+    model = TimeField(dim, n_envs=envs, cfg=CFG).double()
+    xs, xg, env = _queries(dim, 9, envs)
     xs, xg = xs.double(), xg.double()
     tau, grad, _ = (t.detach() for t in autograd_tau_derivatives(model, xs, xg, env))
     jet = planning_pass(model)(xs, xg, env)

@@ -84,7 +84,7 @@ class _Field:
         return g
 
     def _encode(self, x: Tensor, w: Tensor, tape: Tape) -> tuple[Tensor, Tensor, Tensor]:
-        z = torch.bmm(x[:, None], w)[:, 0]                          # (N, m)
+        z = torch.mm(x, w) if w.dim() == 2 else torch.bmm(x[:, None], w)[:, 0]   # (N, m)
         sin, cos = torch.sin(z), torch.cos(z)
         h = _softplus(self.encoder_in(torch.cat([sin, cos], 1)), tape)
         return self.encoder_out(self._forward_blocks(h, self.encoder_blocks, tape)), sin, cos
@@ -92,11 +92,12 @@ class _Field:
     def _encode_backward(self, g: Tensor, w: Tensor, sin: Tensor, cos: Tensor, tape: Tape) -> Tensor:
         g = self._backward_blocks(torch.mm(g, self.encoder_out.weight), self.encoder_blocks, tape)
         g_sin, g_cos = torch.mm(g * tape.pop(), self.encoder_in.weight).chunk(2, 1)
-        return torch.bmm((g_sin * cos - g_cos * sin)[:, None], w.transpose(1, 2))[:, 0]
+        g_z = g_sin * cos - g_cos * sin
+        return torch.mm(g_z, w.t()) if w.dim() == 2 else torch.bmm(g_z[:, None], w.transpose(1, 2))[:, 0]
 
     def __call__(self, xs: Tensor, xg: Tensor, env: Tensor) -> Jet:
         n = len(xs)
-        w = self.w[torch.cat([env, env])]
+        w = self.w[0] if len(self.w) == 1 else self.w[torch.cat([env, env])]   # one environment: (d, m)
         enc_tape: Tape = []
         enc, sin, cos = self._encode(torch.cat([xs, xg]), w, enc_tape)
         a, b = enc[:n], enc[n:]
