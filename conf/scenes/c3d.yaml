@@ -8,7 +8,7 @@ generator:
   seed: 0
   n_envs: 8
   params: {n_boxes: 10, sides: [5.0, 10.0], world_half: 20.0}
-planner: {beta: 0.03, d_g: 0.06, max_iters: 400, free_beta: 0.1}   # steps of 0.1 S along free segments, else 0.03 S
+planner: {beta: 0.03, d_g: 0.06, max_iters: 400, free_beta: 0.2}   # steps of 0.2 S along free segments, else 0.03 S
 presets:
   cpu:   # eight environments share one model: more pairs per epoch, 100 queries per environment
     # in 3-D a larger std starts with a Laplacian term far too large (docs/results.md#how-the-cpu-preset-was-chosen)
