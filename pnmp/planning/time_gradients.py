@@ -140,7 +140,7 @@ class TimeGradients:
             for compiled, sel, e in self._members(env):
                 tau[sel], grad[sel] = compiled(xs[sel], xg[sel], e)
             return tau, grad
-        with torch.no_grad():
+        with torch.inference_mode():   # no autograd bookkeeping per operation
             jet = self.torch_pass(*self._tensors(xs, xg, env))
         return jet.v[:, 0].cpu().numpy(), jet.g[:, :, 0].cpu().numpy()
 
@@ -151,7 +151,7 @@ class TimeGradients:
             for compiled, sel, e in self._members(env):
                 tau[sel] = compiled.tau_candidates(cand[sel], other[sel], e)
             return tau
-        with torch.no_grad():
+        with torch.inference_mode():
             tau = self.field().tau_candidates(*self._tensors(cand, other, env))
         return tau.cpu().numpy()
 
