@@ -133,9 +133,9 @@ class PlannerSpec(Strict):
     them is free; ``stall_window`` iterations (0: off) without the ends closing by beta restart them by a
     jump of ``stall_jump`` steps; with ``lookahead_directions`` K > 0 each step is the best of K spread
     steps of length beta and the one towards the other end, by c(q, q') + T(q', other), with ``free_steps``
-    only those along a segment the scene's test passes; with ``free_beta`` (> beta) a gradient step is
-    free_beta S long where its segment is free and beta S long where not. ``smoothing`` and
-    ``repair`` post-process the paths in evaluation (``pnmp.planning.evaluation.postprocess``)."""
+    only those along a segment the scene's test passes; with ``free_beta`` (> beta) a step is a gradient
+    step of free_beta S where its segment is free and the planner's own step (of beta) where not.
+    ``smoothing`` and ``repair`` post-process the paths in evaluation (``pnmp.planning.evaluation.postprocess``)."""
 
     beta: float = Field(0.03, gt=0)
     d_g: float = Field(0.06, gt=0)
@@ -148,15 +148,12 @@ class PlannerSpec(Strict):
     lookahead_directions: int = Field(0, ge=0, le=1024)   # > 0: steps by the Bellman rule with the scene's speed
     lookahead_pieces: int = Field(4, ge=1, le=1024)
     free_steps: bool = False   # lookahead: only steps along free segments (the scene's segment test per candidate)
-    free_beta: float | None = Field(None, gt=0)   # gradient steps: free_beta S where the segment is free, else beta S
+    free_beta: float | None = Field(None, gt=0)   # a gradient step of free_beta S where its segment is free
     smoothing: SmoothingSpec = SmoothingSpec()
     repair: RepairSpec = RepairSpec()
 
     @model_validator(mode="after")
     def _steps(self) -> PlannerSpec:
-        if self.free_beta is not None and self.lookahead_directions:
-            raise ValueError("free_beta: the lookahead's steps are all beta long (free_steps keeps the free ones); "
-                             "set free_beta: null")
         if self.free_beta is not None and self.free_beta <= self.beta:
             raise ValueError(f"free_beta: the step along free segments must be longer than beta ({self.beta}), "
                              f"got {self.free_beta}")

@@ -130,23 +130,52 @@ def test_checked_planner_joins_only_through_free_segments_and_restarts_stalls():
     assert plan(UnitTau(), starts, goals, env, restarting, test).restarts.sum() > 0
 
 
-def test_free_steps_and_restarts_leave_every_edge_of_a_path_free():
-    """A lookahead planner with ``free_steps`` that restarts stalled pairs: every edge of every reached path
-    passes the segment test (a restart records where its jump starts, so the path holds the tested
-    jump, not a step and a jump in one edge); the iterations count iterations, not recorded points."""
+def _maze_queries() -> tuple:
+    """maze4 and 30 pairs of free points whose straight segment is not free."""
     scene = load_scene("maze4")
     rng = np.random.default_rng(1)
     a, b = rng.uniform(-0.45, 0.45, (400, 2)), rng.uniform(-0.45, 0.45, (400, 2))
     env = np.zeros(400, int)
     keep = segments_free(scene, env, a, a) & segments_free(scene, env, b, b) & ~segments_free(scene, env, a, b)
-    starts, goals, env = a[keep][:30], b[keep][:30], env[:30]
+    return scene, a[keep][:30], b[keep][:30], env[:30]
+
+
+def _edges(result, env) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The edges of every reached path: their starts, ends and environments."""
+    edges = [(p[:-1], p[1:], np.full(len(p) - 1, e)) for p, e, ok in zip(result.paths, env, result.reached) if ok]
+    return tuple(np.concatenate(part) for part in zip(*edges))
+
+
+def test_long_gradient_steps_first_then_the_lookahead():
+    """With ``free_beta``, a lookahead planner takes a gradient step of free_beta where its segment is free and
+    the lookahead's step of beta where it is not: every edge of a reached path free, long ones and short ones."""
+    scene, starts, goals, env = _maze_queries()
+    spec = PlannerSpec(beta=0.05, free_beta=0.15, d_g=0.07, max_iters=120, checked=True, free_steps=True,
+                       stall_window=10, stall_jump=4, lookahead_directions=8, lookahead_pieces=5)
+    test = lambda s, g, e: segments_free(scene, e, s, g)  # noqa: E731
+    result = plan(UnitTau(), starts, goals, env, spec, test, lambda p, e: speeds(scene, p, e))
+    assert result.reached.any()
+    a, b, e = _edges(result, env)
+    assert segments_free(scene, e, a, b).all()
+    steps = lambda r: np.concatenate([np.linalg.norm(np.diff(p, axis=0), axis=1) for p in r.paths])  # noqa: E731
+    lengths = steps(result)
+    assert np.isclose(lengths, 0.15, atol=1e-5).sum() > 10 and np.isclose(lengths, 0.05, atol=1e-5).sum() > 10
+    plain = plan(UnitTau(), starts, goals, env, spec.model_copy(update={"free_beta": None}), test,
+                 lambda p, e: speeds(scene, p, e))
+    assert not np.isclose(steps(plain), 0.15, atol=1e-5).any()
+
+
+def test_free_steps_and_restarts_leave_every_edge_of_a_path_free():
+    """A lookahead planner with ``free_steps`` that restarts stalled pairs: every edge of every reached path
+    passes the segment test (a restart records where its jump starts, so the path holds the tested
+    jump, not a step and a jump in one edge); the iterations count iterations, not recorded points."""
+    scene, starts, goals, env = _maze_queries()
     spec = PlannerSpec(beta=0.05, d_g=0.07, max_iters=120, checked=True, free_steps=True, stall_window=10,
                        stall_jump=3, lookahead_directions=8, lookahead_pieces=5)
     result = plan(UnitTau(), starts, goals, env, spec, lambda s, g, e: segments_free(scene, e, s, g),
                   lambda p, e: speeds(scene, p, e))
     assert result.restarts.sum() > 0 and result.reached.any()
-    edges = [(p[:-1], p[1:], np.full(len(p) - 1, e)) for p, e, ok in zip(result.paths, env, result.reached) if ok]
-    a, b, e = (np.concatenate(part) for part in zip(*edges))
+    a, b, e = _edges(result, env)
     assert segments_free(scene, e, a, b).all()
     lengths = np.concatenate([np.linalg.norm(np.diff(p, axis=0), axis=1) for p in result.paths])
     jumps = np.abs(lengths - spec.stall_jump * spec.beta) < 1e-5   # the jumps themselves are edges

@@ -24,6 +24,6 @@ speed_grid: 2097152
 roadmap_nodes: 4096
 roadmap_neighbours: 16
 planner: {beta: 0.1, d_g: 0.15, lookahead_directions: 8, lookahead_pieces: 5, free_steps: true, checked: true,
-          connect_every: 5, stall_window: 50, stall_jump: 1.5, free_beta: null}   # free_beta: gradient steps only
+          connect_every: 5, stall_window: 50, stall_jump: 1.5, free_beta: null}   # null: every step the lookahead's
 overrides:
   train: {alpha: {schedule: constant, final: 1.0}}

@@ -15,9 +15,10 @@ when the segment between them is free; every ``connect_every`` iterations they a
 ``lookahead_directions`` = K > 0 and the scene's speed (``speed(points, env)`` on numpy arrays, for the
 Bellman term's segment cost), each end instead takes the best of K spread steps of length beta and the one
 towards the other end by the Bellman rule: q <- argmin_q' c(q, q') + T(q', other end)
-(``pnmp.planning.lookahead``: both ends of every active query in one call). With ``free_beta``, a gradient
-step is free_beta S long where the scene's test passes its segment, and beta S long where it does not: long
-steps in open space at the cost of one segment test per end and iteration.
+(``pnmp.planning.lookahead``: both ends of every active query in one call). With ``free_beta``, a step is
+first tried as a gradient step of free_beta S; where the scene's test does not pass its segment, the end
+takes the planner's own step instead (the lookahead's, or a gradient step of beta S along the same line):
+long steps in open space at the cost of one segment test per end and iteration.
 """
 
 from __future__ import annotations
@@ -144,16 +145,19 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
                 active = active[~met]
             continue
         a_s, a_g, a_e = qs[active], qg[active], env[active]
-        if spec.lookahead_directions:   # both ends in one call: the starts' rows, then the goals'
-            moved = lookahead_step(gradients, np.concatenate([a_s, a_g]), np.concatenate([a_g, a_s]),
-                                   np.concatenate([a_e, a_e]), speed, spec.beta, spec.lookahead_directions,
-                                   pieces, gen, segment_free if spec.free_steps else None)
-            qs[active], qg[active] = moved[: len(active)], moved[len(active) :]
-        elif long_steps:   # a step of free_beta where its segment is free, else of beta along the same line
-            here = np.concatenate([a_s, a_g])
-            moved = np.concatenate(gradients.step(a_s, a_g, a_e, spec.free_beta))
-            blocked = ~segment_free(here, moved, np.concatenate([a_e, a_e]))
-            moved[blocked] = here[blocked] + (spec.beta / spec.free_beta) * (moved[blocked] - here[blocked])
+        if spec.lookahead_directions or long_steps:   # both ends in one call: the starts' rows, then the goals'
+            here, ends_env = np.concatenate([a_s, a_g]), np.concatenate([a_e, a_e])
+            if long_steps:   # a step of free_beta where its segment is free
+                moved = np.concatenate(gradients.step(a_s, a_g, a_e, spec.free_beta))
+                blocked = ~segment_free(here, moved, ends_env)
+            else:
+                moved, blocked = here.copy(), np.ones(len(here), bool)
+            if blocked.any() and spec.lookahead_directions:   # elsewhere the lookahead's step
+                moved[blocked] = lookahead_step(gradients, here[blocked], np.concatenate([a_g, a_s])[blocked],
+                                                ends_env[blocked], speed, spec.beta, spec.lookahead_directions,
+                                                pieces, gen, segment_free if spec.free_steps else None)
+            elif blocked.any():   # or one of beta along the same line
+                moved[blocked] = here[blocked] + (spec.beta / spec.free_beta) * (moved[blocked] - here[blocked])
             qs[active], qg[active] = moved[: len(active)], moved[len(active) :]
         else:
             qs[active], qg[active] = gradients.step(a_s, a_g, a_e, spec.beta)
