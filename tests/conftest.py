@@ -117,27 +117,6 @@ def _tiny_training(epochs: int, **train):
     return module, PairDataModule(arrays, cfg.batch_size, cfg.steps_per_epoch, 0), cfg
 
 
-@pytest.fixture(scope="session")
-def compiled_kernels() -> None:
-    """numba's kernels of the planner and of box scenes compiled once in this tree (cached in
-    ``pnmp/__pycache__``), for a test that copies the package: its copy's stage processes then load them
-    instead of compiling them (about 30 s each in a fresh clone)."""
-    from pnmp.config import ModelConfig, PlannerSpec
-    from pnmp.data.sampling import sample_queries
-    from pnmp.model import TimeField
-    from pnmp.planning.evaluation import judge, plan_queries
-    from pnmp_app.conf import load_scene
-
-    scene = load_scene(str(REPO / "conf" / "scenes" / "demo2d.yaml"))
-    field = TimeField(2, 1, ModelConfig(fourier_features=8, encoder_width=16, encoder_blocks=1, generator_blocks=1))
-    queries = sample_queries(scene, 40, 0, scene.d_max)
-    for spec in (PlannerSpec(free_beta=0.1), PlannerSpec()):
-        for n in (1, 40):   # the compiled pass and descent for a few queries, the torch pass's steps for many
-            part = {k: v[:n] for k, v in queries.items()}
-            result = plan_queries(scene, field, part["starts"], part["goals"], part["env"], spec)
-            judge(scene, part, result.paths)
-
-
 @pytest.fixture
 def tiny_training():
     """The factory :func:`_tiny_training` of a tiny training run."""

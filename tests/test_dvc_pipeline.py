@@ -26,7 +26,7 @@ def _sh(args: list[str], cwd: Path, env: dict) -> str:
 
 
 @pytest.mark.slow
-def test_dvc_repro_smoke(tmp_path, empty_store, compiled_kernels):
+def test_dvc_repro_smoke(tmp_path, empty_store):
     project = tmp_path / "project"
     project.mkdir()
     copy_store(empty_store, project / "mlflow.db")   # the stages log to the project's own store
