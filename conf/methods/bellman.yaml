@@ -5,7 +5,8 @@
 # derivatives of the network in training. A step computes targets for a sixteenth of the batch and fits
 # the last 16 steps' targets (reuse). Each target is kept within [R / stretch, R] of a roadmap of 4096 free
 # configurations per environment, each joined to its 16 nearest by S*-costed edges (R: the roadmap's
-# Dijkstra travel time, an upper bound on T; stretch: the graph's measured detour factor; pnmp/model/roadmap.py).
+# Dijkstra travel time, an upper bound on T; stretch: the 95th percentile of the graph's own detour factor
+# over its node pairs; pnmp/model/roadmap.py).
 # S* is read from a grid of 2^21 nodes per environment (2-D: 1448^2; 3-D: 128^3; where the scene's distance
 # is slow to build a grid from, --set method.speed_grid=null reads the distance itself).
 # Its planner steps by the same rule (lookahead on c + T, pnmp/planning/planner.py) at the training's
