@@ -5,9 +5,14 @@ from __future__ import annotations
 
 import math
 
+import pytest
 import torch
 
+from pnmp.config import TrainConfig
+from pnmp.errors import PnmpError
+from pnmp.methods.bellman import Bellman
 from pnmp.model.roadmap import Roadmap
+from pnmp_app.conf import load_scene
 
 WALL, DOOR = (0.0, 0.04), (0.25, 0.35)   # a wall 0 < x < 0.04 with a door 0.25 < y < 0.35
 INSIDE = 0.02                            # the speed inside the wall
@@ -62,13 +67,6 @@ def test_the_measured_stretch_shrinks_as_the_graph_grows():
 
 def test_a_roadmap_too_large_for_memory_is_a_one_line_error(tmp_path):
     """8 environments of 9000 nodes would hold 2.4 GiB of all-pairs times: refused, naming the key."""
-    import pytest
-
-    from pnmp.config import TrainConfig
-    from pnmp.errors import PnmpError
-    from pnmp.methods.bellman import Bellman
-    from pnmp_app.conf import load_scene
-
     cfg = Bellman.Config(name="bellman", type="bellman", roadmap_nodes=9000)
     with pytest.raises(PnmpError, match=r"roadmap_nodes \(9000\).*2\.4 GiB for 8 environments"):
         Bellman(cfg, TrainConfig.model_construct(), load_scene("maze4"))
