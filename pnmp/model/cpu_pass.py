@@ -174,10 +174,11 @@ def tau_and_gradient(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c):
     m = fourier.shape[2]
     width = dims[0, 0]
     last, hidden = 1 + 2 * n_enc, 2 + 2 * n_enc + 2 * n_gen
-    x = np.empty((2 * n, d), np.float32)
-    x[:n], x[n:] = xs, xg
-    env2 = np.empty(2 * n, np.int64)
-    env2[:n], env2[n:] = env, env
+    x, env2 = np.empty((2 * n, d), np.float32), np.empty(2 * n, np.int64)
+    for r in range(n):   # element loops: numba compiles slice assignments' shape checks for seconds
+        env2[r], env2[n + r] = env[r], env[r]
+        for k in range(d):
+            x[r, k], x[n + r, k] = xs[r, k], xg[r, k]
     rows = np.arange(n)
     enc, feats, in_slope, enc_slopes = _encode(x, env2, fourier, wt, bias, width, n_enc)
     tau, p, gen_slopes, slope = _generate(enc, rows, rows + n, wt, bias, dims, n_enc, n_gen, c)

@@ -69,25 +69,41 @@ def _compiled_step(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c, bet
 @njit(cache=True, fastmath=True)
 def _compiled_descent(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c, beta, d_g, max_iters):
     """Steps of every query until its ends are within d_g or max_iters: the ends after each iteration
-    (iterations + 1, N, d) each, from the given ones, and the iteration at which each query met (-1: never)."""
+    (iterations + 1, N, d) each, from the given ones, and the iteration at which each query met (-1: never).
+    Element loops throughout: numba compiles array assignments' shape checks for seconds."""
     n, d = xs.shape
     trace_s, trace_g = np.empty((max_iters + 1, n, d), np.float32), np.empty((max_iters + 1, n, d), np.float32)
-    trace_s[0], trace_g[0] = xs, xg
+    for r in range(n):
+        for k in range(d):
+            trace_s[0, r, k], trace_g[0, r, k] = xs[r, k], xg[r, k]
     met_at = np.full(n, -1, np.int64)
     active = np.arange(n)
     done = 0
     for it in range(1, max_iters + 1):
-        trace_s[it], trace_g[it] = trace_s[it - 1], trace_g[it - 1]
-        a_s, a_g = trace_s[it][active], trace_g[it][active]
-        a_s, a_g = _compiled_step(a_s, a_g, env[active], fourier, w, wt, bias, dims, n_enc, n_gen, c, beta)
-        keep = np.ones(len(active), np.bool_)
-        for r in range(len(active)):
-            trace_s[it, active[r]], trace_g[it, active[r]] = a_s[r], a_g[r]
-            if np.sqrt(((a_s[r] - a_g[r]) ** 2).sum()) < d_g:
-                met_at[active[r]], keep[r] = it, False
-        active = active[keep]
+        m = len(active)
+        a_s, a_g, a_env = np.empty((m, d), np.float32), np.empty((m, d), np.float32), np.empty(m, np.int64)
+        for j in range(m):
+            a_env[j] = env[active[j]]
+            for k in range(d):
+                a_s[j, k], a_g[j, k] = trace_s[it - 1, active[j], k], trace_g[it - 1, active[j], k]
+        a_s, a_g = _compiled_step(a_s, a_g, a_env, fourier, w, wt, bias, dims, n_enc, n_gen, c, beta)
+        for r in range(n):
+            for k in range(d):
+                trace_s[it, r, k], trace_g[it, r, k] = trace_s[it - 1, r, k], trace_g[it - 1, r, k]
+        left = 0
+        for j in range(m):
+            gap = np.float32(0)
+            for k in range(d):
+                trace_s[it, active[j], k], trace_g[it, active[j], k] = a_s[j, k], a_g[j, k]
+                gap += (a_s[j, k] - a_g[j, k]) ** 2
+            if np.sqrt(gap) < d_g:
+                met_at[active[j]] = it
+            else:
+                active[left] = active[j]
+                left += 1
+        active = active[:left]
         done = it
-        if len(active) == 0:
+        if left == 0:
             break
     return trace_s[: done + 1], trace_g[: done + 1], met_at
 
