@@ -10,6 +10,7 @@ import socket
 import sqlite3
 import subprocess
 import sys
+import tempfile
 import time
 import urllib.request
 from collections.abc import Iterator
@@ -28,6 +29,22 @@ def pytest_configure(config) -> None:
     import torch
 
     torch.set_num_threads(int(os.environ["OMP_NUM_THREADS"]))
+
+
+def pytest_sessionstart(session) -> None:
+    """In the controlling process (xdist's, or the only one): numba's kernels compiled in the background
+    (``compile_kernels.py``) while the workers start, for every test process to load."""
+    if not hasattr(session.config, "workerinput"):
+        session.config.kernels = subprocess.Popen([sys.executable, str(Path(__file__).with_name("compile_kernels.py"))],
+                                                  stdout=subprocess.DEVNULL, stderr=tempfile.TemporaryFile())
+
+
+def pytest_sessionfinish(session) -> None:
+    """Its end, and its error if it failed (the tests compile what they need themselves then)."""
+    kernels = getattr(session.config, "kernels", None)
+    if kernels is not None and kernels.wait() != 0:
+        kernels.stderr.seek(0)
+        print(f"\ntests/compile_kernels.py failed:\n{kernels.stderr.read().decode()[-2000:]}", file=sys.stderr)
 
 
 def pytest_collection_modifyitems(config, items) -> None:
