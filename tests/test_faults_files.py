@@ -22,6 +22,7 @@ from typer.testing import CliRunner
 
 from conftest import WALL_SCENE, copy_store
 from pnmp_app import label, sample, train
+from pnmp_app.cli import app
 from pnmp_app.context import make_context
 from pnmp_app.locks import waiting_lock
 
@@ -31,9 +32,10 @@ PAIRS, LABELS = Path("data/wall/pairs.npz"), Path("data/wall/labels.npz")
 DEAD_PID = 999_999_999   # above any pid_max: a writer that is gone
 
 
-def cli(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "pnmp_app.cli", *args], cwd=cwd, capture_output=True, text=True,
-                          env={**os.environ, "OMP_NUM_THREADS": "1"}, timeout=300)
+def cli(*args: str) -> subprocess.CompletedProcess:
+    """``pnmp args`` in this process (the next run after a killed one needs no process of its own)."""
+    result = CliRunner().invoke(app, list(args))
+    return subprocess.CompletedProcess(args, result.exit_code, result.stdout, result.stderr)
 
 
 def start(*args: str) -> subprocess.Popen:
@@ -216,8 +218,6 @@ def _object_npz(pairs: dict[str, np.ndarray]) -> bytes:
 def test_bad_files_are_one_line_errors(project, monkeypatch):
     """Every bad data, model or checkpoint file: exit 2, one ``error:`` line naming the file, no traceback;
     the hostile checkpoint's payload never runs, the model is never replaced, the old run stays FINISHED."""
-    from pnmp_app.cli import app
-
     monkeypatch.setenv("TORCH_FORCE_NO_WEIGHTS_ONLY_LOAD", "1")   # must not open the door to the payload
     marker = project / "PAYLOAD_RAN"
     model_bytes = MODEL.read_bytes()

@@ -133,9 +133,9 @@ def test_a_stopped_training_ends_failed_and_a_killed_one_is_failed_at_the_next_s
     killed = _run_id(tmp_path)
     assert _status(killed) == "RUNNING"
 
-    code, out, err = _finish(_start("train", labelled, "--set", "train.epochs=1", cwd=tmp_path))
-    assert code == 0, err
-    assert f"note: MLflow run {killed} of the last training was left RUNNING" in out
+    result = _cli("train", "--scene", str(labelled), "--preset", "smoke", "--set", "train.epochs=1")
+    assert result.exit_code == 0, result.stderr
+    assert f"note: MLflow run {killed} of the last training was left RUNNING" in result.stdout
     assert _status(killed) == "FAILED" and _status(_run_id(tmp_path)) == "FINISHED"
 
 
