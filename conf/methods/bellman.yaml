@@ -12,7 +12,8 @@
 # Its planner steps by the same rule (lookahead on c + T, pnmp/planning/planner.py) at the training's
 # shortest step (beta 0.1: the scale at which the field was fitted to Bellman's equation), costing a step
 # in pieces of the training's length (5 x 0.02), along free segments only (free_steps), joins the ends
-# through free segments only (checked); a stalled pair jumps 1.5 steps.
+# through free segments only (checked); a stalled pair jumps 1.5 steps. Each end first tries a gradient step
+# of free_beta S (0.2 S) and takes the lookahead's step only where that step's segment is not free.
 name: bellman
 type: bellman
 label: Bellman (fitted value iteration)
@@ -25,6 +26,6 @@ speed_grid: 2097152
 roadmap_nodes: 4096
 roadmap_neighbours: 16
 planner: {beta: 0.1, d_g: 0.15, lookahead_directions: 8, lookahead_pieces: 5, free_steps: true, checked: true,
-          connect_every: 5, stall_window: 50, stall_jump: 1.5, free_beta: null}   # null: every step the lookahead's
+          connect_every: 5, stall_window: 50, stall_jump: 1.5, free_beta: 0.2}   # null: every step the lookahead's
 overrides:
   train: {alpha: {schedule: constant, final: 1.0}}
