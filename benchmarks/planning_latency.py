@@ -70,12 +70,13 @@ def profile_iteration(field, spec, queries, scene_name: str) -> None:
         compiled, torch_only = TimeGradients(field, small_candidates=10**9), TimeGradients(field, small_candidates=0)
         for n in (1, 2, 4, 8, 16, 32, 64):
             rng = np.random.default_rng(n)
-            cand = rng.uniform(-0.5, 0.5, (2 * n, k, d)).astype(np.float32)
+            cand = rng.uniform(-0.5, 0.5, (2 * n * k, d)).astype(np.float32)
+            rows = np.arange(2 * n).repeat(k)
             other = rng.uniform(-0.5, 0.5, (2 * n, d)).astype(np.float32)
             e = np.arange(2 * n) % len(np.unique(queries["env"]))
             emit(benchmark="planning_latency", scene=scene_name, measure="candidate_crossover", queries=n,
-                 candidates=2 * n * k, torch_pass_s=timed(lambda: torch_only.tau_candidates(cand, other, e), 50),
-                 compiled_pass_s=timed(lambda: compiled.tau_candidates(cand, other, e), 50))
+                 candidates=2 * n * k, torch_pass_s=timed(lambda: torch_only.tau_rows(cand, rows, other, e), 50),
+                 compiled_pass_s=timed(lambda: compiled.tau_rows(cand, rows, other, e), 50))
 
 
 def neural(scene, field, spec, queries, single: int) -> None:

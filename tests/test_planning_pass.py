@@ -97,16 +97,18 @@ def test_the_compiled_descent_takes_the_loops_steps(n):
 
 @pytest.mark.parametrize("field_type", [TimeField, PerEnvironmentField])
 def test_compiled_candidate_pass_matches_the_field(field_type):
-    """tau of the lookahead planner's candidates: the compiled forward pass against the field's own."""
+    """tau of the lookahead planner's candidates (any number per row, some rows none): the compiled forward
+    pass and the torch one against the field's own tau of each pair."""
     model = field_type(3, 2, CFG).eval()
     gen = torch.Generator().manual_seed(2)
-    cand, other = torch.rand(7, 9, 3, generator=gen) - 0.5, torch.rand(7, 3, generator=gen) - 0.5
-    env = torch.randint(0, 2, (7,), generator=gen)
+    other, env = torch.rand(7, 3, generator=gen) - 0.5, torch.randint(0, 2, (7,), generator=gen)
+    rows = torch.tensor([0, 0, 0, 2, 3, 3, 5, 5, 5, 5, 6, 1, 0, 6])   # row 4 has none
+    points = torch.rand(len(rows), 3, generator=gen) - 0.5
     with torch.no_grad():
-        expected = model.tau_candidates(cand, other, env).numpy()
+        expected = model(points, other[rows], env[rows]).numpy()
     for passes in (TimeGradients(model), TimeGradients(model, small_candidates=0)):   # compiled, torch
-        np.testing.assert_allclose(passes.tau_candidates(cand.numpy(), other.numpy(), env.numpy()), expected,
-                                   rtol=1e-5, atol=1e-6)
+        got = passes.tau_rows(points.numpy(), rows.numpy(), other.numpy(), env.numpy())
+        np.testing.assert_allclose(got, expected, rtol=1e-5, atol=1e-6)
     assert expected.std() > 1e-3
 
 

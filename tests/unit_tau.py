@@ -22,5 +22,5 @@ class UnitTau(TravelTimes, torch.nn.Module):
     def forward(self, xs, xg, env):
         return torch.ones(len(xs)) + 0 * self.w
 
-    def tau_candidates(self, cand, other, env):
-        return torch.ones(cand.shape[:2]) + 0 * self.w
+    def tau_rows(self, points, rows, other, env):
+        return torch.ones(len(points)) + 0 * self.w

@@ -214,7 +214,7 @@ def tau_and_gradient(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c):
 
 class CpuPass:
     """(xs, xg, env) numpy -> tau (N,) and its gradient (N, 2d), float32, for one TimeField on the CPU;
-    ``tau_candidates`` the forward pass alone, for the lookahead planner's candidates.
+    ``tau_rows`` the forward pass alone, for the lookahead planner's candidates.
     Its layers are stacked zero-padded, W in one (L, out, in) array and W^T in another, so a call passes a
     few arrays, not forty."""
 
@@ -247,16 +247,15 @@ class CpuPass:
     def __call__(self, xs: np.ndarray, xg: np.ndarray, env: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return tau_and_gradient(*self.inputs(xs, xg, env), *self.weights)
 
-    def tau_candidates(self, cand: np.ndarray, other: np.ndarray, env: np.ndarray) -> np.ndarray:
-        """tau(q'_k, other) (N, K) for candidates (N, K, d), other (N, d), env (N,); ``other`` encoded once
-        per row (``TimeField.tau_candidates``)."""
-        n, k, d = cand.shape
-        x = np.concatenate([cand.reshape(-1, d), other]).astype(np.float32)
+    def tau_rows(self, points: np.ndarray, rows: np.ndarray, other: np.ndarray, env: np.ndarray) -> np.ndarray:
+        """tau(points_m, other_{rows_m}) (M,) for points (M, d), rows (M,), other (N, d), env (N,); each row's
+        ``other`` encoded once (``TimeField.tau_rows``)."""
+        m = len(points)
+        x = np.concatenate([points, other]).astype(np.float32)
         env = np.asarray(env, np.int64)
-        rows = np.arange(n * k)
-        tau = _tau_rows(x, np.concatenate([env.repeat(k), env]), rows, n * k + rows // k, self.fourier,
-                        self.wt, self.bias, self.dims, self.n_enc, self.n_gen, self.c)
-        return tau.reshape(n, k)
+        rows = np.asarray(rows, np.int64)
+        return _tau_rows(x, np.concatenate([env[rows], env]), np.arange(m), m + rows, self.fourier, self.wt,
+                         self.bias, self.dims, self.n_enc, self.n_gen, self.c)
 
 
 def cpu_passes(torch_pass) -> list[CpuPass] | None:

@@ -37,7 +37,13 @@ def travel_time_from_tau(a: Tensor, b: Tensor, tau: Tensor) -> Tensor:
 
 
 class TravelTimes:
-    """T from a field's tau (its forward) and ``tau_candidates``, for TimeField and PerEnvironmentField."""
+    """T from a field's tau (its forward) and ``tau_rows``, for TimeField and PerEnvironmentField."""
+
+    def tau_candidates(self, cand: Tensor, other: Tensor, env: Tensor) -> Tensor:
+        """tau(q'_k, other) for K candidates per row, cand (N, K, d), other (N, d) -> (N, K) (``tau_rows``)."""
+        n, k, d = cand.shape
+        rows = torch.arange(n, device=cand.device).repeat_interleave(k)
+        return self.tau_rows(cand.reshape(-1, d), rows, other, env).reshape(n, k)
 
     def travel_time(self, xs: Tensor, xg: Tensor, env: Tensor) -> Tensor:
         """T(q_s, q_g) = |q_g - q_s| / tau(q_s, q_g), shape (N,)."""
@@ -85,13 +91,12 @@ class TimeField(TravelTimes, nn.Module):
         enc = self._encode(torch.cat([xs, xg]), torch.cat([env, env]), order)
         return self._generate(*jets.split(enc, n))
 
-    def tau_candidates(self, cand: Tensor, other: Tensor, env: Tensor) -> Tensor:
-        """tau(q'_k, other) for K candidates per row, cand (N, K, d), other (N, d) -> (N, K): the other end
-        is encoded once per row, not once per candidate."""
-        n, k, d = cand.shape
-        enc_cand = self._encode(cand.reshape(-1, d), env.repeat_interleave(k), 0)
-        enc_other = Jet(self._encode(other, env, 0).v.repeat_interleave(k, 0))
-        return self._generate(enc_cand, enc_other).v[:, 0].reshape(n, k)
+    def tau_rows(self, points: Tensor, rows: Tensor, other: Tensor, env: Tensor) -> Tensor:
+        """tau(points_m, other_{rows_m}) in environment env_{rows_m}, shape (M,), for points (M, d), rows (M,),
+        other (N, d), env (N,): each row's other end is encoded once, however many points pair with it."""
+        enc_points = self._encode(points, env[rows], 0)
+        enc_other = Jet(self._encode(other, env, 0).v[rows])
+        return self._generate(enc_points, enc_other).v[:, 0]
 
     def _generate(self, enc_a: Jet, enc_b: Jet) -> Jet:
         j = jets.smooth_max_min(enc_a, enc_b, self.cfg.smooth_scale)
@@ -130,12 +135,15 @@ class PerEnvironmentField(TravelTimes, nn.Module):
     def forward(self, xs: Tensor, xg: Tensor, env: Tensor) -> Tensor:
         return self.tau_jet(xs, xg, env, order=0).v[:, 0]
 
-    def tau_candidates(self, cand: Tensor, other: Tensor, env: Tensor) -> Tensor:
-        out = cand.new_empty(cand.shape[:2])
+    def tau_rows(self, points: Tensor, rows: Tensor, other: Tensor, env: Tensor) -> Tensor:
+        out = points.new_empty(len(points))
+        local = torch.empty_like(env)   # each row's index among its member's rows
         for e, member in enumerate(self.members):
             idx = (env == e).nonzero()[:, 0]
-            if len(idx):
-                out[idx] = member.tau_candidates(cand[idx], other[idx], torch.zeros_like(idx))
+            mine = (env[rows] == e).nonzero()[:, 0]
+            if len(mine):
+                local[idx] = torch.arange(len(idx), device=env.device)
+                out[mine] = member.tau_rows(points[mine], local[rows[mine]], other[idx], torch.zeros_like(idx))
         return out
 
 

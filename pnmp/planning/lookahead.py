@@ -5,8 +5,9 @@ q <- argmin_q' c(q, q') + T(q', other) over the step of length beta towards the 
 spread directions, and the other end itself (T(other, other) = 0) when it is within beta and c(q, other)
 is below every candidate's total; c(q, q') = |q' - q| mean_j 1/S at the midpoints of ``pieces`` equal
 pieces. The directions, the candidates and the pieces come from the training's own helpers (the same
-generator stream as ``best_step``); tau of the candidates from ``TimeGradients.tau_candidates`` (compiled
-for a few on the CPU), S from the scene on numpy arrays, every piece of every candidate in one call.
+generator stream as ``best_step``). With the segment test, only the candidates along free segments are
+costed: tau from ``TimeGradients.tau_rows`` (compiled for a few on the CPU) and S from the scene on numpy
+arrays, every piece of every such candidate in one call.
 """
 
 from __future__ import annotations
@@ -37,16 +38,22 @@ def lookahead_step(passes: TimeGradients, q: np.ndarray, other: np.ndarray, env:
     cand = moved(q, np.concatenate([toward[:, None], spread], 1), beta)        # (N, K + 1, d)
     ends = np.concatenate([cand, other[:, None]], 1)                           # and the join, last
     k = ends.shape[1]
-    pts = piece_midpoints(np.repeat(q, k, 0), ends.reshape(-1, d), pieces)
-    slow = 1 / speed(pts.reshape(-1, d), np.repeat(env, k * pieces)).reshape(n, k, pieces)
-    step = ends - q[:, None]
-    total = np.sqrt((step * step).sum(2)) * slow.mean(2)                        # c(q, q')
-    rest = other[:, None] - cand
-    total[:, :-1] += np.sqrt((rest * rest).sum(2)) / passes.tau_candidates(cand, other, env)
-    total[dist > beta, -1] = np.inf
-    if segment_free is not None:
-        free = segment_free(np.repeat(q, k, 0), ends.reshape(-1, d), np.repeat(env, k)).reshape(n, k)
-        total[~free] = np.inf
+    taken = np.ones((n, k), bool)   # the ends whose total is computed: the join within beta, free ones
+    taken[dist > beta, -1] = False
+    row, col = np.nonzero(taken)
+    if segment_free is not None and len(row):
+        taken[row, col] = segment_free(q[row], ends[row, col], env[row])
+        row, col = np.nonzero(taken)
+    total = np.full((n, k), np.inf)
+    if len(row):
+        a, b = q[row], ends[row, col]
+        pts = piece_midpoints(a, b, pieces)
+        slow = 1 / speed(pts.reshape(-1, d), np.repeat(env[row], pieces)).reshape(len(row), pieces)
+        cost = np.sqrt(((b - a) ** 2).sum(1)) * slow.mean(1)                      # c(q, q')
+        step = col < k - 1   # a candidate, not the join: plus T(q', other)
+        rest = other[row[step]] - b[step]
+        cost[step] += np.sqrt((rest * rest).sum(1)) / passes.tau_rows(b[step], row[step], other, env)
+        total[row, col] = cost
     best = total.argmin(1)   # the first minimum: the join only when strictly cheaper
     chosen = ends[np.arange(n), best]
     stuck = ~np.isfinite(total[np.arange(n), best])

@@ -8,7 +8,7 @@ in the box [-0.5, 0.5]^d. tau and grad tau come from the compiled CPU pass (``pn
 batches of at most ``small_batch`` queries on the CPU, else from the torch pass on the field's device
 (``pnmp.model.gradient``); with one compiled pass, a step is one compiled call (pass, gradients and step).
 The lookahead planner's tau of candidates (forward only) comes the same way: compiled for at most
-``small_candidates`` candidates, else the field's own ``tau_candidates``.
+``small_candidates`` candidates, else the field's own ``tau_rows``.
 """
 
 from __future__ import annotations
@@ -160,15 +160,22 @@ class TimeGradients:
             jet = self.torch_pass(*self._tensors(xs, xg, env))
         return jet.v[:, 0].cpu().numpy(), jet.g[:, :, 0].cpu().numpy()
 
-    def tau_candidates(self, cand: np.ndarray, other: np.ndarray, env: np.ndarray) -> np.ndarray:
-        """tau(q'_k, other) (N, K) for candidates (N, K, d), other (N, d), env (N,)."""
-        if self.compiled is not None and cand.shape[0] * cand.shape[1] <= self.small_candidates:
-            tau = np.empty(cand.shape[:2], np.float32)
+    def tau_rows(self, points: np.ndarray, rows: np.ndarray, other: np.ndarray, env: np.ndarray) -> np.ndarray:
+        """tau(points_m, other_{rows_m}) (M,) for points (M, d), rows (M,), other (N, d), env (N,)."""
+        if self.compiled is not None and len(points) <= self.small_candidates:
+            tau = np.empty(len(points), np.float32)
             for compiled, sel, e in self._members(env):
-                tau[sel] = compiled.tau_candidates(cand[sel], other[sel], e)
+                if isinstance(sel, slice):
+                    tau[:] = compiled.tau_rows(points, rows, other, e)
+                    continue
+                mine = sel[rows]
+                local = np.cumsum(sel) - 1   # each row's index among the member's rows
+                tau[mine] = compiled.tau_rows(points[mine], local[rows[mine]], other[sel], e)
             return tau
+        points_t, other_t, env_t = self._tensors(points, other, env)
         with torch.inference_mode():
-            tau = self.field().tau_candidates(*self._tensors(cand, other, env))
+            tau = self.field().tau_rows(points_t, torch.as_tensor(rows, dtype=torch.long, device=self.device),
+                                        other_t, env_t)
         return tau.cpu().numpy()
 
     def __call__(self, xs: np.ndarray, xg: np.ndarray, env: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
