@@ -40,9 +40,13 @@ def pytest_sessionstart(session) -> None:
 
 
 def pytest_sessionfinish(session) -> None:
-    """Its end, and its error if it failed (the tests compile what they need themselves then)."""
+    """Its error if it failed (the tests compile what they need themselves then); stopped if a short session
+    ends before it does (numba writes each cached kernel whole, by a rename)."""
     kernels = getattr(session.config, "kernels", None)
-    if kernels is not None and kernels.wait() != 0:
+    if kernels is not None and kernels.poll() is None:
+        kernels.terminate()
+        kernels.wait()
+    elif kernels is not None and kernels.returncode != 0:
         kernels.stderr.seek(0)
         print(f"\ntests/compile_kernels.py failed:\n{kernels.stderr.read().decode()[-2000:]}", file=sys.stderr)
 
