@@ -22,7 +22,8 @@ def main() -> None:
         xs, xg = rng.uniform(-0.4, 0.4, (2, n, 2)).astype(np.float32)
         gradients.step(xs, xg, np.zeros(n, np.int64), 0.03)
     gradients.descent(xs[:2], xg[:2], np.zeros(2, np.int64), 0.03, 0.05, 3)
-    gradients.tau_rows(rng.uniform(-0.4, 0.4, (3, 2)).astype(np.float32), np.array([0, 0, 1]), xs[:2], np.zeros(2, np.int64))
+    points = rng.uniform(-0.4, 0.4, (3, 2)).astype(np.float32)   # the lookahead's candidates, two for row 0
+    gradients.tau_rows(points, np.array([0, 0, 1]), xs[:2], np.zeros(2, np.int64))
 
 
 if __name__ == "__main__":

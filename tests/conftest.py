@@ -35,8 +35,9 @@ def pytest_sessionstart(session) -> None:
     """In the controlling process (xdist's, or the only one): numba's kernels compiled in the background
     (``compile_kernels.py``) while the workers start, for every test process to load."""
     if not hasattr(session.config, "workerinput"):
+        session.config.kernels_log = tempfile.TemporaryFile()   # Popen keeps no handle on a file it is given
         session.config.kernels = subprocess.Popen([sys.executable, str(Path(__file__).with_name("compile_kernels.py"))],
-                                                  stdout=subprocess.DEVNULL, stderr=tempfile.TemporaryFile())
+                                                  stdout=subprocess.DEVNULL, stderr=session.config.kernels_log)
 
 
 def pytest_sessionfinish(session) -> None:
@@ -47,8 +48,9 @@ def pytest_sessionfinish(session) -> None:
         kernels.terminate()
         kernels.wait()
     elif kernels is not None and kernels.returncode != 0:
-        kernels.stderr.seek(0)
-        print(f"\ntests/compile_kernels.py failed:\n{kernels.stderr.read().decode()[-2000:]}", file=sys.stderr)
+        session.config.kernels_log.seek(0)
+        error = session.config.kernels_log.read().decode()[-2000:]
+        print(f"\ntests/compile_kernels.py failed:\n{error}", file=sys.stderr)
 
 
 def pytest_collection_modifyitems(config, items) -> None:
