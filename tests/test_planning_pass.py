@@ -4,9 +4,11 @@ straight segment first."""
 import numpy as np
 import pytest
 import torch
+from numba import njit
 
 from pnmp.config import ModelConfig, PlannerSpec, SceneConfig
 from pnmp.model import TimeField
+from pnmp.model.float32_math import exp_nonpositive, log1p_unit
 from pnmp.model.gradient import planning_pass
 from pnmp.model.network import PerEnvironmentField
 from pnmp.model.reference import autograd_tau_derivatives, autograd_time_gradients
@@ -49,6 +51,31 @@ def test_passes_match_autograd_of_the_travel_time(field_type):
                      TimeGradients(model, small_batch=0)(xs.numpy(), xg.numpy(), env.numpy())):  # torch
         np.testing.assert_allclose(g_s, j_s.numpy(), rtol=1e-4, atol=1e-5)
         np.testing.assert_allclose(g_g, j_g.numpy(), rtol=1e-4, atol=1e-5)
+
+
+def test_the_compiled_exponential_and_logarithm_are_within_float32_rounding():
+    """exp_nonpositive and log1p_unit (inlined into the compiled softplus layers) against float64 numpy over
+    their whole ranges, the underflow end included."""
+    y = np.concatenate([np.linspace(-100, 0, 200_001), -np.logspace(-30, 0, 1001)]).astype(np.float32)
+    e = np.concatenate([np.linspace(0, 1, 100_001), np.logspace(-38, 0, 1001)]).astype(np.float32)
+    got_exp, got_log = _apply(exp_nonpositive, y), _apply(log1p_unit, e)
+    want_exp, want_log = np.exp(y.astype(np.float64)), np.log1p(e.astype(np.float64))
+    normal = y >= -87   # below, e^y is taken as e^-87 = 1.6e-38
+    np.testing.assert_allclose(got_exp[normal], want_exp[normal], rtol=3e-7, atol=0)
+    assert np.all(got_exp[~normal] <= 1.65e-38)
+    np.testing.assert_allclose(got_log, want_log, rtol=3e-7, atol=1e-45)
+
+
+@njit
+def _apply_kernel(f, x, out):
+    for i in range(len(x)):
+        out[i] = f(x[i])
+
+
+def _apply(f, x: np.ndarray) -> np.ndarray:
+    out = np.empty_like(x)
+    _apply_kernel(f, x, out)
+    return out
 
 
 def test_the_compiled_step_is_the_planners_step_formula():

@@ -12,21 +12,24 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from pnmp.model.float32_math import exp_nonpositive, log1p_unit
 from pnmp.model.gradient import _Field, _Members
 
 # Every kernel is plain loops over preallocated arrays: numba compiles them in seconds, where broadcasting
-# array expressions take a minute. fastmath lets the products vectorise; every exponential is of -|x|, so
-# nothing overflows.
+# array expressions take a minute. fastmath lets the products vectorise, and so do numpy's error model (a
+# division need not raise) and the straight-line exponential and logarithm of ``float32_math`` in the
+# softplus layers; every exponential is of -|x|, so nothing overflows.
 ONE, ZERO = np.float32(1), np.float32(0)
 
 
-@njit(cache=True, fastmath=True)
+@njit(cache=True, fastmath=True, error_model="numpy")
 def _sigmoid(x):
-    e = np.exp(-abs(x))
-    return ONE / (ONE + e) if x >= 0 else e / (ONE + e)
+    e = exp_nonpositive(-abs(x))
+    inv = ONE / (ONE + e)
+    return inv if x >= 0 else e * inv
 
 
-@njit(cache=True, fastmath=True)
+@njit(cache=True, fastmath=True, error_model="numpy")
 def _dense(x, wt, bias, i, out):
     """out = x W_i^T + b_i for x (R, in): wt[i] is W_i^T (in, out) and bias[i] b_i, zero-padded."""
     cols, rows = x.shape[1], out.shape[1]
@@ -39,7 +42,7 @@ def _dense(x, wt, bias, i, out):
                 out[r, f] += xk * wt[i, k, f]
 
 
-@njit(cache=True, fastmath=True)
+@njit(cache=True, fastmath=True, error_model="numpy")
 def _dense_back(g, w, i, out):
     """out = g W_i for g (R, out): the reverse of :func:`_dense`, w[i] is W_i (out, in)."""
     rows, cols = g.shape[1], out.shape[1]
@@ -52,18 +55,19 @@ def _dense_back(g, w, i, out):
                 out[r, k] += go * w[i, o, k]
 
 
-@njit(cache=True, fastmath=True)
+@njit(cache=True, fastmath=True, error_model="numpy")
 def _softplus(u, slope):
     """u <- softplus(u) = max(u, 0) + log1p(e^-|u|) in place, slope <- sigmoid(u), from one exponential."""
     for r in range(u.shape[0]):
         for f in range(u.shape[1]):
             x = u[r, f]
-            e = np.exp(-abs(x))
-            slope[r, f] = ONE / (ONE + e) if x >= 0 else e / (ONE + e)
-            u[r, f] = max(x, ZERO) + np.log1p(e)
+            e = exp_nonpositive(-abs(x))
+            inv = ONE / (ONE + e)
+            slope[r, f] = inv if x >= 0 else e * inv
+            u[r, f] = max(x, ZERO) + log1p_unit(e)
 
 
-@njit(cache=True, fastmath=True)
+@njit(cache=True, fastmath=True, error_model="numpy")
 def _forward_blocks(h, wt, bias, first, count, slopes):
     """Residual blocks at layers first, first + 2, ...: block j's slopes go to slopes[2 j], slopes[2 j + 1]."""
     for j in range(count):
@@ -80,14 +84,14 @@ def _forward_blocks(h, wt, bias, first, count, slopes):
     return h
 
 
-@njit(cache=True, fastmath=True)
+@njit(cache=True, fastmath=True, error_model="numpy")
 def _scale(a, s):
     for r in range(a.shape[0]):
         for f in range(a.shape[1]):
             a[r, f] *= s[r, f]
 
 
-@njit(cache=True, fastmath=True)
+@njit(cache=True, fastmath=True, error_model="numpy")
 def _backward_blocks(g, w, first, count, slopes):
     """dL/dH <- dL/dU + ((dL/dU W2) sigmoid(U1)) W1 with dL/dU = sigmoid(U2) dL/dH, last block first."""
     t, t2 = np.empty_like(g), np.empty_like(g)
@@ -102,7 +106,7 @@ def _backward_blocks(g, w, first, count, slopes):
     return g
 
 
-@njit(cache=True, fastmath=True)
+@njit(cache=True, fastmath=True, error_model="numpy")
 def _encode(x, env, fourier, wt, bias, width, n_enc):
     """The encodings (R, width) of points x (R, d) in environments env (R,), with what the reverse sweep
     needs: the Fourier features [sin z, cos z] and the softplus slopes. Layers: 0 encoder_in, then n_enc
@@ -128,7 +132,7 @@ def _encode(x, env, fourier, wt, bias, width, n_enc):
     return enc, feats, in_slope, enc_slopes
 
 
-@njit(cache=True, fastmath=True)
+@njit(cache=True, fastmath=True, error_model="numpy")
 def _generate(enc, a_rows, b_rows, wt, bias, dims, n_enc, n_gen, c):
     """tau (n,) of the pairs (enc[a_rows[r]], enc[b_rows[r]]), with what the reverse sweep needs: the
     combination [smax, smin] (scaled by k: smax = logaddexp(A, B), k smin = A + B - smax) and its
@@ -141,7 +145,7 @@ def _generate(enc, a_rows, b_rows, wt, bias, dims, n_enc, n_gen, c):
     for r in range(n):
         for f in range(width):
             a, b = enc[a_rows[r], f], enc[b_rows[r], f]
-            smax = max(a, b) + np.log1p(np.exp(-abs(a - b)))
+            smax = max(a, b) + log1p_unit(exp_nonpositive(-abs(a - b)))
             h[r, f], h[r, width + f] = c * smax, c * (a + b - smax)
             p[r, f] = _sigmoid(a - b)
     gen_slopes = np.empty((2 * n_gen, n, 2 * width), np.float32)
@@ -158,7 +162,7 @@ def _generate(enc, a_rows, b_rows, wt, bias, dims, n_enc, n_gen, c):
     return tau, p, gen_slopes, slope
 
 
-@njit(cache=True, fastmath=True)
+@njit(cache=True, fastmath=True, error_model="numpy")
 def _tau_rows(x, env, a_rows, b_rows, fourier, wt, bias, dims, n_enc, n_gen, c):
     """tau (n,) of the pairs (x[a_rows[r]], x[b_rows[r]]) of points x (R, d) in environments env (R,):
     forward only, each point encoded once however many pairs it is in."""
@@ -166,7 +170,7 @@ def _tau_rows(x, env, a_rows, b_rows, fourier, wt, bias, dims, n_enc, n_gen, c):
     return _generate(enc, a_rows, b_rows, wt, bias, dims, n_enc, n_gen, c)[0]
 
 
-@njit(cache=True, fastmath=True)
+@njit(cache=True, fastmath=True, error_model="numpy")
 def tau_and_gradient(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c):
     """tau (N,) and dtau/d(q_s, q_g) (N, 2d): the forward pass of the starts (rows 0..N-1) and goals
     (N..2N-1) together, then the reverse sweep."""

@@ -22,11 +22,11 @@ from numba import njit
 from pnmp.model.cpu_pass import CpuPass, cpu_passes, tau_and_gradient
 from pnmp.model.gradient import planning_pass
 
-SMALL_BATCH = 12  # queries up to which the compiled pass is faster (benchmarks/planning_latency.py, "crossover")
-SMALL_CANDIDATES = 36  # candidates up to which the compiled forward pass is faster ("candidate_crossover")
+SMALL_BATCH = 32  # queries up to which the compiled pass is faster (benchmarks/planning_latency.py, "crossover")
+SMALL_CANDIDATES = 128  # candidates up to which the compiled forward pass is faster ("candidate_crossover")
 
 
-@njit(cache=True, fastmath=True)
+@njit(cache=True, fastmath=True, error_model="numpy")
 def _gradients(tau, grad, xs, xg):
     """grad_s T (N, d) and grad_g T (N, d) from tau (N,) and grad tau (N, 2d) (the module's formula)."""
     n, d = xs.shape
@@ -44,7 +44,7 @@ def _gradients(tau, grad, xs, xg):
     return g_s, g_g
 
 
-@njit(cache=True, fastmath=True)
+@njit(cache=True, fastmath=True, error_model="numpy")
 def _descend(q, g, beta):
     """q - beta g / |g|^2 per row, kept in [-0.5, 0.5]^d."""
     out = np.empty_like(q)
@@ -58,7 +58,7 @@ def _descend(q, g, beta):
     return out
 
 
-@njit(cache=True, fastmath=True)
+@njit(cache=True, fastmath=True, error_model="numpy")
 def _compiled_step(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c, beta):
     """Both ends after one step: the compiled pass, grad T (:func:`_gradients`) and the step (:func:`_descend`)."""
     tau, grad = tau_and_gradient(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c)
@@ -66,7 +66,7 @@ def _compiled_step(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c, bet
     return _descend(xs, g_s, beta), _descend(xg, g_g, beta)
 
 
-@njit(cache=True, fastmath=True)
+@njit(cache=True, fastmath=True, error_model="numpy")
 def _compiled_descent(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c, beta, d_g, max_iters):
     """Steps of every query until its ends are within d_g or max_iters: the ends after each iteration
     (iterations + 1, N, d) each, from the given ones, and the iteration at which each query met (-1: never).
