@@ -270,9 +270,9 @@ def test_candidate_times_match_the_field_pair_by_pair(per_environment):
 def test_planner_lookahead_decides_as_best_step(per_environment):
     """The planner's numpy step (tau of the candidates by the compiled forward pass, the speed on arrays)
     picks the candidate ``best_step`` picks with the field's own torch pass and the speed on tensors, given
-    the same generator: the same points, to float32 rounding, among joins, spread steps and steps towards
-    the other end."""
-    from pnmp.model.bellman import best_step
+    the same spread directions: the same points, to float32 rounding, among joins, spread steps and steps
+    towards the other end."""
+    from pnmp.model.bellman import best_step, spread_directions
     from pnmp.model.network import build_field
     from pnmp.planning.lookahead import lookahead_step
     from pnmp.planning.time_gradients import TimeGradients
@@ -287,8 +287,8 @@ def test_planner_lookahead_decides_as_best_step(per_environment):
     env = rng.integers(0, 2, 40)
     passes = TimeGradients(field, small_candidates=40 * 9)   # all 40 rows' 9 candidates compiled
     assert passes.compiled is not None
-    fast = lookahead_step(passes, q, other, env, lambda p, e: speeds(scene, p, e), 0.03, 8, 4,
-                          torch.Generator().manual_seed(3))
+    spread = spread_directions(40, 8, 2, torch.empty(0), torch.Generator().manual_seed(3)).numpy()
+    fast = lookahead_step(passes, q, other, env, spread, lambda p, e: speeds(scene, p, e), 0.03, 4)
     with torch.no_grad():
         _, _, point, joined = best_step(field.travel_time_candidates, torch.from_numpy(q), torch.from_numpy(other),
                                         torch.from_numpy(env), SpeedOracle(scene), [0.03], 8, 0.03 / 4,

@@ -4,8 +4,9 @@ length beta, without a tensor operation per piece of it.
 q <- argmin_q' c(q, q') + T(q', other) over the step of length beta towards the other end and along K
 spread directions, and the other end itself (T(other, other) = 0) when it is within beta and c(q, other)
 is below every candidate's total; c(q, q') = |q' - q| mean_j 1/S at the midpoints of ``pieces`` equal
-pieces. The directions, the candidates and the pieces come from the training's own helpers (the same
-generator stream as ``best_step``). With the segment test, only the candidates along free segments are
+pieces. The candidates, the pieces and the totals are compiled loops over best_step's formulas
+(``moved``, ``piece_midpoints``, ``segment_cost``); the spread directions are best_step's, drawn for many
+rows at once (``SpreadDirections``). With the segment test, only the candidates along free segments are
 costed: tau from ``TimeGradients.tau_rows`` (compiled for a few on the CPU) and S from the scene on numpy
 arrays, every piece of every such candidate in one call.
 """
@@ -16,46 +17,115 @@ from collections.abc import Callable
 
 import numpy as np
 import torch
+from numba import njit
 
-from pnmp.model.bellman import moved, piece_midpoints, spread_directions
+from pnmp.model.bellman import spread_directions
 from pnmp.planning.time_gradients import TimeGradients
 
 SpeedArrays = Callable[[np.ndarray, np.ndarray], np.ndarray]   # (points (N, d), env (N,)) -> S (N,)
 SegmentTest = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]   # (a, b, env) -> (N,) bool
 
 
-def lookahead_step(passes: TimeGradients, q: np.ndarray, other: np.ndarray, env: np.ndarray,
-                   speed: SpeedArrays, beta: float, directions: int, pieces: int,
-                   gen: torch.Generator, segment_free: SegmentTest | None = None) -> np.ndarray:
-    """The chosen q' (N, d) for rows q (N, d) going to ``other`` (N, d) in environments ``env`` (N,). With
-    ``segment_free`` (``free_steps``) only candidates along free segments are taken; a row with none stays
-    where it is."""
+class SpreadDirections:
+    """K spread unit vectors per row (``spread_directions``, from the generator ``gen``), drawn for at least
+    ``pool`` rows at a time and handed out in order: one draw for many planner steps."""
+
+    def __init__(self, k: int, d: int, gen: torch.Generator, pool: int = 1024):
+        self.k, self.d, self.gen, self.pool = k, d, gen, pool
+        self.drawn, self.used = np.empty((0, k, d), np.float32), 0
+
+    def take(self, n: int) -> np.ndarray:
+        """The next n rows' directions, (n, K, d)."""
+        if self.used + n > len(self.drawn):
+            self.drawn = spread_directions(max(n, self.pool), self.k, self.d, torch.empty(0), self.gen).numpy()
+            self.used = 0
+        self.used += n
+        return self.drawn[self.used - n : self.used]
+
+
+@njit(cache=True, fastmath=True, error_model="numpy")
+def _ends(q, other, spread, beta):
+    """The candidate ends (N, K + 2, d): q moved by beta towards ``other``, then along each of the K spread
+    directions (N, K, d), each kept in the box [-0.5, 0.5]^d (``moved``), then ``other`` itself; and whether
+    ``other`` is within beta (N,)."""
     n, d = q.shape
-    diff = other - q
-    dist = np.sqrt((diff * diff).sum(1))
-    toward = diff / np.maximum(dist, 1e-12)[:, None]
-    spread = spread_directions(n, directions, d, torch.from_numpy(q[:0]), gen).numpy()
-    cand = moved(q, np.concatenate([toward[:, None], spread], 1), beta)        # (N, K + 1, d)
-    ends = np.concatenate([cand, other[:, None]], 1)                           # and the join, last
-    k = ends.shape[1]
-    taken = np.ones((n, k), bool)   # the ends whose total is computed: the join within beta, free ones
-    taken[dist > beta, -1] = False
-    row, col = np.nonzero(taken)
-    if segment_free is not None and len(row):
-        taken[row, col] = segment_free(q[row], ends[row, col], env[row])
-        row, col = np.nonzero(taken)
-    total = np.full((n, k), np.inf)
-    if len(row):
-        a, b = q[row], ends[row, col]
-        pts = piece_midpoints(a, b, pieces)
-        slow = 1 / speed(pts.reshape(-1, d), np.repeat(env[row], pieces)).reshape(len(row), pieces)
-        cost = np.sqrt(((b - a) ** 2).sum(1)) * slow.mean(1)                      # c(q, q')
-        step = col < k - 1   # a candidate, not the join: plus T(q', other)
-        rest = other[row[step]] - b[step]
-        cost[step] += np.sqrt((rest * rest).sum(1)) / passes.tau_rows(b[step], row[step], other, env)
-        total[row, col] = cost
-    best = total.argmin(1)   # the first minimum: the join only when strictly cheaper
-    chosen = ends[np.arange(n), best]
-    stuck = ~np.isfinite(total[np.arange(n), best])
-    chosen[stuck] = q[stuck]
+    k = spread.shape[1]
+    ends = np.empty((n, k + 2, d), q.dtype)
+    near = np.empty(n, np.bool_)
+    for r in range(n):
+        dist = 0.0
+        for j in range(d):
+            dist += (other[r, j] - q[r, j]) ** 2
+        dist = np.sqrt(dist)
+        near[r] = dist <= beta
+        for j in range(d):
+            u = (other[r, j] - q[r, j]) / max(dist, 1e-12)
+            ends[r, 0, j] = min(max(q[r, j] + beta * u, -0.5), 0.5)
+            for c in range(k):
+                ends[r, c + 1, j] = min(max(q[r, j] + beta * spread[r, c, j], -0.5), 0.5)
+            ends[r, k + 1, j] = other[r, j]
+    return ends, near
+
+
+@njit(cache=True, fastmath=True, error_model="numpy")
+def _midpoints(q, ends, row, col, pieces):
+    """The midpoints a + (p + 1/2) / pieces (b - a) of each costed segment a = q[row], b = ends[row, col],
+    (M pieces, d), segment by segment (``piece_midpoints``)."""
+    d = q.shape[1]
+    pts = np.empty((len(row) * pieces, d), q.dtype)
+    for m in range(len(row)):
+        for p in range(pieces):
+            t = (p + 0.5) / pieces
+            for j in range(d):
+                a = q[row[m], j]
+                pts[m * pieces + p, j] = a + t * (ends[row[m], col[m], j] - a)
+    return pts
+
+
+@njit(cache=True, fastmath=True, error_model="numpy")
+def _choose(q, ends, other, row, col, speed, tau):
+    """The end q' of least total per row among the costed ends ends[row, col], c(q, q') + T(q', other) with
+    c = |q' - q| mean_p 1/S over the segment's pieces (``speed`` (M, pieces)) and T = |other - q'| / tau (tau (M,), unused for the join, the
+    last column: T(other, other) = 0); the first minimum, so the join only when strictly cheaper; q itself
+    for a row with no costed end."""
+    n, k, d = ends.shape
+    best = np.full(n, np.inf)
+    chosen = q.copy()
+    for m in range(len(row)):
+        r, c = row[m], col[m]
+        length, rest = 0.0, 0.0
+        for j in range(d):
+            length += (ends[r, c, j] - q[r, j]) ** 2
+            rest += (other[r, j] - ends[r, c, j]) ** 2
+        slow = 0.0
+        for p in range(speed.shape[1]):
+            slow += 1.0 / speed[m, p]
+        total = np.sqrt(length) * slow / speed.shape[1]
+        if c < k - 1:
+            total += np.sqrt(rest) / tau[m]
+        if total < best[r]:   # (row, col) in row-major order: the first minimum
+            best[r] = total
+            for j in range(d):
+                chosen[r, j] = ends[r, c, j]
     return chosen
+def lookahead_step(passes: TimeGradients, q: np.ndarray, other: np.ndarray, env: np.ndarray, spread: np.ndarray,
+                   speed: SpeedArrays, beta: float, pieces: int,
+                   segment_free: SegmentTest | None = None) -> np.ndarray:
+    """The chosen q' (N, d) for rows q (N, d) going to ``other`` (N, d) in environments ``env`` (N,), among the
+    step towards ``other`` and those along ``spread`` (N, K, d). With ``segment_free`` (``free_steps``) only
+    candidates along free segments are taken; a row with none stays where it is."""
+    ends, near = _ends(q, other, spread, beta)
+    k = ends.shape[1]
+    taken = np.ones((len(q), k), bool)   # the ends whose total is computed: the join within beta, free ones
+    taken[:, -1] = near
+    row, col = np.nonzero(taken)
+    if segment_free is not None:
+        free = segment_free(q[row], ends[row, col], env[row])
+        row, col = row[free], col[free]
+    if not len(row):
+        return q.copy()
+    at_pieces = speed(_midpoints(q, ends, row, col, pieces), np.repeat(env[row], pieces)).reshape(len(row), pieces)
+    step = col < k - 1   # a candidate, not the join: its T(q', other) from tau
+    tau = np.ones(len(row), np.float32)
+    tau[step] = passes.tau_rows(ends[row[step], col[step]], row[step], other, env)
+    return _choose(q, ends, other, row, col, at_pieces, tau)

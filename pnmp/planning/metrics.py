@@ -8,6 +8,7 @@ import numpy as np
 
 from pnmp.polyline import densify
 from pnmp.scenes import Scene
+from pnmp.scenes.rows import rows_by_environment
 from pnmp.scenes.scene import WORKSPACE_HALF
 
 
@@ -46,9 +47,8 @@ def _advance(scene: Scene, env: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.
     workspace put the whole segment in it (the workspace is convex)."""
     bound = WORKSPACE_HALF + 1e-9   # Scene.in_workspace's tolerance
     free = np.empty(len(a), bool)
-    for e in np.unique(env):
-        sel = env == e
-        free[sel] = scene.envs[int(e)].segments_free(a[sel], b[sel], scene.path_resolution, bound)
+    for e, rows in rows_by_environment(env):
+        free[rows] = scene.envs[e].segments_free(a[rows], b[rows], scene.path_resolution, bound)
     return free
 
 

@@ -31,7 +31,7 @@ import torch
 from pnmp.config import PlannerSpec
 from pnmp.model import TimeField
 from pnmp.model.bellman import pieces_for
-from pnmp.planning.lookahead import SegmentTest, SpeedArrays, lookahead_step
+from pnmp.planning.lookahead import SegmentTest, SpeedArrays, SpreadDirections, lookahead_step
 from pnmp.planning.time_gradients import TimeGradients
 
 
@@ -96,7 +96,7 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
     qs, qg = np.array(starts, dtype), np.array(goals, dtype)
     env = np.asarray(env, np.int64)
     n = len(qs)
-    gen = torch.Generator().manual_seed(seed)
+    spread = SpreadDirections(spec.lookahead_directions, qs.shape[1], torch.Generator().manual_seed(seed))
     pieces = pieces_for(spec.beta, spec.beta / spec.lookahead_pieces)
     rng = np.random.default_rng(seed)
     traces = _Traces(qs, qg)
@@ -154,8 +154,8 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
                 moved, blocked = here.copy(), np.ones(len(here), bool)
             if blocked.any() and spec.lookahead_directions:   # elsewhere the lookahead's step
                 moved[blocked] = lookahead_step(gradients, here[blocked], np.concatenate([a_g, a_s])[blocked],
-                                                ends_env[blocked], speed, spec.beta, spec.lookahead_directions,
-                                                pieces, gen, segment_free if spec.free_steps else None)
+                                                ends_env[blocked], spread.take(int(blocked.sum())), speed,
+                                                spec.beta, pieces, segment_free if spec.free_steps else None)
             elif blocked.any():   # or one of beta along the same line
                 moved[blocked] = here[blocked] + (spec.beta / spec.free_beta) * (moved[blocked] - here[blocked])
             qs[active], qg[active] = moved[: len(active)], moved[len(active) :]

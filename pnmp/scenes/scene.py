@@ -74,7 +74,7 @@ class Scene:
             return self.d_min / 4
         return self.config.robot.path_step_rad / float(self.robot.joint_range.max())
 
-    @property
+    @cached_property
     def clearance_is_distance(self) -> bool:
         """Whether :meth:`clearance` is the exact Euclidean distance to the obstacles in C-space, hence
         1-Lipschitz (a point robot among boxes), which lets a segment test skip points: such an environment

@@ -6,15 +6,15 @@ from __future__ import annotations
 import numpy as np
 
 from pnmp.grid import Grid
+from pnmp.scenes.rows import rows_by_environment
 from pnmp.scenes.scene import Scene
 
 
 def speeds(scene: Scene, points: np.ndarray, env: np.ndarray) -> np.ndarray:
     """S* of ``points`` (N, dim), each in its environment ``env`` (N,), as float32."""
     out = np.empty(len(points), np.float32)
-    for e in np.unique(env):
-        sel = env == e
-        out[sel] = scene.speed(int(e), points[sel])
+    for e, rows in rows_by_environment(env):
+        out[rows] = scene.speed(e, points[rows])
     return out
 
 
