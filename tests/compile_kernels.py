@@ -8,6 +8,7 @@ import numpy as np
 from pnmp.boxes import box_signed_distance, boxes_segments_free
 from pnmp.config import ModelConfig
 from pnmp.model import TimeField
+from pnmp.planning.lookahead import lookahead_step
 from pnmp.planning.time_gradients import TimeGradients
 
 
@@ -24,6 +25,9 @@ def main() -> None:
     gradients.descent(xs[:2], xg[:2], np.zeros(2, np.int64), 0.03, 0.05, 3)
     points = rng.uniform(-0.4, 0.4, (3, 2)).astype(np.float32)   # the lookahead's candidates, two for row 0
     gradients.tau_rows(points, np.array([0, 0, 1]), xs[:2], np.zeros(2, np.int64))
+    spread = rng.standard_normal((2, 3, 2)).astype(np.float32)   # the lookahead's candidates, pieces and totals
+    lookahead_step(gradients, xs[:2], xg[:2], np.zeros(2, np.int64), spread,
+                   lambda p, e: np.ones(len(p), np.float32), 0.03, 2)
 
 
 if __name__ == "__main__":
