@@ -118,10 +118,10 @@ def lookahead_step(passes: TimeGradients, q: np.ndarray, other: np.ndarray, env:
     k = ends.shape[1]
     taken = np.ones((len(q), k), bool)   # the ends whose total is computed: the join within beta, free ones
     taken[:, -1] = near
-    row, col = np.nonzero(taken)
     if segment_free is not None:
-        free = segment_free(q[row], ends[row, col], env[row])
-        row, col = row[free], col[free]
+        row, col = np.nonzero(taken)
+        taken[row, col] = segment_free(q[row], ends[row, col], env[row])
+    row, col = np.nonzero(taken)   # (views with strides: the kernels' one signature, with or without the test)
     if not len(row):
         return q.copy()
     at_pieces = speed(_midpoints(q, ends, row, col, pieces), np.repeat(env[row], pieces)).reshape(len(row), pieces)
