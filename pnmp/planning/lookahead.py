@@ -83,11 +83,11 @@ def _midpoints(q, ends, row, col, pieces):
 
 
 @njit(cache=True, fastmath=True, error_model="numpy")
-def _choose(q, ends, other, row, col, speed, tau):
-    """The end q' of least total per row among the costed ends ends[row, col], c(q, q') + T(q', other) with
-    c = |q' - q| mean_p 1/S over the segment's pieces (``speed`` (M, pieces)) and T = |other - q'| / tau (tau (M,), unused for the join, the
-    last column: T(other, other) = 0); the first minimum, so the join only when strictly cheaper; q itself
-    for a row with no costed end."""
+def _choose(q, ends, other, row, col, at_pieces, tau):
+    """The end q' of least total per row among the costed ends ends[row, col]: c(q, q') + T(q', other), with
+    c = |q' - q| mean_p 1/S over the segment's pieces (S: ``at_pieces`` (M, pieces)) and T = |other - q'| /
+    tau (tau (M,); the join, the last column, has T(other, other) = 0). The first minimum, so the join wins
+    only when strictly cheaper; q itself for a row with no costed end."""
     n, k, d = ends.shape
     best = np.full(n, np.inf)
     chosen = q.copy()
@@ -98,9 +98,9 @@ def _choose(q, ends, other, row, col, speed, tau):
             length += (ends[r, c, j] - q[r, j]) ** 2
             rest += (other[r, j] - ends[r, c, j]) ** 2
         slow = 0.0
-        for p in range(speed.shape[1]):
-            slow += 1.0 / speed[m, p]
-        total = np.sqrt(length) * slow / speed.shape[1]
+        for p in range(at_pieces.shape[1]):
+            slow += 1.0 / at_pieces[m, p]
+        total = np.sqrt(length) * slow / at_pieces.shape[1]
         if c < k - 1:
             total += np.sqrt(rest) / tau[m]
         if total < best[r]:   # (row, col) in row-major order: the first minimum
@@ -108,6 +108,8 @@ def _choose(q, ends, other, row, col, speed, tau):
             for j in range(d):
                 chosen[r, j] = ends[r, c, j]
     return chosen
+
+
 def lookahead_step(passes: TimeGradients, q: np.ndarray, other: np.ndarray, env: np.ndarray, spread: np.ndarray,
                    speed: SpeedArrays, beta: float, pieces: int,
                    segment_free: SegmentTest | None = None) -> np.ndarray:
@@ -124,7 +126,8 @@ def lookahead_step(passes: TimeGradients, q: np.ndarray, other: np.ndarray, env:
     row, col = np.nonzero(taken)   # (views with strides: the kernels' one signature, with or without the test)
     if not len(row):
         return q.copy()
-    at_pieces = speed(_midpoints(q, ends, row, col, pieces), np.repeat(env[row], pieces)).reshape(len(row), pieces)
+    midpoints = _midpoints(q, ends, row, col, pieces)
+    at_pieces = speed(midpoints, np.repeat(env[row], pieces)).reshape(len(row), pieces)
     step = col < k - 1   # a candidate, not the join: its T(q', other) from tau
     tau = np.ones(len(row), np.float32)
     tau[step] = passes.tau_rows(ends[row[step], col[step]], row[step], other, env)
