@@ -27,16 +27,19 @@ SegmentTest = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]   # (a,
 
 
 class SpreadDirections:
-    """K spread unit vectors per row (``spread_directions``, from the generator ``gen``), drawn for at least
-    ``pool`` rows at a time and handed out in order: one draw for many planner steps."""
+    """K spread unit vectors per row (``spread_directions``, from a torch generator seeded with ``seed``, made
+    at the first draw), drawn for at least ``pool`` rows at a time and handed out in order: one draw for
+    many planner steps."""
 
-    def __init__(self, k: int, d: int, gen: torch.Generator, pool: int = 1024):
-        self.k, self.d, self.gen, self.pool = k, d, gen, pool
+    def __init__(self, k: int, d: int, seed: int, pool: int = 1024):
+        self.k, self.d, self.seed, self.pool = k, d, seed, pool
+        self.gen: torch.Generator | None = None
         self.drawn, self.used = np.empty((0, k, d), np.float32), 0
 
     def take(self, n: int) -> np.ndarray:
         """The next n rows' directions, (n, K, d)."""
         if self.used + n > len(self.drawn):
+            self.gen = self.gen or torch.Generator().manual_seed(self.seed)
             self.drawn = spread_directions(max(n, self.pool), self.k, self.d, torch.empty(0), self.gen).numpy()
             self.used = 0
         self.used += n

@@ -59,7 +59,11 @@ class _Traces:
 
     def paths(self) -> tuple[list[np.ndarray], np.ndarray]:
         """Each query's path (the start's trace, then the goal's reversed) and its entries after the first, laid out
-        in one array by index arithmetic (no per-query concatenation) and split into views."""
+        in one array by index arithmetic (no per-query concatenation) and split into views; for one query,
+        its entries in the order recorded."""
+        if len(self.rows[0]) == 1:
+            entries = sum(len(r) for r in self.rows)
+            return [np.concatenate([*self.ends_s, *self.ends_g[::-1]])], np.array([entries - 1])
         rows = np.concatenate(self.rows)
         order = np.argsort(rows, kind="stable")   # by query, each in iteration order
         counts = np.bincount(rows, minlength=len(self.rows[0]))
@@ -96,9 +100,9 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
     qs, qg = np.array(starts, dtype), np.array(goals, dtype)
     env = np.asarray(env, np.int64)
     n = len(qs)
-    spread = SpreadDirections(spec.lookahead_directions, qs.shape[1], torch.Generator().manual_seed(seed))
+    spread = SpreadDirections(spec.lookahead_directions, qs.shape[1], seed)
     pieces = pieces_for(spec.beta, spec.beta / spec.lookahead_pieces)
-    rng = np.random.default_rng(seed)
+    rng = None   # the restarts' generator, made at the first restart (a query answered at once needs none)
     traces = _Traces(qs, qg)
     done_at = np.full(n, -1)
     restarts = np.zeros(n, int)
@@ -168,6 +172,7 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
                 stalled = active[history[-window - 1][active] - gap[active] < spec.beta]
                 if len(stalled):
                     traces.add(stalled, qs[stalled], qg[stalled])   # the step's end, where the jump starts
+                    rng = rng or np.random.default_rng(seed)
                     _restart(qs, qg, stalled, env, spec, segment_free, rng)
                     restarts[stalled] += 1
                     history[-1][stalled] = np.linalg.norm(qs[stalled] - qg[stalled], axis=1)
