@@ -92,7 +92,7 @@ def test_the_compiled_step_is_the_planners_step_formula():
         assert (np.abs(moved[0]) == 0.5).any() == (beta > 1)   # the long steps left the box
 
 
-@pytest.mark.parametrize("n", [6, 30])   # a few queries from the start; many, then the last few
+@pytest.mark.parametrize("n", [6, SMALL_BATCH + 18])   # a few queries from the start; many, then the last few
 def test_the_compiled_descent_takes_the_loops_steps(n):
     """The plain planner (no segment tests, no stalls) descends in one compiled call once a few queries are
     left: the same ends at every iteration, and the same iteration of meeting, as stepping in a loop here."""
@@ -102,6 +102,7 @@ def test_the_compiled_descent_takes_the_loops_steps(n):
     got = plan(model, xs, xg, env, spec)
     grads, qs, qg = TimeGradients.of(model), xs.copy(), xg.copy()
     met, traces = np.full(len(xs), -1), [(qs.copy(), qg.copy())]
+    met[np.linalg.norm(qs - qg, axis=1) < spec.d_g] = 0   # ends within d_g from the start: met at once
     for it in range(1, spec.max_iters + 1):
         live = met < 0
         if not live.any():
