@@ -30,43 +30,29 @@ def _sigmoid(x):
 
 
 @njit(cache=True, fastmath=True, error_model="numpy")
-def _times_rows(x, m, mt, i, out):
-    """out = x M_i^T for x (R, K), m[i] = M_i (F, K) and mt[i] = M_i^T (K, F), zero-padded: four rows of x at a
-    time by dot products over the contiguous k (each load of M's row serves four rows), the last R mod 4
-    rows one by one as sums of M^T's rows (no horizontal sums)."""
-    rows, cols = x.shape
-    for r in range(0, rows - rows % 4, 4):
-        for f in range(out.shape[1]):
-            s0, s1, s2, s3 = ZERO, ZERO, ZERO, ZERO
-            for k in range(cols):
-                mk = m[i, f, k]
-                s0 += x[r, k] * mk
-                s1 += x[r + 1, k] * mk
-                s2 += x[r + 2, k] * mk
-                s3 += x[r + 3, k] * mk
-            out[r, f], out[r + 1, f], out[r + 2, f], out[r + 3, f] = s0, s1, s2, s3
-    for r in range(rows - rows % 4, rows):
-        for f in range(out.shape[1]):
-            out[r, f] = ZERO
+def _dense(x, wt, bias, i, out):
+    """out = x W_i^T + b_i for x (R, in): wt[i] is W_i^T (in, out) and bias[i] b_i, zero-padded."""
+    cols, rows = x.shape[1], out.shape[1]
+    for r in range(x.shape[0]):
+        for f in range(rows):
+            out[r, f] = bias[i, f]
         for k in range(cols):
             xk = x[r, k]
-            for f in range(out.shape[1]):
-                out[r, f] += xk * mt[i, k, f]
+            for f in range(rows):
+                out[r, f] += xk * wt[i, k, f]
 
 
 @njit(cache=True, fastmath=True, error_model="numpy")
-def _dense(x, w, wt, bias, i, out):
-    """out = x W_i^T + b_i for x (R, in): w[i] is W_i (out, in), wt[i] W_i^T and bias[i] b_i, zero-padded."""
-    _times_rows(x, w, wt, i, out)
-    for r in range(x.shape[0]):
-        for f in range(out.shape[1]):
-            out[r, f] += bias[i, f]
-
-
-@njit(cache=True, fastmath=True, error_model="numpy")
-def _dense_back(g, w, wt, i, out):
-    """out = g W_i for g (R, out): the reverse of :func:`_dense`."""
-    _times_rows(g, wt, w, i, out)
+def _dense_back(g, w, i, out):
+    """out = g W_i for g (R, out): the reverse of :func:`_dense`, w[i] is W_i (out, in)."""
+    rows, cols = g.shape[1], out.shape[1]
+    for r in range(g.shape[0]):
+        for k in range(cols):
+            out[r, k] = 0.0
+        for o in range(rows):
+            go = g[r, o]
+            for k in range(cols):
+                out[r, k] += go * w[i, o, k]
 
 
 @njit(cache=True, fastmath=True, error_model="numpy")
@@ -82,14 +68,14 @@ def _softplus(u, slope):
 
 
 @njit(cache=True, fastmath=True, error_model="numpy")
-def _forward_blocks(h, w, wt, bias, first, count, slopes):
+def _forward_blocks(h, wt, bias, first, count, slopes):
     """Residual blocks at layers first, first + 2, ...: block j's slopes go to slopes[2 j], slopes[2 j + 1]."""
     for j in range(count):
         u = np.empty_like(h)
-        _dense(h, w, wt, bias, first + 2 * j, u)
+        _dense(h, wt, bias, first + 2 * j, u)
         _softplus(u, slopes[2 * j])
         v = np.empty_like(h)
-        _dense(u, w, wt, bias, first + 2 * j + 1, v)
+        _dense(u, wt, bias, first + 2 * j + 1, v)
         for r in range(h.shape[0]):
             for f in range(h.shape[1]):
                 v[r, f] += h[r, f]
@@ -106,14 +92,14 @@ def _scale(a, s):
 
 
 @njit(cache=True, fastmath=True, error_model="numpy")
-def _backward_blocks(g, w, wt, first, count, slopes):
+def _backward_blocks(g, w, first, count, slopes):
     """dL/dH <- dL/dU + ((dL/dU W2) sigmoid(U1)) W1 with dL/dU = sigmoid(U2) dL/dH, last block first."""
     t, t2 = np.empty_like(g), np.empty_like(g)
     for j in range(count - 1, -1, -1):
         _scale(g, slopes[2 * j + 1])
-        _dense_back(g, w, wt, first + 2 * j + 1, t)
+        _dense_back(g, w, first + 2 * j + 1, t)
         _scale(t, slopes[2 * j])
-        _dense_back(t, w, wt, first + 2 * j, t2)
+        _dense_back(t, w, first + 2 * j, t2)
         for r in range(g.shape[0]):
             for f in range(g.shape[1]):
                 g[r, f] += t2[r, f]
@@ -121,7 +107,7 @@ def _backward_blocks(g, w, wt, first, count, slopes):
 
 
 @njit(cache=True, fastmath=True, error_model="numpy")
-def _encode(x, env, fourier, w, wt, bias, width, n_enc):
+def _encode(x, env, fourier, wt, bias, width, n_enc):
     """The encodings (R, width) of points x (R, d) in environments env (R,), with what the reverse sweep
     needs: the Fourier features [sin z, cos z] and the softplus slopes. Layers: 0 encoder_in, then n_enc
     blocks (inner, outer), then encoder_out."""
@@ -136,18 +122,18 @@ def _encode(x, env, fourier, w, wt, bias, width, n_enc):
                 z += x[r, k] * b_e[k, j]
             feats[r, j], feats[r, m + j] = np.sin(z), np.cos(z)
     h = np.empty((rows, width), np.float32)
-    _dense(feats, w, wt, bias, 0, h)
+    _dense(feats, wt, bias, 0, h)
     in_slope = np.empty_like(h)
     _softplus(h, in_slope)
     enc_slopes = np.empty((2 * n_enc, rows, width), np.float32)
-    h = _forward_blocks(h, w, wt, bias, 1, n_enc, enc_slopes)
+    h = _forward_blocks(h, wt, bias, 1, n_enc, enc_slopes)
     enc = np.empty((rows, width), np.float32)
-    _dense(h, w, wt, bias, 1 + 2 * n_enc, enc)
+    _dense(h, wt, bias, 1 + 2 * n_enc, enc)
     return enc, feats, in_slope, enc_slopes
 
 
 @njit(cache=True, fastmath=True, error_model="numpy")
-def _generate(enc, a_rows, b_rows, w, wt, bias, dims, n_enc, n_gen, c):
+def _generate(enc, a_rows, b_rows, wt, bias, dims, n_enc, n_gen, c):
     """tau (n,) of the pairs (enc[a_rows[r]], enc[b_rows[r]]), with what the reverse sweep needs: the
     combination [smax, smin] (scaled by k: smax = logaddexp(A, B), k smin = A + B - smax) and its
     p = d smax / dA, the generator blocks' slopes and the hidden layer's slope. Layers after the
@@ -163,13 +149,13 @@ def _generate(enc, a_rows, b_rows, w, wt, bias, dims, n_enc, n_gen, c):
             h[r, f], h[r, width + f] = c * smax, c * (a + b - smax)
             p[r, f] = _sigmoid(a - b)
     gen_slopes = np.empty((2 * n_gen, n, 2 * width), np.float32)
-    h = _forward_blocks(h, w, wt, bias, last + 1, n_gen, gen_slopes)
+    h = _forward_blocks(h, wt, bias, last + 1, n_gen, gen_slopes)
     u = np.empty((n, dims[hidden, 0]), np.float32)
-    _dense(h, w, wt, bias, hidden, u)
+    _dense(h, wt, bias, hidden, u)
     slope = np.empty_like(u)
     _softplus(u, slope)
     y = np.empty((n, 1), np.float32)
-    _dense(u, w, wt, bias, hidden + 1, y)
+    _dense(u, wt, bias, hidden + 1, y)
     tau = np.empty(n, np.float32)
     for r in range(n):
         tau[r] = _sigmoid(y[r, 0])
@@ -177,11 +163,11 @@ def _generate(enc, a_rows, b_rows, w, wt, bias, dims, n_enc, n_gen, c):
 
 
 @njit(cache=True, fastmath=True, error_model="numpy")
-def _tau_rows(x, env, a_rows, b_rows, fourier, w, wt, bias, dims, n_enc, n_gen, c):
+def _tau_rows(x, env, a_rows, b_rows, fourier, wt, bias, dims, n_enc, n_gen, c):
     """tau (n,) of the pairs (x[a_rows[r]], x[b_rows[r]]) of points x (R, d) in environments env (R,):
     forward only, each point encoded once however many pairs it is in."""
-    enc = _encode(x, env, fourier, w, wt, bias, dims[0, 0], n_enc)[0]
-    return _generate(enc, a_rows, b_rows, w, wt, bias, dims, n_enc, n_gen, c)[0]
+    enc = _encode(x, env, fourier, wt, bias, dims[0, 0], n_enc)[0]
+    return _generate(enc, a_rows, b_rows, wt, bias, dims, n_enc, n_gen, c)[0]
 
 
 @njit(cache=True, fastmath=True, error_model="numpy")
@@ -198,15 +184,15 @@ def tau_and_gradient(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c):
         for k in range(d):
             x[r, k], x[n + r, k] = xs[r, k], xg[r, k]
     rows = np.arange(n)
-    enc, feats, in_slope, enc_slopes = _encode(x, env2, fourier, w, wt, bias, width, n_enc)
-    tau, p, gen_slopes, slope = _generate(enc, rows, rows + n, w, wt, bias, dims, n_enc, n_gen, c)
+    enc, feats, in_slope, enc_slopes = _encode(x, env2, fourier, wt, bias, width, n_enc)
+    tau, p, gen_slopes, slope = _generate(enc, rows, rows + n, wt, bias, dims, n_enc, n_gen, c)
     g = np.empty_like(slope)
     for r in range(n):
         for f in range(slope.shape[1]):
             g[r, f] = (tau[r] - tau[r] * tau[r]) * w[hidden + 1, 0, f] * slope[r, f]
     g_h = np.empty((n, 2 * width), np.float32)
-    _dense_back(g, w, wt, hidden, g_h)
-    g_h = _backward_blocks(g_h, w, wt, last + 1, n_gen, gen_slopes)
+    _dense_back(g, w, hidden, g_h)
+    g_h = _backward_blocks(g_h, w, last + 1, n_gen, gen_slopes)
     g_enc = np.empty((2 * n, width), np.float32)
     for r in range(n):
         for f in range(width):
@@ -214,11 +200,11 @@ def tau_and_gradient(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c):
             t = p[r, f] * (g_max - g_min)
             g_enc[r, f], g_enc[n + r, f] = g_min + t, g_max - t
     g = np.empty((2 * n, width), np.float32)
-    _dense_back(g_enc, w, wt, last, g)
-    g = _backward_blocks(g, w, wt, 1, n_enc, enc_slopes)
+    _dense_back(g_enc, w, last, g)
+    g = _backward_blocks(g, w, 1, n_enc, enc_slopes)
     _scale(g, in_slope)
     g_feats = np.empty((2 * n, 2 * m), np.float32)
-    _dense_back(g, w, wt, 0, g_feats)
+    _dense_back(g, w, 0, g_feats)
     grad = np.zeros((n, 2 * d), np.float32)
     for r in range(2 * n):
         b_e, col = fourier[env[r % n]], d * (r // n)
@@ -272,7 +258,7 @@ class CpuPass:
         x = np.concatenate([points, other]).astype(np.float32)
         env = np.asarray(env, np.int64)
         rows = np.asarray(rows, np.int64)
-        return _tau_rows(x, np.concatenate([env[rows], env]), np.arange(m), m + rows, self.fourier, self.w, self.wt,
+        return _tau_rows(x, np.concatenate([env[rows], env]), np.arange(m), m + rows, self.fourier, self.wt,
                          self.bias, self.dims, self.n_enc, self.n_gen, self.c)
 
 

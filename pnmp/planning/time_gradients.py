@@ -22,8 +22,8 @@ from numba import njit
 from pnmp.model.cpu_pass import CpuPass, cpu_passes, tau_and_gradient
 from pnmp.model.gradient import planning_pass
 
-SMALL_BATCH = 128  # queries up to which the compiled pass is faster (benchmarks/planning_latency.py, "crossover")
-SMALL_CANDIDATES = 1024  # candidates up to which the compiled forward pass is faster ("candidate_crossover")
+SMALL_BATCH = 32  # queries up to which the compiled pass is faster (benchmarks/planning_latency.py, "crossover")
+SMALL_CANDIDATES = 128  # candidates up to which the compiled forward pass is faster ("candidate_crossover")
 
 
 @njit(cache=True, fastmath=True, error_model="numpy")
