@@ -21,6 +21,7 @@ from numba import njit
 
 from pnmp.model.cpu_pass import CpuPass, cpu_passes, tau_and_gradient
 from pnmp.model.gradient import planning_pass
+from pnmp.scenes.rows import rows_by_environment
 
 SMALL_BATCH = 32  # queries up to which the compiled pass is faster (benchmarks/planning_latency.py, "crossover")
 SMALL_CANDIDATES = 128  # candidates up to which the compiled forward pass is faster ("candidate_crossover")
@@ -141,13 +142,14 @@ class TimeGradients:
 
     def _members(self, env: np.ndarray):
         """(compiled pass, rows, their environment indices for it) per environment in ``env``: the one pass
-        of a TimeField for all rows, or member e with index 0 for a PerEnvironmentField's rows of e."""
+        of a TimeField for all rows, or member e with index 0 for a PerEnvironmentField's rows of e
+        (``rows_by_environment``: a slice where they all lie in one)."""
         if len(self.compiled) == 1:
             yield self.compiled[0], slice(None), env
             return
-        for e in np.unique(env):
-            sel = env == e
-            yield self.compiled[int(e)], sel, np.zeros(int(sel.sum()), np.int64)
+        for e, sel in rows_by_environment(env):
+            count = len(env) if isinstance(sel, slice) else int(sel.sum())
+            yield self.compiled[e], sel, np.zeros(count, np.int64)
 
     def tau(self, xs: np.ndarray, xg: np.ndarray, env: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """tau (N,) and grad tau (N, 2d) in (start, goal) order."""
