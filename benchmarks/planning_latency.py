@@ -56,27 +56,29 @@ def profile_iteration(field, spec, queries, scene_name: str) -> None:
     emit(benchmark="planning_latency", scene=scene_name, measure="iteration_profile", queries=1,
          jets_network_and_derivatives_s=jets, torch_pass_s=fused, compiled_pass_s=compiled,
          planner_python_s=loop - compiled)
-    for n in (1, 2, 4, 8, 16, 32, 64):
+    for n in (1, 2, 4, 8, 16, 32, 64, 256, 1024, 4096):
         idx = np.arange(n) % len(queries["env"])
         s, g, e = (queries[k][idx] for k in ("starts", "goals", "env"))
         ts, tg, te = (torch.as_tensor(a) for a in (s.astype(np.float32), g.astype(np.float32), e))
+        repeat = max(5, 3200 // n)
         with torch.no_grad():
-            t_torch = timed(lambda: torch_pass(ts, tg, te), 50)
-        t_comp = timed(lambda: grads.compiled[0](s, g, e), 50) if grads.compiled and len(grads.compiled) == 1 else None
+            t_torch = timed(lambda: torch_pass(ts, tg, te), repeat)
+        t_comp = timed(lambda: grads.compiled[0](s, g, e), repeat) if grads.compiled and len(grads.compiled) == 1 else None
         emit(benchmark="planning_latency", scene=scene_name, measure="crossover", queries=n,
              torch_pass_s=t_torch, compiled_pass_s=t_comp)
     if spec.lookahead_directions and grads.compiled:   # tau of a lookahead step's candidates, both ends
         k, d = spec.lookahead_directions + 1, queries["starts"].shape[1]
         compiled, torch_only = TimeGradients(field, small_candidates=10**9), TimeGradients(field, small_candidates=0)
-        for n in (1, 2, 4, 8, 16, 32, 64):
+        for n in (1, 2, 4, 8, 16, 32, 64, 256, 1024):
             rng = np.random.default_rng(n)
+            repeat = max(5, 3200 // n)
             cand = rng.uniform(-0.5, 0.5, (2 * n * k, d)).astype(np.float32)
             rows = np.arange(2 * n).repeat(k)
             other = rng.uniform(-0.5, 0.5, (2 * n, d)).astype(np.float32)
             e = np.arange(2 * n) % len(np.unique(queries["env"]))
             emit(benchmark="planning_latency", scene=scene_name, measure="candidate_crossover", queries=n,
-                 candidates=2 * n * k, torch_pass_s=timed(lambda: torch_only.tau_rows(cand, rows, other, e), 50),
-                 compiled_pass_s=timed(lambda: compiled.tau_rows(cand, rows, other, e), 50))
+                 candidates=2 * n * k, torch_pass_s=timed(lambda: torch_only.tau_rows(cand, rows, other, e), repeat),
+                 compiled_pass_s=timed(lambda: compiled.tau_rows(cand, rows, other, e), repeat))
 
 
 def neural(scene, field, spec, queries, single: int) -> None:

@@ -1,5 +1,7 @@
 """The planning pass (``pnmp.model.gradient``) compiled for the CPU with numba: one call per planner
-iteration instead of a hundred tensor operations, for the latency of one query.
+iteration instead of a hundred tensor operations. A layer of a few rows is a loop; of BLAS_ROWS or more,
+one BLAS product (numba's np.dot) plus a loop for the bias, so a batch of thousands of queries runs at
+BLAS speed, with the softplus layers and the Fourier features in vectorised float32 loops.
 
 The same folded weights and the same sweeps as the torch pass (its docstrings give the formulas):
 forward through the Fourier features, encoder, combination and generator, recording the softplus slopes;
@@ -12,14 +14,17 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from pnmp.model.float32_math import exp_nonpositive, log1p_unit
+from pnmp.model.float32_math import exp_nonpositive, log1p_unit, sin_cos
 from pnmp.model.gradient import _Field, _Members
 
 # Every kernel is plain loops over preallocated arrays: numba compiles them in seconds, where broadcasting
 # array expressions take a minute. fastmath lets the products vectorise, and so do numpy's error model (a
-# division need not raise) and the straight-line exponential and logarithm of ``float32_math`` in the
-# softplus layers; every exponential is of -|x|, so nothing overflows.
+# division need not raise) and the straight-line exponential, logarithm, sine and cosine of ``float32_math``
+# in the softplus layers and Fourier features; every exponential is of -|x|, so nothing overflows.
 ONE, ZERO = np.float32(1), np.float32(0)
+# rows from which a layer's product is one BLAS call (scipy's, as numba's np.dot): below, its fixed cost of
+# packing the weights exceeds the loop's time (benchmarks/planning_latency.py, "crossover")
+BLAS_ROWS = 16
 
 
 @njit(cache=True, fastmath=True, error_model="numpy")
@@ -30,29 +35,47 @@ def _sigmoid(x):
 
 
 @njit(cache=True, fastmath=True, error_model="numpy")
-def _dense(x, wt, bias, i, out):
-    """out = x W_i^T + b_i for x (R, in): wt[i] is W_i^T (in, out) and bias[i] b_i, zero-padded."""
+def _matrix(flat, dims, i, rows, cols):
+    """Layer i's (rows, cols) matrix, stored contiguous in ``flat`` from offset dims[i, 2]."""
+    return flat[dims[i, 2] : dims[i, 2] + rows * cols].reshape(rows, cols)
+
+
+@njit(cache=True, fastmath=True, error_model="numpy")
+def _dense(x, wt, bias, dims, i, out):
+    """out = x W_i^T + b_i for x (R, in): W_i^T (in, out) in ``wt`` (``_matrix``), b_i = bias[i] zero-padded;
+    by BLAS for at least BLAS_ROWS rows, by a loop for fewer."""
     cols, rows = x.shape[1], out.shape[1]
+    wt_i = _matrix(wt, dims, i, cols, rows)
+    if x.shape[0] >= BLAS_ROWS:
+        np.dot(x, wt_i, out)
+        for r in range(x.shape[0]):
+            for f in range(rows):
+                out[r, f] += bias[i, f]
+        return
     for r in range(x.shape[0]):
         for f in range(rows):
             out[r, f] = bias[i, f]
         for k in range(cols):
             xk = x[r, k]
             for f in range(rows):
-                out[r, f] += xk * wt[i, k, f]
+                out[r, f] += xk * wt_i[k, f]
 
 
 @njit(cache=True, fastmath=True, error_model="numpy")
-def _dense_back(g, w, i, out):
-    """out = g W_i for g (R, out): the reverse of :func:`_dense`, w[i] is W_i (out, in)."""
+def _dense_back(g, w, dims, i, out):
+    """out = g W_i for g (R, out): the reverse of :func:`_dense`, W_i (out, in) in ``w``."""
     rows, cols = g.shape[1], out.shape[1]
+    w_i = _matrix(w, dims, i, rows, cols)
+    if g.shape[0] >= BLAS_ROWS:
+        np.dot(g, w_i, out)
+        return
     for r in range(g.shape[0]):
         for k in range(cols):
             out[r, k] = 0.0
         for o in range(rows):
             go = g[r, o]
             for k in range(cols):
-                out[r, k] += go * w[i, o, k]
+                out[r, k] += go * w_i[o, k]
 
 
 @njit(cache=True, fastmath=True, error_model="numpy")
@@ -68,14 +91,14 @@ def _softplus(u, slope):
 
 
 @njit(cache=True, fastmath=True, error_model="numpy")
-def _forward_blocks(h, wt, bias, first, count, slopes):
+def _forward_blocks(h, wt, bias, dims, first, count, slopes):
     """Residual blocks at layers first, first + 2, ...: block j's slopes go to slopes[2 j], slopes[2 j + 1]."""
     for j in range(count):
         u = np.empty_like(h)
-        _dense(h, wt, bias, first + 2 * j, u)
+        _dense(h, wt, bias, dims, first + 2 * j, u)
         _softplus(u, slopes[2 * j])
         v = np.empty_like(h)
-        _dense(u, wt, bias, first + 2 * j + 1, v)
+        _dense(u, wt, bias, dims, first + 2 * j + 1, v)
         for r in range(h.shape[0]):
             for f in range(h.shape[1]):
                 v[r, f] += h[r, f]
@@ -92,14 +115,14 @@ def _scale(a, s):
 
 
 @njit(cache=True, fastmath=True, error_model="numpy")
-def _backward_blocks(g, w, first, count, slopes):
+def _backward_blocks(g, w, dims, first, count, slopes):
     """dL/dH <- dL/dU + ((dL/dU W2) sigmoid(U1)) W1 with dL/dU = sigmoid(U2) dL/dH, last block first."""
     t, t2 = np.empty_like(g), np.empty_like(g)
     for j in range(count - 1, -1, -1):
         _scale(g, slopes[2 * j + 1])
-        _dense_back(g, w, first + 2 * j + 1, t)
+        _dense_back(g, w, dims, first + 2 * j + 1, t)
         _scale(t, slopes[2 * j])
-        _dense_back(t, w, first + 2 * j, t2)
+        _dense_back(t, w, dims, first + 2 * j, t2)
         for r in range(g.shape[0]):
             for f in range(g.shape[1]):
                 g[r, f] += t2[r, f]
@@ -107,28 +130,31 @@ def _backward_blocks(g, w, first, count, slopes):
 
 
 @njit(cache=True, fastmath=True, error_model="numpy")
-def _encode(x, env, fourier, wt, bias, width, n_enc):
+def _encode(x, env, fourier, wt, bias, dims, n_enc):
     """The encodings (R, width) of points x (R, d) in environments env (R,), with what the reverse sweep
     needs: the Fourier features [sin z, cos z] and the softplus slopes. Layers: 0 encoder_in, then n_enc
     blocks (inner, outer), then encoder_out."""
     rows, d = x.shape
-    m = fourier.shape[2]
+    m, width = fourier.shape[2], dims[0, 0]
     feats = np.empty((rows, 2 * m), np.float32)
+    z = np.empty(m, np.float32)
     for r in range(rows):
         b_e = fourier[env[r]]
         for j in range(m):
-            z = 0.0
-            for k in range(d):
-                z += x[r, k] * b_e[k, j]
-            feats[r, j], feats[r, m + j] = np.sin(z), np.cos(z)
+            z[j] = ZERO
+        for k in range(d):
+            for j in range(m):
+                z[j] += x[r, k] * b_e[k, j]
+        for j in range(m):
+            feats[r, j], feats[r, m + j] = sin_cos(z[j])
     h = np.empty((rows, width), np.float32)
-    _dense(feats, wt, bias, 0, h)
+    _dense(feats, wt, bias, dims, 0, h)
     in_slope = np.empty_like(h)
     _softplus(h, in_slope)
     enc_slopes = np.empty((2 * n_enc, rows, width), np.float32)
-    h = _forward_blocks(h, wt, bias, 1, n_enc, enc_slopes)
+    h = _forward_blocks(h, wt, bias, dims, 1, n_enc, enc_slopes)
     enc = np.empty((rows, width), np.float32)
-    _dense(h, wt, bias, 1 + 2 * n_enc, enc)
+    _dense(h, wt, bias, dims, 1 + 2 * n_enc, enc)
     return enc, feats, in_slope, enc_slopes
 
 
@@ -149,13 +175,13 @@ def _generate(enc, a_rows, b_rows, wt, bias, dims, n_enc, n_gen, c):
             h[r, f], h[r, width + f] = c * smax, c * (a + b - smax)
             p[r, f] = _sigmoid(a - b)
     gen_slopes = np.empty((2 * n_gen, n, 2 * width), np.float32)
-    h = _forward_blocks(h, wt, bias, last + 1, n_gen, gen_slopes)
+    h = _forward_blocks(h, wt, bias, dims, last + 1, n_gen, gen_slopes)
     u = np.empty((n, dims[hidden, 0]), np.float32)
-    _dense(h, wt, bias, hidden, u)
+    _dense(h, wt, bias, dims, hidden, u)
     slope = np.empty_like(u)
     _softplus(u, slope)
     y = np.empty((n, 1), np.float32)
-    _dense(u, wt, bias, hidden + 1, y)
+    _dense(u, wt, bias, dims, hidden + 1, y)
     tau = np.empty(n, np.float32)
     for r in range(n):
         tau[r] = _sigmoid(y[r, 0])
@@ -166,7 +192,7 @@ def _generate(enc, a_rows, b_rows, wt, bias, dims, n_enc, n_gen, c):
 def _tau_rows(x, env, a_rows, b_rows, fourier, wt, bias, dims, n_enc, n_gen, c):
     """tau (n,) of the pairs (x[a_rows[r]], x[b_rows[r]]) of points x (R, d) in environments env (R,):
     forward only, each point encoded once however many pairs it is in."""
-    enc = _encode(x, env, fourier, wt, bias, dims[0, 0], n_enc)[0]
+    enc = _encode(x, env, fourier, wt, bias, dims, n_enc)[0]
     return _generate(enc, a_rows, b_rows, wt, bias, dims, n_enc, n_gen, c)[0]
 
 
@@ -184,15 +210,15 @@ def tau_and_gradient(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c):
         for k in range(d):
             x[r, k], x[n + r, k] = xs[r, k], xg[r, k]
     rows = np.arange(n)
-    enc, feats, in_slope, enc_slopes = _encode(x, env2, fourier, wt, bias, width, n_enc)
+    enc, feats, in_slope, enc_slopes = _encode(x, env2, fourier, wt, bias, dims, n_enc)
     tau, p, gen_slopes, slope = _generate(enc, rows, rows + n, wt, bias, dims, n_enc, n_gen, c)
     g = np.empty_like(slope)
     for r in range(n):
         for f in range(slope.shape[1]):
-            g[r, f] = (tau[r] - tau[r] * tau[r]) * w[hidden + 1, 0, f] * slope[r, f]
+            g[r, f] = (tau[r] - tau[r] * tau[r]) * w[dims[hidden + 1, 2] + f] * slope[r, f]
     g_h = np.empty((n, 2 * width), np.float32)
-    _dense_back(g, w, hidden, g_h)
-    g_h = _backward_blocks(g_h, w, last + 1, n_gen, gen_slopes)
+    _dense_back(g, w, dims, hidden, g_h)
+    g_h = _backward_blocks(g_h, w, dims, last + 1, n_gen, gen_slopes)
     g_enc = np.empty((2 * n, width), np.float32)
     for r in range(n):
         for f in range(width):
@@ -200,11 +226,11 @@ def tau_and_gradient(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c):
             t = p[r, f] * (g_max - g_min)
             g_enc[r, f], g_enc[n + r, f] = g_min + t, g_max - t
     g = np.empty((2 * n, width), np.float32)
-    _dense_back(g_enc, w, last, g)
-    g = _backward_blocks(g, w, 1, n_enc, enc_slopes)
+    _dense_back(g_enc, w, dims, last, g)
+    g = _backward_blocks(g, w, dims, 1, n_enc, enc_slopes)
     _scale(g, in_slope)
     g_feats = np.empty((2 * n, 2 * m), np.float32)
-    _dense_back(g, w, 0, g_feats)
+    _dense_back(g, w, dims, 0, g_feats)
     grad = np.zeros((n, 2 * d), np.float32)
     for r in range(2 * n):
         b_e, col = fourier[env[r % n]], d * (r // n)
@@ -219,22 +245,21 @@ def tau_and_gradient(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c):
 class CpuPass:
     """(xs, xg, env) numpy -> tau (N,) and its gradient (N, 2d), float32, for one TimeField on the CPU;
     ``tau_rows`` the forward pass alone, for the lookahead planner's candidates.
-    Its layers are stacked zero-padded, W in one (L, out, in) array and W^T in another, so a call passes a
-    few arrays, not forty."""
+    Its layers' matrices lie one after another in two flat arrays, each W_i (out, in) in ``w`` and W_i^T
+    (in, out) in ``wt`` at offset dims[i, 2], and the biases zero-padded in one (L, out) array: a call passes
+    a few arrays, not forty, and each matrix is contiguous for BLAS."""
 
     def __init__(self, field: _Field):
         layers = [field.encoder_in, *[l for b in field.encoder_blocks for l in b], field.encoder_out,
                   *[l for b in field.generator_blocks for l in b], field.generator_hidden, field.generator_out]
-        dims = np.array([layer.weight.shape for layer in layers], np.int64)   # (out, in) per layer
-        rows, cols = dims.max(0)
-        self.w = np.zeros((len(layers), rows, cols), np.float32)
-        self.wt = np.zeros((len(layers), cols, rows), np.float32)
-        self.bias = np.zeros((len(layers), rows), np.float32)
+        shapes = np.array([layer.weight.shape for layer in layers], np.int64)   # (out, in) per layer
+        sizes = shapes.prod(1)
+        dims = np.concatenate([shapes, (np.cumsum(sizes) - sizes)[:, None]], 1)   # (out, in, offset)
+        self.w = np.concatenate([layer.weight.cpu().numpy().ravel() for layer in layers]).astype(np.float32)
+        self.wt = np.concatenate([layer.weight_t.cpu().numpy().ravel() for layer in layers]).astype(np.float32)
+        self.bias = np.zeros((len(layers), shapes[:, 0].max()), np.float32)
         for i, layer in enumerate(layers):
-            out, inp = dims[i]
-            self.w[i, :out, :inp] = layer.weight.cpu().numpy()
-            self.wt[i, :inp, :out] = layer.weight_t.cpu().numpy()
-            self.bias[i, :out] = layer.bias.cpu().numpy()
+            self.bias[i, : shapes[i, 0]] = layer.bias.cpu().numpy()
         self.dims = dims
         self.fourier = np.ascontiguousarray(field.w.cpu().numpy(), np.float32)
         self.n_enc, self.n_gen = len(field.encoder_blocks), len(field.generator_blocks)

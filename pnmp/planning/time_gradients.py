@@ -23,8 +23,10 @@ from pnmp.model.cpu_pass import CpuPass, cpu_passes, tau_and_gradient
 from pnmp.model.gradient import planning_pass
 from pnmp.scenes.rows import rows_by_environment
 
-SMALL_BATCH = 32  # queries up to which the compiled pass is faster (benchmarks/planning_latency.py, "crossover")
-SMALL_CANDIDATES = 128  # candidates up to which the compiled forward pass is faster ("candidate_crossover")
+# sizes up to which the compiled passes are faster than the torch pass with one thread (benchmarks/
+# planning_latency.py, "crossover" and "candidate_crossover"); beyond, the torch pass
+SMALL_BATCH = 4096  # queries
+SMALL_CANDIDATES = 8192  # the lookahead's candidates, forward only
 
 
 @njit(cache=True, fastmath=True, error_model="numpy")
