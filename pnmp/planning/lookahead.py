@@ -28,19 +28,20 @@ SegmentTest = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]   # (a,
 
 class SpreadDirections:
     """K spread unit vectors per row (``spread_directions``, from a torch generator seeded with ``seed``, made
-    at the first draw), drawn for at least ``pool`` rows at a time and handed out in order: one draw for
-    many planner steps."""
+    at the first draw), handed out in order from draws of at least 16, 32, ... rows, doubling up to ``pool``:
+    one draw for many planner steps, and a query that needs a few rows draws few."""
 
     def __init__(self, k: int, d: int, seed: int, pool: int = 1024):
         self.k, self.d, self.seed, self.pool = k, d, seed, pool
         self.gen: torch.Generator | None = None
-        self.drawn, self.used = np.empty((0, k, d), np.float32), 0
+        self.drawn, self.used, self.size = np.empty((0, k, d), np.float32), 0, 8
 
     def take(self, n: int) -> np.ndarray:
         """The next n rows' directions, (n, K, d)."""
         if self.used + n > len(self.drawn):
             self.gen = self.gen or torch.Generator().manual_seed(self.seed)
-            self.drawn = spread_directions(max(n, self.pool), self.k, self.d, torch.empty(0), self.gen).numpy()
+            self.size = min(2 * self.size, self.pool)
+            self.drawn = spread_directions(max(n, self.size), self.k, self.d, torch.empty(0), self.gen).numpy()
             self.used = 0
         self.used += n
         return self.drawn[self.used - n : self.used]
