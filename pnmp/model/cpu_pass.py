@@ -23,7 +23,8 @@ from pnmp.model.gradient import _Field, _Members
 # in the softplus layers and Fourier features; every exponential is of -|x|, so nothing overflows.
 ONE, ZERO = np.float32(1), np.float32(0)
 # rows from which a layer's product is one BLAS call (scipy's, as numba's np.dot): below, its fixed cost of
-# packing the weights exceeds the loop's time (benchmarks/planning_latency.py, "crossover")
+# packing the weights exceeds the loop's time (docs/results.md, "BLAS products and vectorised Fourier
+# features")
 BLAS_ROWS = 16
 
 
