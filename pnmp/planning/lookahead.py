@@ -7,7 +7,7 @@ is below every candidate's total; c(q, q') = |q' - q| mean_j 1/S at the midpoint
 pieces. The candidates, the pieces and the totals are compiled loops over best_step's formulas
 (``moved``, ``piece_midpoints``, ``segment_cost``); the spread directions are best_step's, drawn for many
 rows at once (``SpreadDirections``). With the segment test, only the candidates along free segments are
-costed: tau from ``TimeGradients.tau_rows`` (compiled for a few on the CPU) and S from the scene on numpy
+costed: tau from ``TimeGradients.tau_rows`` (compiled on the CPU) and S from the scene on numpy
 arrays, every piece of every such candidate in one call.
 """
 

@@ -150,8 +150,7 @@ class TimeGradients:
             yield self.compiled[0], slice(None), env
             return
         for e, sel in rows_by_environment(env):
-            count = len(env) if isinstance(sel, slice) else int(sel.sum())
-            yield self.compiled[e], sel, np.zeros(count, np.int64)
+            yield self.compiled[e], sel, np.zeros_like(env[sel])
 
     def tau(self, xs: np.ndarray, xg: np.ndarray, env: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """tau (N,) and grad tau (N, 2d) in (start, goal) order."""
