@@ -29,5 +29,6 @@ def test_a_signal_during_a_write_stops_the_stage_when_the_write_returns():
 
 
 def test_a_second_signal_during_the_write_stops_it_at_once():
+    inherited = signal.getsignal(signal.SIGINT)   # ignored where the suite was started in the background
     assert _signalled_write(signal.SIGINT, 2) == (["after signal 1"], 128 + signal.SIGINT)
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler   # the handlers are given back
+    assert signal.getsignal(signal.SIGINT) is inherited   # the handlers are given back
