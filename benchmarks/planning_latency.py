@@ -1,6 +1,7 @@
 """Planning latency on one scene's held-out queries, in one run: the neural planner one query at a time and
 batched, OMPL RRT-Connect (its first solution and its simplified path, one query at a time in this
-process), the straight line, and a profile of one neural iteration. One JSON line per measurement.
+process), the straight line, a profile of one neural iteration, and the floor the network's arithmetic sets on the
+batched time. One JSON line per measurement.
 
 Uses the pipeline's trained model (``models/<scene>/<method>/model.pt``) and the evaluate stage's queries.
 Run on an idle machine with one thread:
@@ -112,6 +113,58 @@ def neural(scene, field, spec, queries, single: int) -> None:
              single_s_per_iteration=float(times.sum() / max(1, iters.sum())),
              single_success_rate=float(np.mean(ok)),
              batched_queries=len(env), batched_per_query_s=batched / len(env), **_batched_quality(checks))
+
+
+def work_floor(scene, field, spec, queries) -> None:
+    """The network's arithmetic in one batched plan of the queries, against this core's BLAS: the planner's
+    gradient passes (one per query and iteration that takes a gradient step: forward and reverse sweeps of
+    both ends' encodings and the generator) and the lookahead's candidates (forward: an encoding and the
+    generator each, plus one encoding per end looking ahead), counted on the run; their floating-point
+    operations from the layers' shapes (2 per multiply-add); and the time of those products alone, each layer
+    one BLAS product of 1024 rows timed here. The batched time per query cannot go below that floor on this
+    core, whatever the rest of the planner costs."""
+    from pnmp.planning.evaluation import plan_queries
+    from pnmp.planning.time_gradients import TimeGradients
+
+    grads = TimeGradients.of(field)
+    if not grads.compiled:
+        return
+    counted = {"candidates": 0, "looking": 0}
+    tau_rows = grads.tau_rows
+
+    def counting(points, rows, other, env):
+        counted["candidates"] += len(points)
+        counted["looking"] += len(other)
+        return tau_rows(points, rows, other, env)
+
+    grads.tau_rows = counting
+    try:
+        r = plan_queries(scene, field, queries["starts"], queries["goals"], queries["env"], spec)
+    finally:
+        del grads.tau_rows
+    gradient_steps = spec.free_beta is not None or not spec.lookahead_directions
+    pairs = int(r.iterations.sum()) if gradient_steps else 0
+    dims = grads.compiled[0].dims   # (out, in, offset) per layer: the encoder's, then the generator's
+    n_enc = 2 + 2 * grads.compiled[0].n_enc
+    rng = np.random.default_rng(0)
+
+    def blas_seconds(layers) -> float:
+        """Seconds per row of the layers' products, each 1024 rows by BLAS."""
+        total = 0.0
+        for out, inp, _ in layers:
+            x, w, y = rng.random((1024, inp), np.float32), rng.random((inp, out), np.float32), np.empty((1024, out), np.float32)
+            total += timed(lambda: np.dot(x, w, y), 20) / 1024
+        return total
+
+    enc_s, gen_s = blas_seconds(dims[:n_enc]), blas_seconds(dims[n_enc:])
+    enc_flops, gen_flops = (2 * float((d[:, 0] * d[:, 1]).sum()) for d in (dims[:n_enc], dims[n_enc:]))
+    n = len(queries["env"])
+    per = {"pair": 2 * (2 * enc_flops + gen_flops), "candidate": enc_flops + gen_flops, "looking": enc_flops}
+    flops = pairs * per["pair"] + counted["candidates"] * per["candidate"] + counted["looking"] * per["looking"]
+    floor = (pairs * 2 * (2 * enc_s + gen_s) + counted["candidates"] * (enc_s + gen_s) + counted["looking"] * enc_s)
+    emit(benchmark="planning_latency", scene=scene.name, measure="work_floor", queries=n,
+         gradient_passes_per_query=pairs / n, candidates_per_query=counted["candidates"] / n,
+         flops_per_query=flops / n, blas_gflops=flops / floor / 1e9, floor_per_query_s=floor / n)
 
 
 def before(scene, field, spec, queries, single: int, commit: str) -> None:
@@ -235,6 +288,7 @@ def main() -> None:
          queries=len(queries["env"]), threads=torch.get_num_threads(), device=str(next(field.parameters()).device))
     profile_iteration(field, spec, queries, ctx.scene.name)
     neural(ctx.scene, field, spec, queries, args.single)
+    work_floor(ctx.scene, field, spec, queries)
     if args.before:
         before(ctx.scene, field, spec, queries, args.single, args.before)
     if args.throughput:
