@@ -9,10 +9,10 @@ from numba import njit
 
 
 @njit(cache=True)
-def _point_distance(p, centers, halves):
-    """min over boxes of |max(q, 0)| + min(max_k q_k, 0), q = |p - c| - h, for one point p (d,)."""
+def _point_distance(p, centers, halves, lo, hi):
+    """min over boxes lo..hi-1 of |max(q, 0)| + min(max_k q_k, 0), q = |p - c| - h, for one point p (d,)."""
     best = math.inf
-    for b in range(centers.shape[0]):
+    for b in range(lo, hi):
         outside, inside = 0.0, -math.inf
         for k in range(p.shape[0]):
             q = abs(p[k] - centers[b, k]) - halves[b, k]
@@ -24,29 +24,42 @@ def _point_distance(p, centers, halves):
 
 
 @njit(cache=True)
-def _union_distance(points, centers, halves, out):
+def _union_distance(points, env, offsets, centers, halves, out):
     for i in range(points.shape[0]):
-        out[i] = _point_distance(points[i], centers, halves)
+        out[i] = _point_distance(points[i], centers, halves, offsets[env[i]], offsets[env[i] + 1])
 
 
-def box_signed_distance(points: np.ndarray, centers: np.ndarray, halves: np.ndarray) -> np.ndarray:
-    """Signed distance from ``points`` (N, d) to the union of boxes (M, d), negative inside.
+def _packed(points: np.ndarray, centers: np.ndarray, halves: np.ndarray, env: np.ndarray | None,
+            offsets: np.ndarray | None) -> tuple[np.ndarray, ...]:
+    """The kernels' arrays: float64 contiguous points and boxes (M, d), each row's environment (N,) and the
+    environments' box ranges (E + 1,); without ``env``, one environment of all the boxes."""
+    d = points.shape[1]
+    centers = np.ascontiguousarray(centers, dtype=np.float64).reshape(-1, d)
+    if env is None:
+        env, offsets = np.zeros(len(points), np.int64), np.array([0, len(centers)], np.int64)
+    return (np.ascontiguousarray(env, np.int64), np.ascontiguousarray(offsets, np.int64), centers,
+            np.ascontiguousarray(halves, dtype=np.float64).reshape(-1, d))
+
+
+def box_signed_distance(points: np.ndarray, centers: np.ndarray, halves: np.ndarray, env: np.ndarray | None = None,
+                        offsets: np.ndarray | None = None) -> np.ndarray:
+    """Signed distance from ``points`` (N, d) to the union of boxes (M, d), negative inside; with ``env``
+    (N,) and ``offsets`` (E + 1,), point i to the union of boxes offsets[env_i] .. offsets[env_i + 1] - 1
+    (several environments' boxes in one array, ``pnmp.scenes.environment.BoxEnvironments``).
 
     Per box, with q = |p - c| - h: sdf = |max(q, 0)| + min(max_i q_i, 0). The union takes the minimum,
     which is exact outside every box and has the right sign inside. A compiled loop over points and boxes
     (the success check tests hundreds of thousands of points per evaluation).
     """
     points = np.ascontiguousarray(points, dtype=np.float64)
-    d = points.shape[1]
-    as_boxes = lambda a: np.ascontiguousarray(a, dtype=np.float64).reshape(-1, d)  # noqa: E731
     out = np.empty(len(points))
-    _union_distance(points, as_boxes(centers), as_boxes(halves), out)
+    _union_distance(points, *_packed(points, centers, halves, env, offsets), out)
     return out
 
 
 @njit(cache=True)
-def _advance_free(a, b, resolution, bound, centers, halves, free):
-    """Per segment i: whether both ends lie in the box |q| <= bound and every one of its check points
+def _advance_free(a, b, resolution, bound, env, offsets, centers, halves, free):
+    """Per segment i, among the boxes offsets[env_i] .. offsets[env_i + 1] - 1: whether both ends lie in the box |q| <= bound and every one of its check points
     t_k = k / (n - 1), n = max(1, ceil(L / resolution)) + 1, has positive distance to the boxes, visited by
     conservative advancement: from point k the next one tested is k + max(1, ceil(c / step)), step =
     L / (n - 1), c the distance at k shrunk for rounding (the distance is 1-Lipschitz, so the skipped points
@@ -62,6 +75,7 @@ def _advance_free(a, b, resolution, bound, centers, halves, free):
         free[i] = inside_bound
         if not inside_bound:
             continue
+        lo, hi = offsets[env[i]], offsets[env[i] + 1]
         last = max(1.0, math.ceil(length / resolution))
         per_length = last / length if length > 0 else 1.0
         k = 0.0
@@ -69,7 +83,7 @@ def _advance_free(a, b, resolution, bound, centers, halves, free):
             t = k / last
             for d in range(dim):
                 p[d] = a[i, d] + t * (b[i, d] - a[i, d])
-            best = _point_distance(p, centers, halves)
+            best = _point_distance(p, centers, halves, lo, hi)
             if best <= 0:
                 free[i] = False
                 break
@@ -78,12 +92,11 @@ def _advance_free(a, b, resolution, bound, centers, halves, free):
 
 
 def boxes_segments_free(a: np.ndarray, b: np.ndarray, resolution: float, bound: float, centers: np.ndarray,
-                        halves: np.ndarray) -> np.ndarray:
+                        halves: np.ndarray, env: np.ndarray | None = None, offsets: np.ndarray | None = None) -> np.ndarray:
     """Whether each segment a_i -> b_i (N, d) stays in |q| <= bound with its check points, ``resolution``
-    apart at most, out of the union of boxes: :func:`_advance_free`'s compiled walk."""
-    d = a.shape[1]
+    apart at most, out of the union of boxes (with ``env`` and ``offsets``, of its environment's boxes, as
+    :func:`box_signed_distance`): :func:`_advance_free`'s compiled walk."""
     free = np.empty(len(a), np.bool_)
     _advance_free(np.ascontiguousarray(a, np.float64), np.ascontiguousarray(b, np.float64), float(resolution),
-                  float(bound), np.ascontiguousarray(centers, np.float64).reshape(-1, d),
-                  np.ascontiguousarray(halves, np.float64).reshape(-1, d), free)
+                  float(bound), *_packed(a, centers, halves, env, offsets), free)
     return free

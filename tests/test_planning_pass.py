@@ -17,6 +17,9 @@ from pnmp.planning.metrics import segments_free
 from pnmp.planning.planner import plan
 from pnmp.planning.time_gradients import SMALL_BATCH, TimeGradients
 from pnmp.scenes import build_scene
+from pnmp.scenes.environment import BoxEnvironment
+from pnmp.scenes.scene import Scene
+from pnmp.scenes.speed import speeds
 
 from unit_tau import UnitTau
 
@@ -245,18 +248,25 @@ def test_line_of_sight_in_compiled_chunks_decides_as_the_loop(monkeypatch):
 def test_the_compiled_segment_walk_gives_the_verdicts_of_every_check_point(dim):
     """Among boxes, ``segments_free`` walks each segment by conservative advancement in compiled code: the
     same verdicts as testing all of its check points (n = ceil(L / resolution) + 1, both ends in the
-    workspace), on random segments, some leaving the workspace."""
+    workspace), on random segments, some leaving the workspace, in three environments of 12, 5 and 9 boxes
+    tested in one call (``Scene.boxes``); and ``speeds`` of the rows is each environment's own S*."""
     rng = np.random.default_rng(dim)
-    boxes = [{"type": "box", "center": rng.uniform(-0.4, 0.4, dim).tolist(), "size": rng.uniform(0.02, 0.2, dim).tolist()}
-             for _ in range(12)]
-    scene = build_scene(SceneConfig.model_validate({"name": "boxes", "dim": dim, "d_max": 0.1, "obstacles": boxes}),
-                        None, None)
+
+    def environment(count: int) -> BoxEnvironment:
+        centers, sizes = rng.uniform(-0.4, 0.4, (count, dim)), rng.uniform(0.02, 0.2, (count, dim))
+        return BoxEnvironment(centers, sizes / 2)
+
+    config = SceneConfig.model_validate({"name": "boxes", "dim": dim, "d_max": 0.1, "generator": {
+        "type": "random_boxes", "seed": 0, "n_envs": 3}})
+    scene = Scene(config=config, envs=tuple(environment(m) for m in (12, 5, 9)), source=None)
     a, b = rng.uniform(-0.52, 0.52, (2, 600, dim))
-    env = np.zeros(600, int)
+    env = rng.integers(0, 3, 600)
     got = segments_free(scene, env, a, b)
     n = np.maximum(1, np.ceil(np.linalg.norm(b - a, axis=1) / scene.path_resolution)).astype(int) + 1
     every = [scene.in_workspace(a[i : i + 1])[0] and scene.in_workspace(b[i : i + 1])[0]
-             and bool((scene.clearance(0, a[i] + np.linspace(0, 1, n[i])[:, None] * (b[i] - a[i])) > 0).all())
+             and bool((scene.clearance(env[i], a[i] + np.linspace(0, 1, n[i])[:, None] * (b[i] - a[i])) > 0).all())
              for i in range(len(a))]
     np.testing.assert_array_equal(got, every)
     assert 0.1 < got.mean() < 0.9
+    own = np.concatenate([scene.speed(int(e), a[env == e]) for e in range(3)])
+    np.testing.assert_array_equal(speeds(scene, a, env)[np.argsort(env, kind="stable")], own.astype(np.float32))

@@ -44,8 +44,11 @@ def _advance(scene: Scene, env: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.
     clearance is a distance): a point of clearance c > 0 frees every point closer than c (the clearance is
     1-Lipschitz), so from point k the next one tested is k + ceil(c / step), step = L / (n - 1). The same
     verdicts as testing every point, in a few tests per segment away from obstacles. Both ends in the
-    workspace put the whole segment in it (the workspace is convex)."""
+    workspace put the whole segment in it (the workspace is convex). Box environments: all rows in one call
+    (``Scene.boxes``)."""
     bound = WORKSPACE_HALF + 1e-9   # Scene.in_workspace's tolerance
+    if scene.boxes is not None:
+        return scene.boxes.segments_free(a, b, env, scene.path_resolution, bound)
     free = np.empty(len(a), bool)
     for e, rows in rows_by_environment(env):
         free[rows] = scene.envs[e].segments_free(a[rows], b[rows], scene.path_resolution, bound)

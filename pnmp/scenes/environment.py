@@ -48,3 +48,34 @@ class BoxEnvironment:
 
     def is_free(self, q: np.ndarray) -> np.ndarray:
         return self.clearance(q) > 0
+
+
+@dataclass(frozen=True)
+class BoxEnvironments:
+    """Every box environment of a scene in one array: environment e's boxes are rows offsets[e] ..
+    offsets[e + 1] - 1 of ``centers`` and ``halves``, so a batch whose rows lie in several environments is
+    one compiled call (the same distances and walks as each environment's own)."""
+
+    centers: np.ndarray
+    halves: np.ndarray
+    offsets: np.ndarray
+
+    @classmethod
+    def pack(cls, envs: tuple[Environment, ...]) -> BoxEnvironments | None:
+        """The packed boxes of ``envs``, None unless every one is a :class:`BoxEnvironment`."""
+        if not all(type(e) is BoxEnvironment for e in envs):
+            return None
+        dim = envs[0].centers.shape[-1]
+        counts = [len(np.reshape(e.centers, (-1, dim))) for e in envs]
+        stack = lambda k: np.ascontiguousarray(np.concatenate([np.reshape(getattr(e, k), (-1, dim)) for e in envs]),  # noqa: E731
+                                               np.float64)
+        return cls(stack("centers"), stack("halves"), np.concatenate([[0], np.cumsum(counts)]).astype(np.int64))
+
+    def segments_free(self, a: np.ndarray, b: np.ndarray, env: np.ndarray, resolution: float,
+                      bound: float) -> np.ndarray:
+        """:meth:`BoxEnvironment.segments_free` of each segment a_i -> b_i in its environment env_i."""
+        return boxes_segments_free(a, b, resolution, bound, self.centers, self.halves, env, self.offsets)
+
+    def signed_distance(self, q: np.ndarray, env: np.ndarray) -> np.ndarray:
+        """:meth:`BoxEnvironment.signed_distance` of each configuration q_i in its environment env_i."""
+        return box_signed_distance(q, self.centers, self.halves, env, self.offsets)

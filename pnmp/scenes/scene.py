@@ -14,7 +14,7 @@ from pnmp.config import SceneConfig, validation_error
 from pnmp.errors import PnmpError, short_repr
 from pnmp.files import read_yaml
 from pnmp.geometry.environment import mesh_environment, points_environment
-from pnmp.scenes.environment import BoxEnvironment, Environment
+from pnmp.scenes.environment import BoxEnvironment, BoxEnvironments, Environment
 from pnmp.scenes.generators import generate
 from pnmp.scenes.speed_check import SpeedModel, speed_model
 
@@ -80,6 +80,12 @@ class Scene:
         1-Lipschitz (a point robot among boxes), which lets a segment test skip points: such an environment
         offers ``segments_free(a, b, resolution, bound)``, the walk of ``pnmp.planning.metrics.segments_free``."""
         return self.robot is None and all(getattr(e, "clearance_is_distance", False) for e in self.envs)
+
+    @cached_property
+    def boxes(self) -> BoxEnvironments | None:
+        """Every environment's boxes in one array, when all of them are box environments: the batched segment
+        tests and speeds of rows in several environments are then one compiled call."""
+        return BoxEnvironments.pack(self.envs)
 
     @property
     def path_norm(self) -> float:

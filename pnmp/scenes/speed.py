@@ -11,7 +11,10 @@ from pnmp.scenes.scene import Scene
 
 
 def speeds(scene: Scene, points: np.ndarray, env: np.ndarray) -> np.ndarray:
-    """S* of ``points`` (N, dim), each in its environment ``env`` (N,), as float32."""
+    """S* of ``points`` (N, dim), each in its environment ``env`` (N,), as float32; box environments' in one
+    call (``Scene.boxes``)."""
+    if scene.boxes is not None:
+        return scene.speed_of(scene.boxes.signed_distance(points, env)).astype(np.float32)
     out = np.empty(len(points), np.float32)
     for e, rows in rows_by_environment(env):
         out[rows] = scene.speed(e, points[rows])
