@@ -70,7 +70,7 @@ def profile_iteration(field, spec, queries, scene_name: str) -> None:
     if spec.lookahead_directions and grads.compiled:   # tau of a lookahead step's candidates, both ends
         k, d = spec.lookahead_directions + 1, queries["starts"].shape[1]
         compiled, torch_only = TimeGradients(field, small_candidates=10**9), TimeGradients(field, small_candidates=0)
-        for n in (1, 2, 4, 8, 16, 32, 64, 256, 1024):
+        for n in (1, 2, 4, 8, 16, 32, 64, 256, 1024, 4096):
             rng = np.random.default_rng(n)
             repeat = max(5, 3200 // n)
             cand = rng.uniform(-0.5, 0.5, (2 * n * k, d)).astype(np.float32)
