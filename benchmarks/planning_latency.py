@@ -156,12 +156,14 @@ def work_floor(scene, field, spec, queries) -> None:
             total += timed(lambda: np.dot(x, w, y), 20) / 1024
         return total
 
-    enc_s, gen_s = blas_seconds(dims[:n_enc]), blas_seconds(dims[n_enc:])
-    enc_flops, gen_flops = (2 * float((d[:, 0] * d[:, 1]).sum()) for d in (dims[:n_enc], dims[n_enc:]))
+    # layer sweeps: a gradient pass sweeps two encodings and the generator forwards and back, a candidate one
+    # encoding and the generator, an end looking ahead one encoding
+    encodings = 4 * pairs + counted["candidates"] + counted["looking"]
+    generators = 2 * pairs + counted["candidates"]
+    flops = sum(count * 2 * float((d[:, 0] * d[:, 1]).sum())
+                for count, d in ((encodings, dims[:n_enc]), (generators, dims[n_enc:])))
+    floor = encodings * blas_seconds(dims[:n_enc]) + generators * blas_seconds(dims[n_enc:])
     n = len(queries["env"])
-    per = {"pair": 2 * (2 * enc_flops + gen_flops), "candidate": enc_flops + gen_flops, "looking": enc_flops}
-    flops = pairs * per["pair"] + counted["candidates"] * per["candidate"] + counted["looking"] * per["looking"]
-    floor = (pairs * 2 * (2 * enc_s + gen_s) + counted["candidates"] * (enc_s + gen_s) + counted["looking"] * enc_s)
     emit(benchmark="planning_latency", scene=scene.name, measure="work_floor", queries=n,
          gradient_passes_per_query=pairs / n, candidates_per_query=counted["candidates"] / n,
          flops_per_query=flops / n, blas_gflops=flops / floor / 1e9, floor_per_query_s=floor / n)
