@@ -152,7 +152,8 @@ def work_floor(scene, field, spec, queries) -> None:
         """Seconds per row of the layers' products, each 1024 rows by BLAS."""
         total = 0.0
         for out, inp, _ in layers:
-            x, w, y = rng.random((1024, inp), np.float32), rng.random((inp, out), np.float32), np.empty((1024, out), np.float32)
+            x, w = rng.random((1024, inp), np.float32), rng.random((inp, out), np.float32)
+            y = np.empty((1024, out), np.float32)
             total += timed(lambda: np.dot(x, w, y), 20) / 1024
         return total
 

@@ -59,11 +59,12 @@ def box_signed_distance(points: np.ndarray, centers: np.ndarray, halves: np.ndar
 
 @njit(cache=True)
 def _advance_free(a, b, resolution, bound, env, offsets, centers, halves, free):
-    """Per segment i, among the boxes offsets[env_i] .. offsets[env_i + 1] - 1: whether both ends lie in the box |q| <= bound and every one of its check points
-    t_k = k / (n - 1), n = max(1, ceil(L / resolution)) + 1, has positive distance to the boxes, visited by
-    conservative advancement: from point k the next one tested is k + max(1, ceil(c / step)), step =
-    L / (n - 1), c the distance at k shrunk for rounding (the distance is 1-Lipschitz, so the skipped points
-    are free). The distance is :func:`_point_distance`, as for :func:`box_signed_distance`."""
+    """Per segment i, among the boxes offsets[env_i] .. offsets[env_i + 1] - 1: whether both ends lie in the
+    box |q| <= bound and every one of its check points t_k = k / (n - 1), n = max(1, ceil(L / resolution)) + 1,
+    has positive distance to the boxes, visited by conservative advancement: from point k the next one tested
+    is k + max(1, ceil(c / step)), step = L / (n - 1), c the distance at k shrunk for rounding (the distance is
+    1-Lipschitz, so the skipped points are free). The distance is :func:`_point_distance`, as for
+    :func:`box_signed_distance`."""
     dim = a.shape[1]
     p = np.empty(dim)
     for i in range(a.shape[0]):
@@ -92,7 +93,8 @@ def _advance_free(a, b, resolution, bound, env, offsets, centers, halves, free):
 
 
 def boxes_segments_free(a: np.ndarray, b: np.ndarray, resolution: float, bound: float, centers: np.ndarray,
-                        halves: np.ndarray, env: np.ndarray | None = None, offsets: np.ndarray | None = None) -> np.ndarray:
+                        halves: np.ndarray, env: np.ndarray | None = None,
+                        offsets: np.ndarray | None = None) -> np.ndarray:
     """Whether each segment a_i -> b_i (N, d) stays in |q| <= bound with its check points, ``resolution``
     apart at most, out of the union of boxes (with ``env`` and ``offsets``, of its environment's boxes, as
     :func:`box_signed_distance`): :func:`_advance_free`'s compiled walk."""

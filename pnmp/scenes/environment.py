@@ -66,10 +66,9 @@ class BoxEnvironments:
         if not all(type(e) is BoxEnvironment for e in envs):
             return None
         dim = envs[0].centers.shape[-1]
-        counts = [len(np.reshape(e.centers, (-1, dim))) for e in envs]
-        stack = lambda k: np.ascontiguousarray(np.concatenate([np.reshape(getattr(e, k), (-1, dim)) for e in envs]),  # noqa: E731
-                                               np.float64)
-        return cls(stack("centers"), stack("halves"), np.concatenate([[0], np.cumsum(counts)]).astype(np.int64))
+        centers, halves = ([np.reshape(getattr(e, k), (-1, dim)) for e in envs] for k in ("centers", "halves"))
+        offsets = np.concatenate([[0], np.cumsum([len(c) for c in centers])]).astype(np.int64)
+        return cls(np.concatenate(centers).astype(np.float64), np.concatenate(halves).astype(np.float64), offsets)
 
     def segments_free(self, a: np.ndarray, b: np.ndarray, env: np.ndarray, resolution: float,
                       bound: float) -> np.ndarray:
