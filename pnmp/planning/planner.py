@@ -23,6 +23,7 @@ long steps in open space at the cost of one segment test per end and iteration.
 
 from __future__ import annotations
 
+from contextlib import nullcontext
 from dataclasses import dataclass
 
 import numpy as np
@@ -31,6 +32,7 @@ import torch
 from pnmp.config import PlannerSpec
 from pnmp.model import TimeField
 from pnmp.model.bellman import pieces_for
+from pnmp.model.blas_threads import one_blas_thread
 from pnmp.planning.lookahead import SegmentTest, SpeedArrays, SpreadDirections, lookahead_step
 from pnmp.planning.time_gradients import TimeGradients
 
@@ -95,6 +97,28 @@ def _restart(qs: np.ndarray, qg: np.ndarray, stalled: np.ndarray, env: np.ndarra
 def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarray, spec: PlannerSpec,
          segment_free: SegmentTest | None = None, speed: SpeedArrays | None = None,
          seed: int = 0) -> PlanResult:
+    """The paths of a batch of queries by the module's planner. A planner that decides between steps runs
+    them from Python, with pauses between the compiled passes' BLAS products in which OpenBLAS's threads go
+    to sleep and must be woken again: it plans with one BLAS thread (``one_blas_thread``). A plain descent's
+    compiled calls keep OpenBLAS busy, and its threads."""
+    with one_blas_thread(len(starts)) if _decides_between_steps(spec, segment_free) else nullcontext():
+        return _plan(field, starts, goals, env, spec, segment_free, speed, seed)
+
+
+def _long_steps(spec: PlannerSpec, segment_free: SegmentTest | None) -> bool:
+    """Whether each step is first tried free_beta long (which needs the segment test)."""
+    return spec.free_beta is not None and segment_free is not None
+
+
+def _decides_between_steps(spec: PlannerSpec, segment_free: SegmentTest | None) -> bool:
+    """Whether anything but d_g and line of sight decides between steps (lookahead, stall restarts, long
+    steps, checked joins): else the descent runs in compiled calls of many steps."""
+    return bool(spec.lookahead_directions or spec.stall_window or _long_steps(spec, segment_free)
+                or (spec.checked and segment_free))
+
+
+def _plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarray, spec: PlannerSpec,
+          segment_free: SegmentTest | None, speed: SpeedArrays | None, seed: int) -> PlanResult:
     gradients = TimeGradients.of(field)
     dtype = np.float32 if gradients.dtype == torch.float32 else np.float64
     qs, qg = np.array(starts, dtype), np.array(goals, dtype)
@@ -126,8 +150,7 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
     done_at[met] = 0
     active = active[~met]
     every = spec.connect_every if segment_free is not None else 0
-    long_steps = spec.free_beta is not None and segment_free is not None
-    plain = not (spec.lookahead_directions or window or long_steps or (spec.checked and segment_free))
+    long_steps, plain = _long_steps(spec, segment_free), not _decides_between_steps(spec, segment_free)
     it = 1
     while it <= spec.max_iters and len(active):
         if plain and gradients.compiled_one(len(active)) is not None:

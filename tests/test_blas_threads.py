@@ -1,0 +1,56 @@
+"""A planner that decides between steps runs a batch with one OpenBLAS thread and gives the libraries their
+thread counts back; a few queries, and a plain descent, leave them as they are."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from threadpoolctl import ThreadpoolController
+
+from pnmp.config import ModelConfig, PlannerSpec
+from pnmp.model import TimeField
+from pnmp.model.blas_threads import one_blas_thread
+from pnmp.model.cpu_pass import BLAS_ROWS
+from pnmp.planning.planner import plan
+
+
+def _openblas_threads() -> list[int]:
+    return [lib.get_num_threads() for lib in ThreadpoolController().select(internal_api="openblas").lib_controllers]
+
+
+@pytest.fixture
+def two_openblas_threads():
+    """Every loaded OpenBLAS library at 2 threads (the suite runs them at one), as a user's process has them."""
+    import scipy.linalg.cython_blas  # noqa: F401  (the library numba's np.dot calls, loaded)
+
+    with ThreadpoolController().select(internal_api="openblas").limit(limits=2):
+        assert _openblas_threads() and set(_openblas_threads()) == {2}
+        yield
+
+
+@pytest.mark.parametrize("queries, checked, inside", [(BLAS_ROWS, True, 1), (BLAS_ROWS - 1, True, 2),
+                                                      (BLAS_ROWS, False, 2)])
+def test_a_batch_plans_with_one_openblas_thread_and_gives_the_counts_back(two_openblas_threads, queries, checked,
+                                                                          inside):
+    """The thread counts seen from the planner's segment test, called while it plans; ``checked`` joins make
+    the planner decide between steps."""
+    seen = []
+
+    def segment_free(a: np.ndarray, b: np.ndarray, env: np.ndarray) -> np.ndarray:
+        seen.extend(_openblas_threads())
+        return np.ones(len(a), bool)
+
+    rng = np.random.default_rng(0)
+    starts, goals = rng.uniform(-0.4, 0.4, (2, queries, 2))
+    model = TimeField(2, 1, ModelConfig(fourier_features=8, encoder_width=8, encoder_blocks=1, generator_blocks=1))
+    spec = PlannerSpec(beta=0.03, d_g=0.05, max_iters=3, checked=checked)
+    plan(model.eval(), starts, goals, np.zeros(queries, int), spec, segment_free)
+    assert seen and set(seen) == {inside}
+    assert set(_openblas_threads()) == {2}
+
+
+def test_the_counts_come_back_when_the_block_raises(two_openblas_threads):
+    with pytest.raises(RuntimeError), one_blas_thread(BLAS_ROWS):
+        assert set(_openblas_threads()) == {1}
+        raise RuntimeError
+    assert set(_openblas_threads()) == {2}
