@@ -1,5 +1,5 @@
-"""A planner that decides between steps runs a batch with one OpenBLAS thread and gives the libraries their
-thread counts back; a few queries, and a plain descent, leave them as they are."""
+"""A planner that steps from Python runs a batch with one OpenBLAS thread and gives the libraries their
+thread counts back; a few queries, and a descent in compiled calls, leave them as they are."""
 
 from __future__ import annotations
 
@@ -9,6 +9,7 @@ from threadpoolctl import ThreadpoolController
 
 from pnmp.config import ModelConfig, PlannerSpec
 from pnmp.model import TimeField
+from pnmp.model.network import PerEnvironmentField
 from pnmp.model.blas_threads import one_blas_thread
 from pnmp.model.cpu_pass import BLAS_ROWS
 from pnmp.planning.planner import plan
@@ -28,12 +29,14 @@ def two_openblas_threads():
         yield
 
 
-@pytest.mark.parametrize("queries, checked, inside", [(BLAS_ROWS, True, 1), (BLAS_ROWS - 1, True, 2),
-                                                      (BLAS_ROWS, False, 2)])
-def test_a_batch_plans_with_one_openblas_thread_and_gives_the_counts_back(two_openblas_threads, queries, checked,
-                                                                          inside):
-    """The thread counts seen from the planner's segment test, called while it plans; ``checked`` joins make
-    the planner decide between steps."""
+@pytest.mark.parametrize("field_type, queries, checked, inside", [
+    (TimeField, BLAS_ROWS, True, 1), (TimeField, BLAS_ROWS - 1, True, 2), (TimeField, BLAS_ROWS, False, 2),
+    (PerEnvironmentField, BLAS_ROWS, False, 1)])
+def test_a_batch_plans_with_one_openblas_thread_and_gives_the_counts_back(two_openblas_threads, field_type, queries,
+                                                                          checked, inside):
+    """The thread counts seen from the planner's segment test, called while it plans. ``checked`` joins
+    make the planner decide between steps, and a field of one network per environment has no single
+    compiled pass: both step from Python."""
     seen = []
 
     def segment_free(a: np.ndarray, b: np.ndarray, env: np.ndarray) -> np.ndarray:
@@ -42,9 +45,10 @@ def test_a_batch_plans_with_one_openblas_thread_and_gives_the_counts_back(two_op
 
     rng = np.random.default_rng(0)
     starts, goals = rng.uniform(-0.4, 0.4, (2, queries, 2))
-    model = TimeField(2, 1, ModelConfig(fourier_features=8, encoder_width=8, encoder_blocks=1, generator_blocks=1))
+    cfg = ModelConfig(fourier_features=8, encoder_width=8, encoder_blocks=1, generator_blocks=1)
+    model = field_type(2, 2, cfg).eval()
     spec = PlannerSpec(beta=0.03, d_g=0.05, max_iters=3, checked=checked)
-    plan(model.eval(), starts, goals, np.zeros(queries, int), spec, segment_free)
+    plan(model, starts, goals, np.arange(queries) % 2, spec, segment_free)
     assert seen and set(seen) == {inside}
     assert set(_openblas_threads()) == {2}
 

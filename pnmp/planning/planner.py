@@ -97,11 +97,13 @@ def _restart(qs: np.ndarray, qg: np.ndarray, stalled: np.ndarray, env: np.ndarra
 def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarray, spec: PlannerSpec,
          segment_free: SegmentTest | None = None, speed: SpeedArrays | None = None,
          seed: int = 0) -> PlanResult:
-    """The paths of a batch of queries by the module's planner. A planner that decides between steps runs
-    them from Python, with pauses between the compiled passes' BLAS products in which OpenBLAS's threads go
-    to sleep and must be woken again: it plans with one BLAS thread (``one_blas_thread``). A plain descent's
-    compiled calls keep OpenBLAS busy, and its threads."""
-    with one_blas_thread(len(starts)) if _decides_between_steps(spec, segment_free) else nullcontext():
+    """The paths of a batch of queries by the module's planner. Where it steps from Python (it decides
+    between steps, or the field has no single compiled pass for the batch), the pauses between the compiled
+    passes' BLAS products let OpenBLAS's threads fall asleep, to be woken again at a cost: it plans with one
+    BLAS thread (``one_blas_thread``). A descent in compiled calls keeps OpenBLAS busy, and its threads."""
+    compiled = TimeGradients.of(field).compiled_one(len(starts)) is not None
+    stepwise = _decides_between_steps(spec, segment_free) or not compiled
+    with one_blas_thread(len(starts)) if stepwise else nullcontext():
         return _plan(field, starts, goals, env, spec, segment_free, speed, seed)
 
 
