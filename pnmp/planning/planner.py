@@ -101,10 +101,11 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
     between steps, or the field has no single compiled pass for the batch), the pauses between the compiled
     passes' BLAS products let OpenBLAS's threads fall asleep, to be woken again at a cost: it plans with one
     BLAS thread (``one_blas_thread``). A descent in compiled calls keeps OpenBLAS busy, and its threads."""
-    compiled = TimeGradients.of(field).compiled_one(len(starts)) is not None
-    stepwise = _decides_between_steps(spec, segment_free) or not compiled
+    gradients = TimeGradients.of(field)
+    decides = _decides_between_steps(spec, segment_free)
+    stepwise = decides or gradients.compiled_one(len(starts)) is None
     with one_blas_thread(len(starts)) if stepwise else nullcontext():
-        return _plan(field, starts, goals, env, spec, segment_free, speed, seed)
+        return _plan(gradients, starts, goals, env, spec, segment_free, speed, seed, plain=not decides)
 
 
 def _long_steps(spec: PlannerSpec, segment_free: SegmentTest | None) -> bool:
@@ -119,9 +120,10 @@ def _decides_between_steps(spec: PlannerSpec, segment_free: SegmentTest | None) 
                 or (spec.checked and segment_free))
 
 
-def _plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarray, spec: PlannerSpec,
-          segment_free: SegmentTest | None, speed: SpeedArrays | None, seed: int) -> PlanResult:
-    gradients = TimeGradients.of(field)
+def _plan(gradients: TimeGradients, starts: np.ndarray, goals: np.ndarray, env: np.ndarray, spec: PlannerSpec,
+          segment_free: SegmentTest | None, speed: SpeedArrays | None, seed: int, plain: bool) -> PlanResult:
+    """:func:`plan` with the field's passes; ``plain``: nothing but d_g and line of sight decides between
+    steps."""
     dtype = np.float32 if gradients.dtype == torch.float32 else np.float64
     qs, qg = np.array(starts, dtype), np.array(goals, dtype)
     env = np.asarray(env, np.int64)
@@ -152,7 +154,7 @@ def _plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarr
     done_at[met] = 0
     active = active[~met]
     every = spec.connect_every if segment_free is not None else 0
-    long_steps, plain = _long_steps(spec, segment_free), not _decides_between_steps(spec, segment_free)
+    long_steps = _long_steps(spec, segment_free)
     it = 1
     while it <= spec.max_iters and len(active):
         if plain and gradients.compiled_one(len(active)) is not None:
