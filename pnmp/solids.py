@@ -21,9 +21,20 @@ import numpy as np
 import trimesh
 
 from pnmp.boxes import box_signed_distance
+from pnmp.errors import PnmpError
 
 PRIMITIVES = ("box", "cylinder", "sphere")
 CYLINDER_SECTIONS = 24   # of a cylinder's drawn and ball-fitted surface (its distance is exact)
+MAX_COORDINATE = 1e4     # metres: the largest position or size a robot or world file may give (float32 keeps mm there)
+
+
+def check_vertices(mesh: trimesh.Trimesh, where: Path | str) -> None:
+    """A one-line error when a vertex is not finite or lies farther than ``MAX_COORDINATE`` from the origin."""
+    bad = ~(np.abs(mesh.vertices) <= MAX_COORDINATE).all(axis=1)
+    if bad.any():
+        k = int(np.flatnonzero(bad)[0])
+        raise PnmpError(f"{where}: vertex {k} {mesh.vertices[k].tolist()}: expected finite coordinates of at most "
+                        f"{MAX_COORDINATE:g}")
 
 
 def primitive_mesh(kind: str, params: tuple[float, ...]) -> trimesh.Trimesh:

@@ -8,6 +8,7 @@ import numpy as np
 import trimesh
 
 from pnmp.errors import PnmpError, one_line
+from pnmp.solids import check_vertices
 
 MESH_FORMATS = (".obj", ".ply", ".stl", ".glb")
 POINT_FORMATS = (".ply", ".xyz", ".npy")
@@ -26,11 +27,13 @@ def load_mesh(path: Path) -> trimesh.Trimesh:
     """All triangles of the file as one mesh (a GLB scene is flattened), duplicate vertices merged."""
     _check_file(path, MESH_FORMATS, "mesh")
     try:
-        mesh = trimesh.load(path, force="mesh", process=True)
+        mesh = trimesh.load(path, force="mesh", process=False)
     except Exception as exc:  # trimesh raises many kinds of errors for bad files
         raise PnmpError(f"{path}: cannot read the mesh: {one_line(exc)}") from None
     if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
         raise PnmpError(f"{path}: the file holds no triangles")
+    check_vertices(mesh, path)
+    mesh.process()
     mesh.merge_vertices()
     mesh.update_faces(mesh.nondegenerate_faces())
     if len(mesh.faces) == 0:
@@ -50,12 +53,14 @@ def load_points(path: Path) -> np.ndarray:
             points = np.asarray(trimesh.load(path, process=False).vertices)
     except Exception as exc:
         raise PnmpError(f"{path}: cannot read the point cloud: {one_line(exc)}") from None
+    if points.dtype.kind not in "iuf":
+        raise PnmpError(f"{path}: expected an array of numbers, got dtype {points.dtype}")
     points = np.asarray(points, dtype=np.float64)
     if points.ndim != 2 or points.shape[1] != 3:
         raise PnmpError(f"{path}: expected points of shape (N, 3), got {points.shape}")
     points = points[np.isfinite(points).all(axis=1)]
     if len(points) == 0:
-        raise PnmpError(f"{path}: the file holds no points")
+        raise PnmpError(f"{path}: the file holds no points with finite coordinates")
     return points
 
 

@@ -13,7 +13,6 @@ allows the full turn).
 from __future__ import annotations
 
 import math
-import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
@@ -27,7 +26,7 @@ from pnmp.errors import PnmpError, one_line
 from pnmp.files import read_text
 from pnmp.robots.kinematics import ChainKinematics
 from pnmp.robots.srdf import Srdf, group_joints, read_srdf
-from pnmp.robots.urdf import (Joint, collision_shapes, link_names, pose_matrix, resolve_urdf,
+from pnmp.robots.urdf import (Joint, collision_shapes, link_names, parse_urdf, pose_matrix, resolve_urdf,
                               strip_undeclared_attributes, urdf_joints)
 from pnmp.solids import Solid
 
@@ -47,6 +46,9 @@ class SerialArm:
     offset: np.ndarray                       # (moving joints,)
     full_turn: np.ndarray                    # (dof,) whether the URDF allows the (revolute) joint a whole turn
     world_frames: frozenset[str]             # names of the URDF root's frame (with the SRDF's virtual joints')
+    urdf_joints: dict[str, Joint]            # every joint of the URDF by name
+    urdf_links: tuple[str, ...]              # every link of the URDF
+    srdf: Srdf | None                        # its planning groups, when the scene names an SRDF
 
     @property
     def dof(self) -> int:
@@ -55,6 +57,14 @@ class SerialArm:
     @property
     def links(self) -> list[str]:
         return list(self.shapes)
+
+    def group_planned_joints(self, group: str, where: str) -> list[str]:
+        """The joints that the SRDF's ``group`` plans (moving, no mimic), in the group's order; a one-line
+        error (``where``: the file and key that name it) when the robot has no SRDF or no such group."""
+        if self.srdf is None or group not in self.srdf.groups:
+            known = f"groups: {', '.join(self.srdf.groups) or 'none'}" if self.srdf else "no SRDF (robot.srdf)"
+            raise PnmpError(f"{where}: the robot has no planning group {group!r} ({known})")
+        return group_planned(self.srdf, group, self.urdf_joints, list(self.urdf_links))
 
     @property
     def joint_range(self) -> np.ndarray:
@@ -114,6 +124,11 @@ def _collision_adjacency(links: list[str], parents: dict[str, str]) -> frozenset
     return frozenset(pairs)
 
 
+def group_planned(srdf: Srdf, group: str, joints: dict[str, Joint], links: list[str]) -> list[str]:
+    """The joints of the SRDF's ``group`` that a planner moves: neither fixed nor mimicking another."""
+    return [n for n in group_joints(srdf, group, joints, links) if joints[n].type != "fixed" and joints[n].mimic is None]
+
+
 def _planned(spec: RobotSpec, srdf: Srdf | None, joints: dict[str, Joint], moving: list[str], links: list[str],
              source: str) -> list[str]:
     """The planned joints (``robot.joints``, the SRDF group's, or every moving joint that mimics none),
@@ -122,8 +137,7 @@ def _planned(spec: RobotSpec, srdf: Srdf | None, joints: dict[str, Joint], movin
     if spec.joints is not None:
         names, option = spec.joints, "robot.joints"
     elif spec.group is not None:
-        names, option = group_joints(srdf, spec.group, joints, links), f"robot.group {spec.group!r}"
-        names = [n for n in names if joints[n].type != "fixed" and joints[n].mimic is None]
+        names, option = group_planned(srdf, spec.group, joints, links), f"robot.group {spec.group!r}"
     else:
         return free
     for i, name in enumerate(names):
@@ -167,10 +181,9 @@ def load_arm(spec: RobotSpec, base_dir: Path = Path(".")) -> SerialArm:
     SRDF, joint or link name is a one-line PnmpError naming the file."""
     path = resolve_urdf(spec.urdf, base_dir)
     text = strip_undeclared_attributes(read_text(path, "URDF file"))
-    try:
-        joints, all_links = urdf_joints(text), link_names(text)
-    except (ET.ParseError, AttributeError, ValueError) as exc:
-        raise PnmpError(f"{path}: not a valid URDF: {one_line(exc)}") from None
+    root = parse_urdf(text, str(path))
+    joints, all_links = urdf_joints(root, str(path)), link_names(root, str(path))
+    link_shapes = collision_shapes(root, path.parent, str(path))
     for joint in joints.values():
         if joint.type not in SUPPORTED_JOINTS:
             raise PnmpError(f"{path}: joint {joint.name!r}: type {joint.type!r} is not supported "
@@ -187,11 +200,11 @@ def load_arm(spec: RobotSpec, base_dir: Path = Path(".")) -> SerialArm:
     spread, offset = _joint_map(moving, planned, joints, spec.fixed_joints, str(path))
     lo, hi = (np.asarray(v, float)[[moving.index(n) for n in planned]] for v in chain.get_joint_limits())
     lower, upper = np.maximum(lo, -math.pi), np.minimum(hi, math.pi)
-    if np.any(upper <= lower):
-        raise PnmpError(f"{path}: a planned joint has an empty joint range within [-pi, pi]")
+    for name, low, high, kept in zip(planned, lo, hi, upper > lower):
+        if not kept:
+            raise PnmpError(f"{path}: joint {name!r}: its <limit> [{low:g}, {high:g}] leaves no range within [-pi, pi]")
     frames = chain.get_frame_names(exclude_fixed=False)
-    shapes = collision_shapes(text, path.parent, str(path))
-    shapes = {link: shapes[link] for link in frames if link in shapes}
+    shapes = {link: link_shapes[link] for link in frames if link in link_shapes}
     if not shapes:
         raise PnmpError(f"{path}: no <collision> geometry on the chain")
     allowed = set()
@@ -209,4 +222,5 @@ def load_arm(spec: RobotSpec, base_dir: Path = Path(".")) -> SerialArm:
                      adjacent=_collision_adjacency(list(shapes), parents) | allowed,
                      base_pose=pose_matrix(spec.base_xyz, spec.base_rpy), spread=spread, offset=offset,
                      full_turn=((hi - lo) >= 2 * math.pi - 1e-9) & np.array([joints[n].type != "prismatic" for n in planned]),
-                     world_frames=frozenset({*roots, *(srdf.world_frames if srdf else ())}))
+                     world_frames=frozenset({*roots, *(srdf.world_frames if srdf else ())}),
+                     urdf_joints=joints, urdf_links=tuple(all_links), srdf=srdf)

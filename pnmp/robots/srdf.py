@@ -16,6 +16,7 @@ from pathlib import Path
 from pnmp.errors import PnmpError, one_line
 from pnmp.files import read_text
 from pnmp.robots.urdf import Joint
+from pnmp.robots.xml_numbers import SRDF_NUMBERS, check_numbers
 
 
 @dataclass(frozen=True)
@@ -32,6 +33,7 @@ def read_srdf(path: Path) -> Srdf:
         root = ET.fromstring(read_text(path, "SRDF file"))
     except ET.ParseError as exc:
         raise PnmpError(f"{path}: not valid XML: {one_line(exc)}") from None
+    check_numbers(root, SRDF_NUMBERS, str(path))
     groups = {g.get("name"): g for g in root.findall("group")}
     disabled = []
     for i, pair in enumerate(root.findall("disable_collisions")):

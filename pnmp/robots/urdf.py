@@ -21,7 +21,8 @@ import trimesh
 from scipy.spatial.transform import Rotation
 
 from pnmp.errors import PnmpError, one_line
-from pnmp.solids import Solid
+from pnmp.robots.xml_numbers import URDF_NUMBERS, check_numbers, parse_numbers
+from pnmp.solids import Solid, check_vertices
 
 PACKAGED = {"airo-models": "airo_models"}
 
@@ -69,6 +70,7 @@ def origin_matrix(element: ET.Element | None) -> np.ndarray:
 
 
 MESH_FORMATS = (".stl", ".dae", ".obj")
+GEOMETRY = {"box": ("size",), "cylinder": ("radius", "length"), "sphere": ("radius",)}   # Solid's params
 
 
 @dataclass(frozen=True)
@@ -119,22 +121,23 @@ def mesh_path(filename: str, urdf_dir: Path, where: str) -> Path:
 def read_mesh(path: Path, where: str) -> trimesh.Trimesh:
     """All triangles of a mesh file as one mesh, duplicate vertices merged."""
     try:
-        mesh = trimesh.load(path, force="mesh")
+        mesh = trimesh.load(path, force="mesh", process=False)
     except Exception as exc:  # trimesh raises many kinds of errors for bad files
         raise PnmpError(f"{where}: {path}: cannot read the mesh: {one_line(exc)}") from None
     if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
         raise PnmpError(f"{where}: {path}: the mesh holds no triangles")
+    check_vertices(mesh, f"{where}: {path}")
+    mesh.process()
     mesh.merge_vertices()
     return mesh
 
 
-def _floats(text: str | None, count: int, where: str) -> tuple[float, ...]:
-    try:
-        values = tuple(float(v) for v in (text or "").split())
-    except ValueError:
-        values = ()
-    if len(values) != count or not all(math.isfinite(v) and v > 0 for v in values):
-        raise PnmpError(f"{where}: expected {count} positive numbers, got {text!r}")
+def _required(element: ET.Element, attribute: str, where: str) -> tuple[float, ...]:
+    """The numbers of a geometry's attribute that must be there (checked by ``URDF_NUMBERS``' rule)."""
+    rule = URDF_NUMBERS[element.tag][attribute]
+    values = parse_numbers(element.get(attribute), rule)
+    if values is None:
+        raise PnmpError(f"{where}: <{element.tag} {attribute}>: expected {rule[1]}, got {element.get(attribute)!r}")
     return values
 
 
@@ -147,29 +150,18 @@ def _shape(link: str, element: ET.Element, urdf_dir: Path, source: str) -> Solid
         raise PnmpError(f"{where}: a <collision> without geometry")
     if child.tag == "mesh":
         mesh = read_mesh(mesh_path(child.get("filename", ""), urdf_dir, where), where)
-        try:
-            scale = [float(v) for v in child.get("scale", "1 1 1").split()]
-        except ValueError:
-            scale = []
-        if len(scale) not in (1, 3):
-            raise PnmpError(f"{where}: <mesh scale>: expected 1 or 3 numbers, got {child.get('scale')!r}")
+        scale = _required(child, "scale", where) if child.get("scale") is not None else (1.0,)
         mesh.apply_scale(scale if len(scale) == 3 else scale * 3)
         return Solid.of_mesh(link, mesh, origin)
-    if child.tag == "box":
-        return Solid.primitive(link, "box", _floats(child.get("size"), 3, f"{where}: <box size>"), origin)
-    if child.tag == "cylinder":
-        params = (*_floats(child.get("radius"), 1, f"{where}: <cylinder radius>"),
-                  *_floats(child.get("length"), 1, f"{where}: <cylinder length>"))
-        return Solid.primitive(link, "cylinder", params, origin)
-    if child.tag == "sphere":
-        return Solid.primitive(link, "sphere", _floats(child.get("radius"), 1, f"{where}: <sphere radius>"), origin)
+    if child.tag in ("box", "cylinder", "sphere"):
+        params = [v for attribute in GEOMETRY[child.tag] for v in _required(child, attribute, where)]
+        return Solid.primitive(link, child.tag, tuple(params), origin)
     raise PnmpError(f"{where}: unsupported collision geometry <{child.tag}>")
 
 
-def collision_shapes(text: str, urdf_dir: Path, source: str) -> dict[str, list[Solid]]:
+def collision_shapes(root: ET.Element, urdf_dir: Path, source: str) -> dict[str, list[Solid]]:
     """Every link's collision shapes in its frame, for the links that have any (``source``: the URDF
     file, for messages)."""
-    root = ET.fromstring(text)
     shapes: dict[str, list[Solid]] = {}
     for link in root.findall("link"):
         found = [_shape(link.get("name"), c, urdf_dir, source) for c in link.findall("collision")]
@@ -178,18 +170,83 @@ def collision_shapes(text: str, urdf_dir: Path, source: str) -> dict[str, list[S
     return shapes
 
 
-def urdf_joints(text: str) -> dict[str, Joint]:
-    """Every ``<joint>`` by name, in the file's order."""
-    out = {}
-    for j in ET.fromstring(text).findall("joint"):
+def parse_urdf(text: str, source: str) -> ET.Element:
+    """The URDF's ``<robot>`` element, its numbers checked (``pnmp.robots.xml_numbers``); a one-line error
+    naming ``source`` when it is not XML."""
+    try:
+        root = ET.fromstring(text)
+    except ET.ParseError as exc:
+        raise PnmpError(f"{source}: not a valid URDF: {one_line(exc)}") from None
+    if root.tag != "robot":
+        raise PnmpError(f"{source}: not a valid URDF: the root element is <{root.tag}>, not <robot>")
+    check_numbers(root, URDF_NUMBERS, source)
+    return root
+
+
+def _named(element: ET.Element, tag: str, attribute: str, where: str) -> str:
+    """The ``attribute`` of ``element``'s child ``tag`` (``<parent link>``), or a one-line error."""
+    child = element.find(tag)
+    value = child.get(attribute) if child is not None else None
+    if not value:
+        raise PnmpError(f"{where}: expected <{tag} {attribute}=...>")
+    return value
+
+
+def urdf_joints(root: ET.Element, source: str) -> dict[str, Joint]:
+    """Every ``<joint>`` by name, in the file's order, checked to make one tree of the file's links: each
+    joint joins two links of the file, each link is the child of at most one joint, one link (the root) of
+    none, and no link lies below itself."""
+    links = link_names(root, source)
+    out: dict[str, Joint] = {}
+    for k, j in enumerate(root.findall("joint")):
+        name = j.get("name")
+        where = f"{source}: joint {name!r}" if name else f"{source}: joint {k}"
+        if not name or name in out:
+            raise PnmpError(f"{where}: expected a name of its own" + (" (two joints have it)" if name else ""))
+        parent, child = _named(j, "parent", "link", where), _named(j, "child", "link", where)
+        for link in (parent, child):
+            if link not in links:
+                raise PnmpError(f"{where}: {link!r} is not a <link> of the file")
+        limit = j.find("limit")
+        if limit is not None and j.get("type") in ("revolute", "prismatic") and \
+                float(limit.get("lower", "0")) > float(limit.get("upper", "0")):
+            raise PnmpError(f"{where}: <limit>: lower {limit.get('lower', '0')} is above upper {limit.get('upper', '0')}")
         mimic = j.find("mimic")
         follows = None if mimic is None else (mimic.get("joint"), float(mimic.get("multiplier", "1")),
                                               float(mimic.get("offset", "0")))
-        out[j.get("name")] = Joint(j.get("name"), j.get("type"), j.find("parent").get("link"),
-                                   j.find("child").get("link"), follows)
+        out[name] = Joint(name, j.get("type"), parent, child, follows)
+    _check_tree(out, links, source)
     return out
 
 
-def link_names(text: str) -> list[str]:
-    """Every ``<link>``'s name, in the file's order."""
-    return [link.get("name") for link in ET.fromstring(text).findall("link")]
+def _check_tree(joints: dict[str, Joint], links: list[str], source: str) -> None:
+    above: dict[str, Joint] = {}
+    for joint in joints.values():
+        if joint.child in above:
+            raise PnmpError(f"{source}: link {joint.child!r} is the child of two joints "
+                            f"({above[joint.child].name!r}, {joint.name!r}): a URDF is a tree")
+        above[joint.child] = joint
+    roots = [link for link in links if link not in above]
+    for link in links:
+        seen, up = {link}, link
+        while up in above:
+            up = above[up].parent
+            if up in seen:
+                raise PnmpError(f"{source}: joint {above[link].name!r}: link {link!r} lies below itself "
+                                f"(the joints make a cycle): a URDF is a tree")
+            seen.add(up)
+    if len(roots) != 1:
+        raise PnmpError(f"{source}: links {roots[0]!r} and {roots[1]!r} are both roots (no joint joins them): "
+                        f"a URDF is one tree")
+
+
+def link_names(root: ET.Element, source: str) -> list[str]:
+    """Every ``<link>``'s name, in the file's order, each given once."""
+    names = [link.get("name") for link in root.findall("link")]
+    for k, name in enumerate(names):
+        if not name or name in names[:k]:
+            raise PnmpError(f"{source}: link {name or k!r}: expected a name of its own"
+                            + (" (two links have it)" if name else ""))
+    if not names:
+        raise PnmpError(f"{source}: not a valid URDF: no <link>")
+    return names

@@ -24,23 +24,35 @@ from scipy.spatial.transform import Rotation
 from pnmp.config import MAX_BOXES
 from pnmp.errors import PnmpError, short_repr
 from pnmp.files import read_yaml
-from pnmp.solids import Obstacles, Solid
+from pnmp.solids import MAX_COORDINATE, Obstacles, Solid
 
 PRIMITIVE_TYPES = {1: "box", 2: "sphere", 3: "cylinder", 4: "cone"}   # shape_msgs/SolidPrimitive
 DIMENSIONS = {"box": 3, "sphere": 1, "cylinder": 2}
 ADD = (0, "0", "ADD", "add", "\x00", b"\x00")
 
 
-def _numbers(value: Any, keys: str, where: str) -> np.ndarray:
-    """``[a, b, ...]`` or ``{x: a, y: b, ...}`` with the given ``keys`` as finite floats."""
+def _numbers(value: Any, keys: str, where: str, bound: float = np.inf) -> np.ndarray:
+    """``[a, b, ...]`` or ``{x: a, y: b, ...}`` with the given ``keys`` as finite floats of at most
+    ``bound`` in size."""
     if isinstance(value, dict):
         if set(value) - set(keys) or not set(keys[:3]) <= set(value):
             raise PnmpError(f"{where}: expected the keys {', '.join(keys)}, got {short_repr(value)}")
         value = [value.get(k, 1.0) for k in keys]   # a quaternion without w: w = 1
     if not (isinstance(value, list) and len(value) == len(keys)
-            and all(type(v) in (int, float) and np.isfinite(v) for v in value)):
-        raise PnmpError(f"{where}: expected {len(keys)} numbers, got {short_repr(value)}")
+            and all(type(v) in (int, float) and np.isfinite(v) and abs(v) <= bound for v in value)):
+        limit = "" if bound == np.inf else f" of at most {bound:g} m"
+        raise PnmpError(f"{where}: expected {len(keys)} finite numbers{limit}, got {short_repr(value)}")
     return np.asarray(value, float)
+
+
+def _rotation(q: np.ndarray, where: str) -> np.ndarray:
+    """The rotation matrix of the quaternion ``q`` ([x, y, z, w], any non-zero length: scaled by its
+    largest entry first, so that its norm neither overflows nor underflows)."""
+    largest = np.abs(q).max()
+    if largest == 0:
+        raise PnmpError(f"{where}: a zero quaternion")
+    q = q / largest
+    return Rotation.from_quat(q / np.linalg.norm(q)).as_matrix()
 
 
 def pose_of(value: Any, where: str) -> np.ndarray:
@@ -51,12 +63,9 @@ def pose_of(value: Any, where: str) -> np.ndarray:
     if not isinstance(value, dict) or set(value) - {"position", "orientation"}:
         raise PnmpError(f"{where}: expected a pose with position and orientation, got {short_repr(value)}")
     if value.get("position") is not None:
-        pose[:3, 3] = _numbers(value["position"], "xyz", f"{where}.position")
+        pose[:3, 3] = _numbers(value["position"], "xyz", f"{where}.position", MAX_COORDINATE)
     if value.get("orientation") is not None:
-        q = _numbers(value["orientation"], "xyzw", f"{where}.orientation")
-        if np.linalg.norm(q) < 1e-9:
-            raise PnmpError(f"{where}.orientation: a zero quaternion")
-        pose[:3, :3] = Rotation.from_quat(q / np.linalg.norm(q)).as_matrix()
+        pose[:3, :3] = _rotation(_numbers(value["orientation"], "xyzw", f"{where}.orientation"), f"{where}.orientation")
     return pose
 
 
@@ -93,8 +102,9 @@ def _primitive(value: Any, where: str) -> tuple[str, tuple[float, ...]]:
         raise PnmpError(f"{where}.type: unsupported primitive {short_repr(raw)} (supported: box, sphere, cylinder)")
     dims = value.get("dimensions")
     if not (isinstance(dims, list) and len(dims) == DIMENSIONS[kind]
-            and all(type(v) in (int, float) and np.isfinite(v) and v > 0 for v in dims)):
-        raise PnmpError(f"{where}.dimensions: a {kind} needs {DIMENSIONS[kind]} positive numbers, got {short_repr(dims)}")
+            and all(type(v) in (int, float) and 0 < v <= MAX_COORDINATE for v in dims)):
+        raise PnmpError(f"{where}.dimensions: a {kind} needs {DIMENSIONS[kind]} numbers > 0 and at most "
+                        f"{MAX_COORDINATE:g} m, got {short_repr(dims)}")
     if kind == "cylinder":   # MoveIt: [height, radius]; Solid: (radius, length)
         return kind, (float(dims[1]), float(dims[0]))
     return kind, tuple(float(v) for v in dims)
@@ -103,7 +113,7 @@ def _primitive(value: Any, where: str) -> tuple[str, tuple[float, ...]]:
 def _mesh(value: Any, where: str) -> trimesh.Trimesh:
     if not isinstance(value, dict):
         raise PnmpError(f"{where}: expected a mesh with vertices and triangles, got {short_repr(value)}")
-    vertices = np.array([_numbers(v, "xyz", f"{where}.vertices.{k}")
+    vertices = np.array([_numbers(v, "xyz", f"{where}.vertices.{k}", MAX_COORDINATE)
                          for k, v in enumerate(_list(value.get("vertices"), f"{where}.vertices"))]).reshape(-1, 3)
     triangles = []
     for k, t in enumerate(_list(value.get("triangles"), f"{where}.triangles")):
