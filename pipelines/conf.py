@@ -18,7 +18,7 @@ from typing import Any
 from pydantic import ValidationError
 
 from pnmp.config import BaselineConfig, MethodConfig, RunConfig, SceneConfig, check_name, validation_error
-from pnmp.errors import PnmpError, short_repr
+from pnmp.errors import PnmpError, cut, short_repr
 from pnmp.files import is_file, parse_yaml, read_yaml
 from pnmp.scenes import Scene
 from pnmp.scenes.scene import build_scene
@@ -84,6 +84,9 @@ def _merge(base: dict, layer: dict, source: str, sources: dict, prefix: tuple = 
         sources[path] = source
 
 
+MAX_KEY_PARTS = 16   # of a --set key (a.b.c): deeper than any setting
+
+
 def parse_override(text: str) -> tuple[list[str], Any]:
     """``train.epochs=10`` -> (["train", "epochs"], 10); the value is parsed as YAML."""
     if "=" not in text:
@@ -91,6 +94,8 @@ def parse_override(text: str) -> tuple[list[str], Any]:
     key, raw = text.split("=", 1)
     if not key.strip():
         raise PnmpError(f"--set: empty key in {short_repr(text)}")
+    if key.count(".") >= MAX_KEY_PARTS:
+        raise PnmpError(f"--set: {short_repr(key)}: a key of at most {MAX_KEY_PARTS} parts, got {key.count('.') + 1}")
     try:
         value = parse_yaml(raw, "--set")
     except PnmpError:   # not YAML: the text itself
@@ -140,6 +145,9 @@ def load_run_config(scene: SceneConfig, scene_path: Path, preset: str, method: s
         method_path = config_file("methods", method, "--method")
         method_layer = read_yaml(method_path)
         method_overrides = method_layer.pop("overrides", {}) or {}
+        if not isinstance(method_overrides, dict):
+            raise PnmpError(f"{shown(method_path)}: overrides: expected a mapping of sections to their changes "
+                            f"(data, model, train, ...), got {short_repr(method_overrides)}")
         _merge(merged, {"method": method_layer}, shown(method_path), sources)
         _merge(merged, method_overrides, shown(method_path), sources)
         kind = method_layer.get("type")
@@ -148,7 +156,7 @@ def load_run_config(scene: SceneConfig, scene_path: Path, preset: str, method: s
     _merge(merged, scene.presets.get(preset, {}), f"{scene_path} (presets.{preset})", sources)
     for text in overrides:
         keys, value = parse_override(text)
-        _merge(merged, _nest(keys, value), f"--set {text}", sources)
+        _merge(merged, _nest(keys, value), f"--set {cut(text)}", sources)
     merged["preset"] = preset
     if isinstance(merged.get("method"), dict):
         merged["method"] = _method(merged["method"], sources, shown(preset_path))

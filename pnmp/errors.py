@@ -18,7 +18,7 @@ class PnmpError(Exception):
     """A problem with the user's input: a file, a key or a value. Printed as one line, never a traceback."""
 
 
-def _cut(text: str) -> str:
+def cut(text: str) -> str:
     """``text`` on one line, at most :data:`SHOWN_CHARS` characters."""
     text = " ".join(text.split())
     return text if len(text) <= SHOWN_CHARS else text[: SHOWN_CHARS - 3] + "..."
@@ -26,10 +26,10 @@ def _cut(text: str) -> str:
 
 def one_line(exc: Exception) -> str:
     """An exception's message, cut (its type's name when it has none)."""
-    return _cut(str(exc)) or type(exc).__name__
+    return cut(str(exc)) or type(exc).__name__
 
 
 def short_repr(value: Any) -> str:
     """``repr(value)``, cut, without building the whole repr first (a YAML alias bomb's value would take
     hundreds of megabytes)."""
-    return _cut(_SHORT.repr(value))
+    return cut(_SHORT.repr(value))

@@ -1,8 +1,9 @@
 """Reading a user's text files with one-line errors: UTF-8 text, YAML mappings and JSON.
 
 YAML is read by :class:`StrictYamlLoader`: the safe loader that also refuses duplicate keys, refuses a
-document that its aliases expand past :data:`MAX_YAML_VALUES` values (an alias bomb), and reads ``1e-3``
-as a number, as YAML 1.2 does (PyYAML's YAML 1.1 makes it a string).
+document whose aliases add more than :data:`MAX_YAML_VALUES` values to it (an alias bomb) or that is nested
+deeper than :data:`MAX_YAML_DEPTH` levels, and reads ``1e-3`` as a number, as YAML 1.2 does (PyYAML's YAML
+1.1 makes it a string).
 """
 
 from __future__ import annotations
@@ -16,7 +17,8 @@ import yaml
 
 from pnmp.errors import PnmpError, short_repr
 
-MAX_YAML_VALUES = 100_000   # values of a document with its aliases expanded
+MAX_YAML_VALUES = 100_000   # values that a document's aliases may add to it, expanded
+MAX_YAML_DEPTH = 64         # levels of nesting: deeper than any config or MoveIt file
 
 _FLOAT_1_2 = re.compile(r"^[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?$")   # 1e-3, 1.0e3: not YAML 1.1 floats
 
@@ -42,29 +44,32 @@ class StrictYamlLoader(yaml.SafeLoader):
     def get_single_node(self) -> yaml.Node | None:
         node = super().get_single_node()
         if node is not None:
-            _count_values(node, {}, set())
+            counts: dict[int, int] = {}
+            expanded = _count_values(node, counts, set(), 0)
+            if expanded - len(counts) > MAX_YAML_VALUES:   # values that aliases add to the document's own nodes
+                raise yaml.composer.ComposerError(None, None, f"its aliases expand it by more than {MAX_YAML_VALUES} "
+                                                  f"values", node.start_mark)
         return node
 
 
 StrictYamlLoader.add_implicit_resolver("tag:yaml.org,2002:float", _FLOAT_1_2, list("-+0123456789."))
 
 
-def _count_values(node: yaml.Node, counts: dict[int, int], open_nodes: set[int]) -> int:
-    """The number of values under ``node`` with every alias expanded; an error past the limit or on a
-    recursive alias (a collection that holds itself)."""
+def _count_values(node: yaml.Node, counts: dict[int, int], open_nodes: set[int], depth: int) -> int:
+    """The number of values under ``node`` with every alias expanded (``counts``: each distinct node's); an
+    error on a recursive alias (a collection that holds itself) or past :data:`MAX_YAML_DEPTH` levels."""
     key = id(node)
     if key in counts:
         return counts[key]
     if key in open_nodes:
         raise yaml.composer.ComposerError(None, None, "recursive alias (a collection that holds itself)", node.start_mark)
+    if depth > MAX_YAML_DEPTH:
+        raise yaml.composer.ComposerError(None, None, f"nested deeper than {MAX_YAML_DEPTH} levels", node.start_mark)
     open_nodes.add(key)
     children = ([c for pair in node.value for c in pair] if isinstance(node, yaml.MappingNode)
                 else node.value if isinstance(node, yaml.SequenceNode) else [])
-    counts[key] = 1 + sum(_count_values(c, counts, open_nodes) for c in children)
+    counts[key] = 1 + sum(_count_values(c, counts, open_nodes, depth + 1) for c in children)
     open_nodes.discard(key)
-    if counts[key] > MAX_YAML_VALUES:
-        raise yaml.composer.ComposerError(None, None, f"its aliases expand it to more than {MAX_YAML_VALUES} values",
-                                          node.start_mark)
     return counts[key]
 
 

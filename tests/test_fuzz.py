@@ -12,6 +12,7 @@ import pickle
 import sqlite3
 import subprocess
 import sys
+import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -214,6 +215,141 @@ def _model_cases(tmp_path: Path) -> list[Case]:
                        needle="a model of 3-D configurations", files=files)]
 
 
+URDF = "robot/arm3_description/urdf/arm3.urdf"
+SRDF = "robot/arm3.srdf"
+MOVEIT_SCENE = "scenes/scene0000.yaml"
+REQUEST = "requests/request0000.yaml"
+JOINT2_ORIGIN = '<origin xyz="0 0 0.3"/>'
+INERTIAL = '<link name="link1">\n    <inertial><mass value="{}"/><inertia ixx="{}" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>'
+
+
+def _npy(array) -> bytes:
+    import io
+
+    import numpy as np
+
+    out = io.BytesIO()
+    np.save(out, np.asarray(array), allow_pickle=True)
+    return out.getvalue()
+
+
+def _robot_cases() -> list[Case]:
+    """Bad robot files, MoveIt scenes and requests: the MoveIt world of ``test_moveit`` with one edit each
+    (``old`` replaced by ``new`` once in ``file``); bad mesh and point files in scenes of their own."""
+    import numpy as np
+    from test_moveit import write_world
+
+    with tempfile.TemporaryDirectory() as folder:
+        root = write_world(Path(folder)).parent
+        world = {str(f.relative_to(root)): f.read_bytes() for f in root.rglob("*") if f.is_file()}
+    evaluate = ("evaluate", "-s", "arm3.yaml", "-p", "smoke", "--queries", "queries.json")
+
+    def edited(name: str, file: str, old: str, new: str, needle: str, args: tuple[str, ...] = (),
+               extra: dict | None = None) -> Case:
+        text = world[file].decode()
+        assert old in text, (name, old)
+        files = {**world, file: text.replace(old, new, 1).encode(), **(extra or {})}
+        return Case(name, args or ("sample", "-s", "arm3.yaml", "-p", "smoke"), needle, files)
+
+    bad_obj = "v 0 0 0\nv 1 0 0\nv 0 nan 0\nf 1 2 3\n"
+    huge_obj = "v 0 0 0\nv 1e300 0 0\nv 0 1 0\nf 1 2 3\n"
+    points = "name: x\ndim: 3\npoints: {path: p.npy, grid: 8}\n"
+    return [
+        # URDF numbers: origins, axes, limits, mimic factors, geometry, inertia
+        edited("urdf origin nan", URDF, JOINT2_ORIGIN, '<origin xyz="nan 0 0.3"/>',
+               "arm3.urdf: joint 'joint2': <origin xyz>: expected 3 finite numbers of at most 10000 m, got 'nan 0 0.3'"),
+        edited("urdf origin huge", URDF, JOINT2_ORIGIN, '<origin xyz="1e300 0 0.3"/>', "joint 'joint2': <origin xyz>"),
+        edited("urdf origin words", URDF, JOINT2_ORIGIN, '<origin xyz="up 0 0.3"/>', "joint 'joint2': <origin xyz>"),
+        edited("urdf origin two numbers", URDF, JOINT2_ORIGIN, '<origin xyz="0 0.3"/>', "joint 'joint2': <origin xyz>"),
+        edited("urdf rpy inf", URDF, '<origin xyz="0 0 0.15"/>', '<origin xyz="0 0 0.15" rpy="0 inf 0"/>',
+               "link 'link1': <origin rpy>: expected 3 finite numbers, got '0 inf 0'"),
+        edited("urdf axis zero", URDF, '<axis xyz="0 0 1"/>', '<axis xyz="0 0 0"/>',
+               "joint 'joint1': <axis xyz>: expected 3 finite numbers, not all 0"),
+        edited("urdf axis nan", URDF, '<axis xyz="0 0 1"/>', '<axis xyz="0 nan 1"/>', "joint 'joint1': <axis xyz>"),
+        edited("urdf limit lower nan", URDF, 'lower="-1.5"', 'lower="nan"',
+               "joint 'joint2': <limit lower>: expected a finite number, got 'nan'"),
+        edited("urdf limit upper words", URDF, 'upper="1.5"', 'upper="high"', "joint 'joint2': <limit upper>"),
+        edited("urdf limit reversed", URDF, 'lower="-1.5" upper="1.5"', 'lower="1.5" upper="-1.5"',
+               "joint 'joint2': <limit>: lower 1.5 is above upper -1.5"),
+        edited("urdf limit outside a turn", URDF, 'lower="-1.5" upper="1.5"', 'lower="4" upper="5"',
+               "joint 'joint2': its <limit> [4, 5] leaves no range within [-pi, pi]"),
+        edited("urdf velocity negative", URDF, 'velocity="1"', 'velocity="-1"', "<limit velocity>: expected a finite number >= 0"),
+        edited("urdf effort inf", URDF, 'effort="1"', 'effort="inf"', "<limit effort>"),
+        edited("urdf mimic multiplier nan", URDF, 'multiplier="0.5"', 'multiplier="nan"',
+               "joint 'finger_joint': <mimic multiplier>: expected a finite number"),
+        edited("urdf mimic unknown joint", URDF, 'mimic joint="joint3"', 'mimic joint="joint9"', "<mimic joint='joint9'>: no such joint"),
+        edited("urdf mesh scale zero", URDF, 'link3.stl"/>', 'link3.stl" scale="0 0 0"/>',
+               "link 'link3': <mesh scale>: expected 1 or 3 numbers > 0, got '0 0 0'"),
+        edited("urdf mesh scale nan", URDF, 'link3.stl"/>', 'link3.stl" scale="nan"/>', "link 'link3': <mesh scale>"),
+        edited("urdf mesh scale two numbers", URDF, 'link3.stl"/>', 'link3.stl" scale="1 1"/>', "link 'link3': <mesh scale>"),
+        edited("urdf sphere radius nan", URDF, 'radius="0.03"', 'radius="nan"', "link 'finger': <sphere radius>"),
+        edited("urdf box size negative", URDF, 'size="0.3 0.06 0.06"', 'size="0.3 -0.06 0.06"', "link 'link2': <box size>"),
+        edited("urdf box size missing", URDF, 'size="0.3 0.06 0.06"', '', "link 'link2': <box size>: expected 3 numbers > 0"),
+        edited("urdf cylinder huge", URDF, 'length="0.3"', 'length="1e300"', "link 'link1': <cylinder length>"),
+        edited("urdf mass negative", URDF, '<link name="link1">', INERTIAL.format(-1, 1), "link 'link1': <mass value>"),
+        edited("urdf inertia nan", URDF, '<link name="link1">', INERTIAL.format(1, "nan"), "link 'link1': <inertia ixx>"),
+        edited("urdf mesh vertex nan", URDF, "package://arm3_description/meshes/link3.stl", "../meshes/bad.obj",
+               "bad.obj: vertex 2 [0.0, nan, 0.0]: expected finite coordinates",
+               extra={"robot/arm3_description/meshes/bad.obj": bad_obj}),
+        edited("urdf mesh vertex huge", URDF, "package://arm3_description/meshes/link3.stl", "../meshes/bad.obj",
+               "bad.obj: vertex 1", extra={"robot/arm3_description/meshes/bad.obj": huge_obj}),
+        # URDF trees
+        edited("urdf cycle", URDF, "</robot>", '<joint name="loop" type="fixed"><parent link="tool"/><child link="base_link"/></joint></robot>',
+               "lies below itself (the joints make a cycle)"),
+        edited("urdf two parents", URDF, "</robot>", '<joint name="extra" type="fixed"><parent link="base_link"/><child link="link2"/></joint></robot>',
+               "link 'link2' is the child of two joints ('joint2', 'extra')"),
+        edited("urdf two roots", URDF, "</robot>", '<link name="loose_part"/></robot>',
+               "links 'base_link' and 'loose_part' are both roots"),
+        edited("urdf joint to no link", URDF, '<child link="link2"/>', '<child link="link9"/>', "joint 'joint2': 'link9' is not a <link>"),
+        edited("urdf joint without child", URDF, '<child link="link2"/>', '', "joint 'joint2': expected <child link=...>"),
+        edited("urdf duplicate link", URDF, "</robot>", '<link name="link1"/></robot>', "link 'link1': expected a name of its own (two links have it)"),
+        edited("urdf duplicate joint", URDF, '<joint name="joint2"', '<joint name="joint1"', "joint 'joint1': expected a name of its own (two joints"),
+        edited("urdf root not robot", URDF, '<robot name="arm3">', '<model name="arm3">', "not a valid URDF"),
+        # SRDF numbers and groups
+        edited("srdf group state nan", SRDF, "</robot>", '<group_state name="home" group="arm"><joint name="joint1" value="nan"/></group_state></robot>',
+               "arm3.srdf: group_state 'home': <joint value>: expected finite numbers, got 'nan'"),
+        edited("srdf sphere radius negative", SRDF, "</robot>",
+               '<link_sphere_approximation link="link1"><sphere center="0 0 0" radius="-1"/></link_sphere_approximation></robot>',
+               "<sphere radius>: expected a finite number >= 0"),
+        edited("scene group unknown", "arm3.yaml", "group: arm,", "group: nope,", "robot.group: no group 'nope' (groups: arm, wrist)"),
+        # MoveIt planning scenes
+        edited("moveit position huge", MOVEIT_SCENE, "- 0.7495004165278026", "- 1.0e+300",
+               "world.collision_objects.0 ('rotated_box').primitive_poses.0.position: expected 3 finite numbers of at most 10000 m"),
+        edited("moveit position nan", MOVEIT_SCENE, "- 0.7495004165278026", "- .nan", "primitive_poses.0.position"),
+        edited("moveit quaternion zero", MOVEIT_SCENE, "- 0.3826834323650898\n      - 0.9238795325112867", "- 0.0\n      - 0.0",
+               "primitive_poses.0.orientation: a zero quaternion"),
+        edited("moveit quaternion inf", MOVEIT_SCENE, "- 0.9238795325112867", "- .inf", "primitive_poses.0.orientation: expected 4 finite numbers"),
+        edited("moveit dimensions huge", MOVEIT_SCENE, "- 0.1\n      type: box", "- 1.0e+300\n      type: box",
+               "primitives.0.dimensions: a box needs 3 numbers > 0 and at most 10000 m"),
+        # MoveIt requests
+        edited("request group unknown", REQUEST, "group_name: arm", "group_name: gripper",
+               "request0000.yaml: group_name 'gripper': the robot has no planning group 'gripper' (groups: arm, wrist)", evaluate),
+        edited("request group of other joints", REQUEST, "group_name: arm", "group_name: wrist",
+               "group_name 'wrist': plans the joints joint3, the scene's robot plans joint1, joint2, joint3", evaluate),
+        edited("request group a number", REQUEST, "group_name: arm", "group_name: 7", "group_name 7: expected the name", evaluate),
+        edited("request position nan", REQUEST, "position: -0.4", "position: .nan", "joint 'joint2': expected a finite number", evaluate),
+        # point clouds and meshes
+        scene("npy of strings", points, needle="p.npy: expected an array of numbers, got dtype <U1", extra={"p.npy": _npy([["a", "b", "c"]])}),
+        scene("npy of records", points, needle="p.npy: expected an array of numbers",
+              extra={"p.npy": _npy(np.zeros(4, dtype=[("x", "f4"), ("y", "f4"), ("z", "f4")]))}),
+        scene("npy of objects", points, needle="p.npy: cannot read the point cloud", extra={"p.npy": _npy(np.array([[1, None, 2]], dtype=object))}),
+        scene("npy 2 columns", points, needle="expected points of shape (N, 3), got (4, 2)", extra={"p.npy": _npy(np.zeros((4, 2)))}),
+        scene("npy all nan", points, needle="no points with finite coordinates", extra={"p.npy": _npy(np.full((4, 3), np.nan))}),
+        scene("mesh vertex nan", "name: x\ndim: 3\nmesh: {path: m.obj, grid: 8}\n", needle="m.obj: vertex 2", extra={"m.obj": bad_obj}),
+        scene("mesh vertex huge", "name: x\ndim: 3\nmesh: {path: m.obj, grid: 8}\n", needle="m.obj: vertex 1", extra={"m.obj": huge_obj}),
+        # method files and --set keys
+        wall_scene("method overrides a list", "train", "-p", "smoke", "-m", "m.yaml", needle="m.yaml: overrides: expected a mapping",
+                   files={"m.yaml": "name: m\ntype: pntfields\noverrides: [train]\n"}),
+        wall_scene("method overrides a string", "train", "-p", "smoke", "-m", "m.yaml", needle="m.yaml: overrides: expected a mapping",
+                   files={"m.yaml": "name: m\ntype: pntfields\noverrides: fast\n"}),
+        wall_scene("method file nested deeply", "train", "-p", "smoke", "-m", "m.yaml", needle="nested deeper than 64 levels",
+                   files={"m.yaml": "name: m\ntype: pntfields\noverrides: " + "{a: " * 300 + "1" + "}" * 300 + "\n"}),
+        override("set key 1500 deep", ".".join(["a"] * 1500) + "=1", "--set: 'a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a.a."),
+        override("set value nested deeply", "train.trainer=" + "{a: " * 300 + "1" + "}" * 300,
+                 "...: train.trainer: Input should be a valid dictionary"),
+    ]
+
+
 def _tree(root: Path) -> dict[str, tuple[int, int]]:
     """Every file under ``root``: (size, modification time)."""
     return {str(p.relative_to(root)): (p.stat().st_size, p.stat().st_mtime_ns) for p in root.rglob("*") if p.is_file()}
@@ -260,8 +396,8 @@ def _problems(case: Case, code: int, stderr: str, crash: str, statuses: list[str
 
 
 def test_bad_inputs_get_one_line_errors(tmp_path):
-    cases = CASES + _model_cases(tmp_path)
-    assert len(cases) >= 60 and len({c.name for c in cases}) == len(cases)
+    cases = CASES + _model_cases(tmp_path) + _robot_cases()
+    assert len(cases) >= 160 and len({c.name for c in cases}) == len(cases)
     cases_dir = tmp_path / "cases"
     folders = []
     for i, case in enumerate(cases):

@@ -314,6 +314,18 @@ def test_the_grids_of_rotated_solids_and_meshes_are_cached(world, scene, tmp_pat
         assert torch.equal(a.grid.values, b.grid.values) and torch.equal(b.grid.values, c.grid.values)
 
 
+def test_a_quaternion_of_any_finite_size_is_normalised():
+    """MoveIt normalises an orientation; so does the reader, without overflow (1e308s) or underflow."""
+    from pnmp.scenes.moveit import pose_of
+
+    half_turn_z = np.diag([-1.0, -1.0, 1.0])
+    for scale in (1e308, 1.0, 1e-310):
+        pose = pose_of({"position": [0.1, 0.0, 0.0], "orientation": [0.0, 0.0, scale, 0.0]}, "pose")
+        np.testing.assert_allclose(pose[:3, :3], half_turn_z, atol=1e-12)
+    even = pose_of({"orientation": [1e308] * 4}, "pose")[:3, :3]   # a third of a turn about (1, 1, 1)
+    np.testing.assert_allclose(even, [[0, 0, 1], [1, 0, 0], [0, 1, 0]], atol=1e-12)
+
+
 def test_requests_give_the_queries_and_report_the_invalid_ones(scene, world):
     """request0000 (env 0) is a query at its joint values (the finger's ignored); request0001 starts with
     link3 inside the crate of env 1: reported, not planned."""

@@ -3,7 +3,8 @@
 The start is ``start_state.joint_state`` (``name`` and ``position`` lists), the goal the first entry of
 ``goal_constraints`` with its ``joint_constraints`` (``joint_name``, ``position``); both by joint name, in
 radians. Joints that are not planned are ignored; a planned joint missing from either is an error. A joint
-that may turn a whole time is brought into [-pi, pi) first (``SerialArm.wrapped``).
+that may turn a whole time is brought into [-pi, pi) first (``SerialArm.wrapped``). A ``group_name`` must be
+a group of the robot's SRDF whose joints are the scene's planned joints.
 """
 
 from __future__ import annotations
@@ -48,9 +49,24 @@ def _mapping(value: Any, where: str) -> dict:
     return value
 
 
+def _check_group(request: dict, arm: SerialArm, path: Path) -> None:
+    """A ``group_name`` must be a group of the robot's SRDF that plans the scene's planned joints."""
+    group = request.get("group_name")
+    if group in (None, ""):
+        return
+    where = f"{path}: group_name {short_repr(group)}"
+    if not isinstance(group, str):
+        raise PnmpError(f"{where}: expected the name of a planning group")
+    planned = arm.group_planned_joints(group, where)
+    if set(planned) != set(arm.joint_names):
+        raise PnmpError(f"{where}: plans the joints {', '.join(planned) or 'none'}, the scene's robot plans "
+                        f"{', '.join(arm.joint_names)} (robot.group or robot.joints)")
+
+
 def read_request(path: Path, arm: SerialArm) -> tuple[np.ndarray, np.ndarray]:
     """(start, goal) joint values (dof,) of a motion-plan request file (module docstring)."""
     request = read_yaml(path)
+    _check_group(request, arm, path)
     state = _mapping(_mapping(request.get("start_state"), f"{path}: start_state").get("joint_state"),
                      f"{path}: start_state.joint_state")
     start = _planned(_by_name(state.get("name"), state.get("position"), arm, f"{path}: start_state.joint_state.name"),
