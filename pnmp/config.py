@@ -17,6 +17,7 @@ from pydantic import (AfterValidator, BaseModel, ConfigDict, Field, SerializeAsA
                       field_validator, model_validator)
 from pydantic import Strict as StrictType
 
+from pnmp.bounds import MAX_COORDINATE
 from pnmp.errors import PnmpError, short_repr
 
 NAME_PATTERN = r"^[A-Za-z0-9_][A-Za-z0-9_.-]{0,99}$"   # names that become file names: no leading dot or dash
@@ -184,7 +185,8 @@ class RobotSpec(Strict):
     joints: list[str] | None = Field(None, min_length=1)
     fixed_joints: dict[str, float] = {}
     end_link: str | None = None           # the chain from the root to this link only (None: the whole tree)
-    base_xyz: list[float] = Field([0.0, 0.0, 0.0], min_length=3, max_length=3)
+    base_xyz: list[Annotated[float, Field(ge=-MAX_COORDINATE, le=MAX_COORDINATE)]] = Field([0.0, 0.0, 0.0], min_length=3,
+                                                                                        max_length=3)
     base_rpy: list[float] = Field([0.0, 0.0, 0.0], min_length=3, max_length=3)
     spheres_per_shape: int = Field(8, ge=1, le=64)   # balls covering each collision mesh (robot-scene
                                                      # distance: conservative, pnmp/geometry/link_spheres.py)

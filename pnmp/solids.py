@@ -20,12 +20,12 @@ from dataclasses import dataclass, field
 import numpy as np
 import trimesh
 
+from pnmp.bounds import MAX_COORDINATE
 from pnmp.boxes import box_signed_distance
 from pnmp.errors import PnmpError
 
 PRIMITIVES = ("box", "cylinder", "sphere")
 CYLINDER_SECTIONS = 24   # of a cylinder's drawn and ball-fitted surface (its distance is exact)
-MAX_COORDINATE = 1e4     # metres: the largest position or size a robot or world file may give (float32 keeps mm there)
 
 
 def check_vertices(mesh: trimesh.Trimesh, where: Path | str) -> None:

@@ -10,8 +10,8 @@ import math
 import xml.etree.ElementTree as ET
 from collections.abc import Callable, Iterator
 
+from pnmp.bounds import MAX_COORDINATE
 from pnmp.errors import PnmpError, short_repr
-from pnmp.solids import MAX_COORDINATE
 
 Rule = tuple[tuple[int, ...], str, Callable[[tuple[float, ...]], bool]]
 

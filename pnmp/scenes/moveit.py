@@ -21,10 +21,11 @@ import numpy as np
 import trimesh
 from scipy.spatial.transform import Rotation
 
+from pnmp.bounds import MAX_COORDINATE
 from pnmp.config import MAX_BOXES
 from pnmp.errors import PnmpError, short_repr
 from pnmp.files import read_yaml
-from pnmp.solids import MAX_COORDINATE, Obstacles, Solid
+from pnmp.solids import Obstacles, Solid
 
 PRIMITIVE_TYPES = {1: "box", 2: "sphere", 3: "cylinder", 4: "cone"}   # shape_msgs/SolidPrimitive
 DIMENSIONS = {"box": 3, "sphere": 1, "cylinder": 2}
