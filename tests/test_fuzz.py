@@ -312,6 +312,10 @@ def _robot_cases() -> list[Case]:
                '<link_sphere_approximation link="link1"><sphere center="0 0 0" radius="-1"/></link_sphere_approximation></robot>',
                "<sphere radius>: expected a finite number >= 0"),
         edited("scene group unknown", "arm3.yaml", "group: arm,", "group: nope,", "robot.group: no group 'nope' (groups: arm, wrist)"),
+        edited("fixed joint outside its limit", "arm3.yaml", "group: arm,", "joints: [joint1, joint2], fixed_joints: {joint3: 1.0e+300},",
+               "robot.fixed_joints.joint3: 1e+300 is outside its <limit> [-2, 2]"),
+        edited("base position huge", "arm3.yaml", "group: arm,", "group: arm, base_xyz: [1.0e+300, 0, 0],",
+               "robot.base_xyz.0: Input should be less than or equal to 10000"),
         # MoveIt planning scenes
         edited("moveit position huge", MOVEIT_SCENE, "- 0.7495004165278026", "- 1.0e+300",
                "world.collision_objects.0 ('rotated_box').primitive_poses.0.position: expected 3 finite numbers of at most 10000 m"),

@@ -198,7 +198,12 @@ def load_arm(spec: RobotSpec, base_dir: Path = Path(".")) -> SerialArm:
     moving = chain.get_joint_parameter_names()
     planned = _planned(spec, srdf, joints, moving, all_links, str(path))
     spread, offset = _joint_map(moving, planned, joints, spec.fixed_joints, str(path))
-    lo, hi = (np.asarray(v, float)[[moving.index(n) for n in planned]] for v in chain.get_joint_limits())
+    limits = dict(zip(moving, zip(*(np.asarray(v, float) for v in chain.get_joint_limits()))))
+    for name, value in spec.fixed_joints.items():
+        low, high = limits[name]
+        if joints[name].type != "continuous" and not low <= value <= high:
+            raise PnmpError(f"{path}: robot.fixed_joints.{name}: {value:g} is outside its <limit> [{low:g}, {high:g}]")
+    lo, hi = (np.array([limits[n][k] for n in planned]) for k in (0, 1))
     lower, upper = np.maximum(lo, -math.pi), np.minimum(hi, math.pi)
     for name, low, high, kept in zip(planned, lo, hi, upper > lower):
         if not kept:
