@@ -54,7 +54,7 @@ def _ball_volume(env, rng: np.random.Generator, samples: int = 20000) -> dict[st
 
 
 def main() -> None:
-    from pnmp.geometry.fcl_distance import FclArmChecker
+    from pnmp.robots.fcl_clearance import FclArmChecker
     from pnmp.solids import Obstacles
     from pnmp_app.conf import load_scene
 

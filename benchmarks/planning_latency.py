@@ -238,7 +238,7 @@ def throughput(scene, field, spec, n: int) -> None:
 def classical(scene, queries, n: int, time_limit: float) -> None:
     """RRT-Connect + simplify one query at a time in this process (its first solution and the simplified
     path's time), and the straight line (one segment test)."""
-    from pnmp.baselines.ompl_planners import EnvPlanner, OmplParams
+    from pnmp.ompl_planning import EnvPlanner, OmplParams
     from pnmp.planning.evaluation import judge
     from pnmp.planning.metrics import segments_free
 

@@ -66,7 +66,7 @@ def main() -> None:
     from pnmp_app.context import make_context
     from pnmp_app.tracking import log_metrics, stage_run
     from pnmp.atomic import atomic_path
-    from pnmp.viz.compare import sr_vs_train_time_figure
+    from pnmp.viz.comparison_plots import sr_vs_train_time_figure
     from pnmp.viz.save import save_png
 
     parser = argparse.ArgumentParser(description=__doc__)

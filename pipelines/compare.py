@@ -14,7 +14,7 @@ from pnmp.atomic import atomic_path, write_json
 from pnmp.config import check_name
 from pnmp.errors import PnmpError
 from pnmp.planning.path_store import load_outcomes, load_paths
-from pnmp.viz.compare import all_paths_figure, sr_vs_time_figure, sr_vs_train_time_figure
+from pnmp.viz.comparison_plots import all_paths_figure, sr_vs_time_figure, sr_vs_train_time_figure
 from pnmp.viz.save import save_png
 
 REFERENCE = "rrt_connect"   # the classical planner whose time and path length the others are compared with

@@ -18,9 +18,9 @@ from pnmp.model import TimeField
 from pnmp.planning.evaluation import Evaluation, evaluate_neural
 from pnmp.planning.field_error import ReferenceTimes, field_error, field_error_supported, fmm_reference
 from pnmp.planning.path_store import save_paths
-from pnmp.planning.queries import load_queries
+from pnmp.planning.user_queries import load_queries
 from pnmp.planning.trajectory import arm_trajectory, write_trajectory
-from pnmp.viz.paths import path_picture
+from pnmp.viz.path_picture import path_picture
 from pnmp.viz.save import save_png
 
 

@@ -18,7 +18,7 @@ from pnmp.planning.moveit_requests import read_request
 from pnmp.planning.evaluation import plan_queries
 from pnmp.planning.smoothing import shortcut
 from pnmp.planning.trajectory import arm_trajectory, check_format, write_trajectory
-from pnmp.viz.paths import path_picture
+from pnmp.viz.path_picture import path_picture
 from pnmp.viz.save import save_png
 
 

@@ -19,7 +19,7 @@ import numpy as np
 
 from pnmp.atomic import write_json
 from pnmp.baselines import make_baseline
-from pnmp.baselines.ompl_planners import OmplParams
+from pnmp.ompl_planning import OmplParams
 from pnmp.data.sampling import candidate_queries
 from pnmp.errors import PnmpError
 from pnmp.planning.feasible import EnvQueries, feasible_queries

@@ -21,6 +21,7 @@ from numpy.typing import DTypeLike
 from scipy.ndimage import map_coordinates
 
 from pnmp.bars import track
+from pnmp.errors import PnmpError
 
 if TYPE_CHECKING:
     from torch import Tensor
@@ -145,3 +146,13 @@ class Grid:
         inside = np.asarray(phi < 0) if blocked is None else np.ma.filled(phi < 0, False)
         t[inside] = (radius / speed)[inside]
         return t
+
+
+def grid_nodes_where(mask: np.ndarray, where: str, what: str) -> np.ndarray:
+    """The indices of the grid nodes where ``mask`` holds; a one-line error naming ``where`` (the scene file
+    and environment) and ``what`` when none does."""
+    found = np.flatnonzero(mask)
+    if not len(found):
+        raise PnmpError(f"{where}: no grid node {what} of {len(mask)}: leave more free "
+                        f"space or refine the grid (the fmm baseline's grid_2d / grid_3d)")
+    return found

@@ -74,6 +74,56 @@ def test_first_level_import_graph_has_no_cycle():
         f"{a} -> {b} in {graph[a][b]}" for a, b in zip(cycle, cycle[1:]))
 
 
+def module_graph(package: Path = PACKAGE) -> dict[str, dict[str, int]]:
+    """module -> {module of pnmp it imports: the line}, every module of the package (a package's
+    ``__init__`` by the package's name), with the imports under ``TYPE_CHECKING`` too."""
+    modules = {}
+    for path in sorted(package.rglob("*.py")):
+        parts = ["pnmp", *path.relative_to(package).with_suffix("").parts]
+        modules[".".join(parts[:-1] if parts[-1] == "__init__" else parts)] = path
+    graph: dict[str, dict[str, int]] = {}
+    for name, path in modules.items():
+        inside = path.relative_to(package).parent.parts
+        graph[name] = {}
+        for imported in _imported(path, ["pnmp", *inside]):
+            while imported not in modules and "." in imported:   # ``from pnmp.x import f``: the module pnmp.x
+                imported = imported.rsplit(".", 1)[0]
+            if imported in modules and imported != name:
+                graph[name].setdefault(imported, 1)
+    return graph
+
+
+def test_no_module_imports_itself_through_others():
+    """No import circle between any two modules (a package and its own modules included)."""
+    graph = module_graph()
+    assert len(graph) > 90 and graph["pnmp.planning.planner"], "the graph holds every module's imports"
+    cycle = find_cycle(graph)
+    assert cycle is None, "import cycle " + " -> ".join(cycle)
+
+
+def test_planning_and_geometry_stand_below_what_they_must_not_know():
+    """The planner and its checks use the OMPL wrapper and the grids, not the baselines or the training
+    data; the geometry knows no robot."""
+    graph = module_graph()
+    rules = {"pnmp.planning.": ("pnmp.baselines", "pnmp.data", "pnmp.training", "pnmp.methods"),
+             "pnmp.geometry.": ("pnmp.robots", "pnmp.planning", "pnmp.baselines"),
+             "pnmp.baselines.": ("pnmp.planning.planner", "pnmp.training", "pnmp.methods")}
+    wrong = [f"{module} imports {imported}" for module, imports in graph.items() for prefix, banned in rules.items()
+             if module.startswith(prefix) for imported in imports if imported.startswith(banned)]
+    assert not wrong, wrong
+    assert "pnmp.ompl_planning" in graph["pnmp.planning.feasible"] and "pnmp.ompl_planning" in graph["pnmp.planning.repair"]
+
+
+def test_module_file_names_say_what_they_hold():
+    """No two modules of the library share a file name (``arm.py`` in three folders said little)."""
+    names: dict[str, list[str]] = {}
+    for path in PACKAGE.rglob("*.py"):
+        if path.name != "__init__.py":
+            names.setdefault(path.name, []).append(str(path.relative_to(PACKAGE)))
+    assert len(names) > 80
+    assert {n: p for n, p in names.items() if len(p) > 1} == {}
+
+
 def test_the_library_imports_no_tracking_cli_or_application_code():
     """Every module of pnmp imports with mlflow, typer and the application package blocked."""
     script = (

@@ -13,7 +13,7 @@ import torch
 from scipy.spatial.transform import Rotation
 
 from pnmp.config import RobotSpec
-from pnmp.geometry.fcl_distance import FclArmChecker
+from pnmp.robots.fcl_clearance import FclArmChecker
 from pnmp.geometry.link_spheres import ArmBalls
 from pnmp.robots.arm import load_arm
 from pnmp.robots.urdf import origin_matrix, resolve_urdf, strip_undeclared_attributes
@@ -222,7 +222,7 @@ def test_the_arms_speed_check_bounds_how_fast_its_balls_move(scene):
 
 
 def test_the_arms_motion_frames_are_evenly_spaced_along_the_path():
-    from pnmp.viz.arm import evenly_along
+    from pnmp.viz.arm_motion import evenly_along
 
     path = np.array([[0.0, 0, 0, 0, 0, 0], [0.3, 0, 0, 0, 0, 0], [0.3, 0.1, 0, 0, 0, 0]])   # length 0.4
     dense, at = evenly_along(path, 5, step=0.005)

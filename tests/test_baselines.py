@@ -71,7 +71,7 @@ def test_unknown_baseline_params_are_one_line_errors(wall_scene):
 
 
 def test_motion_states_are_tested_coarse_to_fine():
-    from pnmp.baselines.ompl_planners import coarse_to_fine
+    from pnmp.ompl_planning import coarse_to_fine
 
     order = coarse_to_fine(7)
     assert order.tolist() == [4, 2, 6, 1, 3, 5, 7]

@@ -10,7 +10,7 @@ import torch
 
 from pnmp.config import ModelConfig, PlannerSpec
 from pnmp.errors import PnmpError
-from pnmp.model.bellman import bellman_target, pieces_for, segment_cost
+from pnmp.model.bellman_targets import bellman_target, pieces_for, segment_cost
 from pnmp.planning.metrics import check_path, segments_free
 from pnmp.planning.planner import plan
 from pnmp.methods.bellman import Bellman
@@ -272,7 +272,7 @@ def test_planner_lookahead_decides_as_best_step(per_environment):
     picks the candidate ``best_step`` picks with the field's own torch pass and the speed on tensors, given
     the same spread directions: the same points, to float32 rounding, among joins, spread steps and steps
     towards the other end."""
-    from pnmp.model.bellman import best_step, spread_directions
+    from pnmp.model.bellman_targets import best_step, spread_directions
     from pnmp.model.network import build_field
     from pnmp.planning.lookahead import lookahead_step
     from pnmp.planning.time_gradients import TimeGradients

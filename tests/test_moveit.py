@@ -19,7 +19,7 @@ from typer.testing import CliRunner
 
 from pnmp.config import RobotSpec
 from pnmp.errors import PnmpError
-from pnmp.planning.queries import load_queries
+from pnmp.planning.user_queries import load_queries
 from pnmp.planning.trajectory import joint_trajectory, read_trajectory, write_trajectory
 from pnmp.robots.arm import load_arm
 from pnmp.robots.urdf import mesh_path, read_mesh

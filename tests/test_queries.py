@@ -9,7 +9,7 @@ import pytest
 from typer.testing import CliRunner
 
 from conftest import ENCLOSED
-from pnmp.baselines.ompl_planners import solve_seeded
+from pnmp.ompl_planning import solve_seeded
 from pnmp.data.sampling import candidate_queries, sample_queries
 from pnmp.planning.evaluation import judge
 from pnmp.planning.feasible import candidate_seed, feasible_queries

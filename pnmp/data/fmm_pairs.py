@@ -10,8 +10,7 @@ import numpy as np
 
 from pnmp.bars import Bar
 from pnmp.config import SupervisedConfig
-from pnmp.data.sampling import grid_nodes_where
-from pnmp.grid import Grid
+from pnmp.grid import Grid, grid_nodes_where
 from pnmp.scenes import Scene
 from pnmp.scenes.speed import speed_grid
 
@@ -25,7 +24,7 @@ def fmm_pairs(scene: Scene, cfg: SupervisedConfig, grid: int, progress: bool = F
     with Bar(f"FMM labels on a {grid}^{scene.dim} grid", total, disable=not progress) as bar:
         for env in range(len(scene.envs)):
             rng = np.random.default_rng([cfg.seed, env])
-            free = grid_nodes_where(scene.clearance(env, nodes) > scene.d_min, scene, env,
+            free = grid_nodes_where(scene.clearance(env, nodes) > scene.d_min, f"{scene.source}: environment {env}",
                                     f"with clearance > d_min = {scene.d_min:g}")
             speed = speed_grid(scene, env, cube)
             for source in nodes[rng.choice(free, cfg.sources_per_env)]:

@@ -40,15 +40,6 @@ class Tally:
                             f"in {self.rounds} rounds: {hint()}")
 
 
-def grid_nodes_where(mask: np.ndarray, scene: Scene, env: int, what: str) -> np.ndarray:
-    """The indices of the grid nodes where ``mask`` holds; a one-line error naming ``what`` when none does."""
-    found = np.flatnonzero(mask)
-    if not len(found):
-        raise PnmpError(f"{scene.source}: environment {env}: no grid node {what} of {len(mask)}: leave more free "
-                        f"space or refine the grid (the fmm baseline's grid_2d / grid_3d)")
-    return found
-
-
 def _uniform(rng: np.random.Generator, n: int, dim: int) -> np.ndarray:
     return rng.uniform(-0.5, 0.5, size=(n, dim))
 

@@ -18,7 +18,7 @@ balls of neighbouring UR5e links overlap in every configuration. No bound holds;
 benchmarks/arm_labelling.py measures the agreement with fcl. All ball pairs are evaluated, as one dense
 pass (faster here than skipping link pairs whose enclosing balls are far apart).
 
-Proofs of freedom (``pnmp.scenes.arm``'s ``is_free``), per link and per pair of non-adjacent links: the
+Proofs of freedom (``pnmp.scenes.arm_environment``'s ``is_free``), per link and per pair of non-adjacent links: the
 link's covering balls all clear of the scene (min_k sdf~(c_k) - r_k > 0) prove the link clear of it, and
 the two links' covering balls all apart (|c_i - c_j| - r_i - r_j > 0) prove that they do not touch: the
 balls contain the links' surfaces.

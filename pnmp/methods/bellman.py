@@ -3,7 +3,7 @@ Bellman targets, after TD-NTFields (Ni, Pan & Qureshi, ICLR 2025), with no Eikon
 derivatives of the network in training.
 
 Each step draws one end q of the first B / reuse pairs of the batch (T is symmetric, so either end's
-equation holds) and computes the ``horizon``-step target T_B(q, other) of ``pnmp.model.bellman`` with the
+equation holds) and computes the ``horizon``-step target T_B(q, other) of ``pnmp.model.bellman_targets`` with the
 segment cost read from the scheduled S*; the loss is the mean of rho + 1/rho - 2, rho = T / T_B, over a
 pool of the last ``reuse`` steps' targets, so that each target is fitted ``reuse`` times. Its YAML gives
 it the lookahead planner, which steps by the same rule.
@@ -20,7 +20,7 @@ from torch import Tensor, nn
 from pnmp.config import MethodConfig, TrainConfig
 from pnmp.errors import PnmpError
 from pnmp.methods import Batch, LearnedMethod, ratio_penalty, register, scheduled_speed
-from pnmp.model.bellman import Speed, bellman_target
+from pnmp.model.bellman_targets import Speed, bellman_target
 from pnmp.model.roadmap import Roadmap
 from pnmp.scenes import Scene
 from pnmp.scenes.speed_oracle import SpeedOracle

@@ -14,7 +14,7 @@ import torch
 from torch import Tensor, nn
 
 from pnmp.config import ModelConfig
-from pnmp.model import jets
+import pnmp.model.jets as jets
 from pnmp.model.jets import Jet
 
 

@@ -2,7 +2,7 @@
 
 Per environment, ``nodes`` configurations with S > rho (outside obstacles, rho = d_min / d_max) are drawn
 uniformly and each is joined to its ``neighbours`` nearest; an edge costs the segment cost
-c(a, b) = |b - a| mean_j 1/S(a + t_j (b - a)) of ``pnmp.model.bellman`` (pieces of at most
+c(a, b) = |b - a| mean_j 1/S(a + t_j (b - a)) of ``pnmp.model.bellman_targets`` (pieces of at most
 ``piece_length``), so an edge through a wall costs what crossing it costs. Dijkstra gives the graph's
 travel time D(n_i, n_j) between all nodes: the fixed point of Bellman's equation on the graph, with no
 expert planner. Between any two configurations,
@@ -29,7 +29,7 @@ from scipy.sparse.csgraph import dijkstra
 from scipy.spatial import cKDTree
 from torch import Tensor
 
-from pnmp.model.bellman import Speed, pieces_for, segment_cost
+from pnmp.model.bellman_targets import Speed, pieces_for, segment_cost
 
 
 def _costs(a: Tensor, b: Tensor, env: Tensor, speed: Speed, piece_length: float) -> Tensor:

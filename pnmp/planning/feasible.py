@@ -1,7 +1,7 @@
 """Feasible query sets: of the candidate queries (both ends with clearance, in draw order), those that a
 classical planner connects.
 
-A candidate is connected when an OMPL planner (``pnmp.baselines.ompl_planners``) finds a path within its
+A candidate is connected when an OMPL planner (``pnmp.ompl_planning``) finds a path within its
 time limit and that path passes the shared success check (:func:`check_path`); its witness length is that
 path's length. Each environment's candidates are decided in draw order, in a pool of processes (one
 candidate per task, at most ``workers`` at a time), until the environment has n connected ones: its result
@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from pnmp.bars import Bar
-from pnmp.baselines.ompl_planners import OmplParams, solve_seeded, warm_up, worker_pool, worker_scene
+from pnmp.ompl_planning import OmplParams, solve_seeded, warm_up, worker_pool, worker_scene
 from pnmp.errors import PnmpError
 from pnmp.planning.metrics import check_path
 from pnmp.scenes import Scene

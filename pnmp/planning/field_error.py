@@ -13,8 +13,7 @@ import numpy as np
 import torch
 
 from pnmp.config import FieldErrorConfig
-from pnmp.data.sampling import grid_nodes_where
-from pnmp.grid import Grid
+from pnmp.grid import Grid, grid_nodes_where
 from pnmp.model import TimeField
 from pnmp.scenes import Scene
 from pnmp.scenes.speed import speed_grid
@@ -51,8 +50,9 @@ def fmm_reference(scene: Scene, cfg: FieldErrorConfig, grid: int) -> list[Refere
     for env in range(len(scene.envs)):
         rng = np.random.default_rng([cfg.seed, env])
         clearance = scene.clearance(env, nodes)
-        free = grid_nodes_where(clearance > 0, scene, env, "in free space")
-        clear = grid_nodes_where(clearance >= scene.d_max, scene, env, f"with clearance >= d_max = {scene.d_max:g}")
+        where = f"{scene.source}: environment {env}"
+        free = grid_nodes_where(clearance > 0, where, "in free space")
+        clear = grid_nodes_where(clearance >= scene.d_max, where, f"with clearance >= d_max = {scene.d_max:g}")
         sources = nodes[rng.choice(clear, cfg.sources_per_env)]
         speed = speed_grid(scene, env, cube)
         for source in sources:

@@ -1,4 +1,4 @@
-"""The lookahead planner's step on numpy arrays: ``best_step``'s rule (``pnmp.model.bellman``) for one step
+"""The lookahead planner's step on numpy arrays: ``best_step``'s rule (``pnmp.model.bellman_targets``) for one step
 length beta, without a tensor operation per piece of it.
 
 q <- argmin_q' c(q, q') + T(q', other) over the step of length beta towards the other end and along K
@@ -19,7 +19,7 @@ import numpy as np
 import torch
 from numba import njit
 
-from pnmp.model.bellman import spread_directions
+from pnmp.model.bellman_targets import spread_directions
 from pnmp.planning.time_gradients import TimeGradients
 
 SpeedArrays = Callable[[np.ndarray, np.ndarray], np.ndarray]   # (points (N, d), env (N,)) -> S (N,)

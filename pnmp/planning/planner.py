@@ -31,7 +31,7 @@ import torch
 
 from pnmp.config import PlannerSpec
 from pnmp.model import TimeField
-from pnmp.model.bellman import pieces_for
+from pnmp.model.bellman_targets import pieces_for
 from pnmp.model.blas_threads import one_blas_thread
 from pnmp.planning.lookahead import SegmentTest, SpeedArrays, SpreadDirections, lookahead_step
 from pnmp.planning.time_gradients import TimeGradients

@@ -3,8 +3,8 @@
 For every query whose path fails: keep its longest free prefix (from the start) and its longest free
 suffix (to the goal), both by the success check's own segment test
 (:func:`pnmp.planning.metrics.segments_free`), and join the gap between them: by the straight segment
-when it is free, else by RRT-Connect (the OMPL baseline's own set-up,
-:class:`pnmp.baselines.ompl_planners.EnvPlanner`: the scene's validity checker, motions checked at the
+when it is free, else by RRT-Connect (the set-up the OMPL baselines plan with,
+:class:`pnmp.ompl_planning.EnvPlanner`: the scene's validity checker, motions checked at the
 success check's step) within ``time_limit_s``. A query the planner did not finish is repaired from its
 two traces (the start's and the goal's), whose joining jump is the gap. The repaired paths are then
 smoothed (:func:`pnmp.planning.smoothing.shortcut`, in place of OMPL's simplifier, whose time limit is
@@ -58,7 +58,7 @@ def repair(scene: Scene, paths: list[np.ndarray | None], starts: np.ndarray, goa
            needed: np.ndarray, spec: RepairSpec, smoothing: SmoothingSpec | None = None) -> Repaired:
     """Repair the ``needed`` queries' ``paths`` (None: from start to goal, all of it a gap); smoothed
     with ``smoothing`` when given and enabled, within ``spec.smoothing_time_budget_s`` per repaired path."""
-    from pnmp.baselines.ompl_planners import EnvPlanner, OmplParams
+    from pnmp.ompl_planning import EnvPlanner, OmplParams
 
     n = len(paths)
     env = np.asarray(env)

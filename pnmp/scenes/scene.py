@@ -13,7 +13,7 @@ from pydantic import ValidationError
 from pnmp.config import SceneConfig, validation_error
 from pnmp.errors import PnmpError, short_repr
 from pnmp.files import read_yaml
-from pnmp.geometry.environment import mesh_environment, points_environment
+from pnmp.geometry.mesh_environment import mesh_environment, points_environment
 from pnmp.scenes.environment import BoxEnvironment, BoxEnvironments, Environment
 from pnmp.scenes.generators import generate
 from pnmp.scenes.speed_check import SpeedModel, speed_model
@@ -171,7 +171,7 @@ def build_scene(config: SceneConfig, path: Path, cache_dir: Path | None = None) 
     from pnmp.geometry.link_spheres import ArmBalls   # the arm's stack (torch, fcl) only when needed
     from pnmp.solids import Obstacles
     from pnmp.robots.arm import load_arm
-    from pnmp.scenes.arm import ArmEnvironment
+    from pnmp.scenes.arm_environment import ArmEnvironment
     from pnmp.scenes.moveit import planning_scene_obstacles
 
     robot = config.robot

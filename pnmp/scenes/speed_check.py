@@ -44,7 +44,7 @@ import math
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
@@ -53,7 +53,27 @@ from pnmp.errors import PnmpError
 from pnmp.grid import Grid
 
 if TYPE_CHECKING:
-    from pnmp.scenes.scene import Scene
+    from pnmp.config import SceneConfig
+    from pnmp.robots.arm import SerialArm
+
+
+class Scene(Protocol):
+    """What the check reads of a scene (``pnmp.scenes.scene.Scene`` without its speed model)."""
+
+    config: SceneConfig
+    envs: tuple
+    source: Path
+    robot: SerialArm | None
+    cache_dir: Path | None
+
+    @property
+    def name(self) -> str: ...
+
+    @property
+    def dim(self) -> int: ...
+
+    @property
+    def d_max(self) -> float: ...
 
 PAPER_RATIO = 0.1                  # the paper's d_min / d_max
 LADDER = (0.1, 0.05, 0.02, 0.01, 0.005, 0.002, 0.001)   # the d_min / d_max that choose() tries, largest first

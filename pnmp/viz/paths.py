@@ -1,6 +1,6 @@
 """Planned paths drawn over the scene: a top view (obstacles from the clearance; 3-D scenes cut at a
 height) or 3-D boxes; scenes of higher dimension in the plane of their first two coordinates; for an arm,
-its motion (``pnmp.viz.arm``)."""
+its motion (``pnmp.viz.arm_motion``)."""
 
 from __future__ import annotations
 
@@ -108,12 +108,3 @@ def paths_figure(scene: Scene, env: int, paths: list[np.ndarray], success: list[
         cut = f" (top view, cut at z = {scene.config.plan_view_z or 0.0:.2f})"
     ax.set_title(f"{scene.name} env {env}{cut}: {title}")
     return fig
-
-
-def path_picture(scene: Scene, env: int, paths: list[np.ndarray], success: list[bool], title: str = "") -> Figure:
-    """The picture of planned paths that suits the scene: the arm's motion for an arm, else the paths."""
-    if scene.robot is not None:
-        from pnmp.viz.arm import arm_motion_figure
-
-        return arm_motion_figure(scene, env, paths, success, title)
-    return paths_figure(scene, env, paths, success, title)

@@ -18,7 +18,7 @@ import numpy as np
 import torch
 
 from pnmp.config import RobotSpec
-from pnmp.geometry.fcl_distance import FclArmChecker
+from pnmp.robots.fcl_clearance import FclArmChecker
 from pnmp.geometry.link_spheres import ArmBalls
 from pnmp.geometry.sdf_grid import SdfGrid
 from pnmp.robots.arm import SerialArm
