@@ -1,7 +1,9 @@
-# Every stage is `pnmp <stage>`: the same code as a single run from the command line. Code dependencies are
-# the library and the application as wholes (pnmp/, pipelines/), so no import can be missed; the preset and
-# method files are params (every key), so `dvc exp show` and `dvc params diff` show the hyperparameters.
-# The scenes, methods, expert methods and baselines are the lists in params.yaml.
+# Every stage is `pnmp <stage>`: the same code as a single run from the command line. A stage's code
+# dependencies are the files of pipelines/ and the modules and subpackages of pnmp/ that it imports, directly or
+# not (tests/test_dvc_deps.py computes them from the imports and checks this file), so an edit reruns only the
+# stages whose code it touches; the preset and method files are params (every key), so `dvc exp show` and
+# `dvc params diff` show the hyperparameters. The scenes, methods, expert methods and baselines are the lists
+# in params.yaml.
 stages:
   sample:
     foreach: ${scenes}
@@ -12,8 +14,32 @@ stages:
         - conf/presets/${preset}.yaml:
       deps:
         - conf/scenes/${item}.yaml
-        - pnmp
-        - pipelines
+        - pipelines/cli.py
+        - pipelines/conf.py
+        - pipelines/context.py
+        - pipelines/data_files.py
+        - pipelines/locks.py
+        - pipelines/mlflow_view.py
+        - pipelines/sample.py
+        - pipelines/stop_signals.py
+        - pipelines/tracking.py
+        - pipelines/tracking_log.py
+        - pnmp/atomic.py
+        - pnmp/bars.py
+        - pnmp/bounds.py
+        - pnmp/boxes.py
+        - pnmp/config.py
+        - pnmp/data
+        - pnmp/errors.py
+        - pnmp/files.py
+        - pnmp/geometry
+        - pnmp/grid.py
+        - pnmp/methods
+        - pnmp/model
+        - pnmp/registry.py
+        - pnmp/robots
+        - pnmp/scenes
+        - pnmp/solids.py
       outs:
         - data/${item}/pairs.npz
         - metrics/${item}/sample.json:
@@ -28,8 +54,32 @@ stages:
       deps:
         - data/${item}/pairs.npz
         - conf/scenes/${item}.yaml
-        - pnmp
-        - pipelines
+        - pipelines/cli.py
+        - pipelines/conf.py
+        - pipelines/context.py
+        - pipelines/data_files.py
+        - pipelines/label.py
+        - pipelines/locks.py
+        - pipelines/mlflow_view.py
+        - pipelines/stop_signals.py
+        - pipelines/tracking.py
+        - pipelines/tracking_log.py
+        - pnmp/atomic.py
+        - pnmp/bars.py
+        - pnmp/bounds.py
+        - pnmp/boxes.py
+        - pnmp/config.py
+        - pnmp/data
+        - pnmp/errors.py
+        - pnmp/files.py
+        - pnmp/geometry
+        - pnmp/grid.py
+        - pnmp/methods
+        - pnmp/model
+        - pnmp/registry.py
+        - pnmp/robots
+        - pnmp/scenes
+        - pnmp/solids.py
       outs:
         - data/${item}/labels.npz
         - metrics/${item}/label.json:
@@ -44,8 +94,36 @@ stages:
         - conf/baselines/rrt_connect.yaml:   # the witness planner (evaluate.feasible.planner)
       deps:
         - conf/scenes/${item}.yaml
-        - pnmp
-        - pipelines
+        - pipelines/cli.py
+        - pipelines/conf.py
+        - pipelines/context.py
+        - pipelines/data_files.py
+        - pipelines/locks.py
+        - pipelines/mlflow_view.py
+        - pipelines/queries.py
+        - pipelines/stop_signals.py
+        - pipelines/tracking.py
+        - pipelines/tracking_log.py
+        - pnmp/atomic.py
+        - pnmp/bars.py
+        - pnmp/baselines
+        - pnmp/bounds.py
+        - pnmp/boxes.py
+        - pnmp/config.py
+        - pnmp/data
+        - pnmp/errors.py
+        - pnmp/files.py
+        - pnmp/geometry
+        - pnmp/grid.py
+        - pnmp/methods
+        - pnmp/model
+        - pnmp/ompl_planning.py
+        - pnmp/planning
+        - pnmp/polyline.py
+        - pnmp/registry.py
+        - pnmp/robots
+        - pnmp/scenes
+        - pnmp/solids.py
       outs:
         - data/${item}/queries.npz
         - metrics/${item}/queries.json:
@@ -63,8 +141,36 @@ stages:
       - data/${item.scene}/pairs.npz
       - data/${item.scene}/labels.npz
       - conf/scenes/${item.scene}.yaml
-      - pnmp
-      - pipelines
+      - pipelines/cli.py
+      - pipelines/conf.py
+      - pipelines/context.py
+      - pipelines/data_files.py
+      - pipelines/lightning_log.py
+      - pipelines/locks.py
+      - pipelines/mlflow_view.py
+      - pipelines/stop_signals.py
+      - pipelines/tracking.py
+      - pipelines/tracking_log.py
+      - pipelines/train.py
+      - pnmp/atomic.py
+      - pnmp/bars.py
+      - pnmp/bounds.py
+      - pnmp/boxes.py
+      - pnmp/config.py
+      - pnmp/data
+      - pnmp/errors.py
+      - pnmp/files.py
+      - pnmp/geometry
+      - pnmp/grid.py
+      - pnmp/methods
+      - pnmp/model
+      - pnmp/polyline.py
+      - pnmp/registry.py
+      - pnmp/robots
+      - pnmp/scenes
+      - pnmp/solids.py
+      - pnmp/training
+      - pnmp/viz
     outs:
       - models/${item.scene}/${item.method}/model.pt
   evaluate:
@@ -81,8 +187,40 @@ stages:
       - models/${item.scene}/${item.method}/model.pt
       - data/${item.scene}/queries.npz
       - conf/scenes/${item.scene}.yaml
-      - pnmp
-      - pipelines
+      - pipelines/cli.py
+      - pipelines/conf.py
+      - pipelines/context.py
+      - pipelines/data_files.py
+      - pipelines/evaluate.py
+      - pipelines/locks.py
+      - pipelines/mlflow_view.py
+      - pipelines/queries.py
+      - pipelines/stop_signals.py
+      - pipelines/summary.py
+      - pipelines/tracking.py
+      - pipelines/tracking_log.py
+      - pipelines/trained.py
+      - pnmp/atomic.py
+      - pnmp/bars.py
+      - pnmp/baselines
+      - pnmp/bounds.py
+      - pnmp/boxes.py
+      - pnmp/config.py
+      - pnmp/data
+      - pnmp/errors.py
+      - pnmp/files.py
+      - pnmp/geometry
+      - pnmp/grid.py
+      - pnmp/methods
+      - pnmp/model
+      - pnmp/ompl_planning.py
+      - pnmp/planning
+      - pnmp/polyline.py
+      - pnmp/registry.py
+      - pnmp/robots
+      - pnmp/scenes
+      - pnmp/solids.py
+      - pnmp/viz
     outs:
       - metrics/${item.scene}/${item.method}.json:   # every metric; summary/ holds the headline ones
           cache: false
@@ -107,8 +245,41 @@ stages:
       - conf/baselines/fmm.yaml:
     deps:
       - conf/scenes/${item.scene}.yaml
-      - pnmp
-      - pipelines
+      - pipelines/cli.py
+      - pipelines/conf.py
+      - pipelines/context.py
+      - pipelines/data_files.py
+      - pipelines/evaluate.py
+      - pipelines/fmm_data.py
+      - pipelines/locks.py
+      - pipelines/mlflow_view.py
+      - pipelines/queries.py
+      - pipelines/stop_signals.py
+      - pipelines/summary.py
+      - pipelines/tracking.py
+      - pipelines/tracking_log.py
+      - pipelines/trained.py
+      - pnmp/atomic.py
+      - pnmp/bars.py
+      - pnmp/baselines
+      - pnmp/bounds.py
+      - pnmp/boxes.py
+      - pnmp/config.py
+      - pnmp/data
+      - pnmp/errors.py
+      - pnmp/files.py
+      - pnmp/geometry
+      - pnmp/grid.py
+      - pnmp/methods
+      - pnmp/model
+      - pnmp/ompl_planning.py
+      - pnmp/planning
+      - pnmp/polyline.py
+      - pnmp/registry.py
+      - pnmp/robots
+      - pnmp/scenes
+      - pnmp/solids.py
+      - pnmp/viz
     outs:
       - data/${item.scene}/${item.method}/fmm_pairs.npz
       - metrics/${item.scene}/${item.method}_fmm_data.json:
@@ -125,8 +296,36 @@ stages:
     deps:
       - data/${item.scene}/${item.method}/fmm_pairs.npz
       - conf/scenes/${item.scene}.yaml
-      - pnmp
-      - pipelines
+      - pipelines/cli.py
+      - pipelines/conf.py
+      - pipelines/context.py
+      - pipelines/data_files.py
+      - pipelines/lightning_log.py
+      - pipelines/locks.py
+      - pipelines/mlflow_view.py
+      - pipelines/stop_signals.py
+      - pipelines/tracking.py
+      - pipelines/tracking_log.py
+      - pipelines/train.py
+      - pnmp/atomic.py
+      - pnmp/bars.py
+      - pnmp/bounds.py
+      - pnmp/boxes.py
+      - pnmp/config.py
+      - pnmp/data
+      - pnmp/errors.py
+      - pnmp/files.py
+      - pnmp/geometry
+      - pnmp/grid.py
+      - pnmp/methods
+      - pnmp/model
+      - pnmp/polyline.py
+      - pnmp/registry.py
+      - pnmp/robots
+      - pnmp/scenes
+      - pnmp/solids.py
+      - pnmp/training
+      - pnmp/viz
     outs:
       - models/${item.scene}/${item.method}/model.pt
   evaluate_expert:
@@ -143,8 +342,40 @@ stages:
       - models/${item.scene}/${item.method}/model.pt
       - data/${item.scene}/queries.npz
       - conf/scenes/${item.scene}.yaml
-      - pnmp
-      - pipelines
+      - pipelines/cli.py
+      - pipelines/conf.py
+      - pipelines/context.py
+      - pipelines/data_files.py
+      - pipelines/evaluate.py
+      - pipelines/locks.py
+      - pipelines/mlflow_view.py
+      - pipelines/queries.py
+      - pipelines/stop_signals.py
+      - pipelines/summary.py
+      - pipelines/tracking.py
+      - pipelines/tracking_log.py
+      - pipelines/trained.py
+      - pnmp/atomic.py
+      - pnmp/bars.py
+      - pnmp/baselines
+      - pnmp/bounds.py
+      - pnmp/boxes.py
+      - pnmp/config.py
+      - pnmp/data
+      - pnmp/errors.py
+      - pnmp/files.py
+      - pnmp/geometry
+      - pnmp/grid.py
+      - pnmp/methods
+      - pnmp/model
+      - pnmp/ompl_planning.py
+      - pnmp/planning
+      - pnmp/polyline.py
+      - pnmp/registry.py
+      - pnmp/robots
+      - pnmp/scenes
+      - pnmp/solids.py
+      - pnmp/viz
     outs:
       - metrics/${item.scene}/${item.method}.json:
           cache: false
@@ -167,8 +398,41 @@ stages:
     deps:
       - data/${item.scene}/queries.npz
       - conf/scenes/${item.scene}.yaml
-      - pnmp
-      - pipelines
+      - pipelines/baseline.py
+      - pipelines/cli.py
+      - pipelines/conf.py
+      - pipelines/context.py
+      - pipelines/data_files.py
+      - pipelines/evaluate.py
+      - pipelines/locks.py
+      - pipelines/mlflow_view.py
+      - pipelines/queries.py
+      - pipelines/stop_signals.py
+      - pipelines/summary.py
+      - pipelines/tracking.py
+      - pipelines/tracking_log.py
+      - pipelines/trained.py
+      - pnmp/atomic.py
+      - pnmp/bars.py
+      - pnmp/baselines
+      - pnmp/bounds.py
+      - pnmp/boxes.py
+      - pnmp/config.py
+      - pnmp/data
+      - pnmp/errors.py
+      - pnmp/files.py
+      - pnmp/geometry
+      - pnmp/grid.py
+      - pnmp/methods
+      - pnmp/model
+      - pnmp/ompl_planning.py
+      - pnmp/planning
+      - pnmp/polyline.py
+      - pnmp/registry.py
+      - pnmp/robots
+      - pnmp/scenes
+      - pnmp/solids.py
+      - pnmp/viz
     outs:
       - metrics/${item.scene}/${item.baseline}.json:
           cache: false
@@ -194,8 +458,41 @@ stages:
       - data/${item.scene}/queries.npz
       - checkpoints/${item.scene}/${item.method}/snapshots
       - conf/scenes/${item.scene}.yaml
-      - pnmp
-      - pipelines
+      - pipelines/cli.py
+      - pipelines/conf.py
+      - pipelines/context.py
+      - pipelines/data_files.py
+      - pipelines/evaluate.py
+      - pipelines/locks.py
+      - pipelines/mlflow_view.py
+      - pipelines/progress.py
+      - pipelines/queries.py
+      - pipelines/stop_signals.py
+      - pipelines/summary.py
+      - pipelines/tracking.py
+      - pipelines/tracking_log.py
+      - pipelines/trained.py
+      - pnmp/atomic.py
+      - pnmp/bars.py
+      - pnmp/baselines
+      - pnmp/bounds.py
+      - pnmp/boxes.py
+      - pnmp/config.py
+      - pnmp/data
+      - pnmp/errors.py
+      - pnmp/files.py
+      - pnmp/geometry
+      - pnmp/grid.py
+      - pnmp/methods
+      - pnmp/model
+      - pnmp/ompl_planning.py
+      - pnmp/planning
+      - pnmp/polyline.py
+      - pnmp/registry.py
+      - pnmp/robots
+      - pnmp/scenes
+      - pnmp/solids.py
+      - pnmp/viz
     outs:
       - metrics/${item.scene}/${item.method}_progress.json:
           cache: false
@@ -207,8 +504,35 @@ stages:
       deps:
         - metrics/${item}
         - paths/${item}
-        - pnmp
-        - pipelines
+        - pipelines/cli.py
+        - pipelines/compare.py
+        - pipelines/conf.py
+        - pipelines/context.py
+        - pipelines/locks.py
+        - pipelines/mlflow_view.py
+        - pipelines/stop_signals.py
+        - pipelines/summary.py
+        - pipelines/tracking.py
+        - pipelines/tracking_log.py
+        - pnmp/atomic.py
+        - pnmp/bars.py
+        - pnmp/bounds.py
+        - pnmp/boxes.py
+        - pnmp/config.py
+        - pnmp/errors.py
+        - pnmp/files.py
+        - pnmp/geometry
+        - pnmp/grid.py
+        - pnmp/methods
+        - pnmp/model
+        - pnmp/ompl_planning.py
+        - pnmp/planning
+        - pnmp/polyline.py
+        - pnmp/registry.py
+        - pnmp/robots
+        - pnmp/scenes
+        - pnmp/solids.py
+        - pnmp/viz
       outs:
         - reports/${item}:
             cache: false
