@@ -4,12 +4,35 @@ from __future__ import annotations
 
 import json
 
+import numpy as np
 import pytest
 from mlflow.tracking import MlflowClient
 from typer.testing import CliRunner
 
-from pnmp_app.tracking import tracking_uri
+from pnmp.planning.metrics import check_path
+from pnmp.planning.path_store import load_outcomes, load_paths
 from pnmp_app.cli import app
+from pnmp_app.conf import load_scene
+from pnmp_app.tracking import tracking_uri
+
+
+def _check_the_rates_against_the_stored_paths(root, metrics: dict) -> None:
+    """The success rate is the share of the queries whose outcome evaluate stored; every stored path,
+    judged again by the success check, has the outcome stored with it; the straight line's rate is the
+    share of the held-out queries whose segment the check passes."""
+    scene = load_scene("manipulator")
+    solved, _ = load_outcomes(root / "paths" / "manipulator" / "pntfields.npz")
+    assert len(solved) == 8 and metrics["success_rate"] == pytest.approx(solved.mean())
+    with np.load(root / "data" / "manipulator" / "queries.npz") as f:
+        queries = {k: f[k] for k in ("starts", "goals", "env")}
+    stored = load_paths(root / "paths" / "manipulator" / "pntfields.npz")
+    assert stored
+    for q, (path, success) in stored.items():
+        check = check_path(scene, int(queries["env"][q]), path, queries["starts"][q], queries["goals"][q])
+        assert check.success == success == bool(solved[q]), q
+    straight = [check_path(scene, int(e), np.stack([s, g]), s, g).success
+                for s, g, e in zip(queries["starts"], queries["goals"], queries["env"])]
+    assert metrics["straight_line_success_rate"] == pytest.approx(np.mean(straight))
 
 
 @pytest.mark.slow
@@ -21,8 +44,7 @@ def test_manipulator_stages_run_end_to_end(tmp_path):
 
     metrics = json.loads((tmp_path / "metrics" / "manipulator" / "pntfields.json").read_text())
     assert metrics["n_queries"] == 8
-    for key in ("success_rate", "straight_line_success_rate"):   # shares of the 8 judged queries
-        assert abs(metrics[key] * 8 - round(metrics[key] * 8)) < 1e-9, (key, metrics[key])
+    _check_the_rates_against_the_stored_paths(tmp_path, metrics)
     assert (tmp_path / "plots" / "manipulator" / "pntfields_paths.png").stat().st_size > 10_000
 
     client = MlflowClient(tracking_uri())

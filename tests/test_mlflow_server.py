@@ -42,13 +42,11 @@ def test_training_run_is_readable_through_the_server(mlflow_server, wall_scene, 
     params = {p["key"]: p["value"] for p in run["data"]["params"]}
     assert params["train.batch_size"] == "256"
 
-    epochs = ctx.run.train.epochs
-    for key in ("train/loss", "train/alpha", "train/lr", "train/rollbacks"):
-        history = _get(base, "/api/2.0/mlflow/metrics/get-history", run_id=run_id, metric_key=key)["metrics"]
-        assert len(history) >= epochs, key
-    rollbacks = _get(base, "/api/2.0/mlflow/metrics/get-history", run_id=run_id,
-                     metric_key="train/rollbacks")["metrics"]
-    assert len(history) == epochs + int(max(m["value"] for m in rollbacks))
+    histories = {key: _get(base, "/api/2.0/mlflow/metrics/get-history", run_id=run_id, metric_key=key)["metrics"]
+                 for key in ("train/loss", "train/alpha", "train/lr", "train/rollbacks")}
+    rollbacks = int(max(m["value"] for m in histories["train/rollbacks"]))
+    for key, history in histories.items():   # one value per epoch run, rolled-back epochs included
+        assert sorted(m["step"] for m in history) == list(range(ctx.run.train.epochs + rollbacks)), key
 
     fields = _get(base, "/api/2.0/mlflow/artifacts/list", run_id=run_id, path="fields")["files"]
     assert any(f["path"].endswith(".png") and int(f["file_size"]) > 1000 for f in fields)

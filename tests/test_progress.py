@@ -114,7 +114,7 @@ def test_progress_evaluates_every_snapshot_on_a_smoke_run(tmp_path):
     assert all(b > a for a, b in zip(times, times[1:]))
     _, meta = load_time_field(tmp_path / "models" / "maze4" / "pntfields" / "model.pt")
     assert times[-1] <= meta["train_time_s"]
-    assert all(abs(r["success_rate"] * 80 - round(r["success_rate"] * 80)) < 1e-9 and r["field_mae"] > 0 for r in rows)
+    assert all(r["field_mae"] > 0 for r in rows)
     assert progress["n_queries"] == 8 * 10
 
     client = MlflowClient()
@@ -124,6 +124,14 @@ def test_progress_evaluates_every_snapshot_on_a_smoke_run(tmp_path):
     assert sorted((m.step, m.value) for m in history) == sorted((round(r["train_time_s"]), r["success_rate"]) for r in rows)
 
     _cli("evaluate", *common, *unfiltered)
+    # the last snapshot holds the trained model's weights: its row is what evaluate measures of the model
+    last, _ = load_time_field(files[-1])
+    model, _ = load_time_field(tmp_path / "models" / "maze4" / "pntfields" / "model.pt")
+    assert all(torch.equal(a, b) for a, b in zip(last.state_dict().values(), model.state_dict().values()))
+    evaluated = json.loads((tmp_path / "metrics" / "maze4" / "pntfields.json").read_text())
+    assert rows[-1]["success_rate"] == evaluated["success_rate"]
+    assert rows[-1]["field_mae"] == pytest.approx(evaluated["field_mae"], rel=1e-6)
+    assert progress["straight_line_success_rate"] == evaluated["straight_line_success_rate"]
     _cli("compare", *common, "--method", "pntfields")
     picture = tmp_path / "reports" / "maze4" / "sr_vs_train_time.png"
     assert picture.stat().st_size > 1000
