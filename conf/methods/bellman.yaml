@@ -1,31 +1,24 @@
-# Fitted value iteration: the time field regressed on its own Bellman targets (pnmp/methods/bellman.py),
-# 4-step returns: three greedy steps q_j -> argmin_q' c(q_j, q') + T(q', g), then
-# min_q' [c(q_3, q') + T(q', g)], each step of 0.1 or 0.3 towards g or along 8 spread directions, the
-# segment cost c read from the scene's speed S* in pieces of at most 0.02; no Eikonal residual, so no
-# derivatives of the network in training. A step computes targets for a sixteenth of the batch and fits
-# the last 16 steps' targets (reuse). Each target is kept within [R / stretch, R] of a roadmap of 4096 free
-# configurations per environment, each joined to its 16 nearest by S*-costed edges (R: the roadmap's
-# Dijkstra travel time, an upper bound on T; stretch: the 95th percentile of the graph's own detour factor
-# over its node pairs; pnmp/model/roadmap.py).
-# S* is read from a grid of 2^21 nodes per environment (2-D: 1448^2; 3-D: 128^3; where the scene's distance
-# is slow to build a grid from, --set method.speed_grid=null reads the distance itself).
-# Its planner steps by the same rule (lookahead on c + T, pnmp/planning/planner.py) at the training's
-# shortest step (beta 0.1: the scale at which the field was fitted to Bellman's equation), costing a step
-# in pieces of the training's length (5 x 0.02), along free segments only (free_steps), joins the ends
-# through free segments only (checked); a stalled pair jumps 1.5 steps. Each end first tries a gradient step
-# of free_beta S (0.2 S) and takes the lookahead's step only where that step's segment is not free.
+# Fitted value iteration: the time field regressed on its own Bellman targets, each kept within a roadmap's
+# bounds, and a planner stepping by the same rule (pnmp/methods/bellman.py; how it works: docs/reference.md,
+# "Where detours are long: bellman").
 name: bellman
 type: bellman
 label: Bellman (fitted value iteration)
-steps: [0.1, 0.3]
-directions: 8
-piece_length: 0.02
-reuse: 16
-horizon: 4
-speed_grid: 2097152
-roadmap_nodes: 4096
-roadmap_neighbours: 16
+steps: [0.1, 0.3]        # lengths of a target's candidate steps, in configuration-space units
+directions: 8            # spread directions tried at each step length, besides the step towards the goal
+piece_length: 0.02       # longest piece of a step at which S* is read for the step's cost
+reuse: 16                # training steps each target is fitted for (a step computes targets for 1/reuse of its batch)
+horizon: 4               # h-step returns: h - 1 greedy steps before the one-step minimum
+speed_grid: 2097152      # S* read from a grid of at most this many nodes per environment; null: the scene's distance
+roadmap_nodes: 4096      # free configurations per environment in the roadmap that bounds each target; null: none
+roadmap_neighbours: 16   # nearest nodes each roadmap node is joined to
+# the planner (keys as a scene's `planner`): beta, the shortest step (a multiple of S); d_g, the distance at
+# which the ends are joined; lookahead_directions, spread steps compared by c + T; lookahead_pieces, pieces of
+# a step's cost; free_steps, candidates along free segments only; checked, joins through free segments only;
+# connect_every, iterations between line-of-sight tests; stall_window, iterations without closing by beta
+# before a restart; stall_jump, a restart's jump in steps; free_beta, the gradient step of free_beta S tried
+# first where its segment is free (null: every step the lookahead's)
 planner: {beta: 0.1, d_g: 0.15, lookahead_directions: 8, lookahead_pieces: 5, free_steps: true, checked: true,
-          connect_every: 5, stall_window: 50, stall_jump: 1.5, free_beta: 0.2}   # null: every step the lookahead's
+          connect_every: 5, stall_window: 50, stall_jump: 1.5, free_beta: 0.2}
 overrides:
-  train: {alpha: {schedule: constant, final: 1.0}}
+  train: {alpha: {schedule: constant, final: 1.0}}   # trained on S* itself (alpha = 1) from the first epoch

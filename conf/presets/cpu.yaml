@@ -1,19 +1,14 @@
-# A laptop: a 2-core CPU, minutes per scene; about 1000x fewer pair evaluations than the paper.
-# What the compression needs (docs/results.md#how-the-cpu-preset-was-chosen):
-#  - short epochs, so alpha's step per epoch stays small and the spike guard compares like with like;
-#  - alpha capped at 0.9, the final alpha of the compressed schedule (the paper ramps to 1.07 over
-#    ~8000 epochs);
-#  - viscosity x10 (eps = 1e-2): the Laplacian term keeps |grad T| from vanishing on the ridges of T;
-#  - a quarter-size network (136k parameters) with Fourier std 1.0, for more pairs per second.
+# A laptop: a 2-core CPU, minutes per scene; about 1000x fewer pair evaluations than the paper (what the
+# compression changes: docs/reference.md, "How the cpu preset compresses the paper").
 data: {pairs_per_env: 100000, seed: 0}
-model: {fourier_features: 64, fourier_std: 1.0, encoder_width: 64, encoder_blocks: 2, generator_blocks: 3}
+model: {fourier_features: 64, fourier_std: 1.0, encoder_width: 64, encoder_blocks: 2, generator_blocks: 3}   # 136k parameters
 train:
   epochs: 120
   steps_per_epoch: 5
   batch_size: 2000
   lr_decay_fraction: 0.2
-  alpha: {period_epochs: 42, final: 0.9}
-  viscosity_scale: 10.0
+  alpha: {period_epochs: 42, final: 0.9}   # alpha capped at 0.9 (the paper's final alpha: 1.07)
+  viscosity_scale: 10.0                    # the methods' viscosity eps times this (1e-3 -> 1e-2)
   spike: {max_rollbacks: 40}   # at most 40 epochs added by rollbacks, so a run's length is bounded
   field_images_every: 40
 evaluate: {queries_per_env: 200, single_query_samples: 100000}   # every query also timed alone
