@@ -338,6 +338,8 @@ def _robot_cases() -> list[Case]:
               extra={"p.npy": _npy(np.zeros(4, dtype=[("x", "f4"), ("y", "f4"), ("z", "f4")]))}),
         scene("npy of objects", points, needle="p.npy: cannot read the point cloud", extra={"p.npy": _npy(np.array([[1, None, 2]], dtype=object))}),
         scene("npy 2 columns", points, needle="expected points of shape (N, 3), got (4, 2)", extra={"p.npy": _npy(np.zeros((4, 2)))}),
+        scene("npy point huge", points, needle="p.npy: point [1e+300, 0.0, 0.0]: expected coordinates of at most 10000",
+              extra={"p.npy": _npy([[0.0, 0.0, 0.0], [1e300, 0.0, 0.0], [0.0, 1.0, 0.0]])}),
         scene("npy all nan", points, needle="no points with finite coordinates", extra={"p.npy": _npy(np.full((4, 3), np.nan))}),
         scene("mesh vertex nan", "name: x\ndim: 3\nmesh: {path: m.obj, grid: 8}\n", needle="m.obj: vertex 2", extra={"m.obj": bad_obj}),
         scene("mesh vertex huge", "name: x\ndim: 3\nmesh: {path: m.obj, grid: 8}\n", needle="m.obj: vertex 1", extra={"m.obj": huge_obj}),
@@ -396,6 +398,10 @@ def _problems(case: Case, code: int, stderr: str, crash: str, statuses: list[str
         found.append(f"MLflow runs left {statuses}")
     if sorted(p.name for p in folder.iterdir()) != ["work"]:
         found.append(f"wrote beside its folder: {sorted(p.name for p in folder.iterdir())}")
+    changed = [name for name, body in case.files.items() if not (folder / "work" / name).is_file()
+               or (folder / "work" / name).read_bytes() != (body if isinstance(body, bytes) else body.encode())]
+    if changed:
+        found.append(f"changed or removed its input files {changed}")
     return found
 
 

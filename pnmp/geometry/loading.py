@@ -8,6 +8,7 @@ import numpy as np
 import trimesh
 
 from pnmp.errors import PnmpError, one_line
+from pnmp.bounds import MAX_COORDINATE
 from pnmp.solids import check_vertices
 
 MESH_FORMATS = (".obj", ".ply", ".stl", ".glb")
@@ -42,7 +43,8 @@ def load_mesh(path: Path) -> trimesh.Trimesh:
 
 
 def load_points(path: Path) -> np.ndarray:
-    """The (N, 3) points of a PLY (its vertices), XYZ (whitespace columns x y z [...]) or NPY file."""
+    """The (N, 3) points of a PLY (its vertices), XYZ (whitespace columns x y z [...]) or NPY file of numbers;
+    points with a coordinate that is not finite are dropped, and one farther than MAX_COORDINATE is an error."""
     _check_file(path, POINT_FORMATS, "point cloud")
     try:
         if path.suffix.lower() == ".npy":
@@ -61,6 +63,9 @@ def load_points(path: Path) -> np.ndarray:
     points = points[np.isfinite(points).all(axis=1)]
     if len(points) == 0:
         raise PnmpError(f"{path}: the file holds no points with finite coordinates")
+    far = np.flatnonzero(np.abs(points).max(axis=1) > MAX_COORDINATE)
+    if len(far):
+        raise PnmpError(f"{path}: point {points[far[0]].tolist()}: expected coordinates of at most {MAX_COORDINATE:g}")
     return points
 
 
