@@ -37,7 +37,7 @@ from pnmp.errors import one_line
 from pnmp_app.context import StageContext
 from pnmp_app.locks import waiting_lock
 from pnmp_app.mlflow_view import experiment_tags, run_url
-from pnmp_app.stop_signals import signals_deferred
+from pnmp_app.stop_signals import at_forced_exit, signals_deferred
 
 DEFAULT_TRACKING_URI = "sqlite:///mlflow.db"
 RUN_ID_ENV = "PNMP_MLFLOW_RUN_ID"   # the run of a multi-process stage, for the processes of its other ranks
@@ -250,12 +250,20 @@ def stage_run(ctx: StageContext, stage: str, method: str | None = None, run_id: 
     opened = (functools.partial(_open_run, ctx=ctx, stage=stage, method=method, params=params, note=note)
               if run_id is None else functools.partial(_resume_run, run_id=run_id))
     run_id = tracker.call(lambda: opened(tracker.connect()))
-    try:
-        yield tracker, run_id
-    except BaseException:
-        _end(tracker, run_id, "FAILED")
-        raise
-    _end(tracker, run_id, "FINISHED")
+    with at_forced_exit(functools.partial(_fail_from_another_thread, tracker, run_id)):
+        try:
+            yield tracker, run_id
+        except BaseException:
+            _end(tracker, run_id, "FAILED")
+            raise
+        _end(tracker, run_id, "FINISHED")
+
+
+def _fail_from_another_thread(tracker: Tracker, run_id: str | None) -> None:
+    """Mark the run FAILED from the stop-signal watchdog's thread (the main thread is stuck): through the
+    client itself, since :meth:`Tracker.call` defers the main thread's signals."""
+    if run_id is not None and tracker.client is not None and tracker.failure is None:
+        tracker.client.set_terminated(run_id, status="FAILED")
 
 
 def launched_as_rank_zero() -> bool:

@@ -9,16 +9,25 @@ from __future__ import annotations
 
 import contextlib
 import functools
+import inspect
+import logging
 import math
+import os
 import tempfile
-from dataclasses import dataclass
+import warnings
+from collections.abc import Iterator
+from dataclasses import dataclass, field as dataclass_field
 from pathlib import Path
+from typing import Any
 
 import lightning as L
+from lightning.pytorch.accelerators import CPUAccelerator
 from lightning.pytorch.callbacks import Callback, ModelCheckpoint
+from lightning.pytorch.strategies import DDPStrategy
 
+from pnmp.config import TrainConfig
 from pnmp.data.datamodule import PairDataModule
-from pnmp.errors import PnmpError
+from pnmp.errors import PnmpError, one_line, short_repr
 from pnmp.methods import LearnedMethod, make_method
 from pnmp.model.checkpoint import nonfinite_weights, save_time_field, snapshot_files
 from pnmp.model.network import build_field
@@ -26,6 +35,7 @@ from pnmp.training.callbacks import FieldImages, last_good_loss, training_callba
 from pnmp.training.clock import TrainingClock
 from pnmp.training.epoch_bar import EpochBar
 from pnmp.training.module import TimeFieldModule
+from pnmp.training.rendezvous import RendezvousDDP
 from pnmp.training.resume import CheckpointIdentity, check_checkpoint
 from pnmp.training.snapshots import FieldSnapshots
 from pnmp.viz.fields import field_figure
@@ -64,21 +74,86 @@ def training_arrays(ctx: StageContext) -> dict:
     return arrays
 
 
-def trainer_options(ctx: StageContext) -> dict:
-    """Lightning Trainer keywords from ``train``: devices, nodes, strategy, precision and any ``train.trainer``."""
+# Trainer keywords the stage sets itself, which ``train.trainer`` cannot change
+STAGE_OPTIONS = {"use_distributed_sampler": False, "enable_model_summary": False, "num_sanity_val_steps": 0,
+                 "log_every_n_steps": 1, "deterministic": False}   # the module logs per epoch itself (EpochMetrics)
+OWN_KEYWORDS = {"logger", "callbacks", "enable_checkpointing", *STAGE_OPTIONS}
+TRAINER_KEYWORDS = set(inspect.signature(L.Trainer.__init__).parameters) - {"self"}
+
+
+def given_options(cfg: TrainConfig) -> list[tuple[str, str, Any]]:
+    """The Trainer keywords that ``train`` gives, as (config key, keyword, value): epochs, accelerator,
+    devices, nodes, strategy, precision, then any ``train.trainer``."""
+    own = [(f"train.{k}", k, getattr(cfg, k)) for k in ("accelerator", "devices", "num_nodes", "strategy", "precision")]
+    extra = [(f"train.trainer.{k}", k, v) for k, v in cfg.trainer.items()]
+    return [("train.epochs", "max_epochs", cfg.epochs), *own, *extra]
+
+
+@contextlib.contextmanager
+def lightning_muted() -> Iterator[None]:
+    """A block without Lightning's start-up lines and warnings (a Trainer built only to check its options)."""
+    loggers = [logging.getLogger(name) for name in ("lightning.pytorch", "lightning.fabric")]
+    levels = [logger.level for logger in loggers]
+    for logger in loggers:
+        logger.setLevel(logging.WARNING)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            yield
+    finally:
+        for logger, level in zip(loggers, levels):
+            logger.setLevel(level)
+
+
+def checked_trainer(given: list[tuple[str, str, Any]]) -> L.Trainer:
+    """A Trainer of the ``given`` options alone (no logger, callbacks or checkpoints), each added in turn: a
+    one-line error naming the first one Lightning refuses."""
+    options: dict[str, Any] = {}
+    for key, keyword, value in given:
+        if keyword not in TRAINER_KEYWORDS:
+            raise PnmpError(f"{key}: {short_repr(value)}: not a keyword of Lightning's Trainer")
+        if keyword in OWN_KEYWORDS:
+            raise PnmpError(f"{key}: {short_repr(value)}: set by the train stage itself; leave it out")
+        options[keyword] = value
+        try:
+            with lightning_muted():
+                trainer = L.Trainer(**options, **STAGE_OPTIONS, logger=False, enable_checkpointing=False,
+                                    enable_progress_bar=False)
+        except Exception as exc:   # Lightning refuses with TypeError, ValueError, MisconfigurationException...
+            raise PnmpError(f"{key}: {short_repr(value)}: refused by Lightning's Trainer on this machine "
+                            f"({one_line(exc)})") from None
+    return trainer
+
+
+def trainer_options(ctx: StageContext) -> dict[str, Any]:
+    """Lightning Trainer keywords from ``train`` (:func:`given_options`), checked before the run reads or
+    touches anything (:func:`checked_trainer`; on a CPU, at most a process per core), with Lightning's DDP
+    as :class:`~pnmp.training.rendezvous.RendezvousDDP`."""
     cfg = ctx.run.train
-    return {"max_epochs": cfg.epochs, "accelerator": cfg.accelerator, "devices": cfg.devices,
-            "num_nodes": cfg.num_nodes, "strategy": cfg.strategy, "precision": cfg.precision, **cfg.trainer}
+    given = given_options(cfg)
+    trainer = checked_trainer(given)
+    cores = len(os.sched_getaffinity(0))
+    if isinstance(trainer.accelerator, CPUAccelerator) and trainer.num_devices > cores:
+        raise PnmpError(f"train.devices: {short_repr(cfg.devices)}: {trainer.num_devices} training processes "
+                        f"on this machine's {cores} CPU cores; at most {cores}")
+    options = {keyword: value for _, keyword, value in given}
+    strategy = trainer.strategy
+    if type(strategy) is DDPStrategy:   # chosen, or Lightning's pick for several processes
+        options["strategy"] = RendezvousDDP(cfg.start_timeout_s, start_method=strategy._start_method,
+                                            **strategy._ddp_kwargs)
+    return options
 
 
 def run(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ()) -> TrainResult:
-    """:func:`fit`, after rank 0 (or the only process) has checked that the output folders are writable and
-    taken the lock of the scene and method (:func:`output_lock`)."""
+    """:func:`fit`, once the Trainer's options are checked (:func:`trainer_options`) and rank 0 (or the only
+    process) has checked that the output folders are writable and taken the lock of the scene and method
+    (:func:`output_lock`)."""
+    options = trainer_options(ctx)
     if not launched_as_rank_zero():
-        return fit(ctx, resume, callbacks)
+        return fit(ctx, options, resume, callbacks)
     check_writable([ctx.model_file.parent, ctx.checkpoint_dir])
     with output_lock(ctx):
-        return fit(ctx, resume, callbacks)
+        return fit(ctx, options, resume, callbacks)
 
 
 def check_writable(folders: list[Path]) -> None:
@@ -104,26 +179,84 @@ def run_id_path(ctx: StageContext) -> Path:
     return ckpt_dir.with_name(f"{ckpt_dir.name}.mlflow_run_id")
 
 
-def record_run(client: Tracker, run_id_file: Path, run_id: str | None) -> None:
-    """Name ``run_id`` in ``run_id_file`` (removed when tracking is off), after marking FAILED the run it
-    named if that one is another and still RUNNING: its process is gone (killed with SIGKILL, or the
-    tracking server was down when it ended), since this one holds the lock."""
-    if run_id is None:
-        run_id_file.unlink(missing_ok=True)
-        return
+def fail_left_running(client: Tracker, run_id_file: Path, run_id: str | None) -> None:
+    """Mark FAILED the run that ``run_id_file`` names if it is another than ``run_id`` and still RUNNING: its
+    process is gone (killed with SIGKILL, or the tracking server was down when it ended), since this one
+    holds the lock."""
     previous = run_id_file.read_text().strip() if run_id_file.is_file() else ""
-    if previous and previous != run_id and run_status(client, previous) == "RUNNING":
+    if run_id is not None and previous and previous != run_id and run_status(client, previous) == "RUNNING":
         client.set_terminated(previous, status="FAILED")
         print(f"note: MLflow run {previous} of the last training was left RUNNING by a process that is gone; "
               f"marked FAILED")
-    run_id_file.write_text(run_id)
 
 
-def fit(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ()) -> TrainResult:
-    """Train (or resume) ``ctx``'s method on its scene, in one process or, with ``train.devices`` > 1, in one
-    per rank, each running this function: rank 0 owns the MLflow run and the files
-    (``rank_zero_stage_run``). ``callbacks`` (e.g. a test's) run after the project's own and before the
-    checkpoint."""
+def file_identity(path: Path) -> tuple[int, int, int] | None:
+    """What tells a file from one written in its place later (inode, size, modification time); None: none."""
+    try:
+        stat = path.stat()
+    except FileNotFoundError:
+        return None
+    return stat.st_ino, stat.st_size, stat.st_mtime_ns
+
+
+@dataclass
+class PreviousTraining:
+    """What a training replaces once it has written its first checkpoint (a start that fails before then
+    leaves all of it as it was): the run-id file's name (``run_id``, None: tracking off) and the last
+    training's checkpoints and snapshots (none on a resume), each as it was at the start."""
+
+    run_id_file: Path
+    run_id: str | None
+    last: Path
+    files: dict[Path, tuple[int, int, int] | None] = dataclass_field(default_factory=dict)
+
+    @classmethod
+    def of(cls, ctx: StageContext, run_id: str | None, resume: bool) -> PreviousTraining:
+        last = ctx.checkpoint_dir / LAST
+        stale = [] if resume else [*ctx.checkpoint_dir.glob("*.ckpt"), *snapshot_files(ctx.snapshot_dir)]
+        return cls(run_id_path(ctx), run_id, last, {path: file_identity(path) for path in [last, *stale]})
+
+    def replace_once_saved(self) -> bool:
+        """When this training has written ``last.ckpt``: name its run in the run-id file (or remove it) and
+        remove the last training's files that this one has not written again; whether it had."""
+        if file_identity(self.last) in (None, self.files[self.last]):
+            return False
+        if self.run_id is None:
+            self.run_id_file.unlink(missing_ok=True)
+        else:
+            self.run_id_file.write_text(self.run_id)
+        for path, identity in self.files.items():
+            if path != self.last and file_identity(path) == identity:
+                path.unlink()
+        return True
+
+
+class ReplacingCheckpoint(ModelCheckpoint):
+    """Lightning's ModelCheckpoint that, after the first checkpoint it writes, has rank 0 replace the
+    previous training's files (:meth:`PreviousTraining.replace_once_saved`)."""
+
+    def __init__(self, previous: PreviousTraining | None, **kwargs: Any):
+        super().__init__(save_on_train_epoch_end=True, **kwargs)
+        self.previous = previous
+
+    def setup(self, trainer: L.Trainer, pl_module: L.LightningModule, stage: str) -> None:
+        with warnings.catch_warnings():   # the folder holds the previous training's files until the first save
+            warnings.filterwarnings("ignore", message="Checkpoint directory .* exists and is not empty")
+            super().setup(trainer, pl_module, stage)
+
+    def on_train_epoch_end(self, trainer: L.Trainer, pl_module: L.LightningModule) -> None:
+        super().on_train_epoch_end(trainer, pl_module)
+        if self.previous is not None and self.previous.replace_once_saved():
+            self.previous = None
+
+
+def fit(ctx: StageContext, options: dict[str, Any], resume: bool = False,
+        callbacks: list[Callback] = ()) -> TrainResult:
+    """Train (or resume) ``ctx``'s method on its scene with the Trainer ``options`` (:func:`trainer_options`),
+    in one process or, with ``train.devices`` > 1, in one per rank, each running this function: rank 0 owns
+    the MLflow run and the files (``rank_zero_stage_run``), and replaces the last training's files once it
+    has written its first checkpoint (:class:`PreviousTraining`). ``callbacks`` (e.g. a test's) run after
+    the project's own and before the checkpoint."""
     cfg = ctx.run.train
     arrays = training_arrays(ctx)
     ckpt_dir = ctx.checkpoint_dir
@@ -132,9 +265,6 @@ def fit(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ())
     run_id = None
     if resume:
         run_id = run_id_file.read_text().strip() if run_id_file.is_file() else None
-    elif ckpt_dir.exists() and launched_as_rank_zero():
-        for stale in [*ckpt_dir.glob("*.ckpt"), *snapshot_files(ctx.snapshot_dir)]:
-            stale.unlink()
     L.seed_everything(cfg.seed, workers=True, verbose=False)
     field = build_field(ctx.scene.dim, len(ctx.scene.envs), ctx.run.model)
     module = TimeFieldModule(field, build_method(ctx), cfg)
@@ -145,8 +275,10 @@ def fit(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ())
             f"of {cfg.batch_size} pairs, {ctx.run.preset} preset")
     with rank_zero_stage_run(ctx, "train", run_id=run_id, note=note) as (client, run_id):
         ckpt_dir.mkdir(parents=True, exist_ok=True)
+        previous = None
         if client is not None:   # rank 0
-            record_run(client, run_id_file, run_id)
+            fail_left_running(client, run_id_file, run_id)
+            previous = PreviousTraining.of(ctx, run_id, resume)
         logger = lightning_logger(client or Tracker(tracking_uri()), run_id, ctx.scene.name)
         clock = TrainingClock(budget_s=cfg.time_budget_s)
         snapshots = (FieldSnapshots(cfg.snapshot_every_s, ctx.snapshot_dir, model_meta(ctx, run_id), clock)
@@ -155,14 +287,12 @@ def fit(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ())
                               functools.partial(client.log_figure, run_id)) if client is not None else None)
         own = training_callbacks(cfg.alpha, cfg.spike, cfg.batch_size, images, clock, snapshots)
         # one file, last.ckpt, written once per epoch (Lightning writes it to a temporary file and renames it)
-        checkpoint = ModelCheckpoint(dirpath=ckpt_dir, filename=LAST.removesuffix(".ckpt"), save_top_k=1,
-                                     every_n_epochs=1, enable_version_counter=False)
+        checkpoint = ReplacingCheckpoint(previous, dirpath=ckpt_dir, filename=LAST.removesuffix(".ckpt"),
+                                         save_top_k=1, every_n_epochs=1, enable_version_counter=False)
         trainer = L.Trainer(
-            **trainer_options(ctx), logger=logger or False,
+            **options, **STAGE_OPTIONS, logger=logger or False,
             callbacks=[*own, *callbacks, EpochBar(f"training {ctx.method} on {ctx.scene.name}", cfg.epochs),
                        CheckpointIdentity(run_identity(ctx)), checkpoint],
-            use_distributed_sampler=False, enable_model_summary=False, num_sanity_val_steps=0,
-            log_every_n_steps=1, deterministic=False,   # the module logs per epoch itself (EpochMetrics)
         )
         with without_leafspec_warning():
             trainer.fit(module, datamodule=data, ckpt_path=str(last) if resume else None, weights_only=True)

@@ -321,6 +321,7 @@ class TrainConfig(Strict):
     devices: int | str = 1         # per node: 2, -1 (all), "auto", "0,1", ...
     num_nodes: int = Field(1, ge=1)
     strategy: str = "auto"         # ddp for several devices or nodes
+    start_timeout_s: float = Field(30.0, gt=0)   # how long a distributed start waits for all processes to join
     precision: Literal["16-true", "16-mixed", "bf16-true", "bf16-mixed", "32-true", "64-true", "transformer-engine",
                        "transformer-engine-float16", "64", "32", "16", "bf16", 64, 32, 16] = "32-true"
     trainer: FreeForm = {}         # any other lightning.Trainer keyword (e.g. gradient_clip_val)
