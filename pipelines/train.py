@@ -25,6 +25,7 @@ from lightning.pytorch.accelerators import CPUAccelerator
 from lightning.pytorch.callbacks import Callback, ModelCheckpoint
 from lightning.pytorch.strategies import DDPStrategy
 
+from pnmp.atomic import atomic_path
 from pnmp.config import TrainConfig
 from pnmp.data.datamodule import PairDataModule
 from pnmp.errors import PnmpError, one_line, short_repr
@@ -179,15 +180,23 @@ def run_id_path(ctx: StageContext) -> Path:
     return ckpt_dir.with_name(f"{ckpt_dir.name}.mlflow_run_id")
 
 
-def fail_left_running(client: Tracker, run_id_file: Path, run_id: str | None) -> None:
-    """Mark FAILED the run that ``run_id_file`` names if it is another than ``run_id`` and still RUNNING: its
-    process is gone (killed with SIGKILL, or the tracking server was down when it ended), since this one
-    holds the lock."""
-    previous = run_id_file.read_text().strip() if run_id_file.is_file() else ""
-    if run_id is not None and previous and previous != run_id and run_status(client, previous) == "RUNNING":
-        client.set_terminated(previous, status="FAILED")
-        print(f"note: MLflow run {previous} of the last training was left RUNNING by a process that is gone; "
-              f"marked FAILED")
+def started_path(ctx: StageContext) -> Path:
+    """The file naming the MLflow run of the last training started (written at its start; the run-id file
+    names it only from its first checkpoint on)."""
+    ckpt_dir = ctx.checkpoint_dir
+    return ckpt_dir.with_name(f"{ckpt_dir.name}.mlflow_run_started")
+
+
+def fail_left_running(client: Tracker, named_in: list[Path], run_id: str | None) -> None:
+    """Mark FAILED each run that a file of ``named_in`` names if it is another than ``run_id`` and still
+    RUNNING: its process is gone (killed with SIGKILL, or the tracking server was down when it ended), since
+    this one holds the lock."""
+    previous = {path.read_text().strip() for path in named_in if path.is_file()} - {"", run_id}
+    for left in sorted(previous) if run_id is not None else []:
+        if run_status(client, left) == "RUNNING":
+            client.set_terminated(left, status="FAILED")
+            print(f"note: MLflow run {left} of an earlier training was left RUNNING by a process that is gone; "
+                  f"marked FAILED")
 
 
 def file_identity(path: Path) -> tuple[int, int, int] | None:
@@ -277,7 +286,10 @@ def fit(ctx: StageContext, options: dict[str, Any], resume: bool = False,
         ckpt_dir.mkdir(parents=True, exist_ok=True)
         previous = None
         if client is not None:   # rank 0
-            fail_left_running(client, run_id_file, run_id)
+            fail_left_running(client, [run_id_file, started_path(ctx)], run_id)
+            if run_id is not None:
+                with atomic_path(started_path(ctx)) as tmp:
+                    tmp.write_text(run_id)
             previous = PreviousTraining.of(ctx, run_id, resume)
         logger = lightning_logger(client or Tracker(tracking_uri()), run_id, ctx.scene.name)
         clock = TrainingClock(budget_s=cfg.time_budget_s)

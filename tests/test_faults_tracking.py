@@ -135,8 +135,25 @@ def test_a_stopped_training_ends_failed_and_a_killed_one_is_failed_at_the_next_s
 
     result = _cli("train", "--scene", str(labelled), "--preset", "smoke", "--set", "train.epochs=1")
     assert result.exit_code == 0, result.stderr
-    assert f"note: MLflow run {killed} of the last training was left RUNNING" in result.stdout
-    assert _status(killed) == "FAILED" and _status(_run_id(tmp_path)) == "FINISHED"
+    assert f"note: MLflow run {killed} of an earlier training was left RUNNING" in result.stdout
+    finished = _run_id(tmp_path)
+    assert _status(killed) == "FAILED" and _status(finished) == "FINISHED"
+
+    # killed in its first epoch, before any checkpoint: the run-id file still names the finished run
+    proc = _start("train", labelled, "--set", "train.steps_per_epoch=1000000", cwd=tmp_path)
+    started = tmp_path / "checkpoints" / "wall" / "pntfields.mlflow_run_started"
+    deadline = time.time() + 60
+    while not (started.is_file() and started.read_text().strip() != finished):
+        assert proc.poll() is None and time.time() < deadline, proc.communicate()
+        time.sleep(0.1)
+    proc.kill()
+    proc.wait()
+    early = started.read_text().strip()
+    assert _run_id(tmp_path) == finished and _status(early) == "RUNNING"
+    result = _cli("train", "--scene", str(labelled), "--preset", "smoke", "--set", "train.epochs=1")
+    assert result.exit_code == 0, result.stderr
+    assert f"note: MLflow run {early} of an earlier training was left RUNNING" in result.stdout
+    assert _status(early) == "FAILED"
 
 
 def test_an_unwritable_model_folder_stops_training_before_it_starts(labelled, tmp_path):
