@@ -60,16 +60,20 @@ Sets = Annotated[Optional[list[str]], typer.Option("--set", help="Override a con
 
 
 @contextlib.contextmanager
-def _run_links_at_the_end() -> Iterator[None]:
+def _tracking_lines_at_the_end() -> Iterator[None]:
     """After a stage that succeeds, one ``MLflow run: <link>`` line per run it ended (none when it opened
-    none, or tracking failed); a failing one keeps to its one error line."""
+    none), or one warning line when tracking failed; a failing one keeps to its one error line."""
     tracking = sys.modules.get("pnmp_app.tracking")
-    if tracking is not None:   # in a process that ran commands before (a test's): their links are not this one's
+    if tracking is not None:   # in a process that ran commands before (a test's): their lines are not this one's
         tracking.take_run_links()
+        tracking.take_tracking_warnings()
     yield
     tracking = sys.modules.get("pnmp_app.tracking")   # not imported: the command opened no run
-    for line in tracking.take_run_links() if tracking is not None else []:
-        typer.echo(line)
+    if tracking is not None:
+        for line in tracking.take_run_links():
+            typer.echo(line)
+        for line in tracking.take_tracking_warnings():
+            typer.echo(line, err=True)
 
 
 def user_errors(fn):
@@ -79,7 +83,7 @@ def user_errors(fn):
     @functools.wraps(fn)
     def wrapper(*args, **kwargs):
         try:
-            with signals_stop_the_stage(), _run_links_at_the_end():
+            with signals_stop_the_stage(), _tracking_lines_at_the_end():
                 return fn(*args, **kwargs)
         except PnmpError as exc:
             typer.echo(f"error: {exc}", err=True)
@@ -229,13 +233,28 @@ def plan(scene: Scene, start: Annotated[Optional[str], typer.Option(help="Start,
 
 @app.command()
 def ui(port: Annotated[int, typer.Option(help="Port of the MLflow UI.")] = 5000) -> None:
-    """Open the MLflow UI on the project's tracking store (sqlite:///mlflow.db unless MLFLOW_TRACKING_URI)."""
+    """Open the MLflow UI on the project's tracking store (sqlite:///mlflow.db unless MLFLOW_TRACKING_URI);
+    a tracking server serves its own, whose links are printed."""
     from pnmp_app.mlflow_view import runs_table_url
-    from pnmp_app.tracking import Tracker, tagged_experiments, tracking_uri
+    from pnmp_app.tracking import Tracker, tracking_uri, ui_experiments
 
-    for name, exp_id in tagged_experiments(Tracker(tracking_uri())):   # each scene's runs, headline columns first
-        typer.echo(f"{name}: {runs_table_url(f'http://127.0.0.1:{port}', exp_id)}")
-    cmd = [sys.executable, "-m", "mlflow", "ui", "--backend-store-uri", tracking_uri(), "--port", str(port)]
+    uri = tracking_uri()
+    tracker = Tracker(uri)
+    experiments = ui_experiments(tracker)
+    if experiments is None:
+        typer.echo(f"error: MLflow tracking at {uri} failed ({tracker.failure}); no UI started", err=True)
+        raise typer.Exit(2)
+    if tracker.failure is not None:
+        typer.echo(f"warning: MLflow tracking at {uri} failed ({tracker.failure}); experiments without the "
+                   f"project's tags open without the headline columns", err=True)
+    server = uri.startswith(("http://", "https://"))
+    base = uri.rstrip("/") if server else f"http://127.0.0.1:{port}"
+    for name, exp_id in experiments:   # each scene's runs, headline columns first
+        typer.echo(f"{name}: {runs_table_url(base, exp_id)}")
+    if server:
+        typer.echo(f"the tracking server serves the UI: {base}")
+        return
+    cmd = [sys.executable, "-m", "mlflow", "ui", "--backend-store-uri", uri, "--port", str(port)]
     raise typer.Exit(subprocess.call(cmd, env=os.environ.copy()))
 
 

@@ -9,7 +9,6 @@ import os
 import shutil
 import sqlite3
 import subprocess
-import sys
 import tempfile
 import time
 from collections.abc import Callable, Iterator
@@ -33,13 +32,16 @@ from mlflow.protos.databricks_pb2 import (  # noqa: E402
     INVALID_PARAMETER_VALUE, RESOURCE_ALREADY_EXISTS, RESOURCE_DOES_NOT_EXIST, ErrorCode)
 from mlflow.tracking import MlflowClient  # noqa: E402
 
-from pnmp.errors import one_line
 from pnmp_app.context import StageContext
 from pnmp_app.locks import waiting_lock
 from pnmp_app.mlflow_view import experiment_tags, run_url
 from pnmp_app.stop_signals import at_forced_exit, signals_deferred
+from pnmp_app.tracking_log import describe, keep_mlflow_output_off_the_terminal, log_failure
+
+keep_mlflow_output_off_the_terminal()
 
 DEFAULT_TRACKING_URI = "sqlite:///mlflow.db"
+SERVER_CHECK_S = 5   # how long `pnmp ui` waits for a tracking server's answer (one request, no retries)
 RUN_ID_ENV = "PNMP_MLFLOW_RUN_ID"   # the run of a multi-process stage, for the processes of its other ranks
 # What distributed launchers tell a process about its rank: Lightning's ``ddp`` strategy re-runs the
 # command for local ranks > 0 with LOCAL_RANK (and NODE_RANK) set, torchrun sets RANK and GROUP_RANK,
@@ -123,7 +125,8 @@ def _check_opens(uri: str) -> None:
 
 class Tracker:
     """A stage's MLflow client that turns itself off at its first failure (tracking server gone, read-only
-    store or artifact folder): one warning line on stderr, then every call is skipped and returns None, so
+    or full store or artifact folder): the failure's traceback goes to the project's tracking log and
+    :attr:`failure` says in a few words what failed, then every call is skipped and returns None, so
     tracking never stalls a stage or costs its outputs. Calls the ``MlflowClient`` methods by name
     (``tracker.log_artifact(...)``)."""
 
@@ -149,9 +152,7 @@ class Tracker:
             with signals_deferred():
                 return fn(*args, **kwargs)
         except Exception as exc:   # any failure of the tracker: the stage goes on without it
-            self.failure = f"{type(exc).__name__}: {one_line(exc)}"
-            print(f"warning: MLflow tracking at {self.uri} failed ({self.failure}); tracking is off for the rest "
-                  f"of this stage, whose outputs on disk are complete", file=sys.stderr, flush=True)
+            self.failure = f"{describe(exc, _sqlite_file(self.uri))}; {log_failure(self.uri, exc)}"
             return None
 
     def __getattr__(self, name: str) -> Callable[..., Any]:
@@ -173,13 +174,33 @@ def run_status(tracker: Tracker, run_id: str) -> str | None:
     return tracker.call(status)
 
 
-def tagged_experiments(tracker: Tracker) -> list[tuple[str, str]]:
-    """The store's experiments but Default, as (name, id), each with the project's tags (added where missing);
-    none when tracking fails."""
-    def tagged() -> list[tuple[str, str]]:
-        client = tracker.connect()
-        return [(e.name, experiment_id(client, e.name)) for e in client.search_experiments() if e.name != "Default"]
-    return tracker.call(tagged) or []
+@contextlib.contextmanager
+def _one_quick_request() -> Iterator[None]:
+    """A block whose MLflow HTTP requests wait :data:`SERVER_CHECK_S` seconds for an answer, once."""
+    quick = {"MLFLOW_HTTP_REQUEST_MAX_RETRIES": "0", "MLFLOW_HTTP_REQUEST_TIMEOUT": str(SERVER_CHECK_S)}
+    saved = {key: os.environ.get(key) for key in quick}
+    os.environ.update(quick)
+    try:
+        yield
+    finally:
+        for key, value in saved.items():
+            if value is None:
+                os.environ.pop(key, None)
+            else:
+                os.environ[key] = value
+
+
+def ui_experiments(tracker: Tracker) -> list[tuple[str, str]] | None:
+    """The store's experiments but Default, as (name, id); None when the store cannot be read (a tracking
+    server that does not answer fails within :data:`SERVER_CHECK_S` seconds). Each then gets the project's
+    tags where it lacks them; a store that cannot take them keeps the list and sets ``tracker.failure``."""
+    def listed() -> list[tuple[str, str]]:
+        with _one_quick_request():
+            return [(e.name, e.experiment_id) for e in tracker.connect().search_experiments() if e.name != "Default"]
+    experiments = tracker.call(listed)
+    for name, _ in experiments or []:
+        tracker.call(lambda name=name: experiment_id(tracker.connect(), name))
+    return experiments
 
 
 def default_note(ctx: StageContext, stage: str, method: str) -> str:
@@ -215,17 +236,22 @@ def _resume_run(client: MlflowClient, run_id: str) -> str:
 
 
 ENDED_RUNS: list[str] = []   # the UI links of the runs ended, for the CLI to print after the command
+FAILED_TRACKING: list[str] = []   # a warning for each stage that ended with tracking off, for the CLI alike
 
 
 def _end(tracker: Tracker, run_id: str | None, status: str) -> None:
-    """End the run and, when tracking worked throughout, note its link in :data:`ENDED_RUNS`."""
-    if run_id is None:
-        return
-    tracker.set_terminated(run_id, status=status)
-    run = tracker.get_run(run_id)
-    link = run_url(tracker.uri, run.info.experiment_id, run_id) if run is not None else None
-    if link is not None and tracker.failure is None:
-        ENDED_RUNS.append(link)
+    """End the run and, when tracking worked throughout, note its link in :data:`ENDED_RUNS`; a stage that
+    succeeds with tracking off notes its warning in :data:`FAILED_TRACKING` (a failing one keeps to its
+    error, the tracking log has the rest)."""
+    if run_id is not None:
+        tracker.set_terminated(run_id, status=status)
+        run = tracker.get_run(run_id)
+        link = run_url(tracker.uri, run.info.experiment_id, run_id) if run is not None else None
+        if link is not None and tracker.failure is None:
+            ENDED_RUNS.append(link)
+    if tracker.failure is not None and status == "FINISHED":
+        FAILED_TRACKING.append(f"warning: MLflow tracking at {tracker.uri} failed ({tracker.failure}); tracking "
+                               f"was off for the rest of this stage, whose outputs on disk are complete")
 
 
 def take_run_links() -> list[str]:
@@ -233,6 +259,13 @@ def take_run_links() -> list[str]:
     how = " (open the UI with `pnmp ui`)" if tracking_uri().startswith("sqlite:///") else ""
     lines = [f"MLflow run: {link}{how}" for link in ENDED_RUNS]
     ENDED_RUNS.clear()
+    return lines
+
+
+def take_tracking_warnings() -> list[str]:
+    """The warnings of :data:`FAILED_TRACKING` noted since the last call, each once."""
+    lines = list(dict.fromkeys(FAILED_TRACKING))
+    FAILED_TRACKING.clear()
     return lines
 
 

@@ -22,6 +22,9 @@ import pytest
 # One thread per test worker (pytest runs two, see pyproject.toml) and per process a test starts.
 for _var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
+# MLflow's level as the CLI sets it (pnmp_app.tracking), whichever imports MLflow first: its INFO records
+# of a fresh store, made in the repo's folder (empty_store), would go to the repo's logs/tracking.log.
+os.environ.setdefault("MLFLOW_LOGGING_LEVEL", "WARNING")
 
 
 def pytest_configure(config) -> None:
