@@ -91,15 +91,18 @@ def given_options(cfg: TrainConfig) -> list[tuple[str, str, Any]]:
 
 
 @contextlib.contextmanager
-def lightning_muted() -> Iterator[None]:
-    """A block without Lightning's start-up lines and warnings (a Trainer built only to check its options)."""
+def lightning_muted(warnings_too: bool = True) -> Iterator[None]:
+    """A block without Lightning's information lines ("GPU available: ...", "`Trainer.fit` stopped: ...":
+    the stage prints its own) and, with ``warnings_too``, its warnings (a Trainer built only to check its
+    options)."""
     loggers = [logging.getLogger(name) for name in ("lightning.pytorch", "lightning.fabric")]
     levels = [logger.level for logger in loggers]
     for logger in loggers:
         logger.setLevel(logging.WARNING)
     try:
         with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
+            if warnings_too:
+                warnings.simplefilter("ignore")
             yield
     finally:
         for logger, level in zip(loggers, levels):
@@ -301,13 +304,14 @@ def fit(ctx: StageContext, options: dict[str, Any], resume: bool = False,
         # one file, last.ckpt, written once per epoch (Lightning writes it to a temporary file and renames it)
         checkpoint = ReplacingCheckpoint(previous, dirpath=ckpt_dir, filename=LAST.removesuffix(".ckpt"),
                                          save_top_k=1, every_n_epochs=1, enable_version_counter=False)
-        trainer = L.Trainer(
-            **options, **STAGE_OPTIONS, logger=logger or False,
-            callbacks=[*own, *callbacks, EpochBar(f"training {ctx.method} on {ctx.scene.name}", cfg.epochs),
-                       CheckpointIdentity(run_identity(ctx)), checkpoint],
-        )
-        with without_leafspec_warning():
-            trainer.fit(module, datamodule=data, ckpt_path=str(last) if resume else None, weights_only=True)
+        with lightning_muted(warnings_too=False):
+            trainer = L.Trainer(
+                **options, **STAGE_OPTIONS, logger=logger or False,
+                callbacks=[*own, *callbacks, EpochBar(f"training {ctx.method} on {ctx.scene.name}", cfg.epochs),
+                           CheckpointIdentity(run_identity(ctx)), checkpoint],
+            )
+            with without_leafspec_warning():
+                trainer.fit(module, datamodule=data, ckpt_path=str(last) if resume else None, weights_only=True)
         metrics = {"train_time_s": clock.seconds(), "n_parameters": float(sum(p.numel() for p in field.parameters())),
                    **module.epoch_metrics}
         model_file = None

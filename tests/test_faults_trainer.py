@@ -76,11 +76,10 @@ def _finish(proc: subprocess.Popen, timeout: float = 60) -> tuple[int, str, str]
 
 
 def _error_line(err: str) -> str:
-    """The one ``error:`` line of a stage's stderr, which ends it (Lightning's start-up lines may precede it)."""
-    assert "Traceback" not in err, err
+    """A stage's stderr, which is one ``error:`` line."""
     lines = err.strip().splitlines()
-    assert [line for line in lines if line.startswith("error:")] == lines[-1:], err
-    return lines[-1]
+    assert len(lines) == 1 and lines[0].startswith("error: "), err
+    return lines[0]
 
 
 def _statuses() -> list[str]:
@@ -91,9 +90,9 @@ def _statuses() -> list[str]:
 
 def _files(root: Path) -> dict[str, bytes]:
     """The files of the wall scene's last training (checkpoints, snapshots, run-id file; not the lock, which
-    each training takes), by path."""
+    each training takes, nor the name of the run a start opened), by path."""
     return {str(p.relative_to(root)): p.read_bytes() for p in sorted((root / CHECKPOINTS).rglob("*"))
-            if p.is_file() and p.suffix != ".lock"}
+            if p.is_file() and p.suffix not in (".lock", ".mlflow_run_started")}
 
 
 def test_a_refused_option_is_named_before_the_data_is_read(wall_scene, tmp_path):
