@@ -233,6 +233,28 @@ def _npy(array) -> bytes:
     return out.getvalue()
 
 
+LAST_TRAINING = {"checkpoints/wall/pntfields/last.ckpt": b"a checkpoint", "checkpoints/wall/pntfields.mlflow_run_id": "0" * 32,
+                 "checkpoints/wall/pntfields/snapshots/t0000001.00.pt": b"a snapshot"}   # the last training's files
+
+
+def _trainer_cases() -> list[Case]:
+    """Trainer options that Lightning or this machine refuses, each a start over the last training's
+    checkpoint, snapshot and run-id file (which the fuzz test checks are left as they were)."""
+    import torch
+
+    refused = [("train.trainer.bogus=1", "train.trainer.bogus: 1: not a keyword of Lightning's Trainer"),
+               ("train.trainer.logger=1", "train.trainer.logger: 1: set by the train stage itself"),
+               ("train.trainer.gradient_clip_algorithm=sideways", "train.trainer.gradient_clip_algorithm: 'sideways': refused"),
+               ("train.devices=many", "train.devices: 'many': refused by Lightning's Trainer on this machine"),
+               (f"train.devices={max(64, os.cpu_count() + 1)}", "training processes on this machine's"),
+               ("train.strategy=warp_drive", "train.strategy: 'warp_drive': refused")]
+    if not torch.cuda.is_available():   # a GPU machine serves these
+        refused += [("train.accelerator=cuda", "train.accelerator: 'cuda': refused by Lightning's Trainer on this machine"),
+                    ("train.strategy=fsdp", "train.strategy: 'fsdp': refused")]
+    return [wall_scene(f"trainer {option}", "train", "-p", "smoke", "--set", option, needle=needle, files=LAST_TRAINING)
+            for option, needle in refused]
+
+
 def _robot_cases() -> list[Case]:
     """Bad robot files, MoveIt scenes and requests: the MoveIt world of ``test_moveit`` with one edit each
     (``old`` replaced by ``new`` once in ``file``); bad mesh and point files in scenes of their own."""
@@ -406,7 +428,7 @@ def _problems(case: Case, code: int, stderr: str, crash: str, statuses: list[str
 
 
 def test_bad_inputs_get_one_line_errors(tmp_path):
-    cases = CASES + _model_cases(tmp_path) + _robot_cases()
+    cases = CASES + _model_cases(tmp_path) + _robot_cases() + _trainer_cases()
     assert len(cases) >= 160 and len({c.name for c in cases}) == len(cases)
     cases_dir = tmp_path / "cases"
     folders = []
