@@ -90,7 +90,8 @@ def test_every_method_logs_its_picture_as_plots_paths_png_and_training_is_quiet(
     finally:
         for name in RANK_ZERO_LOGGERS:
             logging.getLogger(name).removeHandler(records)
-    assert records.messages and not [m for m in records.messages if "litlogger" in m], records.messages
+    assert not records.messages, records.messages   # no tip (litlogger), no "GPU available": the stage's own lines
+    assert "GPU available" not in train.stdout + train.stderr
     assert not [w for w in caught if "LeafSpec" in str(w.message)]
     assert re.search(r"^training pntfields on wall \(loss .*, \d+ rollbacks?\): 4/4 \(", train.stdout, re.M), train.stdout
     assert len(LINK.findall(train.stdout)) == 1, train.stdout
