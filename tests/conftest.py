@@ -56,9 +56,18 @@ def pytest_sessionfinish(session) -> None:
         print(f"\ntests/compile_kernels.py failed:\n{error}", file=sys.stderr)
 
 
+# a test that asks for one of these trains a model (or starts a real MLflow server, seconds before it begins)
+SLOW_FIXTURES = {"tiny_training", "trained", "labelled", "mlflow_server"}
+
+
 def pytest_collection_modifyitems(config, items) -> None:
-    """The slow tests first (a stable sort, the same order on every worker): the two workers then share out
-    the long ones while short ones are left to fill in, instead of one worker finishing on a long test alone."""
+    """Every test that trains (it asks for a fixture of :data:`SLOW_FIXTURES`, or is marked) is slow, out
+    of the quick loop (``-m "not slow"``); the slow tests first (a stable sort, the same order on every
+    worker): the two workers then share out the long ones while short ones are left to fill in, instead of
+    one worker finishing on a long test alone."""
+    for item in items:
+        if SLOW_FIXTURES & set(getattr(item, "fixturenames", ())):
+            item.add_marker(pytest.mark.slow)
     items.sort(key=lambda item: item.get_closest_marker("slow") is None)
 
 REPO = Path(__file__).resolve().parent.parent

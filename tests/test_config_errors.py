@@ -145,16 +145,18 @@ def test_a_scene_sets_its_own_method_settings(wall_scene):
     _assert_one_line_error(code, out, f"{wall_scene} (methods.bellman)", "method.directions", "-1")
 
 
-def test_the_alias_guard_counts_what_aliases_add_not_the_document():
-    """A large document without aliases (a mesh of 40,000 triangles: 160,001 values) is read; aliases that
-    add more than MAX_YAML_VALUES values are refused, and so are ones adding fewer up to the limit read."""
+def test_the_alias_guard_counts_what_aliases_add_not_the_document(monkeypatch):
+    """A document without aliases is read whatever its size (as a 20,480-triangle MoveIt mesh is, with the
+    limit at 100,000); aliases that add more than MAX_YAML_VALUES values are refused, fewer are read. Here
+    with the limit at 1,000 values, so that the documents are small."""
+    import pnmp.files
     from pnmp.errors import PnmpError
-    from pnmp.files import MAX_YAML_VALUES, parse_yaml
+    from pnmp.files import parse_yaml
 
-    mesh = parse_yaml("triangles: [" + ", ".join(f"[{i}, {i + 1}, {i + 2}]" for i in range(40_000)) + "]\n", "mesh")
-    assert len(mesh["triangles"]) == 40_000 and mesh["triangles"][-1] == [39_999, 40_000, 40_001]
-    row = "[" + ", ".join(["0"] * 999) + "]"   # 1,000 values
-    read = parse_yaml(f"a: &a {row}\nb: [{', '.join(['*a'] * (MAX_YAML_VALUES // 1000))}]\n", "small")
-    assert len(read["b"]) == MAX_YAML_VALUES // 1000
-    with pytest.raises(PnmpError, match="aliases expand it by more than"):
-        parse_yaml(f"a: &a {row}\nb: [{', '.join(['*a'] * (MAX_YAML_VALUES // 1000 + 1))}]\n", "bomb")
+    monkeypatch.setattr(pnmp.files, "MAX_YAML_VALUES", 1000)
+    mesh = parse_yaml("triangles: [" + ", ".join(f"[{i}, {i + 1}, {i + 2}]" for i in range(1000)) + "]\n", "mesh")
+    assert len(mesh["triangles"]) == 1000 and mesh["triangles"][-1] == [999, 1000, 1001]   # 4,001 values
+    row = "[" + ", ".join(["0"] * 99) + "]"   # 100 values
+    assert len(parse_yaml(f"a: &a {row}\nb: [{', '.join(['*a'] * 10)}]\n", "small")["b"]) == 10   # adds 1,000
+    with pytest.raises(PnmpError, match="aliases expand it by more than 1000 values"):
+        parse_yaml(f"a: &a {row}\nb: [{', '.join(['*a'] * 11)}]\n", "bomb")   # adds 1,100

@@ -253,6 +253,7 @@ def test_kill_training_past_epochs_then_resume(trained, tmp_path, wall_scene):
     assert run_status(tmp_path) == "FINISHED"
 
 
+@pytest.mark.slow
 def test_kill_sample_leaves_no_partial_output(tmp_path, wall_scene):
     """kill -9 while ``sample`` writes: no file at the output path, and the next run leaves no temp."""
     proc = start("sample", "-s", "wall.yaml", "-p", "smoke", "--set", "data.pairs_per_env=3000000")

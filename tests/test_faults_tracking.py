@@ -101,6 +101,7 @@ def test_a_second_training_of_one_scene_and_method_stops_at_the_lock(labelled, t
     assert (tmp_path / "models" / "wall" / "pntfields" / "model.pt").is_file()
 
 
+@pytest.mark.slow
 def test_processes_creating_a_fresh_store_at_once(wall_scene, tmp_path):
     uri = f"sqlite:///{tmp_path / 'fresh.db'}"
     roots = [tmp_path / f"root{i}" for i in range(2)]

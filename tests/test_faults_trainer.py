@@ -177,6 +177,7 @@ with signals_stop_the_stage(), stage_run(make_context(sys.argv[1], "smoke", "pnt
 """
 
 
+@pytest.mark.slow
 def test_a_second_signal_ends_a_stage_stuck_in_c_code_with_its_run_failed(wall_scene):
     proc = _start(wall_scene, script=STUCK)
     assert proc.stdout.readline() == "waiting\n", proc.communicate()

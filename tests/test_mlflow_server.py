@@ -6,6 +6,8 @@ import json
 import urllib.parse
 import urllib.request
 
+import pytest
+
 from pnmp_app import label, sample, train
 from pnmp_app.context import make_context
 from pnmp.model.checkpoint import load_time_field
@@ -23,6 +25,7 @@ def _post(base: str, endpoint: str, body: dict) -> dict:
         return json.loads(r.read())
 
 
+@pytest.mark.slow
 def test_training_run_is_readable_through_the_server(mlflow_server, wall_scene, tmp_path, monkeypatch):
     base = mlflow_server.url
     monkeypatch.setenv("MLFLOW_TRACKING_URI", base)

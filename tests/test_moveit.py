@@ -354,6 +354,7 @@ def _ok(result) -> None:
     assert result.exit_code == 0, result.output
 
 
+@pytest.mark.slow
 def test_sample_label_train_evaluate_and_plan_on_the_moveit_world(world, tmp_path):
     """The stages at the smoke preset on the MoveIt scene file, the held-out queries filtered by
     RRT-Connect; evaluate plans the valid request and counts the invalid one apart; ``plan --request --out`` writes the path as a trajectory of the planned joints."""

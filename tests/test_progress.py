@@ -90,6 +90,7 @@ def _cli(*args: str) -> None:
     assert result.exit_code == 0, result.output
 
 
+@pytest.mark.slow
 def test_progress_evaluates_every_snapshot_on_a_smoke_run(tmp_path):
     common = ["--scene", "maze4", "--preset", "smoke"]
     unfiltered = ["--set", "evaluate.feasible.enabled=false"]   # the query set without a witness: seconds

@@ -79,6 +79,7 @@ def test_the_kept_queries_do_not_depend_on_the_number_of_workers(enclosed):
     np.testing.assert_array_equal(one.connected, (_inside(starts) == _inside(goals))[: len(one.connected)])
 
 
+@pytest.mark.slow
 def test_stages_read_the_cached_set_and_report_the_unfiltered_success_rate(enclosed):
     ctx = make_context(str(enclosed), "smoke", None, SETS)
     queries.run(ctx)
