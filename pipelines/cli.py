@@ -57,6 +57,7 @@ Scene = Annotated[str, typer.Option("--scene", "-s", help="Scene name in conf/sc
 Preset = Annotated[str, typer.Option("--preset", "-p", help="A preset in conf/presets: quick, smoke, cpu, paper.")]
 Method = Annotated[str, typer.Option("--method", "-m", help="Method config in conf/methods, or a path to a method YAML.")]
 Sets = Annotated[Optional[list[str]], typer.Option("--set", help="Override a config key: --set train.epochs=10.")]
+QueriesFile = Annotated[Optional[Path], typer.Option("--queries", help='JSON {"starts": [[...]], "goals": [[...]]} or {"moveit_requests": ["request.yaml", ...]}, with "env": [...].')]
 
 
 @contextlib.contextmanager
@@ -147,7 +148,7 @@ def train(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", se
 @app.command()
 @user_errors
 def evaluate(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None,
-             queries: Annotated[Optional[Path], typer.Option(help='JSON {"starts": [[...]], "goals": [[...]]} or {"moveit_requests": ["request.yaml", ...]}, with "env": [...].')] = None) -> None:
+             queries: QueriesFile = None) -> None:
     """Plan the held-out queries of `pnmp queries` (or given ones); write metrics/<scene>/<method>.json (<method>@<queries file stem>.json for --queries) and log to MLflow."""
     ctx = _context(scene, preset, method, set)
     from pnmp_app import evaluate as stage
@@ -168,12 +169,12 @@ def progress(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields",
 @app.command()
 @user_errors
 def baseline(scene: Scene, name: Annotated[str, typer.Option("--baseline", "-b", help="Baseline config in conf/baselines.")],
-             preset: Preset = "cpu", set: Sets = None) -> None:
-    """Run one classical baseline on the held-out queries of `pnmp queries`; write metrics/<scene>/<baseline>.json."""
+             preset: Preset = "cpu", set: Sets = None, queries: QueriesFile = None) -> None:
+    """Run one classical baseline on the held-out queries of `pnmp queries` (or given ones); write metrics/<scene>/<baseline>.json (<baseline>@<queries file stem>.json for --queries)."""
     ctx = _context(scene, preset, None, set)
     from pnmp_app import baseline as stage
 
-    stage.run(ctx, name)
+    stage.run(ctx, name, str(queries) if queries else None)
 
 
 @app.command("fmm-data")
@@ -189,13 +190,14 @@ def fmm_data(scene: Scene, preset: Preset = "cpu", method: Method = "supervised_
 @app.command()
 @user_errors
 def compare(scene: Scene, preset: Preset = "cpu",
-            methods: Annotated[Optional[list[str]], typer.Option("--method", "-m", help="Rows, in order (default: params.yaml's methods, expert_methods, baselines).")] = None) -> None:
-    """Side-by-side table (Markdown, CSV, JSON), SR-against-time plot and every method's paths; logged to MLflow."""
+            methods: Annotated[Optional[list[str]], typer.Option("--method", "-m", help="Rows, in order (default: params.yaml's methods, expert_methods, baselines).")] = None,
+            queries: QueriesFile = None) -> None:
+    """Side-by-side table (Markdown, CSV, JSON), SR-against-time plot and every method's paths; logged to MLflow. With --queries, the rows' results on that file (reports/<scene>/<file stem>/)."""
     from pnmp_app import compare as stage
     from pnmp_app.context import pipeline_rows
 
     ctx = _context(scene, preset, None, None)
-    stage.run(ctx, methods or pipeline_rows(ctx.scene.name))
+    stage.run(ctx, methods or pipeline_rows(ctx.scene.name), str(queries) if queries else None)
 
 
 def _point(text: str, option: str) -> list[float]:

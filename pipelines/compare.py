@@ -7,7 +7,7 @@ from __future__ import annotations
 import json
 import math
 
-from pnmp_app.context import StageContext
+from pnmp_app.context import StageContext, result_name
 from pnmp_app.summary import csv_text, write_plot_data
 from pnmp_app.tracking import stage_run
 from pnmp.atomic import atomic_path, write_json
@@ -53,14 +53,17 @@ def data_time(ctx: StageContext, stage: str, method: str) -> float:
     return _read(path).get(DATA_TIMES[stage], math.nan) if path.is_file() else math.nan
 
 
-def collect(ctx: StageContext, names: list[str]) -> list[dict]:
-    """One row per method, in the order given; data-generation time added to the learned methods."""
+def collect(ctx: StageContext, names: list[str], queries_file: str | None = None) -> list[dict]:
+    """One row per method, in the order given (its results on the held-out queries, or on ``queries_file``:
+    ``results`` names the files); data-generation time added to the learned methods."""
     rows = []
     for name in names:
-        path = ctx.metrics_file(check_name(name, "--method"))
+        results = result_name(check_name(name, "--method"), queries_file)
+        path = ctx.metrics_file(results)
         if not path.is_file():
-            raise PnmpError(f"{path}: no metrics for {name!r} (run its evaluate or baseline stage first)")
-        row = _read(path)
+            again = f" --queries {queries_file}" if queries_file else ""
+            raise PnmpError(f"{path}: no metrics for {name!r} (run its evaluate or baseline stage{again} first)")
+        row = {**_read(path), "method": name, "results": results}
         if "data_stages" in row:
             row["data_time_s"] = sum(data_time(ctx, stage, name) for stage in row["data_stages"])
         rows += [row, *derived_rows(row)]
@@ -77,8 +80,8 @@ def add_length_ratios(ctx: StageContext, rows: list[dict]) -> None:
     """``length_ratio_to_<REFERENCE>``: a row's mean path length over the reference's on the queries both
     solve (from the outcomes in the paths files; rows without one, and derived rows, get none), with
     ``both_solved``, how many queries that is."""
-    outcomes = {r["method"]: load_outcomes(ctx.paths_file(r["method"])) for r in rows
-                if r.get("supported", True) and ctx.paths_file(r["method"]).is_file()}
+    outcomes = {r["method"]: load_outcomes(ctx.paths_file(r["results"])) for r in rows
+                if r.get("supported", True) and "results" in r and ctx.paths_file(r["results"]).is_file()}
     outcomes = {k: v for k, v in outcomes.items() if v is not None}
     if REFERENCE not in outcomes:
         return
@@ -159,29 +162,35 @@ def shown_queries(paths: dict[str, dict[int, tuple]], n: int = 4) -> list[int]:
     return (hard + [q for q in ids if q not in hard])[:n]
 
 
-def run(ctx: StageContext, names: list[str]) -> list[dict]:
-    rows = collect(ctx, names)
-    report = ctx.report_dir
+def run(ctx: StageContext, names: list[str], queries_file: str | None = None) -> list[dict]:
+    """The comparison of ``names`` on the held-out queries (``reports/<scene>/``, with the pipeline's plot
+    data and SR against training time), or on a user's ``queries_file`` (``reports/<scene>/<file stem>/``)."""
+    rows = collect(ctx, names, queries_file)
+    report = ctx.queries_report_dir(queries_file) if queries_file else ctx.report_dir
     supported = [r for r in rows if r.get("supported", True)]
-    queries = _read(ctx.stats_file("queries")) if ctx.stats_file("queries").is_file() else None
-    note = f"every method on {ctx.scene.name} side by side: {', '.join(r['label'] for r in rows)}"
+    stats = ctx.stats_file("queries")
+    queries = _read(stats) if stats.is_file() and queries_file is None else None
+    on = f"queries from {queries_file}" if queries_file else "the held-out queries"
+    note = f"every method on {ctx.scene.name} side by side, on {on}: {', '.join(r['label'] for r in rows)}"
     with stage_run(ctx, "compare", method="compare", note=note) as (client, run_id):
         for suffix, text in (("md", markdown_table(rows, ctx.scene.name, queries)), ("csv", csv_table(rows))):
             with atomic_path(report / f"comparison.{suffix}") as tmp:
                 tmp.write_text(text)
-        write_json(report / "comparison.json", {"scene": ctx.scene.name, "methods": rows})
+        write_json(report / "comparison.json", {"scene": ctx.scene.name, "queries": queries_file or "held-out",
+                                                "methods": rows})
         save_png(sr_vs_time_figure(supported, ctx.scene.name), report / "sr_vs_time.png")
-        progress = [_read(path) for path in ctx.progress_files()]
-        write_plot_data(ctx, rows, progress)
-        if progress:
-            save_png(sr_vs_train_time_figure(progress, ctx.scene.name), report / "sr_vs_train_time.png")
-        paths = {r["method"]: load_paths(ctx.paths_file(r["method"])) for r in supported
-                 if ctx.paths_file(r["method"]).is_file()}
+        if queries_file is None:
+            progress = [_read(path) for path in ctx.progress_files()]
+            write_plot_data(ctx, rows, progress)
+            if progress:
+                save_png(sr_vs_train_time_figure(progress, ctx.scene.name), report / "sr_vs_train_time.png")
+        paths = {r["method"]: load_paths(ctx.paths_file(r["results"])) for r in supported
+                 if "results" in r and ctx.paths_file(r["results"]).is_file()}
         queries = shown_queries(paths)
         if queries:
             labels = {r["method"]: r["label"] for r in supported}
             save_png(all_paths_figure(ctx.scene, 0, queries, paths, labels), report / "paths.png")
-        for file in sorted(report.iterdir()):
+        for file in sorted(f for f in report.iterdir() if f.is_file()):
             client.log_artifact(run_id, str(file), "comparison")
     print((report / "comparison.md").read_text())
     return rows

@@ -16,6 +16,12 @@ from pnmp_app.conf import load_run_config, load_scene_config
 PROGRESS_SUFFIX = "_progress.json"
 
 
+def result_name(name: str, queries_file: str | None) -> str:
+    """The name a method's or baseline's metrics, paths and picture are written under: its own for the
+    held-out queries, ``<name>@<file stem>`` for a query file, so neither overwrites the other."""
+    return name if queries_file is None else f"{name}@{Path(queries_file).stem}"
+
+
 @dataclass(frozen=True)
 class StageContext:
     scene: Scene
@@ -85,9 +91,8 @@ class StageContext:
         return sorted(p for p in self.metrics_dir.glob(f"*{PROGRESS_SUFFIX}") if "@" not in p.name)
 
     def result_name(self, queries_file: str | None) -> str:
-        """The name ``evaluate`` writes its metrics, paths and picture under: the method's for the held-out
-        queries, ``<method>@<file stem>`` for a query file, so neither overwrites the other."""
-        return self.method if queries_file is None else f"{self.method}@{Path(queries_file).stem}"
+        """The name ``evaluate`` writes its metrics, paths and picture under (:func:`result_name`)."""
+        return result_name(self.method, queries_file)
 
     def paths_file(self, name: str) -> Path:
         """The paths of the first plotted queries: ``paths/<scene>/<name>.npz``."""
@@ -137,6 +142,10 @@ class StageContext:
     @property
     def report_dir(self) -> Path:
         return self._output("reports", self.scene.name)
+
+    def queries_report_dir(self, queries_file: str) -> Path:
+        """The comparison of the rows on a user's query file: ``reports/<scene>/<file stem>/``."""
+        return self._output("reports", self.scene.name, Path(queries_file).stem)
 
 
 CACHE_DIR = ".pnmp-cache"   # under the project root: distance grids of meshes and point clouds

@@ -76,3 +76,38 @@ def test_motion_states_are_tested_coarse_to_fine():
     order = coarse_to_fine(7)
     assert order.tolist() == [4, 2, 6, 1, 3, 5, 7]
     assert sorted(coarse_to_fine(100).tolist()) == list(range(1, 101))
+
+
+def test_a_baseline_and_the_comparison_take_a_users_query_file(wall_scene, tmp_path):
+    """``pnmp baseline --queries`` plans a user's file as ``evaluate --queries`` does, writing
+    ``<baseline>@<file stem>`` beside (not over) the held-out results, and ``pnmp compare --queries`` lines
+    the rows up in ``reports/<scene>/<file stem>/``."""
+    import json
+
+    from typer.testing import CliRunner
+
+    from pnmp_app.cli import app
+
+    queries = tmp_path / "door.json"   # beside the wall, through the door, and one the straight line cannot do
+    queries.write_text(json.dumps({"starts": [[0.3, -0.3], [-0.3, 0.3], [-0.3, -0.3]],
+                                   "goals": [[0.3, 0.1], [0.3, 0.3], [0.3, -0.3]]}))
+    common = ["--scene", str(wall_scene), "--preset", "smoke", "--queries", str(queries)]
+    for name in ("straight_line", "rrt_connect"):
+        result = CliRunner().invoke(app, ["baseline", "-b", name, *common])
+        assert result.exit_code == 0, result.output
+    metrics = {n: json.loads((tmp_path / "metrics" / "wall" / f"{n}@door.json").read_text())
+               for n in ("straight_line", "rrt_connect")}
+    assert metrics["straight_line"]["n_queries"] == 3 and metrics["straight_line"]["success_rate"] == pytest.approx(2 / 3)
+    assert metrics["rrt_connect"]["success_rate"] == 1.0 and metrics["rrt_connect"]["queries"] == str(queries)
+    assert not (tmp_path / "metrics" / "wall" / "rrt_connect.json").exists()   # the held-out row is not touched
+    assert not (tmp_path / "summary" / "wall").exists()
+
+    result = CliRunner().invoke(app, ["compare", *common, "-m", "straight_line", "-m", "rrt_connect"])
+    assert result.exit_code == 0, result.output
+    report = json.loads((tmp_path / "reports" / "wall" / "door" / "comparison.json").read_text())
+    assert report["queries"] == str(queries)
+    assert [(r["method"], r["results"], r["success_rate"]) for r in report["methods"]] == [
+        ("straight_line", "straight_line@door", pytest.approx(2 / 3)), ("rrt_connect", "rrt_connect@door", 1.0)]
+    assert "every method on the same 3 queries" in (tmp_path / "reports" / "wall" / "door" / "comparison.md").read_text()
+    missing = CliRunner().invoke(app, ["compare", *common, "-m", "fmm"])
+    assert missing.exit_code == 2 and "run its evaluate or baseline stage --queries" in missing.stderr
