@@ -353,6 +353,10 @@ def _robot_cases() -> list[Case]:
         edited("request group of other joints", REQUEST, "group_name: arm", "group_name: wrist",
                "group_name 'wrist': plans the joints joint3, the scene's robot plans joint1, joint2, joint3", evaluate),
         edited("request group a number", REQUEST, "group_name: arm", "group_name: 7", "group_name 7: expected the name", evaluate),
+        edited("request tolerance negative", REQUEST, "tolerance_above: 0.01", "tolerance_above: -0.01",
+               "goal_constraints.0.joint_constraints.0.tolerance_above: expected a finite number >= 0", evaluate),
+        edited("request joint the urdf lacks", REQUEST, "- finger_joint", "- gripper_joint",
+               "start_state.joint_state.name.3: unknown joint 'gripper_joint'", evaluate),
         edited("request position nan", REQUEST, "position: -0.4", "position: .nan", "joint 'joint2': expected a finite number", evaluate),
         # point clouds and meshes
         scene("npy of strings", points, needle="p.npy: expected an array of numbers, got dtype <U1", extra={"p.npy": _npy([["a", "b", "c"]])}),

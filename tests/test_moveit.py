@@ -337,6 +337,28 @@ def test_requests_give_the_queries_and_report_the_invalid_ones(scene, world):
     assert user.invalid == ["query 1 (requests/request0001.yaml, env 1): start in collision"]
 
 
+def test_a_request_names_the_whole_robot_and_its_fixed_joints_must_match(world, tmp_path):
+    """MoveIt writes every joint of the robot: a fixed URDF joint and a mimic joint are ignored, a joint of
+    the chain that the scene holds fixed must be at the scene's value, and a planned one is taken."""
+    from pnmp.planning.moveit_requests import read_request
+
+    spec = RobotSpec(urdf="robot/arm3_description/urdf/arm3.urdf", joints=["joint1", "joint2"], fixed_joints={"joint3": 0.5})
+    arm = load_arm(spec, world.parent)
+    request = _request([1.0, -0.6, 0.5], [-1.0, -0.4, 0.5]) | {"group_name": ""}
+    request["start_state"]["joint_state"]["name"].append("tool_joint")   # fixed in the URDF: no value of its own
+    request["start_state"]["joint_state"]["position"].append(0.3)
+    path = tmp_path / "request.yaml"
+    path.write_text(yaml.safe_dump(request))
+    start, goal = read_request(path, arm)
+    np.testing.assert_allclose(start, [1.0, -0.6])
+    np.testing.assert_allclose(goal, [-1.0, -0.4])
+    request["start_state"]["joint_state"]["position"][2] = 0.4   # joint3, which the scene holds at 0.5
+    path.write_text(yaml.safe_dump(request))
+    with pytest.raises(PnmpError, match=r"start_state.joint_state.name.2: joint 'joint3' at 0.4, where the scene "
+                                        r"holds it at 0.5 \(robot.fixed_joints"):
+        read_request(path, arm)
+
+
 def test_a_trajectory_is_timed_by_the_largest_joint_step_and_reads_back(tmp_path):
     theta = np.array([[0.0, 0.0, 0.0], [0.5, -0.25, 0.0], [0.5, 0.75, 1.0]])
     trajectory = joint_trajectory(["a", "b", "c"], theta, max_speed=0.5)

@@ -1,10 +1,15 @@
-"""Queries from MoveIt motion-plan requests (``moveit_msgs/MotionPlanRequest`` as YAML).
+"""Queries from MoveIt motion-plan requests (``moveit_msgs/MotionPlanRequest`` as YAML, as MoveIt writes them).
 
 The start is ``start_state.joint_state`` (``name`` and ``position`` lists), the goal the first entry of
-``goal_constraints`` with its ``joint_constraints`` (``joint_name``, ``position``); both by joint name, in
-radians. Joints that are not planned are ignored; a planned joint missing from either is an error. A joint
-that may turn a whole time is brought into [-pi, pi) first (``SerialArm.wrapped``). A ``group_name`` must be
-a group of the robot's SRDF whose joints are the scene's planned joints.
+``goal_constraints`` with its ``joint_constraints`` (``joint_name``, ``position``, optional
+``tolerance_above``/``tolerance_below``, which a path that ends at the position meets); both by joint name,
+in radians (metres for a prismatic joint). A request names the whole robot's joints: a planned joint takes
+its value (one that may turn a whole time brought into [-pi, pi) first, ``SerialArm.wrapped``); a joint
+that mimics another, or one outside the planned chain (a gripper's beyond ``robot.end_link``), moves no
+collision body of the scene's robot by its own value and is ignored; any other joint of the chain must be
+at the scene's fixed value (``robot.fixed_joints``), else the request is one clear error. A planned joint
+missing from either is an error, and so is a name the URDF lacks. A ``group_name`` must be a group of the
+robot's SRDF whose joints are the scene's planned joints.
 """
 
 from __future__ import annotations
@@ -19,20 +24,43 @@ from pnmp.files import read_yaml
 from pnmp.robots.arm import SerialArm
 
 
+FIXED_TOLERANCE = 1e-6   # radians (metres): how far a request's value of a fixed joint may be from the scene's
+
+
 def _by_name(names: Any, values: Any, arm: SerialArm, where: str) -> dict[str, float]:
-    """{joint: value} of parallel lists, every name a moving joint of the robot."""
+    """{joint: value} of parallel lists of the robot's joints (module docstring): the planned ones' values,
+    each other joint of the chain checked against the scene's fixed pose."""
     if not (isinstance(names, list) and isinstance(values, list) and len(names) == len(values)):
         raise PnmpError(f"{where}: expected lists of joint names and values of one length, got "
                         f"{short_repr(names)} and {short_repr(values)}")
     moving = arm.chain.get_joint_parameter_names()
     out = {}
     for k, (name, value) in enumerate(zip(names, values)):
-        if name not in moving:
-            raise PnmpError(f"{where}.{k}: unknown joint {short_repr(name)} (moving joints: {', '.join(moving)})")
+        if not isinstance(name, str) or name not in arm.urdf_joints:
+            raise PnmpError(f"{where}.{k}: unknown joint {short_repr(name)} (the URDF's moving joints: "
+                            f"{', '.join(moving)})")
         if type(value) not in (int, float) or not np.isfinite(value):
             raise PnmpError(f"{where}.{k}: joint {name!r}: expected a finite number, got {short_repr(value)}")
-        out[name] = float(value)
+        if name in arm.joint_names:
+            out[name] = float(value)
+        elif name in moving and arm.urdf_joints[name].mimic is None:
+            fixed = float(arm.offset[moving.index(name)])
+            gap = value - fixed
+            if arm.urdf_joints[name].type == "continuous":
+                gap = (gap + np.pi) % (2 * np.pi) - np.pi
+            if abs(gap) > FIXED_TOLERANCE:
+                raise PnmpError(f"{where}.{k}: joint {name!r} at {value:g}, where the scene holds it at {fixed:g} "
+                                f"(robot.fixed_joints; or plan it, robot.joints)")
     return out
+
+
+def _tolerances(constraints: list[dict], where: str) -> None:
+    """A joint constraint's tolerances, when given, are finite numbers >= 0."""
+    for k, c in enumerate(constraints):
+        for key in ("tolerance_above", "tolerance_below"):
+            value = c.get(key, 0.0)
+            if type(value) not in (int, float) or not (np.isfinite(value) and value >= 0):
+                raise PnmpError(f"{where}.{k}.{key}: expected a finite number >= 0, got {short_repr(value)}")
 
 
 def _planned(values: dict[str, float], arm: SerialArm, where: str) -> np.ndarray:
@@ -79,6 +107,7 @@ def read_request(path: Path, arm: SerialArm) -> tuple[np.ndarray, np.ndarray]:
         raise PnmpError(f"{path}: goal_constraints.0.joint_constraints: expected a list of joint constraints "
                         f"(other constraints are not supported), got {short_repr(constraints)}")
     where = f"{path}: goal_constraints.0.joint_constraints"
+    _tolerances(constraints, where)
     goal = _planned(_by_name([c.get("joint_name") for c in constraints], [c.get("position") for c in constraints],
                              arm, where), arm, where)
     return start, goal
