@@ -4,6 +4,7 @@ the stages of data, queries and comparison do not import it; a trained field is 
 from __future__ import annotations
 
 import os
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -158,7 +159,10 @@ def make_context(scene: str, preset: str = "cpu", method: str | None = None, ove
     scene_cfg, path = load_scene_config(scene)
     run = load_run_config(scene_cfg, path, preset, method, list(overrides))
     root = Path(root)
-    return StageContext(scene=build_scene(scene_cfg, path, root / CACHE_DIR), run=run, root=root)
+    built = build_scene(scene_cfg, path, root / CACHE_DIR)
+    if built.robot is not None and built.robot.ignored:
+        print(f"note: {built.robot.ignored}", file=sys.stderr)
+    return StageContext(scene=built, run=run, root=root)
 
 
 def pipeline_rows(scene: str, params_file: str | Path = "params.yaml") -> list[str]:

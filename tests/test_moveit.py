@@ -359,6 +359,22 @@ def test_a_request_names_the_whole_robot_and_its_fixed_joints_must_match(world, 
         read_request(path, arm)
 
 
+def test_what_the_urdf_parser_ignores_is_one_note_line(tmp_path, capsys):
+    """Unknown URDF attributes (a typo in an inertia, a material's extra) are listed in one line that the
+    stage prints once, not one line each from pytorch-kinematics' parser."""
+    scene_file = write_world(tmp_path / "world")
+    urdf = scene_file.parent / "robot" / "arm3_description" / "urdf" / "arm3.urdf"
+    urdf.write_text(urdf.read_text().replace('<link name="link1">', '<link name="link1"><inertial><mass value="1"/>'
+                    '<inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1" izy="0"/></inertial><visual><geometry>'
+                    '<box size="1 1 1"/></geometry><material name="red" shade="1"/></visual>'))
+    arm = load_arm(RobotSpec(urdf=str(urdf)), Path("."))
+    assert capsys.readouterr().err == ""
+    assert arm.ignored == f"{urdf}: the URDF parser ignored 2 unknown entries (attributes izy, shade)"
+    result = CliRunner().invoke(app, ["sample", "--scene", str(scene_file), "--preset", "smoke"])
+    assert result.exit_code == 0, result.output
+    assert [line for line in result.stderr.splitlines() if "izy" in line] == [f"note: {arm.ignored}"]
+
+
 def test_a_trajectory_is_timed_by_the_largest_joint_step_and_reads_back(tmp_path):
     theta = np.array([[0.0, 0.0, 0.0], [0.5, -0.25, 0.0], [0.5, 0.75, 1.0]])
     trajectory = joint_trajectory(["a", "b", "c"], theta, max_speed=0.5)

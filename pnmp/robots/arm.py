@@ -26,8 +26,8 @@ from pnmp.errors import PnmpError, one_line
 from pnmp.files import read_text
 from pnmp.robots.kinematics import ChainKinematics
 from pnmp.robots.srdf import Srdf, group_joints, read_srdf
-from pnmp.robots.urdf import (Joint, collision_shapes, link_names, parse_urdf, pose_matrix, resolve_urdf,
-                              strip_undeclared_attributes, urdf_joints)
+from pnmp.robots.urdf import (Joint, collision_shapes, ignored_summary, link_names, parse_urdf, parser_notes,
+                              pose_matrix, resolve_urdf, strip_undeclared_attributes, urdf_joints)
 from pnmp.solids import Solid
 
 SUPPORTED_JOINTS = ("revolute", "continuous", "prismatic", "fixed")
@@ -49,6 +49,7 @@ class SerialArm:
     urdf_joints: dict[str, Joint]            # every joint of the URDF by name
     urdf_links: tuple[str, ...]              # every link of the URDF
     srdf: Srdf | None                        # its planning groups, when the scene names an SRDF
+    ignored: str | None = None               # what the URDF parser ignored, in one line (None: nothing)
 
     @property
     def dof(self) -> int:
@@ -189,8 +190,9 @@ def load_arm(spec: RobotSpec, base_dir: Path = Path(".")) -> SerialArm:
             raise PnmpError(f"{path}: joint {joint.name!r}: type {joint.type!r} is not supported "
                             f"({', '.join(SUPPORTED_JOINTS)})")
     try:
-        chain = (pk.build_chain_from_urdf(text.encode()) if spec.end_link is None
-                 else pk.build_serial_chain_from_urdf(text.encode(), spec.end_link))
+        with parser_notes() as notes:
+            chain = (pk.build_chain_from_urdf(text.encode()) if spec.end_link is None
+                     else pk.build_serial_chain_from_urdf(text.encode(), spec.end_link))
     except Exception as exc:  # pytorch-kinematics raises KeyError/ValueError for unknown links
         what = "the kinematic tree" if spec.end_link is None else f"robot.end_link: a chain to {spec.end_link!r}"
         raise PnmpError(f"{path}: cannot build {what}: {one_line(exc)}") from None
@@ -228,4 +230,5 @@ def load_arm(spec: RobotSpec, base_dir: Path = Path(".")) -> SerialArm:
                      base_pose=pose_matrix(spec.base_xyz, spec.base_rpy), spread=spread, offset=offset,
                      full_turn=((hi - lo) >= 2 * math.pi - 1e-9) & np.array([joints[n].type != "prismatic" for n in planned]),
                      world_frames=frozenset({*roots, *(srdf.world_frames if srdf else ())}),
-                     urdf_joints=joints, urdf_links=tuple(all_links), srdf=srdf)
+                     urdf_joints=joints, urdf_links=tuple(all_links), srdf=srdf,
+                     ignored=ignored_summary(notes, str(path)))

@@ -9,10 +9,12 @@ box, cylinder and sphere primitives, each with its origin.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
 import re
 import xml.etree.ElementTree as ET
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -168,6 +170,34 @@ def collision_shapes(root: ET.Element, urdf_dir: Path, source: str) -> dict[str,
         if found:
             shapes[link.get("name")] = found
     return shapes
+
+
+@contextlib.contextmanager
+def parser_notes() -> Iterator[list[str]]:
+    """What pytorch-kinematics' URDF parser ignores in this block (its ``Unknown attribute ...`` and
+    ``Unknown tag ...`` lines), collected instead of printed."""
+    from pytorch_kinematics.urdf_parser_py.xml_reflection import core
+
+    notes: list[str] = []
+    printing, core.on_error = core.on_error, notes.append
+    try:
+        yield notes
+    finally:
+        core.on_error = printing
+
+
+def ignored_summary(notes: list[str], source: str) -> str | None:
+    """One line of what the URDF parser ignored, by kind, each name once; None when nothing was."""
+    kinds: dict[str, list[str]] = {}
+    for note in notes:
+        found = re.match(r'Unknown (attribute|tag) "([^"]*)"', note)
+        kind, name = found.groups() if found else ("other", " ".join(note.split()))
+        if name not in kinds.setdefault(kind, []):
+            kinds[kind].append(name)
+    if not kinds:
+        return None
+    parts = [f"{kind}s {', '.join(names)}" if kind != "other" else "; ".join(names) for kind, names in kinds.items()]
+    return f"{source}: the URDF parser ignored {len(notes)} unknown entries ({'; '.join(parts)})"
 
 
 def parse_urdf(text: str, source: str) -> ET.Element:
