@@ -196,7 +196,10 @@ class RobotSpec(Strict):
     allowed_collisions: list[LinkPair] = []          # link pairs never checked (besides adjacent ones)
     sdf_resolution: float = Field(0.01, gt=0)        # metres, the grid of the scene's signed distance
     path_step_rad: float = Field(0.01, gt=0)         # largest joint motion between success checks
-    max_joint_speed: float = Field(1.0, gt=0)        # rad/s (m/s): the timing of trajectories written out
+    max_joint_speed: float = Field(1.0, gt=0)        # rad/s (m/s): a joint's speed limit where the URDF and
+                                                     # joint_limits give none (trajectories written out)
+    max_joint_acceleration: float = Field(2.0, gt=0)  # rad/s^2 (m/s^2): likewise, a joint's acceleration limit
+    joint_limits: str | None = None                  # a MoveIt config's joint_limits.yaml (relative to the scene)
 
     @model_validator(mode="after")
     def _joints(self) -> RobotSpec:

@@ -20,6 +20,7 @@ from typer.testing import CliRunner
 from pnmp.config import RobotSpec
 from pnmp.errors import PnmpError
 from pnmp.planning.user_queries import load_queries
+from pnmp.planning.timing import Limits, timed_polyline
 from pnmp.planning.trajectory import joint_trajectory, read_trajectory, write_trajectory
 from pnmp.robots.arm import load_arm
 from pnmp.robots.urdf import mesh_path, read_mesh
@@ -375,16 +376,18 @@ def test_what_the_urdf_parser_ignores_is_one_note_line(tmp_path, capsys):
     assert [line for line in result.stderr.splitlines() if "izy" in line] == [f"note: {arm.ignored}"]
 
 
-def test_a_trajectory_is_timed_by_the_largest_joint_step_and_reads_back(tmp_path):
-    theta = np.array([[0.0, 0.0, 0.0], [0.5, -0.25, 0.0], [0.5, 0.75, 1.0]])
-    trajectory = joint_trajectory(["a", "b", "c"], theta, max_speed=0.5)
-    assert [p["time_from_start"] for p in trajectory["points"]] == [
-        {"sec": 0, "nanosec": 0}, {"sec": 1, "nanosec": 0}, {"sec": 3, "nanosec": 0}]
+def test_a_trajectory_reads_back_as_written(tmp_path):
+    timed = timed_polyline(np.array([[0.0, 0.0, 0.0], [0.5, -0.25, 0.0], [0.5, 0.75, 1.0]]),
+                             Limits(np.array([0.5, 1.0, 1.0]), np.array([2.0, 2.0, 4.0])), step=0.05)
+    trajectory = joint_trajectory(["a", "b", "c"], timed)
     for name in ("t.json", "t.yaml"):
         write_trajectory(tmp_path / name, trajectory)
-        names, positions, times = read_trajectory(tmp_path / name)
-        assert names == ["a", "b", "c"] and times.tolist() == [0.0, 1.0, 3.0]
-        np.testing.assert_array_equal(positions, theta)
+        names, back = read_trajectory(tmp_path / name)
+        assert names == ["a", "b", "c"]
+        np.testing.assert_allclose(back.times, timed.times, atol=1e-9)
+        for got, wrote in ((back.positions, timed.positions), (back.velocities, timed.velocities),
+                           (back.accelerations, timed.accelerations)):
+            np.testing.assert_array_equal(got, wrote)
     assert yaml.safe_load((tmp_path / "t.yaml").read_text()) == json.loads((tmp_path / "t.json").read_text())
 
 
@@ -420,11 +423,13 @@ def test_sample_label_train_evaluate_and_plan_on_the_moveit_world(world, tmp_pat
     _ok(result)
     planned = json.loads(result.output.splitlines()[-1])
     assert planned["success"] and planned["trajectory"] == str(out)
-    names, positions, times = read_trajectory(out)
+    names, timed = read_trajectory(out)
     assert names == ["joint1", "joint2", "joint3"]
-    np.testing.assert_allclose(positions, arm.joints(np.array(planned["path"])), atol=1e-5)
-    np.testing.assert_allclose(positions[[0, -1]], [[1.0, -0.6, 0.4], [-1.0, -0.4, 0.8]], atol=1e-5)
-    assert times[-1] == pytest.approx(np.abs(np.diff(positions, axis=0)).max(1).sum() / 0.5, abs=1e-6)
+    np.testing.assert_allclose(timed.positions[[0, -1]], [[1.0, -0.6, 0.4], [-1.0, -0.4, 0.8]], atol=1e-5)
+    np.testing.assert_array_equal(timed.velocities[[0, -1]], 0)   # at rest at both ends
+    # the URDF's <limit velocity="1"> on every joint, the scene's default acceleration limit (2 rad/s^2)
+    assert timed.excess(Limits(np.ones(3), np.full(3, 2.0))) <= 1 + 1e-9
+    assert np.all(np.diff(timed.times) > 0) and np.abs(np.diff(timed.positions, axis=0)).max() <= 0.01 + 1e-9
 
 
 def _broken(tmp_path: Path, file: str, old: str, new: str) -> Path:

@@ -24,6 +24,7 @@ import torch
 from pnmp.config import RobotSpec
 from pnmp.errors import PnmpError, one_line
 from pnmp.files import read_text
+from pnmp.robots.joint_limits import planned_limits, read_joint_limits
 from pnmp.robots.kinematics import ChainKinematics
 from pnmp.robots.srdf import Srdf, group_joints, read_srdf
 from pnmp.robots.urdf import (Joint, collision_shapes, ignored_summary, link_names, parse_urdf, parser_notes,
@@ -50,6 +51,8 @@ class SerialArm:
     urdf_links: tuple[str, ...]              # every link of the URDF
     srdf: Srdf | None                        # its planning groups, when the scene names an SRDF
     ignored: str | None = None               # what the URDF parser ignored, in one line (None: nothing)
+    max_velocity: np.ndarray | None = None      # (dof,) per planned joint (pnmp.robots.joint_limits)
+    max_acceleration: np.ndarray | None = None  # (dof,)
 
     @property
     def dof(self) -> int:
@@ -225,10 +228,12 @@ def load_arm(spec: RobotSpec, base_dir: Path = Path(".")) -> SerialArm:
             allowed.add(frozenset(pair))
     parents = {j.child: j.parent for j in joints.values()}
     roots = [link for link in all_links if link not in parents]
+    from_file = read_joint_limits(base_dir / spec.joint_limits, joints) if spec.joint_limits else {}
+    velocity, acceleration = planned_limits(planned, joints, from_file, spec.max_joint_speed, spec.max_joint_acceleration)
     return SerialArm(chain=chain, joint_names=planned, lower=lower, upper=upper, shapes=shapes,
                      adjacent=_collision_adjacency(list(shapes), parents) | allowed,
                      base_pose=pose_matrix(spec.base_xyz, spec.base_rpy), spread=spread, offset=offset,
                      full_turn=((hi - lo) >= 2 * math.pi - 1e-9) & np.array([joints[n].type != "prismatic" for n in planned]),
                      world_frames=frozenset({*roots, *(srdf.world_frames if srdf else ())}),
                      urdf_joints=joints, urdf_links=tuple(all_links), srdf=srdf,
-                     ignored=ignored_summary(notes, str(path)))
+                     ignored=ignored_summary(notes, str(path)), max_velocity=velocity, max_acceleration=acceleration)

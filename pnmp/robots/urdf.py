@@ -77,14 +77,15 @@ GEOMETRY = {"box": ("size",), "cylinder": ("radius", "length"), "sphere": ("radi
 
 @dataclass(frozen=True)
 class Joint:
-    """A URDF ``<joint>``: its type, the links it joins and, for a mimic joint, theta = m theta_j + c
-    (``mimic`` = (j, m, c))."""
+    """A URDF ``<joint>``: its type, the links it joins, its velocity limit and, for a mimic joint,
+    theta = m theta_j + c (``mimic`` = (j, m, c))."""
 
     name: str
     type: str
     parent: str
     child: str
     mimic: tuple[str, float, float] | None
+    velocity: float | None = None   # its <limit velocity> where it is > 0
 
 
 def package_root(name: str, urdf_dir: Path) -> Path | None:
@@ -244,7 +245,8 @@ def urdf_joints(root: ET.Element, source: str) -> dict[str, Joint]:
         mimic = j.find("mimic")
         follows = None if mimic is None else (mimic.get("joint"), float(mimic.get("multiplier", "1")),
                                               float(mimic.get("offset", "0")))
-        out[name] = Joint(name, j.get("type"), parent, child, follows)
+        velocity = float(limit.get("velocity", "0")) if limit is not None else 0.0
+        out[name] = Joint(name, j.get("type"), parent, child, follows, velocity if velocity > 0 else None)
     _check_tree(out, links, source)
     return out
 
