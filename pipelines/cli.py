@@ -223,11 +223,13 @@ def plan(scene: Scene, start: Annotated[Optional[str], typer.Option(help="Start,
     if (request is not None) == by_points or (by_points and (start is None or goal is None)):
         raise PnmpError("--start and --goal, or --request: give one of the two")
     ctx = _context(scene, preset, method, set)
+    limits = None
     if request is not None:
         ends, given_by = plan_one.request_ends(ctx, request), (f"--request {request}: start", f"--request {request}: goal")
+        limits = plan_one.request_limits(ctx, request)
     else:
         ends, given_by = (_point(start, "--start"), _point(goal, "--goal")), ("--start", "--goal")
-    result = plan_one.run(ctx, *ends, env, plot, out, given_by)
+    result = plan_one.run(ctx, *ends, env, plot, out, given_by, limits)
     if out is not None and result["trajectory"] is None:
         typer.echo(f"warning: --out: no successful path, {out} not written", err=True)
     typer.echo(json.dumps(result, allow_nan=False))

@@ -14,10 +14,11 @@ from pnmp_app.context import StageContext
 from pnmp_app.trained import trained_field
 from pnmp.errors import PnmpError
 from pnmp.planning.metrics import check_path
-from pnmp.planning.moveit_requests import read_request
+from pnmp.planning.moveit_requests import read_request, request_scaling
+from pnmp.planning.timing import Limits
 from pnmp.planning.evaluation import plan_queries
 from pnmp.planning.smoothing import shortcut
-from pnmp.planning.trajectory import arm_trajectory, check_format, write_trajectory
+from pnmp.planning.trajectory import arm_limits, arm_trajectory, check_format, write_trajectory
 from pnmp.viz.path_picture import path_picture
 from pnmp.viz.save import save_png
 
@@ -41,11 +42,16 @@ def request_ends(ctx: StageContext, request: Path) -> tuple[list[float], list[fl
     return tuple(arm.normalised(theta).tolist() for theta in read_request(request, arm))
 
 
+def request_limits(ctx: StageContext, request: Path) -> Limits:
+    """The robot's joint limits scaled by the request's factors."""
+    return arm_limits(ctx.scene, *request_scaling(request))
+
+
 def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot: Path | None,
-        out: Path | None = None, given_by: tuple[str, str] = ("--start", "--goal")) -> dict:
+        out: Path | None = None, given_by: tuple[str, str] = ("--start", "--goal"), limits: Limits | None = None) -> dict:
     """The query's path and metrics, JSON-ready (a missing length or margin is None); a successful path
-    written to ``out`` as a joint trajectory (``trajectory``: the file, or None when none was written).
-    ``given_by`` names the ends in messages."""
+    written to ``out`` as a joint trajectory (``trajectory``: the file, or None when none was written),
+    timed within ``limits`` (the robot's by default). ``given_by`` names the ends in messages."""
     if plot is not None and (plot.is_dir() or not plot.parent.is_dir()):
         raise PnmpError(f"--plot: {plot}: expected a PNG file name in an existing folder")
     if out is not None:
@@ -75,7 +81,7 @@ def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot
         save_png(path_picture(ctx.scene, env, [shown], [check.success], f"{ctx.method}: {check.reason}"), plot)
     written = out if out is not None and check.success else None
     if written is not None:
-        write_trajectory(written, arm_trajectory(ctx.scene, path))
+        write_trajectory(written, arm_trajectory(ctx.scene, path, limits))
     return finite_or_null({
         "scene": ctx.scene.name, "env": env, "method": ctx.method, "success": check.success,
         "reason": check.reason if result.reached[0] else "planner did not converge",

@@ -357,6 +357,9 @@ def _robot_cases() -> list[Case]:
                "goal_constraints.0.joint_constraints.0.tolerance_above: expected a finite number >= 0", evaluate),
         edited("request joint the urdf lacks", REQUEST, "- finger_joint", "- gripper_joint",
                "start_state.joint_state.name.3: unknown joint 'gripper_joint'", evaluate),
+        edited("request scaling above 1", REQUEST, "group_name: arm", "group_name: arm\nmax_velocity_scaling_factor: 2",
+               "request0000.yaml: max_velocity_scaling_factor: expected a number in (0, 1] (0: 1), got 2",
+               ("plan", "-s", "arm3.yaml", "-p", "smoke", "--request", REQUEST)),
         edited("request position nan", REQUEST, "position: -0.4", "position: .nan", "joint 'joint2': expected a finite number", evaluate),
         # point clouds and meshes
         scene("npy of strings", points, needle="p.npy: expected an array of numbers, got dtype <U1", extra={"p.npy": _npy([["a", "b", "c"]])}),

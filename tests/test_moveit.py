@@ -428,8 +428,17 @@ def test_sample_label_train_evaluate_and_plan_on_the_moveit_world(world, tmp_pat
     np.testing.assert_allclose(timed.positions[[0, -1]], [[1.0, -0.6, 0.4], [-1.0, -0.4, 0.8]], atol=1e-5)
     np.testing.assert_array_equal(timed.velocities[[0, -1]], 0)   # at rest at both ends
     # the URDF's <limit velocity="1"> on every joint, the scene's default acceleration limit (2 rad/s^2)
-    assert timed.excess(Limits(np.ones(3), np.full(3, 2.0))) <= 1 + 1e-9
+    assert timed.excess(Limits(np.ones(3), np.full(3, 2.0))) <= 1 + 1e-9 < timed.excess(Limits(np.ones(3), np.ones(3)))
     assert np.all(np.diff(timed.times) > 0) and np.abs(np.diff(timed.positions, axis=0)).max() <= 0.01 + 1e-9
+    # the request's scaling factors scale the limits (0.5: half the speed, 0.25: a quarter the acceleration)
+    scaled = tmp_path / "scaled.yaml"
+    scaled.write_text(yaml.safe_dump(yaml.safe_load(Path(request).read_text())
+                                     | {"max_velocity_scaling_factor": 0.5, "max_acceleration_scaling_factor": 0.25}))
+    _ok(runner.invoke(app, ["plan", "--scene", str(world), "--preset", "smoke", "--out", str(out),
+                            "--request", str(scaled), "--set", "evaluate.planner.straight_first=true"]))
+    _, slow = read_trajectory(out)
+    assert slow.excess(Limits(np.full(3, 0.5), np.full(3, 0.5))) <= 1 + 1e-9
+    assert slow.times[-1] == pytest.approx(2 * timed.times[-1])   # both factors halve the time scale
 
 
 def _broken(tmp_path: Path, file: str, old: str, new: str) -> Path:

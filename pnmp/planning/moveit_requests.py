@@ -9,7 +9,9 @@ that mimics another, or one outside the planned chain (a gripper's beyond ``robo
 collision body of the scene's robot by its own value and is ignored; any other joint of the chain must be
 at the scene's fixed value (``robot.fixed_joints``), else the request is one clear error. A planned joint
 missing from either is an error, and so is a name the URDF lacks. A ``group_name`` must be a group of the
-robot's SRDF whose joints are the scene's planned joints.
+robot's SRDF whose joints are the scene's planned joints. ``max_velocity_scaling_factor`` and
+``max_acceleration_scaling_factor`` (in (0, 1]; 0 or absent: 1, as MoveIt reads them) scale the joint
+limits its trajectory is timed within.
 """
 
 from __future__ import annotations
@@ -111,3 +113,15 @@ def read_request(path: Path, arm: SerialArm) -> tuple[np.ndarray, np.ndarray]:
     goal = _planned(_by_name([c.get("joint_name") for c in constraints], [c.get("position") for c in constraints],
                              arm, where), arm, where)
     return start, goal
+
+
+def request_scaling(path: Path) -> tuple[float, float]:
+    """The request's (velocity, acceleration) scaling factors of the joint limits (module docstring)."""
+    request = read_yaml(path)
+    factors = []
+    for key in ("max_velocity_scaling_factor", "max_acceleration_scaling_factor"):
+        value = request.get(key, 0.0)
+        if type(value) not in (int, float) or not 0 <= value <= 1:
+            raise PnmpError(f"{path}: {key}: expected a number in (0, 1] (0: 1), got {short_repr(value)}")
+        factors.append(float(value) or 1.0)
+    return factors[0], factors[1]
