@@ -153,6 +153,19 @@ def _tiny_training(epochs: int, **train):
 
 
 @pytest.fixture
+def labelled(wall_scene) -> Path:
+    """The wall scene with its pairs sampled and labelled (smoke preset), in the test's folder."""
+    from typer.testing import CliRunner
+
+    from pnmp_app.cli import app
+
+    for stage in ("sample", "label"):
+        result = CliRunner().invoke(app, [stage, "--scene", str(wall_scene), "--preset", "smoke"])
+        assert result.exit_code == 0, result.stderr
+    return wall_scene
+
+
+@pytest.fixture
 def tiny_training():
     """The factory :func:`_tiny_training` of a tiny training run."""
     return _tiny_training

@@ -26,15 +26,6 @@ def _cli(*args: str) -> "CliRunner.invoke":
     return CliRunner().invoke(app, list(args))
 
 
-@pytest.fixture
-def labelled(wall_scene) -> Path:
-    """The wall scene with its pairs sampled and labelled (smoke preset), in the test's folder."""
-    for stage in ("sample", "label"):
-        result = _cli(stage, "--scene", str(wall_scene), "--preset", "smoke")
-        assert result.exit_code == 0, result.stderr
-    return wall_scene
-
-
 def _start(command: str, scene: Path, *sets: str, cwd: Path | None = None, **env: str) -> subprocess.Popen:
     """``pnmp <command>`` of ``scene`` (smoke preset) in a new process."""
     return subprocess.Popen([sys.executable, "-m", "pnmp_app.cli", command, "--scene", str(scene), "--preset", "smoke",

@@ -36,15 +36,6 @@ def _train(scene: Path, *args: str):
     return _cli("train", "--scene", str(scene), "--preset", "smoke", *args)
 
 
-@pytest.fixture
-def labelled(wall_scene) -> Path:
-    """The wall scene with its pairs sampled and labelled (smoke preset), in the test's folder."""
-    for stage in ("sample", "label"):
-        result = _cli(stage, "--scene", str(wall_scene), "--preset", "smoke")
-        assert result.exit_code == 0, result.stderr
-    return wall_scene
-
-
 def _start(scene: Path, *sets: str, script: str | None = None) -> subprocess.Popen:
     """``pnmp train`` of ``scene`` (smoke preset), or ``script`` with the scene as its argument, in a new process."""
     cmd = (["-c", script, str(scene)] if script is not None
