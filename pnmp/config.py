@@ -231,7 +231,8 @@ class SceneConfig(Strict):
     points: PointsSpec | None = None
     d_max: float = Field(0.1, gt=0)
     d_min: float | None = Field(None, gt=0)   # None: chosen so that S* never prefers crossing an obstacle
-    speed_check: bool = True                  # false: d_min as set, or d_max / 10 (the paper's), unchecked
+    speed_check: bool | None = None           # null: on for a point robot, off for a robot; false: d_min as
+                                              # set, or d_max / 10 (the paper's), unchecked
     planner: PlannerSpec = PlannerSpec()
     plan_view_z: float | None = Field(None, ge=-0.5, le=0.5)  # 3-D: draw paths over the cut at this height
     presets: dict[str, dict[str, Any]] = {}

@@ -137,7 +137,6 @@ environments:
   - {moveit_scene: scenes/scene0000.yaml}
   - {moveit_scene: scenes/scene0001.yaml}
 d_max: 0.041666666666666664
-speed_check: false
 planner: {beta: 0.02, d_g: 0.04, max_iters: 300, straight_first: false}
 presets:
   smoke:
@@ -201,6 +200,18 @@ def test_the_arm_comes_from_the_urdf_and_the_srdf(scene):
     finger = a3 + 0.5 * 0.8 + 0.1
     np.testing.assert_allclose(pose[0, 0], c1 * math.cos(finger), atol=1e-6)   # the finger's own x axis
     np.testing.assert_allclose(pose[2, 0], -math.sin(finger), atol=1e-6)
+
+
+def test_a_robots_speed_model_is_the_papers_without_a_flag(scene):
+    """A MoveIt world needs no speed_check line: a robot's S* is not checked unless its file asks."""
+    from pnmp.scenes.speed_check import checked
+
+    assert scene.config.speed_check is None and not checked(scene.config)
+    assert (scene.speed_model.source, scene.speed_model.test) == ("paper", "none")
+    assert scene.d_min == pytest.approx(scene.d_max / 10)
+    assert checked(scene.config.model_copy(update={"speed_check": True}))
+    point = scene.config.model_copy(update={"robot": None})
+    assert checked(point) and not checked(point.model_copy(update={"speed_check": False}))
 
 
 def test_joints_by_list_with_the_others_fixed(world):

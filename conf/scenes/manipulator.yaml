@@ -11,7 +11,6 @@ robot:
   sdf_resolution: 0.005         # metres, the grid of the cabinet's signed distance
   path_step_rad: 0.01           # radians: the largest joint motion between the success check's tests
 d_max: 0.041666666666666664     # metres (1/24): the clearance at which the speed saturates
-speed_check: false              # d_min unchecked: d_max / 10, as no d_min is set
 generator:
   type: cabinet
   seed: 0

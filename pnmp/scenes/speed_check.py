@@ -33,7 +33,8 @@ Policy (:func:`speed_model`): without d_min in the scene file, the largest rung 
 paper's d_max / 10 and below) that passes a test at MARGIN times itself (twice as fast inside obstacles as
 the value used) is chosen. A scene file's own d_min is checked as it is (the sufficient test first, then
 the exact one) and refused, with the chosen value to set, when it fails both. ``speed_check: false`` keeps
-the file's d_min, or the paper's d_max / 10, unchecked.
+the file's d_min, or the paper's d_max / 10, unchecked; a robot's scene is not checked unless it sets
+``speed_check: true`` (:func:`checked`).
 """
 
 from __future__ import annotations
@@ -113,7 +114,7 @@ class SpeedModel:
     def describe(self) -> str:
         """One line for the log: the speed model, its d_min, how it came and by which test."""
         how = {"chosen": "chosen automatically", "set": "from the scene file", "unchecked":
-               "from the scene file, unchecked (speed_check: false)", "paper": "the paper's (speed_check: false)"}
+               "from the scene file, unchecked (speed_check off)", "paper": "the paper's (speed_check off)"}
         test = {"exact": ", passes the exact test (FMM on S*)", "sufficient": ", passes the sufficient condition",
                 "none": ""}
         found = f"; E* {self.excess:.3g}, w {self.thickness:.3g}" if self.excess is not None else ""
@@ -291,9 +292,17 @@ def arm_tests(scene: Scene, seed: int = 0) -> Tests:
 
 
 # ------------------------------------------------------------------------------------------ the policy
+def checked(cfg: SceneConfig) -> bool:
+    """Whether the scene's S* is checked: ``speed_check`` where the file sets it, else for a point robot
+    only. An arm's sufficient test rests on bounds (E* taken as sqrt(dof), the balls' largest speed K)
+    loose enough that it refused every arm world tried (the UR5e cabinets: d_max / 1000; a MoveIt
+    bookshelf: none down to d_max / 1000), so a robot keeps the paper's d_max / 10 unless its file asks."""
+    return cfg.speed_check if cfg.speed_check is not None else cfg.robot is None
+
+
 def _decide(scene: Scene) -> SpeedModel:
     cfg = scene.config
-    if not cfg.speed_check:
+    if not checked(cfg):
         if cfg.d_min is None:
             return SpeedModel(PAPER_RATIO * cfg.d_max, cfg.d_max, "paper", "none")
         return SpeedModel(cfg.d_min, cfg.d_max, "unchecked", "none")
