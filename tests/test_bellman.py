@@ -297,3 +297,22 @@ def test_planner_lookahead_decides_as_best_step(per_environment):
     toward = q + 0.03 * (other - q) / np.linalg.norm(other - q, axis=1, keepdims=True)
     spread = ~np.isclose(fast, toward, atol=1e-6).all(1) & ~joined.numpy()
     assert 0 < joined.sum() and 0 < spread.sum() < 40
+
+
+def test_auto_grid_and_roadmap_serve_point_robots_and_stay_off_for_a_robot(wall_scene, tmp_path):
+    """``auto`` (the method file's): the S* grid and the roadmap for a point robot, neither for an arm, so
+    `bellman` trains on any robot without a line of YAML; a value set explicitly is kept."""
+    from test_moveit import write_world
+
+    from pnmp.config import TrainConfig
+    from pnmp.methods.bellman import POINT_ROADMAP_NODES, POINT_SPEED_GRID, Bellman
+    from pnmp.scenes.scene import load_scene_file
+
+    train = TrainConfig(epochs=1, steps_per_epoch=1, batch_size=8)
+    auto = Bellman.Config(name="bellman", type="bellman", speed_grid="auto", roadmap_nodes="auto")
+    point = Bellman(auto, train, load_scene_file(wall_scene))
+    assert (point.cfg.speed_grid, point.cfg.roadmap_nodes) == (POINT_SPEED_GRID, POINT_ROADMAP_NODES)
+    arm = Bellman(auto, train, load_scene_file(write_world(tmp_path / "arm")))
+    assert (arm.cfg.speed_grid, arm.cfg.roadmap_nodes) == (None, None)
+    kept = Bellman(auto.model_copy(update={"roadmap_nodes": 64}), train, load_scene_file(wall_scene))
+    assert kept.cfg.roadmap_nodes == 64

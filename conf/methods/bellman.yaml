@@ -9,8 +9,10 @@ directions: 8            # spread directions tried at each step length, besides 
 piece_length: 0.02       # longest piece of a step at which S* is read for the step's cost
 reuse: 16                # training steps each target is fitted for (a step computes targets for 1/reuse of its batch)
 horizon: 4               # h-step returns: h - 1 greedy steps before the one-step minimum
-speed_grid: 2097152      # S* read from a grid of at most this many nodes per environment; null: the scene's distance
-roadmap_nodes: 4096      # free configurations per environment in the roadmap that bounds each target; null: none
+speed_grid: auto         # S* read from a grid of at most this many nodes per environment; null: the scene's
+                         # distance; auto: 2097152 for a point robot, null for a robot
+roadmap_nodes: auto      # free configurations per environment in the roadmap that bounds each target; null:
+                         # none; auto: 4096 for a point robot, null for a robot
 roadmap_neighbours: 16   # nearest nodes each roadmap node is joined to
 # the planner (keys as a scene's `planner`): beta, the shortest step (a multiple of S); d_g, the distance at
 # which the ends are joined; lookahead_directions, spread steps compared by c + T; lookahead_pieces, pieces of

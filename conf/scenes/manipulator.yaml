@@ -19,11 +19,10 @@ generator:
 # the planner's step and joins (keys: docs/reference.md, "How the neural planner answers a query"); no
 # straight segment first, no line of sight; repair: the repairing planner's own row
 planner: {beta: 0.02, d_g: 0.04, max_iters: 500, straight_first: false, connect_every: 0, repair: {enabled: true}}
-# bellman on this scene: S* from the covering balls' distance (no grid), no roadmap; its planner at the
-# scene's beta and d_g, 4 pieces per step's cost, steps without a segment test, restarts of 15 steps
+# bellman's planner on this scene: the scene's beta and d_g, 4 pieces per step's cost, steps without a
+# segment test, restarts of 15 steps (its S* grid and roadmap are off for a robot by default)
 methods:
-  bellman: {speed_grid: null, roadmap_nodes: null,
-            planner: {beta: 0.02, d_g: 0.04, lookahead_pieces: 4, free_steps: false, stall_jump: 15}}
+  bellman: {planner: {beta: 0.02, d_g: 0.04, lookahead_pieces: 4, free_steps: false, stall_jump: 15}}
 presets:
   smoke:
     data: {candidate_batch: 20000}     # configurations drawn per batch while sampling

@@ -14,6 +14,8 @@ from __future__ import annotations
 import time
 
 import torch
+from typing import Annotated, Literal
+
 from pydantic import Field, PositiveFloat
 from torch import Tensor, nn
 
@@ -27,6 +29,17 @@ from pnmp.scenes.speed_oracle import SpeedOracle
 
 
 ROADMAP_BYTES = 2 * 2**30   # the roadmap's all-pairs travel times, float32, summed over environments
+POINT_SPEED_GRID = 2**21    # "auto" speed_grid: nodes of the S* grid per environment of a point robot
+POINT_ROADMAP_NODES = 4096  # "auto" roadmap_nodes: free configurations per environment of a point robot
+
+
+def by_robot(value: int | str | None, scene: Scene, for_points: int) -> int | None:
+    """An ``auto`` setting: ``for_points`` for a point robot (2-D or 3-D), none for a robot, whose S* the
+    method reads from its ball distance (a grid of a 6-D joint space is out of reach) and whose roadmap
+    (value iteration on a graph of free configurations) is not measured beyond 3-D; any other value as set."""
+    if value != "auto":
+        return value
+    return for_points if scene.robot is None else None
 
 
 @register("bellman")
@@ -37,20 +50,23 @@ class Bellman(LearnedMethod):
         step at which S is read (thinner than the thinnest obstacle with its slow band); ``reuse``: how
         many steps each target is fitted for; ``horizon``: h - 1 greedy steps before the one-step minimum
         (an h-step return); ``speed_grid``: read S* from a grid of at most this many nodes per environment
-        (point robots in 2-D or 3-D) instead of the scene's distance."""
+        (point robots in 2-D or 3-D) instead of the scene's distance; ``auto`` for it and ``roadmap_nodes``:
+        :func:`by_robot`."""
 
         steps: list[PositiveFloat] = Field([0.1], min_length=1)
         directions: int = Field(4, ge=0)
         piece_length: PositiveFloat = 0.02
         reuse: int = Field(1, ge=1)
         horizon: int = Field(1, ge=1)
-        speed_grid: int | None = Field(None, ge=9)
-        roadmap_nodes: int | None = Field(None, ge=2)
+        speed_grid: Annotated[int, Field(ge=9)] | Literal["auto"] | None = None
+        roadmap_nodes: Annotated[int, Field(ge=2)] | Literal["auto"] | None = None
         roadmap_neighbours: int = Field(12, ge=1)
         roadmap_connect: int = Field(4, ge=1)
         roadmap_slack: float | None = Field(None, ge=0)
 
     def __init__(self, cfg: Config, train: TrainConfig, scene: Scene):
+        cfg = cfg.model_copy(update={"speed_grid": by_robot(cfg.speed_grid, scene, POINT_SPEED_GRID),
+                                     "roadmap_nodes": by_robot(cfg.roadmap_nodes, scene, POINT_ROADMAP_NODES)})
         super().__init__(cfg, train, scene)
         self.speed = SpeedOracle(scene, cfg.speed_grid)
         self.pool: list[tuple[Tensor, ...]] = []   # the targets of the last ``reuse`` steps
