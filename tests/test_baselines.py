@@ -78,6 +78,7 @@ def test_motion_states_are_tested_coarse_to_fine():
     assert sorted(coarse_to_fine(100).tolist()) == list(range(1, 101))
 
 
+@pytest.mark.slow
 def test_a_baseline_and_the_comparison_take_a_users_query_file(wall_scene, tmp_path):
     """``pnmp baseline --queries`` plans a user's file as ``evaluate --queries`` does, writing
     ``<baseline>@<file stem>`` beside (not over) the held-out results, and ``pnmp compare --queries`` lines
