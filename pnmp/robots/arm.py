@@ -186,7 +186,8 @@ def load_arm(spec: RobotSpec, base_dir: Path = Path(".")) -> SerialArm:
     path = resolve_urdf(spec.urdf, base_dir)
     text = strip_undeclared_attributes(read_text(path, "URDF file"))
     root = parse_urdf(text, str(path))
-    joints, all_links = urdf_joints(root, str(path)), link_names(root, str(path))
+    all_links = link_names(root, str(path))
+    joints = urdf_joints(root, all_links, str(path))
     link_shapes = collision_shapes(root, path.parent, str(path))
     for joint in joints.values():
         if joint.type not in SUPPORTED_JOINTS:

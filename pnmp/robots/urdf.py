@@ -223,11 +223,10 @@ def _named(element: ET.Element, tag: str, attribute: str, where: str) -> str:
     return value
 
 
-def urdf_joints(root: ET.Element, source: str) -> dict[str, Joint]:
-    """Every ``<joint>`` by name, in the file's order, checked to make one tree of the file's links: each
-    joint joins two links of the file, each link is the child of at most one joint, one link (the root) of
-    none, and no link lies below itself."""
-    links = link_names(root, source)
+def urdf_joints(root: ET.Element, links: list[str], source: str) -> dict[str, Joint]:
+    """Every ``<joint>`` by name, in the file's order, checked to make one tree of the file's ``links``
+    (:func:`link_names`): each joint joins two of them, each is the child of at most one joint, one (the
+    root) of none, and none lies below itself."""
     out: dict[str, Joint] = {}
     for k, j in enumerate(root.findall("joint")):
         name = j.get("name")
