@@ -225,8 +225,8 @@ def plan(scene: Scene, start: Annotated[Optional[str], typer.Option(help="Start,
     ctx = _context(scene, preset, method, set)
     limits = None
     if request is not None:
-        ends, given_by = plan_one.request_ends(ctx, request), (f"--request {request}: start", f"--request {request}: goal")
-        limits = plan_one.request_limits(ctx, request)
+        ends, limits = plan_one.request_query(ctx, request)
+        given_by = (f"--request {request}: start", f"--request {request}: goal")
     else:
         ends, given_by = (_point(start, "--start"), _point(goal, "--goal")), ("--start", "--goal")
     result = plan_one.run(ctx, *ends, env, plot, out, given_by, limits)

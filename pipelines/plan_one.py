@@ -13,8 +13,9 @@ import numpy as np
 from pnmp_app.context import StageContext
 from pnmp_app.trained import trained_field
 from pnmp.errors import PnmpError
+from pnmp.files import read_yaml
 from pnmp.planning.metrics import check_path
-from pnmp.planning.moveit_requests import read_request, request_scaling
+from pnmp.planning.moveit_requests import request_ends, request_scaling
 from pnmp.planning.timing import Limits
 from pnmp.planning.evaluation import plan_queries
 from pnmp.planning.smoothing import shortcut
@@ -34,17 +35,14 @@ def finite_or_null(value: Any) -> Any:
     return value
 
 
-def request_ends(ctx: StageContext, request: Path) -> tuple[list[float], list[float]]:
-    """The normalised start and goal of a MoveIt motion-plan request file (``pnmp.planning.moveit_requests``)."""
+def request_query(ctx: StageContext, request: Path) -> tuple[tuple[list[float], list[float]], Limits]:
+    """The normalised start and goal of a MoveIt motion-plan request file (``pnmp.planning.moveit_requests``)
+    and the robot's joint limits scaled by its factors."""
     if ctx.scene.robot is None:
         raise PnmpError(f"--request: scene {ctx.scene.name} has no robot: a motion-plan request needs one")
-    arm = ctx.scene.robot
-    return tuple(arm.normalised(theta).tolist() for theta in read_request(request, arm))
-
-
-def request_limits(ctx: StageContext, request: Path) -> Limits:
-    """The robot's joint limits scaled by the request's factors."""
-    return arm_limits(ctx.scene, *request_scaling(request))
+    arm, data = ctx.scene.robot, read_yaml(request)
+    ends = tuple(arm.normalised(theta).tolist() for theta in request_ends(data, arm, request))
+    return ends, arm_limits(ctx.scene, *request_scaling(data, request))
 
 
 def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot: Path | None,

@@ -95,7 +95,11 @@ def _check_group(request: dict, arm: SerialArm, path: Path) -> None:
 
 def read_request(path: Path, arm: SerialArm) -> tuple[np.ndarray, np.ndarray]:
     """(start, goal) joint values (dof,) of a motion-plan request file (module docstring)."""
-    request = read_yaml(path)
+    return request_ends(read_yaml(path), arm, path)
+
+
+def request_ends(request: dict, arm: SerialArm, path: Path) -> tuple[np.ndarray, np.ndarray]:
+    """(start, goal) joint values (dof,) of the request read from ``path``."""
     _check_group(request, arm, path)
     state = _mapping(_mapping(request.get("start_state"), f"{path}: start_state").get("joint_state"),
                      f"{path}: start_state.joint_state")
@@ -115,9 +119,9 @@ def read_request(path: Path, arm: SerialArm) -> tuple[np.ndarray, np.ndarray]:
     return start, goal
 
 
-def request_scaling(path: Path) -> tuple[float, float]:
-    """The request's (velocity, acceleration) scaling factors of the joint limits (module docstring)."""
-    request = read_yaml(path)
+def request_scaling(request: dict, path: Path) -> tuple[float, float]:
+    """The (velocity, acceleration) scaling factors of the joint limits of the request read from ``path``
+    (module docstring)."""
     factors = []
     for key in ("max_velocity_scaling_factor", "max_acceleration_scaling_factor"):
         value = request.get(key, 0.0)
