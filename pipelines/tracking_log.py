@@ -19,6 +19,7 @@ import requests
 from mlflow.store.artifact.artifact_repo import ArtifactRepository
 
 from pnmp.errors import one_line
+from pnmp_app.conf import shown
 
 # Under the folder the command runs in, the project's root (where its data/, models/, mlflow.db are).
 TRACKING_LOG = Path("logs") / "tracking.log"
@@ -72,12 +73,9 @@ def _chain(exc: BaseException) -> Iterator[BaseException]:
         exc = exc.__cause__ or exc.__context__
 
 
-def shown(path: str | os.PathLike) -> str:
-    """A local ``path`` relative to the current folder when inside it, else as given (a URI too)."""
-    if "://" in str(path):
-        return str(path)
-    here, where = os.getcwd(), os.path.abspath(path)
-    return os.path.relpath(where, here) if os.path.commonpath([here, where]) == here else str(path)
+def _shown(path: str | os.PathLike) -> str:
+    """A local ``path`` as the user would type it (:func:`pnmp_app.conf.shown`), a URI as it is."""
+    return str(path) if "://" in str(path) else shown(Path(path))
 
 
 def _unanswered(exc: requests.RequestException) -> str:
@@ -111,10 +109,10 @@ def describe(exc: BaseException, database: Path | None) -> str:
             return f"the server does not answer: {_unanswered(cause)}"
         if isinstance(cause, sqlite3.Error) and database is not None:
             meaning = next((m for text, m in _SQLITE_MEANING.items() if text in str(cause)), one_line(cause))
-            return f"{shown(database)}: {meaning}"
+            return f"{_shown(database)}: {meaning}"
         if isinstance(cause, OSError) and cause.strerror:
             where = cause.filename or _writing_artifacts(cause)
-            return f"{shown(where)}: {cause.strerror.lower()}" if where else cause.strerror.lower()
+            return f"{_shown(where)}: {cause.strerror.lower()}" if where else cause.strerror.lower()
     return f"{type(exc).__name__}: {one_line(exc)}"
 
 
