@@ -109,24 +109,33 @@ def lightning_muted(warnings_too: bool = True) -> Iterator[None]:
             logger.setLevel(level)
 
 
+def _bare_trainer(options: dict[str, Any]) -> L.Trainer:
+    """A Trainer of ``options`` alone (no logger, callbacks or checkpoints), built quietly."""
+    with lightning_muted():
+        return L.Trainer(**options, **STAGE_OPTIONS, logger=False, enable_checkpointing=False, enable_progress_bar=False)
+
+
 def checked_trainer(given: list[tuple[str, str, Any]]) -> L.Trainer:
-    """A Trainer of the ``given`` options alone (no logger, callbacks or checkpoints), each added in turn: a
-    one-line error naming the first one Lightning refuses."""
-    options: dict[str, Any] = {}
+    """A Trainer of the ``given`` options alone; where Lightning refuses them, a one-line error naming the
+    first one it refuses as they are added in turn."""
     for key, keyword, value in given:
         if keyword not in TRAINER_KEYWORDS:
             raise PnmpError(f"{key}: {short_repr(value)}: not a keyword of Lightning's Trainer")
         if keyword in OWN_KEYWORDS:
             raise PnmpError(f"{key}: {short_repr(value)}: set by the train stage itself; leave it out")
+    try:
+        return _bare_trainer({keyword: value for _, keyword, value in given})
+    except Exception:   # Lightning refuses with TypeError, ValueError, MisconfigurationException...
+        pass
+    options: dict[str, Any] = {}
+    for key, keyword, value in given:
         options[keyword] = value
         try:
-            with lightning_muted():
-                trainer = L.Trainer(**options, **STAGE_OPTIONS, logger=False, enable_checkpointing=False,
-                                    enable_progress_bar=False)
-        except Exception as exc:   # Lightning refuses with TypeError, ValueError, MisconfigurationException...
+            _bare_trainer(options)
+        except Exception as exc:
             raise PnmpError(f"{key}: {short_repr(value)}: refused by Lightning's Trainer on this machine "
                             f"({one_line(exc)})") from None
-    return trainer
+    raise PnmpError(f"train: {short_repr(dict(options))}: refused by Lightning's Trainer on this machine")
 
 
 def trainer_options(ctx: StageContext) -> dict[str, Any]:
