@@ -12,7 +12,7 @@ from pnmp_app.tracking import log_metrics, stage_run
 from pnmp.atomic import write_json
 from pnmp.baselines import Baseline, make_baseline
 from pnmp_app.conf import load_baseline_config
-from pnmp.planning.evaluation import Evaluation, judge, summarise
+from pnmp.planning.evaluation import Evaluation, judge, straight_solved, summarise
 from pnmp_app.queries import QuerySet, unfiltered_metrics, unfiltered_note
 from pnmp_app.summary import write_summary
 
@@ -50,7 +50,8 @@ def run(ctx: StageContext, name: str, queries_file: str | None = None) -> dict[s
     with stage_run(ctx, "baseline", method=name, params=logged, note=note) as (client, run_id):
         result = baseline.solve(ctx.scene, queries, params, progress=True)
         checks = judge(ctx.scene, queries, result.paths)
-        metrics = {**summarise(checks, queries["env"], result.times), **result.extra}
+        hard = ~straight_solved(ctx.scene, queries)
+        metrics = {**summarise(checks, queries["env"], result.times, hard), **result.extra}
         metrics.update(unfiltered_metrics(qs, np.array([c.success for c in checks]),
                                           dropped_success(ctx, baseline, params, qs)))
         user = {"invalid_queries": list(qs.invalid), "n_queries_invalid": float(len(qs.invalid))} if queries_file else {}

@@ -16,6 +16,9 @@ from pnmp_app.context import StageContext
 
 HEADLINE = (  # (key in the metrics, key in the summary, scale)
     ("success_rate", "success_rate", 1.0),
+    ("success_rate_ci_low", "success_rate_ci_low", 1.0),
+    ("success_rate_ci_high", "success_rate_ci_high", 1.0),
+    ("hard_success_rate", "hard_success_rate", 1.0),
     ("time_s_median", "time_ms_median", 1e3),
     ("length_mean", "length_mean", 1.0),
 )

@@ -344,6 +344,12 @@ def log_artifact_as(client: Tracker, run_id: str | None, file: Path, artifact: s
 
 
 def log_metrics(client: Tracker, run_id: str | None, metrics: dict[str, float], step: int = 0) -> None:
+    """``metrics`` at ``step``; where they hold a success rate with its interval, also the tag
+    ``success_rate_95ci`` ("0.965 [0.931, 0.983]"), a column the runs table can show beside the rate."""
     now = int(time.time() * 1000)
     items = [mlflow.entities.Metric(k, float(v), now, step) for k, v in metrics.items()]
-    client.log_batch(run_id, metrics=items)
+    tags = []
+    if {"success_rate", "success_rate_ci_low", "success_rate_ci_high"} <= metrics.keys():
+        text = f"{metrics['success_rate']:.3f} [{metrics['success_rate_ci_low']:.3f}, {metrics['success_rate_ci_high']:.3f}]"
+        tags.append(mlflow.entities.RunTag("success_rate_95ci", text))
+    client.log_batch(run_id, metrics=items, tags=tags)

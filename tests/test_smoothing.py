@@ -119,9 +119,10 @@ def test_postprocess_reports_smoothed_and_repaired_rows(scene):
     planned = PlanResult(paths, np.array([True, True, False]), np.zeros(3, int), np.zeros(3, int))
     shown = [paths[0], paths[1], None]   # the third did not finish: evaluation sees no path
     checks = judge(scene, queries, shown)
-    metrics = {**summarise(checks, queries["env"], np.array([0.01, 0.02])), "time_s_batched_per_query": 0.01}
+    single = np.array([0.01, 0.02, np.nan])   # the third query not planned alone
+    metrics = {**summarise(checks, queries["env"], single), "time_s_batched_per_query": 0.01}
     spec = PlannerSpec(smoothing=SPEC, repair=RepairSpec(enabled=True, time_limit_s=1.0))
-    ev = postprocess(scene, queries, Evaluation(metrics, shown, checks, planned, np.array([0.01, 0.02])), spec)
+    ev = postprocess(scene, queries, Evaluation(metrics, shown, checks, planned, single), spec)
     m = ev.metrics
     assert m["success_rate"] == pytest.approx(1 / 3) and m["length_mean"] < 0.8 < m["length_mean_raw"]
     assert m["time_s_mean"] > m["time_s_mean_raw"] == pytest.approx(0.015) and m["smoothing_time_s_mean"] > 0

@@ -13,6 +13,7 @@ from pnmp.model import TimeField
 from pnmp.planning.metrics import PathCheck, check_path, segments_free
 from pnmp.planning.planner import PlanResult, plan
 from pnmp.planning.repair import repair
+from pnmp.planning.significance import wilson_interval
 from pnmp.planning.smoothing import shortcut
 from pnmp.scenes import Scene
 from pnmp.scenes.speed import speeds
@@ -24,7 +25,9 @@ class Evaluation:
     paths: list[np.ndarray | None]
     checks: list[PathCheck]
     planned: PlanResult | None = None        # the planner's own output (the traces of unfinished queries too)
-    single_times: np.ndarray | None = None   # seconds of each single-query plan (of the first queries)
+    single_times: np.ndarray | None = None   # (Q,) seconds of each query planned alone, NaN where not timed
+    first: int | None = None                 # the time metrics' sample: the first queries (None: every timed one)
+    hard: np.ndarray | None = None           # (Q,) bool: the queries the straight segment does not solve
 
 
 def judge(scene: Scene, queries: dict[str, np.ndarray], paths: list[np.ndarray | None]) -> list[PathCheck]:
@@ -32,23 +35,48 @@ def judge(scene: Scene, queries: dict[str, np.ndarray], paths: list[np.ndarray |
             zip(paths, queries["starts"], queries["goals"], queries["env"])]
 
 
-def summarise(checks: list[PathCheck], env: np.ndarray, times: np.ndarray | None = None) -> dict[str, float]:
-    """The metrics every method reports under the same names: success rate (overall and per environment),
-    length and margin of the successful paths, and per-query time (mean, std, median) when given."""
-    ok = np.array([c.success for c in checks])
+def summarise(checks: list[PathCheck], env: np.ndarray, times: np.ndarray | None = None,
+              hard: np.ndarray | None = None, first: int | None = None) -> dict[str, float]:
+    """The metrics every method reports under the same names: success rate (overall and per environment)
+    with its 95 % Wilson interval (``success_rate_ci_low``, ``_high``) and, with several environments, the
+    standard deviation of the environments' rates (``success_rate_env_std``); length and margin of the
+    successful paths; and per-query time (mean, std, median) when given: ``times`` (Q,) seconds, NaN
+    where a query was not timed, the time metrics over the first ``first`` queries' (default all).
+    With ``hard`` (Q,) bool (the queries the straight segment does not solve), the same metrics of those
+    queries alone as ``hard_*`` (their times: every timed hard query's)."""
+    ok = np.array([c.success for c in checks], bool)
     good = [c for c in checks if c.success]
+    low, high = wilson_interval(int(ok.sum()), len(ok))
     out = {
-        "success_rate": float(ok.mean()),
+        "success_rate": float(ok.mean()) if len(ok) else float("nan"),
+        "success_rate_ci_low": low,
+        "success_rate_ci_high": high,
         "n_queries": float(len(checks)),
         "length_mean": float(np.mean([c.length for c in good])) if good else float("nan"),
         "margin_mean": float(np.mean([c.margin for c in good])) if good else float("nan"),
     }
-    if times is not None:
-        out.update(time_s_mean=float(np.mean(times)), time_s_std=float(np.std(times)),
-                   time_s_median=float(np.median(times)))
-    for e in np.unique(env):
+    sample = times[:first] if times is not None else None
+    if sample is not None and np.isfinite(sample).any():
+        sample = sample[np.isfinite(sample)]
+        out.update(time_s_mean=float(np.mean(sample)), time_s_std=float(np.std(sample)),
+                   time_s_median=float(np.median(sample)))
+    envs = np.unique(env)
+    for e in envs:
         out[f"success_rate_env{int(e)}"] = float(ok[env == e].mean())
+    if len(envs) > 1:
+        out["success_rate_env_std"] = float(np.std([ok[env == e].mean() for e in envs]))
+    if hard is not None:
+        rows = np.flatnonzero(hard)
+        part = summarise([checks[i] for i in rows], env[rows], times[rows] if times is not None else None)
+        out.update({f"hard_{k}": v for k, v in part.items() if not k.startswith("success_rate_env")})
     return out
+
+
+def straight_solved(scene: Scene, queries: dict[str, np.ndarray]) -> np.ndarray:
+    """(Q,) bool: which queries the straight segment from start to goal solves (the others are the hard
+    subset, the ones that need planning)."""
+    segments = [np.stack([s, g]) for s, g in zip(queries["starts"], queries["goals"])]
+    return np.array([c.success for c in judge(scene, queries, segments)], bool)
 
 
 def plan_queries(scene: Scene, field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarray,
@@ -61,34 +89,44 @@ def plan_queries(scene: Scene, field: TimeField, starts: np.ndarray, goals: np.n
     return plan(field, starts, goals, env, spec, test, speed)
 
 
+def single_query_times(scene: Scene, field: TimeField, queries: dict[str, np.ndarray], planner: PlannerSpec,
+                       rows: np.ndarray, progress: bool = False) -> np.ndarray:
+    """(Q,) seconds of planning each query of ``rows`` alone (the latency a single user sees), NaN elsewhere."""
+    starts, goals, env = queries["starts"], queries["goals"], queries["env"]
+    times = np.full(len(env), np.nan)
+    for i in track(rows, description="single-query timing", disable=not progress):
+        t0 = time.perf_counter()
+        plan_queries(scene, field, starts[i : i + 1], goals[i : i + 1], env[i : i + 1], planner)
+        times[i] = time.perf_counter() - t0
+    return times
+
+
 def evaluate_neural(scene: Scene, field: TimeField, queries: dict[str, np.ndarray], planner: PlannerSpec,
                     single_query_samples: int, progress: bool = False) -> Evaluation:
-    """Batched planning of every query (time per query = wall time / Q), then ``single_query_samples``
-    queries planned one at a time for the latency a single user sees."""
+    """Batched planning of every query (time per query = wall time / Q), then the first
+    ``single_query_samples`` queries, and as many of the hard ones (those the straight segment does not
+    solve), planned one at a time: the time metrics are the first queries', ``hard_time_*`` the hard ones'."""
     starts, goals, env = queries["starts"], queries["goals"], queries["env"]
     t0 = time.perf_counter()
     result = plan_queries(scene, field, starts, goals, env, planner)
     batched = (time.perf_counter() - t0) / len(starts)
-    single = []
-    singles = range(min(single_query_samples, len(starts)))
-    for i in track(singles, description="single-query timing", disable=not progress):
-        t0 = time.perf_counter()
-        plan_queries(scene, field, starts[i : i + 1], goals[i : i + 1], env[i : i + 1], planner)
-        single.append(time.perf_counter() - t0)
+    hard = ~straight_solved(scene, queries)
+    first = min(single_query_samples, len(starts))
+    timed = np.union1d(np.arange(first), np.flatnonzero(hard)[:single_query_samples])
+    single = single_query_times(scene, field, queries, planner, timed, progress) if len(timed) else None
     paths = [p if r else None for p, r in zip(result.paths, result.reached)]
     checks = judge(scene, queries, paths)
     if progress:
         print(f"planned {len(starts)} queries in one batch: {batched * 1e3:.2f} ms per query")
-    metrics = summarise(checks, env, np.array(single) if single else np.array([batched]))
+    metrics = summarise(checks, env, single if single is not None else np.full(len(env), batched), hard, first)
     metrics.update({
         "time_s_batched_per_query": batched,
         "reached_rate": float(result.reached.mean()),
         "iterations_mean": float(result.iterations.mean()),
         "restarts_mean": float(result.restarts.mean()),
+        "straight_line_success_rate": float(np.mean(~hard)),
     })
-    straight = summarise(judge(scene, queries, [np.stack([s, g]) for s, g in zip(starts, goals)]), env)
-    metrics["straight_line_success_rate"] = straight["success_rate"]
-    return postprocess(scene, queries, Evaluation(metrics, paths, checks, result, np.array(single)), planner)
+    return postprocess(scene, queries, Evaluation(metrics, paths, checks, result, single, first, hard), planner)
 
 
 def postprocess(scene: Scene, queries: dict[str, np.ndarray], ev: Evaluation, spec: PlannerSpec) -> Evaluation:
@@ -109,8 +147,12 @@ def postprocess(scene: Scene, queries: dict[str, np.ndarray], ev: Evaluation, sp
     and ``repair_time_share`` (its share of the repaired row's batched time)."""
     env, q = queries["env"], len(queries["env"])
     metrics, paths, checks = dict(ev.metrics), list(ev.paths), list(ev.checks)
-    single = ev.single_times if ev.single_times is not None else np.zeros(0)
-    times = single
+    timed = np.flatnonzero(np.isfinite(ev.single_times)) if ev.single_times is not None else np.zeros(0, int)
+    times = ev.single_times   # None: no query planned alone, the batched time per query stands for each
+
+    def summary(judged: list[PathCheck], seconds: np.ndarray | None, batched: float) -> dict[str, float]:
+        return summarise(judged, env, seconds if seconds is not None else np.full(q, batched), ev.hard, ev.first)
+
     if spec.smoothing.enabled:
         ok = [c.success for c in checks]
         smoothed = shortcut(scene, paths, env, spec.smoothing, valid=np.array(ok, bool))   # the check's test just made
@@ -119,18 +161,21 @@ def postprocess(scene: Scene, queries: dict[str, np.ndarray], ev: Evaluation, sp
         for i in range(q):
             if ok[i] and i not in reverted:
                 paths[i], checks[i] = smoothed.paths[i], new[i]
-        alone = np.array([shortcut(scene, [ev.paths[i] if ok[i] else None], env[i : i + 1], spec.smoothing).seconds
-                          for i in range(len(single))])
-        times = single + alone
+        alone = np.full(q, np.nan)
+        for i in timed:
+            alone[i] = shortcut(scene, [ev.paths[i] if ok[i] else None], env[i : i + 1], spec.smoothing).seconds
+        times = times + alone if times is not None else None
         batched = metrics["time_s_batched_per_query"] + smoothed.seconds / q
         raw = summarise(ev.checks, env)
         metrics.update(length_mean_raw=raw["length_mean"], margin_mean_raw=raw["margin_mean"],
                        time_s_mean_raw=metrics["time_s_mean"], time_s_median_raw=metrics["time_s_median"],
+                       **({"hard_time_s_median_raw": metrics["hard_time_s_median"]}
+                          if "hard_time_s_median" in metrics else {}),
                        time_s_batched_per_query=batched,
-                       smoothing_time_s_mean=float(alone.mean()) if len(alone) else smoothed.seconds / q,
+                       smoothing_time_s_mean=float(np.nanmean(alone[: ev.first])) if len(timed) else smoothed.seconds / q,
                        smoothing_time_s_batched_per_query=smoothed.seconds / q,
                        smoothing_reverted=float(len(reverted)))
-        metrics.update(summarise(checks, env, times if len(times) else np.array([batched])))
+        metrics.update(summary(checks, times, batched))
     if spec.repair.enabled:
         planned = ev.planned.paths if ev.planned is not None else paths
         needed = np.array([not c.success for c in checks])
@@ -139,7 +184,7 @@ def postprocess(scene: Scene, queries: dict[str, np.ndarray], ev: Evaluation, sp
         judged = judge(scene, queries, [p if t else None for p, t in zip(fixed.paths, fixed.tried)])
         repaired = [j if t else c for j, t, c in zip(judged, fixed.tried, checks)]
         batched = metrics["time_s_batched_per_query"] + fixed.seconds.mean()
-        rows = summarise(repaired, env, times + fixed.seconds[: len(times)] if len(times) else np.array([batched]))
+        rows = summary(repaired, times + fixed.seconds if times is not None else None, batched)
         good = np.array([c.success for c in repaired])
         metrics.update({f"repair_{k}": v for k, v in rows.items()})
         metrics.update(repair_needed_rate=float(needed.mean()),
@@ -148,4 +193,4 @@ def postprocess(scene: Scene, queries: dict[str, np.ndarray], ev: Evaluation, sp
                        repair_time_s_per_query=float(fixed.seconds.mean()),
                        repair_time_s_batched_per_query=batched,
                        repair_time_share=float(fixed.seconds.mean() / batched))
-    return Evaluation(metrics, paths, checks, ev.planned, ev.single_times)
+    return Evaluation(metrics, paths, checks, ev.planned, ev.single_times, ev.first, ev.hard)

@@ -1,0 +1,41 @@
+"""How sure a success rate is: its 95 % Wilson interval, and paired tests between two methods' outcomes on
+the same queries."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.stats import binomtest
+
+Z95 = 1.959963984540054   # the standard normal's 97.5 % quantile
+
+
+def wilson_interval(successes: int, n: int, z: float = Z95) -> tuple[float, float]:
+    """The Wilson score interval of a rate k / n: (p + z^2/2n -+ z sqrt(p(1-p)/n + z^2/4n^2)) / (1 + z^2/n),
+    p = k / n; (NaN, NaN) for n = 0. Unlike p -+ z sqrt(p(1-p)/n), it stays inside [0, 1] and is not empty
+    at p = 0 or 1 (Wilson 1927; Brown, Cai and DasGupta 2001 recommend it for small n)."""
+    if n == 0:
+        return math.nan, math.nan
+    p = successes / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z / (1 + z * z / n) * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def intervals_overlap(a: tuple[float, float], b: tuple[float, float]) -> bool:
+    """Whether two intervals (low, high) share a point."""
+    return a[0] <= b[1] and b[0] <= a[1]
+
+
+def mcnemar_p(a: np.ndarray, b: np.ndarray) -> float:
+    """The exact two-sided McNemar p-value of two methods' per-query outcomes (Q,) bool on the same queries:
+    of the n queries where they differ, b01 solved by ``a`` only; under "the methods are equally good" b01
+    ~ Binomial(n, 1/2). 1.0 where they never differ."""
+    a, b = np.asarray(a, bool), np.asarray(b, bool)
+    if a.shape != b.shape:
+        raise ValueError(f"outcomes of {len(a)} and {len(b)} queries are not paired")
+    only_a, only_b = int((a & ~b).sum()), int((~a & b).sum())
+    if only_a + only_b == 0:
+        return 1.0
+    return float(binomtest(only_a, only_a + only_b, 0.5).pvalue)
