@@ -6,6 +6,9 @@ from __future__ import annotations
 
 import json
 import math
+from itertools import combinations
+
+import numpy as np
 
 from pnmp_app.context import StageContext, result_name
 from pnmp_app.summary import csv_text, write_plot_data
@@ -14,6 +17,7 @@ from pnmp.atomic import atomic_path, write_json
 from pnmp.config import check_name
 from pnmp.errors import PnmpError
 from pnmp.planning.path_store import load_outcomes, load_paths
+from pnmp.planning.significance import intervals_overlap, mcnemar_p
 from pnmp.viz.comparison_plots import all_paths_figure, sr_vs_time_figure, sr_vs_train_time_figure
 from pnmp.viz.save import save_png
 
@@ -21,10 +25,13 @@ REFERENCE = "rrt_connect"   # the classical planner whose time and path length t
 COLUMNS = [  # (key in the metrics, header, scale, format)
     ("success_rate", "SR", 1, "{:.3f}"),
     ("success_rate_unfiltered", "SR unfiltered", 1, "{:.3f}"),
+    ("hard_success_rate", "SR hard", 1, "{:.3f}"),
+    ("hard_n_queries", "hard queries", 1, "{:.0f}"),
     ("time_s_mean", "time mean (ms)", 1e3, "{:.1f}"),
     ("time_s_std", "time std (ms)", 1e3, "{:.1f}"),
     ("time_s_median", "time median (ms)", 1e3, "{:.1f}"),
     ("time_s_median_raw", "time median unsmoothed (ms)", 1e3, "{:.1f}"),
+    ("hard_time_s_median", "time median hard (ms)", 1e3, "{:.1f}"),
     ("length_mean", "length", 1, "{:.3f}"),
     ("length_mean_raw", "length unsmoothed", 1, "{:.3f}"),
     (f"length_ratio_to_{REFERENCE}", f"length / {REFERENCE}'s (both solve)", 1, "{:.2f}"),
@@ -76,13 +83,19 @@ def collect(ctx: StageContext, names: list[str], queries_file: str | None = None
     return rows
 
 
+def query_outcomes(ctx: StageContext, rows: list[dict]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """Method -> every query's (success, length), from the paths files (rows without one, and derived
+    rows, have none)."""
+    outcomes = {r["method"]: load_outcomes(ctx.paths_file(r["results"])) for r in rows
+                if r.get("supported", True) and "results" in r and ctx.paths_file(r["results"]).is_file()}
+    return {k: v for k, v in outcomes.items() if v is not None}
+
+
 def add_length_ratios(ctx: StageContext, rows: list[dict]) -> None:
     """``length_ratio_to_<REFERENCE>``: a row's mean path length over the reference's on the queries both
     solve (from the outcomes in the paths files; rows without one, and derived rows, get none), with
     ``both_solved``, how many queries that is."""
-    outcomes = {r["method"]: load_outcomes(ctx.paths_file(r["results"])) for r in rows
-                if r.get("supported", True) and "results" in r and ctx.paths_file(r["results"]).is_file()}
-    outcomes = {k: v for k, v in outcomes.items() if v is not None}
+    outcomes = query_outcomes(ctx, rows)
     if REFERENCE not in outcomes:
         return
     ref_ok, ref_length = outcomes[REFERENCE]
@@ -93,6 +106,48 @@ def add_length_ratios(ctx: StageContext, rows: list[dict]) -> None:
             row["both_solved"] = float(both.sum())
             if both.any():
                 row[f"length_ratio_to_{REFERENCE}"] = float(length[both].mean() / ref_length[both].mean())
+
+
+def paired_tests(ctx: StageContext, rows: list[dict]) -> list[dict]:
+    """For every two rows with per-query outcomes on the same queries: how many queries each alone
+    solves, McNemar's exact p-value (:func:`mcnemar_p`) and whether their SR intervals overlap."""
+    outcomes = query_outcomes(ctx, rows)
+    by_method = {r["method"]: r for r in rows}
+    tests = []
+    for a, b in combinations([m for m in by_method if m in outcomes], 2):
+        ok_a, ok_b = outcomes[a][0], outcomes[b][0]
+        if len(ok_a) != len(ok_b):
+            continue
+        tests.append({"first": a, "second": b, "only_first": int((ok_a & ~ok_b).sum()),
+                      "only_second": int((~ok_a & ok_b).sum()), "p_value": mcnemar_p(ok_a, ok_b),
+                      "intervals_overlap": intervals_overlap(_interval(by_method[a]), _interval(by_method[b]))})
+    return tests
+
+
+def _interval(row: dict) -> tuple[float, float]:
+    return row.get("success_rate_ci_low", math.nan), row.get("success_rate_ci_high", math.nan)
+
+
+def ranking_note(rows: list[dict], tests: list[dict]) -> list[str]:
+    """Which rows' SR intervals overlap the best row's (not ranked apart at this number of queries), and
+    the paired tests as a table."""
+    rated = [r for r in rows if r.get("supported", True) and "success_rate_ci_low" in r]
+    if len(rated) < 2:
+        return []
+    best = max(rated, key=lambda r: r["success_rate"])
+    tied = [r["label"] for r in rated if r is not best and intervals_overlap(_interval(r), _interval(best))]
+    low, high = _interval(best)
+    lines = ["", f"Highest SR: {best['label']}, {best['success_rate']:.3f} [{low:.2f}, {high:.2f}] (95 % Wilson "
+                 f"interval). " + (f"Its interval overlaps those of {', '.join(tied)}: not ranked apart on these "
+                                   f"queries." if tied else "No other row's interval overlaps it.")]
+    if tests:
+        labels = {r["method"]: r["label"] for r in rows}
+        lines += ["", "Paired on the same queries (McNemar's exact test; p < 0.05: the two rows differ):", "",
+                  "| first | second | only the first solves | only the second solves | p | intervals overlap |",
+                  "|---|---|---|---|---|---|"]
+        lines += [f"| {labels[t['first']]} | {labels[t['second']]} | {t['only_first']} | {t['only_second']} | "
+                  f"{t['p_value']:.3g} | {'yes' if t['intervals_overlap'] else 'no'} |" for t in tests]
+    return lines
 
 
 def derived_rows(row: dict) -> list[dict]:
@@ -109,10 +164,13 @@ def derived_rows(row: dict) -> list[dict]:
 
 
 def _cell(row: dict, key: str, scale: float, fmt: str) -> str:
+    """The value, followed by its 95 % interval where the row holds one (``<key>_ci_low``, ``_high``)."""
     value = row.get(key)
     if value is None or (isinstance(value, float) and math.isnan(value)):
         return "-"
-    return fmt.format(value * scale)
+    low, high = row.get(f"{key}_ci_low"), row.get(f"{key}_ci_high")
+    interval = f" [{low * scale:.2f}, {high * scale:.2f}]" if low is not None and high is not None else ""
+    return fmt.format(value * scale) + interval
 
 
 def query_note(queries: dict | None) -> list[str]:
@@ -120,6 +178,11 @@ def query_note(queries: dict | None) -> list[str]:
     if queries is None:
         return []
     cfg = queries["settings"]
+    if cfg.get("hard_only"):
+        return ["", f"Queries: only candidates whose straight segment fails the success check, "
+                    f"{int(queries['queries_candidates'])} of them decided, from {int(queries['candidates_drawn'])} "
+                    f"candidates drawn; {cfg['queries_per_env']} per environment kept"
+                    f"{' that ' + cfg['witness'] + ' connects' if cfg['feasible'] else ''}."]
     if not cfg["feasible"]:
         return ["", f"Queries unfiltered: the first {cfg['queries_per_env']} candidates per environment (both ends "
                     f"with clearance {cfg['clearance']:g})."]
@@ -130,7 +193,7 @@ def query_note(queries: dict | None) -> list[str]:
                 f"dropped among them included (the query set before filtering)."]
 
 
-def markdown_table(rows: list[dict], scene: str, queries: dict | None = None) -> str:
+def markdown_table(rows: list[dict], scene: str, queries: dict | None = None, tests: list[dict] = ()) -> str:
     head = ["method", *[c[1] for c in COLUMNS]]
     lines = [f"# {scene}: every method on the same {int(rows[0].get('n_queries', 0)) if rows else 0} queries",
              *query_note(queries), "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
@@ -143,6 +206,7 @@ def markdown_table(rows: list[dict], scene: str, queries: dict | None = None) ->
     ratios = [f"{r['label']} {r[f'time_ratio_to_{REFERENCE}']:.3f}" for r in rows if f"time_ratio_to_{REFERENCE}" in r]
     if ratios:
         lines += ["", f"Median time per query relative to {REFERENCE} on the same queries: " + ", ".join(ratios) + "."]
+    lines += ranking_note(rows, list(tests))
     return "\n".join(lines) + "\n"
 
 
@@ -172,12 +236,13 @@ def run(ctx: StageContext, names: list[str], queries_file: str | None = None) ->
     queries = _read(stats) if stats.is_file() and queries_file is None else None
     on = f"queries from {queries_file}" if queries_file else "the held-out queries"
     note = f"every method on {ctx.scene.name} side by side, on {on}: {', '.join(r['label'] for r in rows)}"
+    tests = paired_tests(ctx, rows)
     with stage_run(ctx, "compare", method="compare", note=note) as (client, run_id):
-        for suffix, text in (("md", markdown_table(rows, ctx.scene.name, queries)), ("csv", csv_table(rows))):
+        for suffix, text in (("md", markdown_table(rows, ctx.scene.name, queries, tests)), ("csv", csv_table(rows))):
             with atomic_path(report / f"comparison.{suffix}") as tmp:
                 tmp.write_text(text)
         write_json(report / "comparison.json", {"scene": ctx.scene.name, "queries": queries_file or "held-out",
-                                                "methods": rows})
+                                                "methods": rows, "paired_tests": tests})
         save_png(sr_vs_time_figure(supported, ctx.scene.name), report / "sr_vs_time.png")
         if queries_file is None:
             progress = [_read(path) for path in ctx.progress_files()]
