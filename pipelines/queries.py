@@ -22,11 +22,15 @@ from pnmp.baselines import make_baseline
 from pnmp.ompl_planning import OmplParams
 from pnmp.data.sampling import candidate_queries
 from pnmp.errors import PnmpError
+from pnmp.planning.evaluation import straight_solved
 from pnmp.planning.feasible import EnvQueries, feasible_queries
+from pnmp.planning.significance import wilson_interval
 from pnmp_app.conf import load_baseline_config, names
 from pnmp_app.context import StageContext
 from pnmp_app.data_files import command, read_data, write_data
 from pnmp_app.tracking import log_metrics, stage_run
+
+MAX_HARD_DRAWS = 1024   # evaluate.hard_only: candidates drawn per wanted one at most
 
 
 @dataclass(frozen=True)
@@ -69,11 +73,30 @@ def settings(ctx: StageContext) -> dict[str, Any]:
     """What the query set depends on besides the scene and preset, as its file's meta records it."""
     cfg = ctx.run.evaluate
     out: dict[str, Any] = {"queries_per_env": cfg.queries_per_env, "seed": cfg.seed, "clearance": clearance(ctx),
-                           "feasible": cfg.feasible.enabled}
+                           "feasible": cfg.feasible.enabled, "hard_only": cfg.hard_only}
     if cfg.feasible.enabled:
         out.update(witness=cfg.feasible.planner, candidates_per_query=cfg.feasible.candidates_per_query,
                    witness_params=witness_params(ctx).model_dump(exclude={"workers", "chunk"}))
     return out
+
+
+def candidates(ctx: StageContext, env: int, n: int, wanted: int) -> tuple[np.ndarray, np.ndarray, int]:
+    """``wanted`` candidates of environment ``env`` in draw order (``candidate_queries``), and how many were
+    drawn: with ``evaluate.hard_only``, only those whose straight segment fails the success check, from
+    draws of 2, 4, 8 ... times ``wanted`` candidates until enough are hard (at most MAX_HARD_DRAWS times)."""
+    cfg = ctx.run.evaluate
+    if not cfg.hard_only:
+        return *candidate_queries(ctx.scene, env, n, wanted, cfg.seed, clearance(ctx)), wanted
+    drawn = wanted
+    while True:
+        drawn *= 2
+        starts, goals = candidate_queries(ctx.scene, env, drawn, drawn, cfg.seed, clearance(ctx))
+        hard = ~straight_solved(ctx.scene, {"starts": starts, "goals": goals, "env": np.full(drawn, env)})
+        if hard.sum() >= wanted:
+            return starts[hard][:wanted], goals[hard][:wanted], drawn
+        if drawn >= MAX_HARD_DRAWS * wanted:
+            raise PnmpError(f"evaluate.hard_only: environment {env} has {int(hard.sum())} queries that need planning "
+                            f"among {drawn} candidates, fewer than {wanted} (ask for fewer: evaluate.queries_per_env)")
 
 
 def _decide(ctx: StageContext, starts: list[np.ndarray], goals: list[np.ndarray]) -> list[EnvQueries]:
@@ -91,17 +114,17 @@ def run(ctx: StageContext) -> dict[str, float]:
     record = settings(ctx)   # a bad witness config fails before anything is drawn
     t0 = time.perf_counter()   # decided before the MLflow run starts: too few feasible queries leave no run behind
     drawn = n * cfg.feasible.candidates_per_query if cfg.feasible.enabled else n
-    candidates = [candidate_queries(ctx.scene, e, n, drawn, cfg.seed, clearance(ctx)) for e in envs]
-    decided = _decide(ctx, [s for s, _ in candidates], [g for _, g in candidates])
+    drawn_sets = [candidates(ctx, e, n, drawn) for e in envs]
+    decided = _decide(ctx, [s for s, _, _ in drawn_sets], [g for _, g, _ in drawn_sets])
     seconds = time.perf_counter() - t0
     k = [len(d.connected) for d in decided]
-    arrays = {"starts": np.concatenate([s[:m] for (s, _), m in zip(candidates, k)]),
-              "goals": np.concatenate([g[:m] for (_, g), m in zip(candidates, k)]),
+    arrays = {"starts": np.concatenate([s[:m] for (s, _, _), m in zip(drawn_sets, k)]),
+              "goals": np.concatenate([g[:m] for (_, g, _), m in zip(drawn_sets, k)]),
               "env": np.repeat(np.arange(len(k), dtype=np.int64), k),
               "kept": np.concatenate([d.connected for d in decided]),
               "unfiltered": np.concatenate([np.arange(m) < n for m in k]),
               "witness_length": np.concatenate([d.length for d in decided])}
-    metrics = {**counts(arrays), "queries_time_s": seconds,
+    metrics = {**counts(arrays), "queries_time_s": seconds, "candidates_drawn": float(sum(d for _, _, d in drawn_sets)),
                **{f"queries_dropped_env{e}": float(m - n) for e, m in enumerate(k)}}
     if cfg.feasible.enabled:
         metrics.update(witness_length_mean=float(np.nanmean(arrays["witness_length"])),
@@ -145,9 +168,11 @@ def unfiltered_metrics(qs: QuerySet, kept_success: np.ndarray, dropped_success: 
     and the dropped ones), and the set's counts; nothing for a user's query file."""
     if qs.dropped is None:
         return {}
-    solved = kept_success[qs.unfiltered].sum() + dropped_success.sum()
-    total = qs.unfiltered.sum() + len(dropped_success)
-    return {"success_rate_unfiltered": float(solved / total), "n_queries_unfiltered": float(total),
+    solved = int(kept_success[qs.unfiltered].sum() + dropped_success.sum())
+    total = int(qs.unfiltered.sum() + len(dropped_success))
+    low, high = wilson_interval(solved, total)
+    return {"success_rate_unfiltered": solved / total, "success_rate_unfiltered_ci_low": low,
+            "success_rate_unfiltered_ci_high": high, "n_queries_unfiltered": float(total),
             **{k: v for k, v in qs.counts.items() if k != "n_queries"}}
 
 

@@ -355,6 +355,7 @@ class EvalConfig(Strict):
     queries_per_env: int = Field(ge=1, le=100_000)
     seed: Seed = 12345
     clearance: float | None = Field(None, ge=0)
+    hard_only: bool = False   # only candidates whose straight segment fails the success check (need planning)
     feasible: FeasibleConfig = FeasibleConfig()
     single_query_samples: int = Field(20, ge=0)
     plot_queries: int = Field(12, ge=0)

@@ -11,6 +11,7 @@ from typer.testing import CliRunner
 from conftest import ENCLOSED
 from pnmp.ompl_planning import solve_seeded
 from pnmp.data.sampling import candidate_queries, sample_queries
+from pnmp.errors import PnmpError
 from pnmp.planning.evaluation import judge
 from pnmp.planning.feasible import candidate_seed, feasible_queries
 from pnmp.planning.metrics import check_path, segments_free
@@ -123,3 +124,15 @@ def test_the_command_an_error_names_calls_the_scene_as_the_user_did(tmp_path, mo
     monkeypatch.chdir(tmp_path)   # a project without data: the packaged conf/, an empty data/
     out = CliRunner().invoke(app, ["train", "-s", "demo2d", "-p", "smoke"])
     assert out.exit_code == 2 and "(run `pnmp sample --scene demo2d --preset smoke` first)" in out.output, out.output
+
+
+def test_hard_only_keeps_candidates_the_straight_segment_fails_and_counts_the_draws(wall_scene):
+    ctx = make_context(str(wall_scene), "smoke", None, ["evaluate.hard_only=true", "evaluate.feasible.enabled=false"])
+    n = ctx.run.evaluate.queries_per_env
+    metrics = queries.run(ctx)
+    data = _data(ctx)
+    assert len(data["env"]) == n and data["kept"].all()
+    assert not segments_free(ctx.scene, data["env"], data["starts"], data["goals"]).any()   # each needs planning
+    assert metrics["candidates_drawn"] > n   # the easy ones were drawn and passed over
+    with pytest.raises(PnmpError, match=r"settings\.hard_only: written for True, this run needs False"):
+        queries.load(make_context(str(wall_scene), "smoke", None, ["evaluate.feasible.enabled=false"]))
