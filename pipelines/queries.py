@@ -73,7 +73,9 @@ def settings(ctx: StageContext) -> dict[str, Any]:
     """What the query set depends on besides the scene and preset, as its file's meta records it."""
     cfg = ctx.run.evaluate
     out: dict[str, Any] = {"queries_per_env": cfg.queries_per_env, "seed": cfg.seed, "clearance": clearance(ctx),
-                           "feasible": cfg.feasible.enabled, "hard_only": cfg.hard_only}
+                           "feasible": cfg.feasible.enabled}
+    if cfg.hard_only:   # recorded only when set: a set made without it stays valid
+        out["hard_only"] = True
     if cfg.feasible.enabled:
         out.update(witness=cfg.feasible.planner, candidates_per_query=cfg.feasible.candidates_per_query,
                    witness_params=witness_params(ctx).model_dump(exclude={"workers", "chunk"}))

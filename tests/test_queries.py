@@ -134,5 +134,5 @@ def test_hard_only_keeps_candidates_the_straight_segment_fails_and_counts_the_dr
     assert len(data["env"]) == n and data["kept"].all()
     assert not segments_free(ctx.scene, data["env"], data["starts"], data["goals"]).any()   # each needs planning
     assert metrics["candidates_drawn"] > n   # the easy ones were drawn and passed over
-    with pytest.raises(PnmpError, match=r"settings\.hard_only: written for True, this run needs False"):
+    with pytest.raises(PnmpError, match=r"settings\.hard_only: written for True, this run needs None"):
         queries.load(make_context(str(wall_scene), "smoke", None, ["evaluate.feasible.enabled=false"]))
