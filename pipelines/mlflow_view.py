@@ -23,8 +23,10 @@ VIEW_TAG = f"mlflow.sharedViewState.{VIEW_KEY}"
 WORKFLOW = {"workflowType": "machine_learning"}   # the UI's "Machine learning" mode, for the page a link opens
 LOCAL_UI = "http://127.0.0.1:5000"   # where `pnmp ui` (mlflow ui) serves a local SQLite store
 # The runs table's columns, in order: what the comparison is about first, then what tells the runs apart.
-HEADLINE_METRICS = ("success_rate", "time_s_median", "length_mean", "success_rate_unfiltered", "train_time_s")
-RUN_TAGS = ("scene", "method", "stage", "preset")
+HEADLINE_METRICS = ("success_rate", "hard_success_rate", "time_s_median", "hard_time_s_median", "length_mean",
+                    "success_rate_unfiltered", "train_time_s")
+# success_rate_95ci: the success rate with its interval, as text ("0.965 [0.931, 0.983]", pipelines/tracking.py)
+RUN_TAGS = ("success_rate_95ci", "scene", "method", "stage", "preset")
 
 
 def _column(kind: str, key: str) -> str:

@@ -48,7 +48,9 @@ def test_experiments_are_of_the_machine_learning_kind_with_the_headline_columns(
     new = client.get_experiment(experiment_id(client, "fresh"))
     assert new.tags[EXPERIMENT_KIND_TAG] == "custom_model_development"
     view = json.loads(new.tags[VIEW_TAG])
-    assert view["selectedColumns"][:3] == ["metrics.`success_rate`", "metrics.`time_s_median`", "metrics.`length_mean`"]
+    assert view["selectedColumns"][:3] == ["metrics.`success_rate`", "metrics.`hard_success_rate`",
+                                           "metrics.`time_s_median`"]
+    assert "tags.`success_rate_95ci`" in view["selectedColumns"]
     old = client.create_experiment("made before")   # an existing experiment without the tags gets them
     assert experiment_id(client, "made before") == old
     assert {k: client.get_experiment(old).tags.get(k) for k in experiment_tags()} == experiment_tags()

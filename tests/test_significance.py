@@ -70,3 +70,19 @@ def test_the_comparison_does_not_rank_rows_whose_intervals_overlap():
     assert "C" not in text.split("overlaps")[1].split("\n")[0]   # 0.75 is ranked below
     assert "| A | C | 40 | 0 | 1e-12 | no |" in text
     assert ranking_note(rows[:1], []) == []
+
+
+def test_mlflow_runs_carry_the_rate_with_its_interval_as_a_tag(tmp_path):
+    from mlflow import MlflowClient
+
+    from pnmp_app.tracking import Tracker, log_metrics
+
+    uri = f"sqlite:///{tmp_path / 'mlflow.db'}"
+    client = MlflowClient(uri)
+    run = client.create_run(client.create_experiment("intervals"))
+    low, high = wilson_interval(190, 200)
+    log_metrics(Tracker(uri), run.info.run_id, {"success_rate": 0.95, "success_rate_ci_low": low,
+                                                "success_rate_ci_high": high, "n_queries": 200.0})
+    logged = client.get_run(run.info.run_id).data
+    assert logged.tags["success_rate_95ci"] == f"0.950 [{low:.3f}, {high:.3f}]"
+    assert logged.metrics["success_rate_ci_low"] == pytest.approx(low)
