@@ -132,7 +132,8 @@ stages:
     matrix:
       scene: ${scenes}
       method: ${methods}
-    cmd: pnmp train --scene ${item.scene} --preset ${preset} --method ${item.method}
+      seed: ${seeds}
+    cmd: pnmp train --scene ${item.scene} --preset ${preset} --method ${item.method} --seed ${item.seed}
     params:
       - preset
       - conf/presets/${preset}.yaml:
@@ -172,19 +173,20 @@ stages:
       - pnmp/training
       - pnmp/viz
     outs:
-      - models/${item.scene}/${item.method}/model.pt
+      - models/${item.scene}/${item.method}.seed${item.seed}/model.pt
   evaluate:
     matrix:
       scene: ${scenes}
       method: ${methods}
-    cmd: pnmp evaluate --scene ${item.scene} --preset ${preset} --method ${item.method}
+      seed: ${seeds}
+    cmd: pnmp evaluate --scene ${item.scene} --preset ${preset} --method ${item.method} --seed ${item.seed}
     params:
       - preset
       - conf/presets/${preset}.yaml:
       - conf/methods/${item.method}.yaml:
       - conf/baselines/fmm.yaml:   # the field error's reference
     deps:
-      - models/${item.scene}/${item.method}/model.pt
+      - models/${item.scene}/${item.method}.seed${item.seed}/model.pt
       - data/${item.scene}/queries.npz
       - conf/scenes/${item.scene}.yaml
       - pipelines/cli.py
@@ -222,14 +224,14 @@ stages:
       - pnmp/solids.py
       - pnmp/viz
     outs:
-      - metrics/${item.scene}/${item.method}.json:   # every metric; summary/ holds the headline ones
+      - metrics/${item.scene}/${item.method}.seed${item.seed}.json:   # every metric; summary/ holds the headline ones
           cache: false
-      - paths/${item.scene}/${item.method}.npz:
+      - paths/${item.scene}/${item.method}.seed${item.seed}.npz:
           cache: false
-      - plots/${item.scene}/${item.method}_paths.png:
+      - plots/${item.scene}/${item.method}.seed${item.seed}_paths.png:
           cache: false
     metrics:
-      - summary/${item.scene}/${item.method}.json:
+      - summary/${item.scene}/${item.method}.seed${item.seed}.json:
           cache: false
   # The methods that train on FMM's travel times (expert_methods), on every scene of `scenes` (FMM grids 2-D
   # and 3-D scenes; for the arm leave expert_methods empty).
@@ -447,16 +449,17 @@ stages:
     matrix:
       scene: ${progress_scenes}
       method: ${methods}
-    cmd: pnmp progress --scene ${item.scene} --preset ${preset} --method ${item.method}
+      seed: ${seeds}
+    cmd: pnmp progress --scene ${item.scene} --preset ${preset} --method ${item.method} --seed ${item.seed}
     params:
       - preset
       - conf/presets/${preset}.yaml:
       - conf/methods/${item.method}.yaml:
       - conf/baselines/fmm.yaml:
     deps:
-      - models/${item.scene}/${item.method}/model.pt
+      - models/${item.scene}/${item.method}.seed${item.seed}/model.pt
       - data/${item.scene}/queries.npz
-      - checkpoints/${item.scene}/${item.method}/snapshots
+      - checkpoints/${item.scene}/${item.method}.seed${item.seed}/snapshots
       - conf/scenes/${item.scene}.yaml
       - pipelines/cli.py
       - pipelines/conf.py
@@ -494,7 +497,7 @@ stages:
       - pnmp/solids.py
       - pnmp/viz
     outs:
-      - metrics/${item.scene}/${item.method}_progress.json:
+      - metrics/${item.scene}/${item.method}.seed${item.seed}_progress.json:
           cache: false
   compare:
     foreach: ${scenes}
@@ -510,6 +513,7 @@ stages:
         - pipelines/context.py
         - pipelines/locks.py
         - pipelines/mlflow_view.py
+        - pipelines/seeds.py
         - pipelines/stop_signals.py
         - pipelines/summary.py
         - pipelines/tracking.py

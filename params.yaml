@@ -5,6 +5,10 @@ preset: quick                       # conf/presets/<preset>.yaml
 scenes: [demo2d, c3d]               # conf/scenes/<scene>.yaml
 # Learned methods (conf/methods), each trained and evaluated on every scene: the ablations are this list.
 methods: [pntfields, pntfields_no_viscosity, pntfields_no_schedule, bellman]
+# Training seeds: each method of `methods` is trained and evaluated once per seed, on the same data and
+# queries (its results under <method>.seed<K>); with several, the comparison gives each method's mean and
+# standard deviation over them, its per-seed values and paired tests between methods.
+seeds: [0]
 # Methods that train on FMM's travel times (supervised_fmm), on every scene; FMM grids 2-D and 3-D scenes.
 expert_methods: []
 baselines: [straight_line, fmm, rrt_connect]   # conf/baselines/<baseline>.yaml

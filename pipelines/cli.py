@@ -57,6 +57,7 @@ Scene = Annotated[str, typer.Option("--scene", "-s", help="Scene name in conf/sc
 Preset = Annotated[str, typer.Option("--preset", "-p", help="A preset in conf/presets: quick, smoke, cpu, paper.")]
 Method = Annotated[str, typer.Option("--method", "-m", help="Method config in conf/methods, or a path to a method YAML.")]
 Sets = Annotated[Optional[list[str]], typer.Option("--set", help="Override a config key: --set train.epochs=10.")]
+TrainingSeed = Annotated[Optional[int], typer.Option("--seed", min=0, max=2**31 - 1, help="Training seed K (model.seed and train.seed): the method's results under <method>.seed<K>.")]
 QueriesFile = Annotated[Optional[Path], typer.Option("--queries", help='JSON {"starts": [[...]], "goals": [[...]]} or {"moveit_requests": ["request.yaml", ...]}, with "env": [...].')]
 
 
@@ -96,12 +97,18 @@ def user_errors(fn):
     return wrapper
 
 
-def _context(scene: str, preset: str, method: str | None, sets: list[str] | None):
+def _context(scene: str, preset: str, method: str | None, sets: list[str] | None, seed: int | None = None):
     """The stage's context, made (and the inputs checked) before the command imports its stage module, so
-    that a bad input is refused before the stage's imports (Lightning's take seconds)."""
+    that a bad input is refused before the stage's imports (Lightning's take seconds); with ``seed``, the
+    method's run of that training seed."""
     from pnmp_app.context import make_context
 
-    return make_context(scene, preset, method, sets or [])
+    ctx = make_context(scene, preset, method, sets or [])
+    if seed is None:
+        return ctx
+    from pnmp_app.seeds import with_seed
+
+    return with_seed(ctx, seed)
 
 
 @app.command()
@@ -137,9 +144,10 @@ def queries(scene: Scene, preset: Preset = "cpu", set: Sets = None) -> None:
 @app.command()
 @user_errors
 def train(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None,
-          resume: Annotated[bool, typer.Option(help="Resume from the last checkpoint of this scene and method.")] = False) -> None:
+          resume: Annotated[bool, typer.Option(help="Resume from the last checkpoint of this scene and method.")] = False,
+          seed: TrainingSeed = None) -> None:
     """Train the time field (Lightning; progress bar, MLflow logging, checkpoints)."""
-    ctx = _context(scene, preset, method, set)
+    ctx = _context(scene, preset, method, set, seed)
     from pnmp_app import train as stage
 
     stage.run(ctx, resume=resume)
@@ -148,9 +156,9 @@ def train(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", se
 @app.command()
 @user_errors
 def evaluate(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None,
-             queries: QueriesFile = None) -> None:
+             queries: QueriesFile = None, seed: TrainingSeed = None) -> None:
     """Plan the held-out queries of `pnmp queries` (or given ones); write metrics/<scene>/<method>.json (<method>@<queries file stem>.json for --queries) and log to MLflow."""
-    ctx = _context(scene, preset, method, set)
+    ctx = _context(scene, preset, method, set, seed)
     from pnmp_app import evaluate as stage
 
     stage.run(ctx, str(queries) if queries else None)
@@ -158,9 +166,10 @@ def evaluate(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields",
 
 @app.command()
 @user_errors
-def progress(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None) -> None:
+def progress(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None,
+             seed: TrainingSeed = None) -> None:
     """Evaluate every training snapshot on the held-out queries of `pnmp queries`; write metrics/<scene>/<method>_progress.json (SR against training time)."""
-    ctx = _context(scene, preset, method, set)
+    ctx = _context(scene, preset, method, set, seed)
     from pnmp_app import progress as stage
 
     stage.run(ctx)

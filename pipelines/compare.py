@@ -11,13 +11,14 @@ from itertools import combinations
 import numpy as np
 
 from pnmp_app.context import StageContext, result_name
+from pnmp_app.seeds import aggregate_seeds
 from pnmp_app.summary import csv_text, write_plot_data
 from pnmp_app.tracking import stage_run
 from pnmp.atomic import atomic_path, write_json
 from pnmp.config import check_name
 from pnmp.errors import PnmpError
 from pnmp.planning.path_store import load_outcomes, load_paths
-from pnmp.planning.significance import intervals_overlap, mcnemar_p
+from pnmp.planning.significance import intervals_overlap, paired_p
 from pnmp.viz.comparison_plots import all_paths_figure, sr_vs_time_figure, sr_vs_train_time_figure
 from pnmp.viz.save import save_png
 
@@ -108,18 +109,18 @@ def add_length_ratios(ctx: StageContext, rows: list[dict]) -> None:
                 row[f"length_ratio_to_{REFERENCE}"] = float(length[both].mean() / ref_length[both].mean())
 
 
-def paired_tests(ctx: StageContext, rows: list[dict]) -> list[dict]:
-    """For every two rows with per-query outcomes on the same queries: how many queries each alone
-    solves, McNemar's exact p-value (:func:`mcnemar_p`) and whether their SR intervals overlap."""
-    outcomes = query_outcomes(ctx, rows)
+def paired_tests(rows: list[dict], outcomes: dict[str, np.ndarray]) -> list[dict]:
+    """For every two rows with per-query outcomes on the same queries (a success, or a method's share of
+    seeds that solved it): on how many queries each does better, the paired test's p-value
+    (:func:`paired_p`: McNemar's exact test for single runs) and whether their SR intervals overlap."""
     by_method = {r["method"]: r for r in rows}
     tests = []
     for a, b in combinations([m for m in by_method if m in outcomes], 2):
-        ok_a, ok_b = outcomes[a][0], outcomes[b][0]
+        ok_a, ok_b = np.asarray(outcomes[a], float), np.asarray(outcomes[b], float)
         if len(ok_a) != len(ok_b):
             continue
-        tests.append({"first": a, "second": b, "only_first": int((ok_a & ~ok_b).sum()),
-                      "only_second": int((~ok_a & ok_b).sum()), "p_value": mcnemar_p(ok_a, ok_b),
+        tests.append({"first": a, "second": b, "only_first": int((ok_a > ok_b).sum()),
+                      "only_second": int((ok_a < ok_b).sum()), "p_value": paired_p(ok_a, ok_b),
                       "intervals_overlap": intervals_overlap(_interval(by_method[a]), _interval(by_method[b]))})
     return tests
 
@@ -142,8 +143,9 @@ def ranking_note(rows: list[dict], tests: list[dict]) -> list[str]:
                                    f"queries." if tied else "No other row's interval overlaps it.")]
     if tests:
         labels = {r["method"]: r["label"] for r in rows}
-        lines += ["", "Paired on the same queries (McNemar's exact test; p < 0.05: the two rows differ):", "",
-                  "| first | second | only the first solves | only the second solves | p | intervals overlap |",
+        lines += ["", "Paired on the same queries (a sign-flip test of the per-query differences; for single runs "
+                      "McNemar's exact test; p < 0.05: the two rows differ):", "",
+                  "| first | second | queries the first does better | the second does better | p | intervals overlap |",
                   "|---|---|---|---|---|---|"]
         lines += [f"| {labels[t['first']]} | {labels[t['second']]} | {t['only_first']} | {t['only_second']} | "
                   f"{t['p_value']:.3g} | {'yes' if t['intervals_overlap'] else 'no'} |" for t in tests]
@@ -168,9 +170,21 @@ def _cell(row: dict, key: str, scale: float, fmt: str) -> str:
     value = row.get(key)
     if value is None or (isinstance(value, float) and math.isnan(value)):
         return "-"
-    low, high = row.get(f"{key}_ci_low"), row.get(f"{key}_ci_high")
+    low, high, std = row.get(f"{key}_ci_low"), row.get(f"{key}_ci_high"), row.get(f"{key}_std")
+    spread = f" ± {fmt.format(std * scale)}" if std is not None else ""
     interval = f" [{low * scale:.2f}, {high * scale:.2f}]" if low is not None and high is not None else ""
-    return fmt.format(value * scale) + interval
+    return fmt.format(value * scale) + spread + interval
+
+
+def seeds_note(rows: list[dict]) -> list[str]:
+    """Each row over several training seeds: its per-seed success rates, median times and training times."""
+    lines = []
+    for row in (r for r in rows if "seeds" in r):
+        parts = [f"{header} " + ", ".join(fmt.format(v * scale) for v in row[f"{key}_per_seed"])
+                 for key, header, scale, fmt in COLUMNS if f"{key}_per_seed" in row
+                 and key in ("success_rate", "hard_success_rate", "time_s_median", "length_mean", "train_time_s")]
+        lines.append(f"- {row['label']}, seeds {', '.join(map(str, row['seeds']))}: " + "; ".join(parts))
+    return ["", "Rows over several training seeds give mean ± standard deviation; per seed:", *lines] if lines else []
 
 
 def query_note(queries: dict | None) -> list[str]:
@@ -206,6 +220,7 @@ def markdown_table(rows: list[dict], scene: str, queries: dict | None = None, te
     ratios = [f"{r['label']} {r[f'time_ratio_to_{REFERENCE}']:.3f}" for r in rows if f"time_ratio_to_{REFERENCE}" in r]
     if ratios:
         lines += ["", f"Median time per query relative to {REFERENCE} on the same queries: " + ", ".join(ratios) + "."]
+    lines += seeds_note(rows)
     lines += ranking_note(rows, list(tests))
     return "\n".join(lines) + "\n"
 
@@ -230,13 +245,15 @@ def run(ctx: StageContext, names: list[str], queries_file: str | None = None) ->
     """The comparison of ``names`` on the held-out queries (``reports/<scene>/``, with the pipeline's plot
     data and SR against training time), or on a user's ``queries_file`` (``reports/<scene>/<file stem>/``)."""
     rows = collect(ctx, names, queries_file)
+    outcomes = {method: solved for method, (solved, _) in query_outcomes(ctx, rows).items()}
+    rows = aggregate_seeds(rows, outcomes)   # a method run under several seeds: one row
+    tests = paired_tests(rows, outcomes)
     report = ctx.queries_report_dir(queries_file) if queries_file else ctx.report_dir
     supported = [r for r in rows if r.get("supported", True)]
     stats = ctx.stats_file("queries")
     queries = _read(stats) if stats.is_file() and queries_file is None else None
     on = f"queries from {queries_file}" if queries_file else "the held-out queries"
     note = f"every method on {ctx.scene.name} side by side, on {on}: {', '.join(r['label'] for r in rows)}"
-    tests = paired_tests(ctx, rows)
     with stage_run(ctx, "compare", method="compare", note=note) as (client, run_id):
         for suffix, text in (("md", markdown_table(rows, ctx.scene.name, queries, tests)), ("csv", csv_table(rows))):
             with atomic_path(report / f"comparison.{suffix}") as tmp:

@@ -166,10 +166,13 @@ def make_context(scene: str, preset: str = "cpu", method: str | None = None, ove
 
 
 def pipeline_rows(scene: str, params_file: str | Path = "params.yaml") -> list[str]:
-    """The comparison's rows for ``scene``: ``methods``, ``expert_methods``, then ``baselines``, from the
-    pipeline's params file."""
+    """The comparison's rows for ``scene``: ``methods`` (each as ``<method>.seed<K>`` for every K of
+    ``seeds``), ``expert_methods``, then ``baselines``, from the pipeline's params file."""
     params = read_yaml(Path(params_file))
-    rows = [*params.get("methods", []), *params.get("expert_methods", []), *params.get("baselines", [])]
+    methods, seeds = params.get("methods", []), params.get("seeds", [0])
+    if not isinstance(seeds, list) or not seeds or not all(type(k) is int and 0 <= k < 2**31 for k in seeds):
+        raise PnmpError(f"{params_file}: seeds: expected a list of training seeds (integers >= 0), got {seeds!r}")
+    rows = [*methods, *params.get("expert_methods", []), *params.get("baselines", [])]
     if not rows or not all(isinstance(r, str) for r in rows):
         raise PnmpError(f"{params_file}: methods, baselines: expected lists of config names, got {rows!r}")
-    return rows
+    return [f"{m}.seed{k}" for m in methods for k in seeds] + rows[len(methods):]

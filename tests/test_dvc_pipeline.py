@@ -15,6 +15,7 @@ import pytest
 import yaml
 
 from conftest import copy_store
+from pnmp.planning.significance import wilson_interval
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -43,7 +44,7 @@ def test_dvc_repro_smoke(tmp_path, empty_store):
     _sh([sys.executable, "-m", "dvc", "init", "-q"], project, env)
     shutil.copytree(REPO / ".dvc" / "plots", project / ".dvc" / "plots")   # the plot templates dvc.yaml names
     default = _sh([sys.executable, "-m", "dvc", "stage", "list", "--name-only"], project, env).split()
-    assert {"train@c3d-bellman", "evaluate@demo2d-pntfields_no_schedule", "baseline@c3d-fmm", "compare@c3d"} <= set(default)
+    assert {"train@c3d-bellman-0", "evaluate@demo2d-pntfields_no_schedule-0", "baseline@c3d-fmm", "compare@c3d"} <= set(default)
     assert not any(s.startswith(("fmm_data", "train_expert", "progress")) for s in default)   # empty lists: no stages
 
     # The smoke pipeline: the learned method is the expert one, whose stages (fmm_data, train_expert,
@@ -76,7 +77,8 @@ def test_dvc_repro_smoke(tmp_path, empty_store):
     assert set(headline) == {learned, "rrt_connect"}   # one row per method, nothing else
     assert headline[learned]["success_rate"] == metrics["success_rate"]
     assert headline["rrt_connect"]["time_ms_median"] > 0 and set(headline["rrt_connect"]) == {
-        "success_rate", "time_ms_median", "length_mean"}
+        "success_rate", "success_rate_ci_low", "success_rate_ci_high", "hard_success_rate", "time_ms_median",
+        "length_mean"}
     _sh([sys.executable, "-m", "dvc", "plots", "show", "-o", "dvc_plots"], project, env)
     page = (project / "dvc_plots" / "index.html").read_text()
     assert "success rate against training time" in page and "success rate on the held-out queries" in page
@@ -91,6 +93,8 @@ def test_dvc_repro_smoke(tmp_path, empty_store):
     ratio = outcomes[learned]["length"][both].mean() / outcomes["rrt_connect"]["length"][both].mean()
     row = next(r for r in table if r["method"] == learned)
     assert row["both_solved"] == both.sum() > 0 and row["length_ratio_to_rrt_connect"] == pytest.approx(ratio)
+    solved = int(outcomes[learned]["solved"].sum())
+    assert (row["success_rate_ci_low"], row["success_rate_ci_high"]) == pytest.approx(wilson_interval(solved, 10))
     assert "| RRT-Connect + simplify |" in (report / "comparison.md").read_text()
     assert "candidates per environment that rrt_connect connects within 0.5 s" in (report / "comparison.md").read_text()
     assert (report / "comparison.csv").read_text().count("\n") == 1 + len(table)

@@ -39,3 +39,22 @@ def mcnemar_p(a: np.ndarray, b: np.ndarray) -> float:
     if only_a + only_b == 0:
         return 1.0
     return float(binomtest(only_a, only_a + only_b, 0.5).pvalue)
+
+
+def paired_p(a: np.ndarray, b: np.ndarray, draws: int = 20_000, seed: int = 0) -> float:
+    """The two-sided p-value of "two methods are equally good" from per-query outcomes on the same queries
+    (Q,): each a success (bool) or, for a method over several seeds, the share of seeds that solved the
+    query. A paired sign-flip test on the differences d_i = a_i - b_i: p = P(|sum s_i d_i| >= |sum d_i|)
+    over random signs s_i; for 0/1 outcomes that is McNemar's exact test (:func:`mcnemar_p`), computed
+    exactly, else estimated from ``draws`` seeded sign draws."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    if a.shape != b.shape:
+        raise ValueError(f"outcomes of {len(a)} and {len(b)} queries are not paired")
+    if np.isin(a, (0, 1)).all() and np.isin(b, (0, 1)).all():
+        return mcnemar_p(a.astype(bool), b.astype(bool))
+    d = (a - b)[a != b]
+    if not len(d):
+        return 1.0
+    signs = np.random.default_rng(seed).choice((-1.0, 1.0), size=(draws, len(d)))
+    observed = abs(d.sum())
+    return float((1 + np.sum(np.abs(signs @ d) >= observed - 1e-12)) / (draws + 1))
