@@ -51,7 +51,7 @@ class OneLineErrors(TyperGroup):
 
 
 app = typer.Typer(cls=OneLineErrors, add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
-                  help="Physics-informed neural motion planning (P-NTFields): sample, label, queries, train, evaluate, progress, baseline, compare, plan.")
+                  help="Physics-informed neural motion planning (P-NTFields): sample, label, queries, train, evaluate, progress, baseline, compare, grid, plan.")
 
 Scene = Annotated[str, typer.Option("--scene", "-s", help="Scene name in conf/scenes, or a path to a scene YAML.")]
 Preset = Annotated[str, typer.Option("--preset", "-p", help="A preset in conf/presets: quick, smoke, cpu, paper.")]
@@ -207,6 +207,17 @@ def compare(scene: Scene, preset: Preset = "cpu",
 
     ctx = _context(scene, preset, None, None)
     stage.run(ctx, methods or pipeline_rows(ctx.scene.name), str(queries) if queries else None)
+
+
+@app.command()
+@user_errors
+def grid(name: Annotated[str, typer.Option("--name", help="The grid's name: its tables go to grids/<name>/reports/<scene>/, its MLflow runs are tagged grid=<name>.")],
+         experiments: Annotated[Optional[list[str]], typer.Option("--experiment", "-e", help="DVC experiments in the grid (default: every one of the project).")] = None) -> None:
+    """Compare a grid of finished DVC experiments (dvc exp run --queue ..., dvc queue start -j N): one table per scene, a method under several seeds one row."""
+    from pnmp.config import check_name
+    from pnmp_app import grid as stage
+
+    stage.run(Path("."), check_name(name, "--name"), experiments)
 
 
 def _point(text: str, option: str) -> list[float]:

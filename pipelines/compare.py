@@ -241,9 +241,11 @@ def shown_queries(paths: dict[str, dict[int, tuple]], n: int = 4) -> list[int]:
     return (hard + [q for q in ids if q not in hard])[:n]
 
 
-def run(ctx: StageContext, names: list[str], queries_file: str | None = None) -> list[dict]:
+def run(ctx: StageContext, names: list[str], queries_file: str | None = None,
+        tags: dict[str, str] | None = None) -> list[dict]:
     """The comparison of ``names`` on the held-out queries (``reports/<scene>/``, with the pipeline's plot
-    data and SR against training time), or on a user's ``queries_file`` (``reports/<scene>/<file stem>/``)."""
+    data and SR against training time), or on a user's ``queries_file`` (``reports/<scene>/<file stem>/``);
+    its MLflow run also tagged with ``tags``."""
     rows = collect(ctx, names, queries_file)
     outcomes = {method: solved for method, (solved, _) in query_outcomes(ctx, rows).items()}
     rows = aggregate_seeds(rows, outcomes)   # a method run under several seeds: one row
@@ -255,6 +257,8 @@ def run(ctx: StageContext, names: list[str], queries_file: str | None = None) ->
     on = f"queries from {queries_file}" if queries_file else "the held-out queries"
     note = f"every method on {ctx.scene.name} side by side, on {on}: {', '.join(r['label'] for r in rows)}"
     with stage_run(ctx, "compare", method="compare", note=note) as (client, run_id):
+        for key, value in (tags or {}).items():
+            client.set_tag(run_id, key, value)
         for suffix, text in (("md", markdown_table(rows, ctx.scene.name, queries, tests)), ("csv", csv_table(rows))):
             with atomic_path(report / f"comparison.{suffix}") as tmp:
                 tmp.write_text(text)

@@ -50,7 +50,14 @@ _RANK_VARIABLES = ("RANK", "LOCAL_RANK", "NODE_RANK", "GROUP_RANK", "SLURM_PROCI
 
 
 def tracking_uri() -> str:
-    return os.environ.get("MLFLOW_TRACKING_URI", DEFAULT_TRACKING_URI)
+    """``$MLFLOW_TRACKING_URI``, else the project's SQLite store: ``mlflow.db`` of the folder the command runs
+    in or, in a DVC experiment (``dvc exp run``, queued ones in a temporary copy of the project included),
+    of the project DVC runs it for (``$DVC_ROOT``), so that every experiment of a grid logs to one store."""
+    if "MLFLOW_TRACKING_URI" in os.environ:
+        return os.environ["MLFLOW_TRACKING_URI"]
+    if os.environ.get("DVC_EXP_NAME") and os.environ.get("DVC_ROOT"):
+        return f"sqlite:///{Path(os.environ['DVC_ROOT']) / 'mlflow.db'}"
+    return DEFAULT_TRACKING_URI
 
 
 def _git_commit() -> str:
@@ -216,6 +223,7 @@ def _open_run(client: MlflowClient, ctx: StageContext, stage: str, method: str, 
     tags = {
         "scene": ctx.scene.name, "method": method, "stage": stage, "preset": ctx.run.preset,
         "git_commit": _git_commit(), "dvc_stage": os.environ.get("DVC_STAGE", "none (run from the CLI)"),
+        "dvc_experiment": os.environ.get("DVC_EXP_NAME", "none"),   # the grid that `pnmp grid` groups
         "mlflow.runName": f"{method}/{stage}", "mlflow.note.content": note or default_note(ctx, stage, method),
     }
     with store_lock(tracking_uri()):

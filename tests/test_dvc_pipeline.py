@@ -8,6 +8,7 @@ import os
 import shutil
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -120,3 +121,44 @@ def test_dvc_repro_smoke(tmp_path, empty_store):
     rrt = by_stage["baseline@demo2d-rrt_connect"].data
     assert rrt.tags["method"] == "rrt_connect" and rrt.params["baseline.type"] == "ompl" and "train.epochs" not in rrt.params
     assert set(rrt.metrics) >= {"success_rate", "time_s_median", "length_mean", "margin_mean"}
+
+    # A 2 x 2 grid (two methods, two seeds each) through DVC's queue with two workers, its data and
+    # baselines from DVC's run cache, then `pnmp grid`: one row per method over its seeds.
+    env.pop("MLFLOW_TRACKING_URI", None)
+    git = ["git", "-c", "user.name=t", "-c", "user.email=t@t"]
+    _sh([*git, "add", "-A"], project, env)
+    _sh([*git, "commit", "-q", "-m", "the smoke pipeline's results"], project, env)
+    for method in ("bellman", "pntfields"):
+        _sh([sys.executable, "-m", "dvc", "exp", "run", "--queue", "-n", f"grid-{method}", "-S", f"methods=[{method}]",
+             "-S", "seeds=[0,1]", "-S", "expert_methods=[]"], project, env)
+    _sh([sys.executable, "-m", "dvc", "queue", "start", "-j", "2"], project, env)
+    deadline = time.monotonic() + 900
+    while "Queued" in (status := _sh([sys.executable, "-m", "dvc", "queue", "status"], project, env)) or "Running" in status:
+        assert time.monotonic() < deadline, status
+        time.sleep(3)
+    assert status.count("Success") == 2, status
+    printed = _sh([sys.executable, "-m", "pnmp_app.cli", "grid", "--name", "g"], project, env)
+    assert "tagged grid=g" in printed
+    table = json.loads((project / "grids" / "g" / "reports" / "demo2d" / "comparison.json").read_text())
+    rows = {r["method"]: r for r in table["methods"]}
+    assert list(rows) == ["bellman", "pntfields", "rrt_connect"]
+    for method in ("bellman", "pntfields"):
+        ref = next(r for r in _exp_refs(project, env) if r.endswith(f"grid-{method}"))
+        per_seed = [json.loads(_sh(["git", "show", f"{ref}:metrics/demo2d/{method}.seed{k}.json"], project, env))
+                    for k in (0, 1)]
+        row = rows[method]
+        assert row["seeds"] == [0, 1] and row["success_rate_per_seed"] == [m["success_rate"] for m in per_seed]
+        assert row["success_rate"] == pytest.approx(np.mean([m["success_rate"] for m in per_seed]))
+        assert row["train_time_s_per_seed"] == [m["train_time_s"] for m in per_seed]
+    assert per_seed[0]["success_rate"] != per_seed[1]["success_rate"] or per_seed[0]["length_mean"] != per_seed[1]["length_mean"]
+    pairs = {(t["first"], t["second"]) for t in table["paired_tests"]}
+    assert pairs == {("bellman", "pntfields"), ("bellman", "rrt_connect"), ("pntfields", "rrt_connect")}
+    client = MlflowClient(f"sqlite:///{project / 'mlflow.db'}")   # the queued experiments logged to the project's store
+    grid_runs = client.search_runs([client.get_experiment_by_name("demo2d").experiment_id], "tags.grid = 'g'")
+    stages = sorted((r.data.tags["method"], r.data.tags["stage"]) for r in grid_runs)
+    assert stages == sorted([(f"{m}.seed{k}", s) for m in ("bellman", "pntfields") for k in (0, 1)
+                             for s in ("train", "evaluate")] + [("compare", "compare")] * 3)
+
+
+def _exp_refs(project: Path, env: dict) -> list[str]:
+    return _sh(["git", "for-each-ref", "--format=%(refname)", "refs/exps/"], project, env).split()
