@@ -39,7 +39,9 @@ stages:
         - pnmp/registry.py
         - pnmp/robots
         - pnmp/scenes
+        - pnmp/schema.py
         - pnmp/solids.py
+        - pnmp/training_config.py
       outs:
         - data/${item}/pairs.npz
         - metrics/${item}/sample.json:
@@ -79,7 +81,9 @@ stages:
         - pnmp/registry.py
         - pnmp/robots
         - pnmp/scenes
+        - pnmp/schema.py
         - pnmp/solids.py
+        - pnmp/training_config.py
       outs:
         - data/${item}/labels.npz
         - metrics/${item}/label.json:
@@ -94,6 +98,7 @@ stages:
         - conf/baselines/rrt_connect.yaml:   # the witness planner (evaluate.feasible.planner)
       deps:
         - conf/scenes/${item}.yaml
+        - pipelines/baseline_conf.py
         - pipelines/cli.py
         - pipelines/conf.py
         - pipelines/context.py
@@ -123,7 +128,9 @@ stages:
         - pnmp/registry.py
         - pnmp/robots
         - pnmp/scenes
+        - pnmp/schema.py
         - pnmp/solids.py
+        - pnmp/training_config.py
       outs:
         - data/${item}/queries.npz
         - metrics/${item}/queries.json:
@@ -168,8 +175,10 @@ stages:
       - pnmp/registry.py
       - pnmp/robots
       - pnmp/scenes
+      - pnmp/schema.py
       - pnmp/solids.py
       - pnmp/training
+      - pnmp/training_config.py
       - pnmp/viz
     outs:
       - models/${item.scene}/${item.method}/model.pt
@@ -187,6 +196,7 @@ stages:
       - models/${item.scene}/${item.method}/model.pt
       - data/${item.scene}/queries.npz
       - conf/scenes/${item.scene}.yaml
+      - pipelines/baseline_conf.py
       - pipelines/cli.py
       - pipelines/conf.py
       - pipelines/context.py
@@ -219,7 +229,9 @@ stages:
       - pnmp/registry.py
       - pnmp/robots
       - pnmp/scenes
+      - pnmp/schema.py
       - pnmp/solids.py
+      - pnmp/training_config.py
       - pnmp/viz
     outs:
       - metrics/${item.scene}/${item.method}.json:   # every metric; summary/ holds the headline ones
@@ -245,6 +257,7 @@ stages:
       - conf/baselines/fmm.yaml:
     deps:
       - conf/scenes/${item.scene}.yaml
+      - pipelines/baseline_conf.py
       - pipelines/cli.py
       - pipelines/conf.py
       - pipelines/context.py
@@ -278,7 +291,9 @@ stages:
       - pnmp/registry.py
       - pnmp/robots
       - pnmp/scenes
+      - pnmp/schema.py
       - pnmp/solids.py
+      - pnmp/training_config.py
       - pnmp/viz
     outs:
       - data/${item.scene}/${item.method}/fmm_pairs.npz
@@ -323,8 +338,10 @@ stages:
       - pnmp/registry.py
       - pnmp/robots
       - pnmp/scenes
+      - pnmp/schema.py
       - pnmp/solids.py
       - pnmp/training
+      - pnmp/training_config.py
       - pnmp/viz
     outs:
       - models/${item.scene}/${item.method}/model.pt
@@ -342,6 +359,7 @@ stages:
       - models/${item.scene}/${item.method}/model.pt
       - data/${item.scene}/queries.npz
       - conf/scenes/${item.scene}.yaml
+      - pipelines/baseline_conf.py
       - pipelines/cli.py
       - pipelines/conf.py
       - pipelines/context.py
@@ -374,7 +392,9 @@ stages:
       - pnmp/registry.py
       - pnmp/robots
       - pnmp/scenes
+      - pnmp/schema.py
       - pnmp/solids.py
+      - pnmp/training_config.py
       - pnmp/viz
     outs:
       - metrics/${item.scene}/${item.method}.json:
@@ -399,6 +419,7 @@ stages:
       - data/${item.scene}/queries.npz
       - conf/scenes/${item.scene}.yaml
       - pipelines/baseline.py
+      - pipelines/baseline_conf.py
       - pipelines/cli.py
       - pipelines/conf.py
       - pipelines/context.py
@@ -431,7 +452,9 @@ stages:
       - pnmp/registry.py
       - pnmp/robots
       - pnmp/scenes
+      - pnmp/schema.py
       - pnmp/solids.py
+      - pnmp/training_config.py
       - pnmp/viz
     outs:
       - metrics/${item.scene}/${item.baseline}.json:
@@ -458,6 +481,7 @@ stages:
       - data/${item.scene}/queries.npz
       - checkpoints/${item.scene}/${item.method}/snapshots
       - conf/scenes/${item.scene}.yaml
+      - pipelines/baseline_conf.py
       - pipelines/cli.py
       - pipelines/conf.py
       - pipelines/context.py
@@ -491,7 +515,9 @@ stages:
       - pnmp/registry.py
       - pnmp/robots
       - pnmp/scenes
+      - pnmp/schema.py
       - pnmp/solids.py
+      - pnmp/training_config.py
       - pnmp/viz
     outs:
       - metrics/${item.scene}/${item.method}_progress.json:
@@ -519,6 +545,7 @@ stages:
         - pnmp/bounds.py
         - pnmp/boxes.py
         - pnmp/config.py
+        - pnmp/data
         - pnmp/errors.py
         - pnmp/files.py
         - pnmp/geometry
@@ -531,7 +558,9 @@ stages:
         - pnmp/registry.py
         - pnmp/robots
         - pnmp/scenes
+        - pnmp/schema.py
         - pnmp/solids.py
+        - pnmp/training_config.py
         - pnmp/viz
       outs:
         - reports/${item}:

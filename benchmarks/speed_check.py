@@ -21,22 +21,23 @@ from pnmp.data.sampling import sample_queries
 from pnmp.errors import PnmpError
 from pnmp.planning.metrics import check_path
 from pnmp.scenes import Scene, build_scene
-from pnmp.scenes.speed_check import PAPER_RATIO, GridTimes, SpeedModel, box_thickness
+from pnmp.scenes.scene import SceneParts, with_speed_model
+from pnmp.scenes.speed_check import PAPER_RATIO, GridTimes, SpeedModel, box_thickness, speed_model
 from pnmp_app.conf import load_scene_config
 
 
-def with_speed(scene: Scene, d_min: float | None, check: bool) -> Scene:
-    """The same scene with another d_min / speed_check (its environments reused)."""
+def with_speed(scene: Scene, d_min: float | None, check: bool) -> SceneParts:
+    """The same scene with another d_min / speed_check (its environments reused), its speed model undecided."""
     config = scene.config.model_copy(update={"d_min": d_min, "speed_check": check})
-    return Scene(config=config, envs=scene.envs, source=scene.source, robot=scene.robot)
+    return SceneParts(config=config, envs=scene.envs, source=scene.source, robot=scene.robot)
 
 
-def timed_verdict(scene: Scene) -> tuple[str, SpeedModel | None, float]:
+def timed_verdict(parts: SceneParts) -> tuple[str, SpeedModel | None, float]:
     """The check's verdict in short ("d_max / 50, set, exact" or "refused"), its model (None when refused)
     and the seconds it took."""
     t0 = time.perf_counter()
     try:
-        model = scene.speed_model
+        model = speed_model(parts)
     except PnmpError:
         return "refused", None, time.perf_counter() - t0
     return f"d_max / {model.d_max / model.d_min:.4g} ({model.source}, {model.test})", model, time.perf_counter() - t0
@@ -60,10 +61,10 @@ def main() -> None:
     print("|---" * 13 + "|")
     for name in args.scenes:
         config, path = load_scene_config(name)
-        scene = build_scene(config, path)
-        as_set, _, t_set = timed_verdict(scene)
+        scene = build_scene(config.model_copy(update={"speed_check": False}), path)   # checked below, timed
+        as_set, _, t_set = timed_verdict(with_speed(scene, config.d_min, config.speed_check))
         auto, model, t_auto = timed_verdict(with_speed(scene, None, True))
-        variants = [with_speed(scene, d, False) for d in (PAPER_RATIO * scene.d_max, config.d_min or model.d_min,
+        variants = [with_speed_model(with_speed(scene, d, False)) for d in (PAPER_RATIO * scene.d_max, config.d_min or model.d_min,
                                                           model.d_min)]
         shares, success = ["-"] * 3, ["-"] * 3
         if scene.robot is None:
@@ -71,7 +72,7 @@ def main() -> None:
             shares = [f"{c / n:.3f}" for c, n in (grid.crossings(v.d_min / v.d_max) for v in variants)]
             if args.queries:
                 queries = sample_queries(scene, args.queries, 12345, scene.d_max)
-                rates = {d: fmm_success(with_speed(scene, d, False), queries, args.grid_3d)
+                rates = {d: fmm_success(with_speed_model(with_speed(scene, d, False)), queries, args.grid_3d)
                          for d in {v.d_min for v in variants}}
                 success = [f"{rates[v.d_min]:.3f}" for v in variants]
         print(f"| {name} | {as_set} | {t_set:.1f} | {auto} | {t_auto:.1f} | {model.excess:.3g} | {model.thickness:.3g} "

@@ -16,11 +16,11 @@ import time
 def measure(dim: int, batch: int, mode: str, width: int, steps: int, queue) -> None:
     import torch
 
-    from pnmp.config import ModelConfig
-    from pnmp.model import TimeField
+    from pnmp.model.network import TimeField
     from pnmp.model.eikonal import inverse_speeds
     from pnmp.model.jets import Jet
     from pnmp.model.losses import pntfields_loss
+    from pnmp.model.model_config import ModelConfig
     from pnmp.model.reference import autograd_tau_derivatives
 
     device = torch.device("cuda" if torch.cuda.is_available() else "cpu")

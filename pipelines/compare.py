@@ -11,9 +11,9 @@ from pnmp_app.context import StageContext, result_name
 from pnmp_app.summary import csv_text, write_plot_data
 from pnmp_app.tracking import stage_run
 from pnmp.atomic import atomic_path, write_json
-from pnmp.config import check_name
 from pnmp.errors import PnmpError
 from pnmp.planning.path_store import load_outcomes, load_paths
+from pnmp.schema import check_name
 from pnmp.viz.comparison_plots import all_paths_figure, sr_vs_time_figure, sr_vs_train_time_figure
 from pnmp.viz.save import save_png
 

@@ -17,11 +17,14 @@ from typing import Any
 
 from pydantic import ValidationError
 
-from pnmp.config import BaselineConfig, MethodConfig, RunConfig, SceneConfig, check_name, validation_error
+from pnmp.config import RunConfig, scene_planner
 from pnmp.errors import PnmpError, cut, short_repr
 from pnmp.files import is_file, parse_yaml, read_yaml
+from pnmp.methods.method_config import MethodConfig
 from pnmp.scenes import Scene
 from pnmp.scenes.scene import build_scene
+from pnmp.scenes.scene_config import SceneConfig
+from pnmp.schema import check_name, validation_error
 
 
 def conf_dir() -> Path:
@@ -59,11 +62,14 @@ def config_argument(folder: str, path: Path) -> str:
 
 
 def load_scene_config(scene: str) -> tuple[SceneConfig, Path]:
+    """The scene file validated, its ``planner`` section as the planner's settings too (``scene_planner``)."""
     path = config_file("scenes", scene, "--scene")
     try:
-        return SceneConfig.model_validate(read_yaml(path)), path
+        config = SceneConfig.model_validate(read_yaml(path))
     except ValidationError as exc:
         raise validation_error(str(path), exc) from None
+    scene_planner(config, path)
+    return config, path
 
 
 def load_scene(scene: str, cache_dir: Path | None = None) -> Scene:
@@ -165,21 +171,6 @@ def load_run_config(scene: SceneConfig, scene_path: Path, preset: str, method: s
     except ValidationError as exc:
         loc = tuple(exc.errors()[0]["loc"])
         raise validation_error(_source(sources, loc, str(preset_path)), exc) from None
-
-
-def load_baseline_config(name: str, run: RunConfig) -> tuple[BaselineConfig, str]:
-    """The baseline's file with the preset's ``baselines.<name>`` params merged over it; returns the config
-    and a description of where its params came from (for error messages)."""
-    path = conf_dir() / "baselines" / f"{check_name(name, '--baseline')}.yaml"
-    if not path.is_file():
-        raise PnmpError(f"--baseline: unknown baseline {name!r} (known: {', '.join(names('baselines'))})")
-    try:
-        cfg = BaselineConfig.model_validate(read_yaml(path))
-    except ValidationError as exc:
-        raise validation_error(shown(path), exc) from None
-    overrides = run.baselines.get(name, {})
-    source = shown(path) + (f" with presets/{run.preset}.yaml baselines.{name}" if overrides else "")
-    return cfg.model_copy(update={"params": {**cfg.params, **overrides}}), source
 
 
 def shown(path: Path) -> str:

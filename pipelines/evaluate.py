@@ -10,11 +10,11 @@ from pnmp_app.trained import trained_field
 from pnmp_app.tracking import log_artifact_as, log_metrics, stage_run
 from pnmp.atomic import write_json
 from pnmp.baselines import make_baseline
-from pnmp_app.conf import load_baseline_config
+from pnmp_app.baseline_conf import load_baseline_config
 from pnmp_app.queries import QuerySet, load, unfiltered_metrics, unfiltered_note
 from pnmp_app.summary import write_summary
 from pnmp.config import PlannerSpec
-from pnmp.model import TimeField
+from pnmp.model.network import TimeField
 from pnmp.planning.evaluation import Evaluation, evaluate_neural
 from pnmp.planning.field_error import ReferenceTimes, field_error, field_error_supported, fmm_reference
 from pnmp.planning.path_store import save_paths

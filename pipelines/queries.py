@@ -23,7 +23,8 @@ from pnmp.ompl_planning import OmplParams
 from pnmp.data.sampling import candidate_queries
 from pnmp.errors import PnmpError
 from pnmp.planning.feasible import EnvQueries, feasible_queries
-from pnmp_app.conf import load_baseline_config, names
+from pnmp_app.baseline_conf import load_baseline_config
+from pnmp_app.conf import names
 from pnmp_app.context import StageContext
 from pnmp_app.data_files import command, read_data, write_data
 from pnmp_app.tracking import log_metrics, stage_run

@@ -28,7 +28,7 @@ def check_memory(ctx: StageContext) -> None:
 def run(ctx: StageContext) -> None:
     cfg = ctx.run.data
     check_memory(ctx)
-    speed = ctx.scene.speed_model   # the band d_min < d < d_max needs it; a scene file's unsafe d_min stops here
+    speed = ctx.scene.speed_model   # the band d_min < d < d_max (a scene file's unsafe d_min stopped its build)
     print(f"{ctx.scene.name}: {speed.describe()}")
     t0 = time.perf_counter()   # sampled before the MLflow run starts: a band it cannot fill leaves no run behind
     parts = [sample_pairs_env(ctx.scene, e, cfg.pairs_per_env, cfg.seed, cfg.band_fraction,

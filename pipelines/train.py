@@ -26,7 +26,6 @@ from lightning.pytorch.callbacks import Callback, ModelCheckpoint
 from lightning.pytorch.strategies import DDPStrategy
 
 from pnmp.atomic import atomic_path
-from pnmp.config import TrainConfig
 from pnmp.data.datamodule import PairDataModule
 from pnmp.errors import PnmpError, one_line, short_repr
 from pnmp.methods import LearnedMethod, make_method
@@ -39,6 +38,7 @@ from pnmp.training.module import TimeFieldModule
 from pnmp.training.rendezvous import RendezvousDDP
 from pnmp.training.resume import CheckpointIdentity, check_checkpoint
 from pnmp.training.snapshots import FieldSnapshots
+from pnmp.training_config import TrainConfig
 from pnmp.viz.fields import field_figure
 from pnmp_app.context import StageContext
 from pnmp_app.data_files import command, read_data

@@ -8,7 +8,7 @@ from typing import Any
 import torch
 
 from pnmp.errors import PnmpError, short_repr
-from pnmp.model import TimeField
+from pnmp.model.network import TimeField
 from pnmp.model.checkpoint import load_time_field
 from pnmp_app.context import StageContext
 

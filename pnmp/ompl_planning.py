@@ -21,9 +21,9 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
-from pnmp.config import Seed, Strict
 from pnmp.polyline import densify
 from pnmp.scenes import Scene, load_scene_file
+from pnmp.schema import Seed, Strict
 
 _WORKER: dict = {}
 

@@ -6,8 +6,8 @@ takes, so the compiled signatures are the ones the tests and stages use."""
 import numpy as np
 
 from pnmp.boxes import box_signed_distance, boxes_segments_free
-from pnmp.config import ModelConfig
-from pnmp.model import TimeField
+from pnmp.model.network import TimeField
+from pnmp.model.model_config import ModelConfig
 from pnmp.planning.lookahead import lookahead_step
 from pnmp.planning.time_gradients import TimeGradients
 

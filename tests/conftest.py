@@ -132,11 +132,12 @@ def _tiny_training(epochs: int, **train):
     (module, data module, train config), with ``train`` overriding the train config."""
     import numpy as np
 
-    from pnmp.config import AlphaConfig, ModelConfig, TrainConfig
     from pnmp.data.datamodule import PairDataModule
     from pnmp.methods.pntfields import PNTFields
+    from pnmp.model.model_config import ModelConfig
     from pnmp.model.network import TimeField
     from pnmp.training.module import TimeFieldModule
+    from pnmp.training_config import AlphaConfig, TrainConfig
 
     rng = np.random.default_rng(0)
     n = 512

@@ -12,10 +12,10 @@ import pytest
 import torch
 from scipy.spatial.transform import Rotation
 
-from pnmp.config import RobotSpec
 from pnmp.robots.fcl_clearance import FclArmChecker
 from pnmp.geometry.link_spheres import ArmBalls
 from pnmp.robots.arm import load_arm
+from pnmp.robots.robot_config import RobotSpec
 from pnmp.robots.urdf import origin_matrix, resolve_urdf, strip_undeclared_attributes
 from pnmp.solids import Obstacles
 from pnmp_app.conf import load_scene

@@ -10,8 +10,9 @@ import pytest
 
 from conftest import ENCLOSED
 from pnmp.baselines import make_baseline
-from pnmp.config import BaselineConfig
-from pnmp_app.conf import load_baseline_config, load_run_config, load_scene_config
+from pnmp.baselines.baseline_config import BaselineConfig
+from pnmp_app.baseline_conf import load_baseline_config
+from pnmp_app.conf import load_run_config, load_scene_config
 from pnmp.planning.evaluation import judge
 from pnmp_app.conf import load_scene
 

@@ -8,9 +8,10 @@ import numpy as np
 import pytest
 import torch
 
-from pnmp.config import ModelConfig, PlannerSpec
+from pnmp.config import PlannerSpec
 from pnmp.errors import PnmpError
 from pnmp.model.bellman_targets import bellman_target, pieces_for, segment_cost
+from pnmp.model.model_config import ModelConfig
 from pnmp.planning.metrics import check_path, segments_free
 from pnmp.planning.planner import plan
 from pnmp.methods.bellman import Bellman
@@ -304,9 +305,9 @@ def test_auto_grid_and_roadmap_serve_point_robots_and_stay_off_for_a_robot(wall_
     `bellman` trains on any robot without a line of YAML; a value set explicitly is kept."""
     from test_moveit import write_world
 
-    from pnmp.config import TrainConfig
     from pnmp.methods.bellman import POINT_ROADMAP_NODES, POINT_SPEED_GRID, Bellman
     from pnmp.scenes.scene import load_scene_file
+    from pnmp.training_config import TrainConfig
 
     train = TrainConfig(epochs=1, steps_per_epoch=1, batch_size=8)
     auto = Bellman.Config(name="bellman", type="bellman", speed_grid="auto", roadmap_nodes="auto")

@@ -7,8 +7,9 @@ import numpy as np
 import pytest
 from threadpoolctl import ThreadpoolController
 
-from pnmp.config import ModelConfig, PlannerSpec
-from pnmp.model import TimeField
+from pnmp.config import PlannerSpec
+from pnmp.model.network import TimeField
+from pnmp.model.model_config import ModelConfig
 from pnmp.model.network import PerEnvironmentField
 from pnmp.model.blas_threads import one_blas_thread
 from pnmp.model.cpu_pass import BLAS_ROWS

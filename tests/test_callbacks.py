@@ -8,10 +8,10 @@ import pytest
 import torch
 from lightning.pytorch.callbacks import Callback, ModelCheckpoint
 
-from pnmp.config import AlphaConfig, SpikeConfig
 from pnmp.training.callbacks import AlphaScheduler, ReshuffleOnSpike, training_callbacks
 from pnmp.training.clock import TrainingClock
 from pnmp.training.schedules import paper_alpha
+from pnmp.training_config import AlphaConfig, SpikeConfig
 
 
 def test_paper_alpha_schedule():

@@ -87,8 +87,8 @@ def test_bad_queries_file(wall_scene, tmp_path):
 
 
 def test_yaml_lists_and_exponent_floats_validate(tmp_path):
-    from pnmp.config import RobotSpec
     from pnmp.files import read_yaml
+    from pnmp.robots.robot_config import RobotSpec
 
     path = tmp_path / "robot.yaml"
     path.write_text("urdf: airo-models:ur5e\nallowed_collisions: [[wrist_1_link, wrist_3_link]]\nsdf_resolution: 1e-2\n")

@@ -3,8 +3,8 @@
 import pytest
 import torch
 
-from pnmp.config import ModelConfig
-from pnmp.model import TimeField
+from pnmp.model.network import TimeField
+from pnmp.model.model_config import ModelConfig
 from pnmp.model.reference import autograd_tau_derivatives, autograd_time_gradients
 
 

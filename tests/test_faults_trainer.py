@@ -18,7 +18,7 @@ import torch
 from mlflow.tracking import MlflowClient
 from typer.testing import CliRunner
 
-from pnmp.config import TrainConfig
+from pnmp.training_config import TrainConfig
 from pnmp_app.cli import app
 from pnmp_app.stop_signals import GRACE_S
 from pnmp_app.train import LAST

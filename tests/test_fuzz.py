@@ -200,8 +200,8 @@ CASES = [
 
 def _model_cases(tmp_path: Path) -> list[Case]:
     """A 3-D model where the 2-D wall scene's model belongs."""
-    from pnmp.config import ModelConfig
     from pnmp.model.checkpoint import save_time_field
+    from pnmp.model.model_config import ModelConfig
     from pnmp.model.network import TimeField
 
     tiny = ModelConfig(fourier_features=4, encoder_width=8, encoder_blocks=0, generator_blocks=0)

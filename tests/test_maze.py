@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 from pnmp.baselines import make_baseline
-from pnmp.config import GeneratorSpec
 from pnmp.errors import PnmpError
 from pnmp.planning.metrics import check_path
+from pnmp.scenes.scene_config import GeneratorSpec
 from pnmp_app.conf import load_scene
 from pnmp.scenes.generators import generate
 from pnmp.scenes.generators.maze import cell_centers

@@ -5,12 +5,14 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from pnmp.config import FieldErrorConfig, ModelConfig, SupervisedConfig
+from pnmp.config import FieldErrorConfig
+from pnmp.data.data_config import SupervisedConfig
 from pnmp.data.fmm_pairs import fmm_pairs
 from pnmp.grid import Grid
 from pnmp.methods.ntfields import ntfields_loss
 from pnmp.methods.pntfields import pntfields_loss
 from pnmp.methods.supervised_fmm import supervised_time_loss
+from pnmp.model.model_config import ModelConfig
 from pnmp.model.network import PerEnvironmentField, TimeField, TravelTimes
 from pnmp.planning.field_error import field_error, fmm_reference
 from pnmp_app.conf import load_scene

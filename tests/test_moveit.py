@@ -17,12 +17,12 @@ import trimesh
 import yaml
 from typer.testing import CliRunner
 
-from pnmp.config import RobotSpec
 from pnmp.errors import PnmpError
 from pnmp.planning.user_queries import load_queries
 from pnmp.planning.timing import Limits, timed_polyline
 from pnmp.planning.trajectory import joint_trajectory, read_trajectory, write_trajectory
 from pnmp.robots.arm import load_arm
+from pnmp.robots.robot_config import RobotSpec
 from pnmp.robots.urdf import mesh_path, read_mesh
 from pnmp.scenes.scene import load_scene_file
 from pnmp_app.cli import app

@@ -6,11 +6,12 @@ import pytest
 import torch
 from numba import njit
 
-from pnmp.config import ModelConfig, PlannerSpec, SceneConfig
-from pnmp.model import TimeField
+from pnmp.config import PlannerSpec
+from pnmp.model.network import TimeField
 from pnmp.model.cpu_pass import BLAS_ROWS
 from pnmp.model.float32_math import exp_nonpositive, log1p_unit, sin_cos
 from pnmp.model.gradient import planning_pass
+from pnmp.model.model_config import ModelConfig
 from pnmp.model.network import PerEnvironmentField
 from pnmp.model.reference import autograd_tau_derivatives, autograd_time_gradients
 from pnmp.planning.metrics import segments_free
@@ -18,7 +19,8 @@ from pnmp.planning.planner import plan
 from pnmp.planning.time_gradients import SMALL_BATCH, TimeGradients
 from pnmp.scenes import build_scene
 from pnmp.scenes.environment import BoxEnvironment
-from pnmp.scenes.scene import Scene
+from pnmp.scenes.scene import SceneParts, with_speed_model
+from pnmp.scenes.scene_config import SceneConfig
 from pnmp.scenes.speed import speeds
 
 from unit_tau import UnitTau
@@ -258,7 +260,7 @@ def test_the_compiled_segment_walk_gives_the_verdicts_of_every_check_point(dim):
 
     config = SceneConfig.model_validate({"name": "boxes", "dim": dim, "d_max": 0.1, "generator": {
         "type": "random_boxes", "seed": 0, "n_envs": 3}})
-    scene = Scene(config=config, envs=tuple(environment(m) for m in (12, 5, 9)), source=None)
+    scene = with_speed_model(SceneParts(config=config, envs=tuple(environment(m) for m in (12, 5, 9)), source=None))
     a, b = rng.uniform(-0.52, 0.52, (2, 600, dim))
     env = rng.integers(0, 3, 600)
     got = segments_free(scene, env, a, b)

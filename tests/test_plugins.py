@@ -23,8 +23,8 @@ TOY_MODULE = '''"""A toy method: tau regressed on the scheduled speed at the sta
 
 from pydantic import Field
 
-from pnmp.config import MethodConfig
 from pnmp.methods import LearnedMethod, register, scheduled_speed
+from pnmp.methods.method_config import MethodConfig
 
 
 @register("toy")

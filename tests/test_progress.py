@@ -13,11 +13,11 @@ from typer.testing import CliRunner
 
 import pnmp.training.snapshots as snapshots_module
 from pnmp_app.cli import app
-from pnmp.config import SpikeConfig
 from pnmp.model.checkpoint import load_time_field
 from pnmp.training.callbacks import training_callbacks
 from pnmp.training.clock import TrainingClock
 from pnmp.training.snapshots import FieldSnapshots
+from pnmp.training_config import SpikeConfig
 
 
 class FakeClock:

@@ -8,10 +8,10 @@ import math
 import pytest
 import torch
 
-from pnmp.config import TrainConfig
 from pnmp.errors import PnmpError
 from pnmp.methods.bellman import Bellman
 from pnmp.model.roadmap import Roadmap
+from pnmp.training_config import TrainConfig
 from pnmp_app.conf import load_scene
 
 WALL, DOOR = (0.0, 0.04), (0.25, 0.35)   # a wall 0 < x < 0.04 with a door 0.25 < y < 0.35

@@ -13,9 +13,9 @@ from typing import Any, ClassVar, Protocol
 import numpy as np
 from pydantic import BaseModel, ValidationError
 
-from pnmp.config import validation_error
 from pnmp.registry import Registry
 from pnmp.scenes import Scene
+from pnmp.schema import validation_error
 
 
 @dataclass

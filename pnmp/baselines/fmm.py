@@ -15,10 +15,10 @@ from pydantic import Field
 
 from pnmp.bars import track
 from pnmp.baselines import BaselineResult, register
-from pnmp.config import Strict
 from pnmp.grid import Grid
 from pnmp.scenes import Scene
 from pnmp.scenes.speed import speed_grid
+from pnmp.schema import Strict
 
 
 def descend(grid: Grid, t: np.ndarray, start: np.ndarray, goal: np.ndarray, step_fraction: float,

@@ -7,8 +7,8 @@ import time
 import numpy as np
 
 from pnmp.baselines import BaselineResult, register
-from pnmp.config import Strict
 from pnmp.scenes import Scene
+from pnmp.schema import Strict
 
 
 @register("straight_line")

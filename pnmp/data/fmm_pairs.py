@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from pnmp.bars import Bar
-from pnmp.config import SupervisedConfig
+from pnmp.data.data_config import SupervisedConfig
 from pnmp.grid import Grid, grid_nodes_where
 from pnmp.scenes import Scene
 from pnmp.scenes.speed import speed_grid

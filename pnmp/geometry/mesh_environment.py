@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from pnmp.atomic import write_npz
-from pnmp.config import MeshSpec, PointsSpec
+from pnmp.geometry.surface_specs import MeshSpec, PointsSpec
 from pnmp.grid import Grid
 
 if TYPE_CHECKING:   # the mesh modules import trimesh (about 1 s), which scenes of boxes never need

@@ -1,23 +1,25 @@
 """Learned methods as plug-ins: each module here registers one method type with ``@register("type")``.
 
-A method type is a :class:`LearnedMethod` subclass with its config model (a :class:`~pnmp.config.MethodConfig`
-subclass: the fields its YAML may set), its loss on a batch and the data stages it trains on. A method
-config (``conf/methods/<name>.yaml``) names its ``type``; several configs of one type are its variants
-(the P-NTFields ablations). A new method is one module here (or in another package, through the
-``pnmp.methods`` entry-point group) plus one YAML.
+A method type is a :class:`LearnedMethod` subclass with its config model (a
+:class:`~pnmp.methods.method_config.MethodConfig` subclass: the fields its YAML may set), its loss on a batch
+and the data stages it trains on. A method config (``conf/methods/<name>.yaml``) names its ``type``; several
+configs of one type are its variants (the P-NTFields ablations). A new method is one module here (or in
+another package, through the ``pnmp.methods`` entry-point group) plus one YAML.
 """
 
 from __future__ import annotations
 
-from typing import ClassVar
+from typing import TYPE_CHECKING, ClassVar
 
-from torch import Tensor, nn
-
-from pnmp.config import MethodConfig, TrainConfig
+from pnmp.methods.method_config import MethodConfig
 from pnmp.registry import Registry
 from pnmp.scenes import Scene
+from pnmp.training_config import TrainConfig
 
-Batch = dict[str, Tensor]   # starts, goals, env and the targets the method's data stages wrote
+if TYPE_CHECKING:   # a run's config names its method's config model: the registry imports without torch
+    from torch import Tensor, nn
+
+Batch = dict[str, "Tensor"]   # starts, goals, env and the targets the method's data stages wrote
 
 
 class LearnedMethod:

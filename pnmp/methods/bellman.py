@@ -19,13 +19,14 @@ from typing import Annotated, Literal
 from pydantic import Field, PositiveFloat
 from torch import Tensor, nn
 
-from pnmp.config import MethodConfig, TrainConfig
 from pnmp.errors import PnmpError
 from pnmp.methods import Batch, LearnedMethod, ratio_penalty, register, scheduled_speed
+from pnmp.methods.method_config import MethodConfig
 from pnmp.model.bellman_targets import Speed, bellman_target
 from pnmp.model.roadmap import Roadmap
 from pnmp.scenes import Scene
 from pnmp.scenes.speed_oracle import SpeedOracle
+from pnmp.training_config import TrainConfig
 
 
 ROADMAP_BYTES = 2 * 2**30   # the roadmap's all-pairs travel times, float32, summed over environments

@@ -10,8 +10,8 @@ from __future__ import annotations
 from pydantic import Field
 from torch import Tensor, nn
 
-from pnmp.config import MethodConfig
 from pnmp.methods import Batch, LearnedMethod, ratio_penalty, register, scheduled_speed
+from pnmp.methods.method_config import MethodConfig
 from pnmp.model.eikonal import inverse_speeds
 
 

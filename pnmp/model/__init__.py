@@ -1,5 +1,2 @@
-"""The time-field network, its exact forward-mode derivatives, the Eikonal speed and the losses."""
-
-from pnmp.model.network import TimeField
-
-__all__ = ["TimeField"]
+"""The time-field network (``pnmp.model.network.TimeField``), its exact forward-mode derivatives, the Eikonal
+speed and the losses; ``model_config`` imports without torch."""

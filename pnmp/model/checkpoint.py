@@ -8,8 +8,8 @@ from typing import Any
 import torch
 
 from pnmp.atomic import atomic_path
-from pnmp.config import ModelConfig
 from pnmp.errors import PnmpError, one_line
+from pnmp.model.model_config import ModelConfig
 from pnmp.model.network import TimeField, build_field
 
 SNAPSHOT_SUFFIX = ".pt"

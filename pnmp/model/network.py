@@ -13,9 +13,9 @@ import math
 import torch
 from torch import Tensor, nn
 
-from pnmp.config import ModelConfig
 import pnmp.model.jets as jets
 from pnmp.model.jets import Jet
+from pnmp.model.model_config import ModelConfig
 
 
 class ResidualBlock(nn.Module):

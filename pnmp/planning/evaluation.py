@@ -9,7 +9,7 @@ import numpy as np
 
 from pnmp.bars import track
 from pnmp.config import PlannerSpec
-from pnmp.model import TimeField
+from pnmp.model.network import TimeField
 from pnmp.planning.metrics import PathCheck, check_path, segments_free
 from pnmp.planning.planner import PlanResult, plan
 from pnmp.planning.repair import repair

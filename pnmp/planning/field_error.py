@@ -14,7 +14,7 @@ import torch
 
 from pnmp.config import FieldErrorConfig
 from pnmp.grid import Grid, grid_nodes_where
-from pnmp.model import TimeField
+from pnmp.model.network import TimeField
 from pnmp.scenes import Scene
 from pnmp.scenes.speed import speed_grid
 

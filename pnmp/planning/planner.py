@@ -30,7 +30,7 @@ import numpy as np
 import torch
 
 from pnmp.config import PlannerSpec
-from pnmp.model import TimeField
+from pnmp.model.network import TimeField
 from pnmp.model.bellman_targets import pieces_for
 from pnmp.model.blas_threads import one_blas_thread
 from pnmp.planning.lookahead import SegmentTest, SpeedArrays, SpreadDirections, lookahead_step

@@ -21,11 +21,11 @@ import numpy as np
 import pytorch_kinematics as pk
 import torch
 
-from pnmp.config import RobotSpec
 from pnmp.errors import PnmpError, one_line
 from pnmp.files import read_text
 from pnmp.robots.joint_limits import planned_limits, read_joint_limits
 from pnmp.robots.kinematics import ChainKinematics
+from pnmp.robots.robot_config import RobotSpec
 from pnmp.robots.srdf import Srdf, group_joints, read_srdf
 from pnmp.robots.urdf import (Joint, collision_shapes, ignored_summary, link_names, parse_urdf, parser_notes,
                               pose_matrix, resolve_urdf, strip_undeclared_attributes, urdf_joints)

@@ -17,11 +17,11 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from pnmp.config import RobotSpec
 from pnmp.robots.fcl_clearance import FclArmChecker
 from pnmp.geometry.link_spheres import ArmBalls
 from pnmp.geometry.sdf_grid import SdfGrid
 from pnmp.robots.arm import SerialArm
+from pnmp.robots.robot_config import RobotSpec
 from pnmp.solids import Obstacles
 
 

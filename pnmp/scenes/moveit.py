@@ -22,9 +22,9 @@ import trimesh
 from scipy.spatial.transform import Rotation
 
 from pnmp.bounds import MAX_COORDINATE
-from pnmp.config import MAX_BOXES
 from pnmp.errors import PnmpError, short_repr
 from pnmp.files import read_yaml
+from pnmp.scenes.scene_config import MAX_BOXES
 from pnmp.solids import Obstacles, Solid
 
 PRIMITIVE_TYPES = {1: "box", 2: "sphere", 3: "cylinder", 4: "cone"}   # shape_msgs/SolidPrimitive

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field, fields
 from functools import cached_property
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -10,13 +10,14 @@ from typing import TYPE_CHECKING
 import numpy as np
 from pydantic import ValidationError
 
-from pnmp.config import SceneConfig, validation_error
 from pnmp.errors import PnmpError, short_repr
 from pnmp.files import read_yaml
 from pnmp.geometry.mesh_environment import mesh_environment, points_environment
 from pnmp.scenes.environment import BoxEnvironment, BoxEnvironments, Environment
 from pnmp.scenes.generators import generate
+from pnmp.scenes.scene_config import SceneConfig
 from pnmp.scenes.speed_check import SpeedModel, speed_model
+from pnmp.schema import validation_error
 
 if TYPE_CHECKING:
     from pnmp.robots.arm import SerialArm
@@ -25,15 +26,14 @@ WORKSPACE_HALF = 0.5
 
 
 @dataclass(frozen=True)
-class Scene:
-    """A scene family: environments sharing a dimension and a speed model; with a robot, the configuration
-    space is the robot's normalised joint space and distances are in metres."""
+class SceneParts:
+    """A scene's environments before its speed model is decided: what ``pnmp.scenes.speed_check`` reads."""
 
     config: SceneConfig
     envs: tuple[Environment, ...]
     source: Path                    # the scene file (relative paths in it are relative to its folder)
     robot: SerialArm | None = None
-    cache_dir: Path | None = None   # where grids of meshes and point clouds are cached
+    cache_dir: Path | None = None   # where grids of meshes and point clouds (and speed checks) are cached
 
     @property
     def name(self) -> str:
@@ -47,11 +47,15 @@ class Scene:
     def d_max(self) -> float:
         return self.config.d_max
 
-    @cached_property
-    def speed_model(self) -> SpeedModel:
-        """The d_min of S* and how it was decided (``pnmp.scenes.speed_check``): the scene file's, checked,
-        or one chosen so that crossing an obstacle is never cheaper than going round; computed once."""
-        return speed_model(self)
+
+@dataclass(frozen=True)
+class Scene(SceneParts):
+    """A scene family: environments sharing a dimension and a speed model; with a robot, the configuration
+    space is the robot's normalised joint space and distances are in metres."""
+
+    # the d_min of S* and how it was decided (``pnmp.scenes.speed_check``): the scene file's, checked, or one
+    # chosen so that crossing an obstacle is never cheaper than going round; by :func:`with_speed_model`
+    speed_model: SpeedModel = field(kw_only=True)
 
     @property
     def d_min(self) -> float:
@@ -164,10 +168,11 @@ def _point_envs(config: SceneConfig, path: Path, cache_dir: Path | None) -> tupl
 
 def build_scene(config: SceneConfig, path: Path, cache_dir: Path | None = None) -> Scene:
     """The environments of a scene read from ``path``; with ``robot:``, its obstacles (a 3-D world, metres)
-    around the arm: boxes, or MoveIt planning scenes (``environments``). Distance grids of meshes and point
-    clouds (and an arm's grids of planning scenes) are cached in ``cache_dir`` when given."""
+    around the arm: boxes, or MoveIt planning scenes (``environments``); then its speed model (d_min), by
+    :func:`with_speed_model`. Distance grids of meshes and point clouds (and an arm's grids of planning
+    scenes) and the speed check's verdict are cached in ``cache_dir`` when given."""
     if config.robot is None:
-        return Scene(config=config, envs=_point_envs(config, path, cache_dir), source=path, cache_dir=cache_dir)
+        return with_speed_model(SceneParts(config, _point_envs(config, path, cache_dir), path, cache_dir=cache_dir))
     from pnmp.geometry.link_spheres import ArmBalls   # the arm's stack (torch, fcl) only when needed
     from pnmp.solids import Obstacles
     from pnmp.robots.arm import load_arm
@@ -187,7 +192,14 @@ def build_scene(config: SceneConfig, path: Path, cache_dir: Path | None = None) 
     balls = ArmBalls.build(arm.links, arm.shapes, arm.self_pairs, robot.spheres_per_shape,
                            robot.self_spheres_per_shape, robot.sphere_tolerance)
     envs = tuple(ArmEnvironment.build(arm, w, balls, robot, config.d_max, cache_dir) for w in worlds)
-    return Scene(config=config, envs=envs, source=path, robot=arm, cache_dir=cache_dir)
+    return with_speed_model(SceneParts(config, envs, path, arm, cache_dir))
+
+
+def with_speed_model(parts: SceneParts) -> Scene:
+    """The scene of ``parts`` with its speed model decided (:func:`pnmp.scenes.speed_check.speed_model`,
+    cached in ``parts.cache_dir`` when given); a one-line error when the scene file's d_min lets S* cross
+    obstacles."""
+    return Scene(**{f.name: getattr(parts, f.name) for f in fields(parts)}, speed_model=speed_model(parts))
 
 
 def load_scene_file(path: Path, cache_dir: Path | None = None) -> Scene:

@@ -54,12 +54,12 @@ from pnmp.errors import PnmpError
 from pnmp.grid import Grid
 
 if TYPE_CHECKING:
-    from pnmp.config import SceneConfig
     from pnmp.robots.arm import SerialArm
+    from pnmp.scenes.scene_config import SceneConfig
 
 
 class Scene(Protocol):
-    """What the check reads of a scene (``pnmp.scenes.scene.Scene`` without its speed model)."""
+    """What the check reads of a scene being built (``pnmp.scenes.scene.SceneParts``)."""
 
     config: SceneConfig
     envs: tuple

@@ -26,11 +26,11 @@ from lightning.pytorch.callbacks import Callback
 from matplotlib.figure import Figure
 from torch import nn
 
-from pnmp.config import AlphaConfig, SpikeConfig
 from pnmp.training.agreement import RankAgreement
 from pnmp.training.schedules import paper_alpha
 from pnmp.training.clock import TrainingClock
 from pnmp.training.snapshots import FieldSnapshots
+from pnmp.training_config import AlphaConfig, SpikeConfig
 
 
 class ReshuffleOnSpike(Callback):

@@ -8,7 +8,7 @@ import lightning as L
 import torch
 from torch import Tensor, nn
 
-from pnmp.config import TrainConfig
+from pnmp.training_config import TrainConfig
 
 
 class MethodLoss(Protocol):

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from pnmp.config import AlphaConfig
+from pnmp.training_config import AlphaConfig
 
 
 def paper_alpha(epoch: float, cfg: AlphaConfig) -> float:

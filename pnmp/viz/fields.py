@@ -11,7 +11,7 @@ import torch
 from matplotlib.figure import Figure
 
 from pnmp.grid import Grid
-from pnmp.model import TimeField
+from pnmp.model.network import TimeField
 from pnmp.model.eikonal import inverse_speeds
 from pnmp.model.network import travel_time_from_tau
 from pnmp.scenes import Scene

@@ -14,10 +14,11 @@ from typing import Any
 import numpy as np
 from pydantic import ConfigDict, ValidationError, validate_call
 
-from pnmp.config import MAX_BOXES, GeneratorSpec, validation_error
 from pnmp.errors import PnmpError
 from pnmp.registry import Registry
 from pnmp.scenes.environment import BoxEnvironment, Environment
+from pnmp.scenes.scene_config import MAX_BOXES, GeneratorSpec
+from pnmp.schema import validation_error
 
 Generator = Callable[..., Environment]
 _GENERATORS = Registry("generator", __name__)

@@ -7,9 +7,9 @@ from typing import Annotated
 import numpy as np
 from pydantic import Field, PositiveFloat
 
-from pnmp.config import MAX_BOXES
 from pnmp.scenes.environment import BoxEnvironment
 from pnmp.scenes.generators import register
+from pnmp.scenes.scene_config import MAX_BOXES
 
 
 @register("random_boxes")
