@@ -1,11 +1,11 @@
 """A run's configuration, assembled from each part's own models, and the planner's settings.
 
 Each part's models live beside it: the scene file's in ``pnmp.scenes.scene_config`` (its robot's in
-``pnmp.robots.robot_config``), the data's, the model's and the training's in their packages, a learned
-method's in ``pnmp.methods.method_config`` (each registered type's own model a subclass, ``pnmp.methods``),
-a baseline's in ``pnmp.baselines.baseline_config``; what they share in ``pnmp.schema``. The library reads
-no configuration folder: its callers (``pnmp_app.conf``) find the files, layer them and hand over
-validated objects.
+``pnmp.robots.robot_config``), the data's and the model's in their packages, the training's beside its
+package (``pnmp.training_config``), a learned method's in ``pnmp.methods.method_config`` (each registered
+type's own model a subclass, ``pnmp.methods``), a baseline's in ``pnmp.baselines.baseline_config``; what
+they share in ``pnmp.schema``. The library reads no configuration folder: its callers (``pnmp_app.conf``)
+find the files, layer them and hand over validated objects.
 """
 
 from __future__ import annotations
@@ -99,6 +99,8 @@ def scene_planner(scene: SceneConfig, scene_path: Path) -> PlannerSpec:
 
 
 # ------------------------------------------------------------------------------- evaluation (planning)
+# Here, not in pnmp.planning, while PlannerSpec is here: pnmp.planning imports this module for it, so this
+# module importing pnmp.planning would be an import cycle between them; they move with it.
 class FeasibleConfig(Strict):
     """Which candidate queries are kept for evaluation (``pnmp.planning.feasible``): those that ``planner``
     (a baseline of type ``ompl`` in conf/baselines, with its params) connects within ``time_limit`` seconds
