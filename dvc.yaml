@@ -39,7 +39,9 @@ stages:
         - pnmp/registry.py
         - pnmp/robots
         - pnmp/scenes
+        - pnmp/schema.py
         - pnmp/solids.py
+        - pnmp/training_config.py
       outs:
         - data/${item}/pairs.npz
         - metrics/${item}/sample.json:
@@ -79,7 +81,9 @@ stages:
         - pnmp/registry.py
         - pnmp/robots
         - pnmp/scenes
+        - pnmp/schema.py
         - pnmp/solids.py
+        - pnmp/training_config.py
       outs:
         - data/${item}/labels.npz
         - metrics/${item}/label.json:
@@ -94,6 +98,7 @@ stages:
         - conf/baselines/rrt_connect.yaml:   # the witness planner (evaluate.feasible.planner)
       deps:
         - conf/scenes/${item}.yaml
+        - pipelines/baseline_conf.py
         - pipelines/cli.py
         - pipelines/conf.py
         - pipelines/context.py
@@ -123,7 +128,9 @@ stages:
         - pnmp/registry.py
         - pnmp/robots
         - pnmp/scenes
+        - pnmp/schema.py
         - pnmp/solids.py
+        - pnmp/training_config.py
       outs:
         - data/${item}/queries.npz
         - metrics/${item}/queries.json:
@@ -169,8 +176,10 @@ stages:
       - pnmp/registry.py
       - pnmp/robots
       - pnmp/scenes
+      - pnmp/schema.py
       - pnmp/solids.py
       - pnmp/training
+      - pnmp/training_config.py
       - pnmp/viz
     outs:
       - models/${item.scene}/${item.method}.seed${item.seed}/model.pt
@@ -189,6 +198,7 @@ stages:
       - models/${item.scene}/${item.method}.seed${item.seed}/model.pt
       - data/${item.scene}/queries.npz
       - conf/scenes/${item.scene}.yaml
+      - pipelines/baseline_conf.py
       - pipelines/cli.py
       - pipelines/conf.py
       - pipelines/context.py
@@ -221,7 +231,9 @@ stages:
       - pnmp/registry.py
       - pnmp/robots
       - pnmp/scenes
+      - pnmp/schema.py
       - pnmp/solids.py
+      - pnmp/training_config.py
       - pnmp/viz
     outs:
       - metrics/${item.scene}/${item.method}.seed${item.seed}.json:   # every metric; summary/ holds the headline ones
@@ -247,6 +259,7 @@ stages:
       - conf/baselines/fmm.yaml:
     deps:
       - conf/scenes/${item.scene}.yaml
+      - pipelines/baseline_conf.py
       - pipelines/cli.py
       - pipelines/conf.py
       - pipelines/context.py
@@ -280,7 +293,9 @@ stages:
       - pnmp/registry.py
       - pnmp/robots
       - pnmp/scenes
+      - pnmp/schema.py
       - pnmp/solids.py
+      - pnmp/training_config.py
       - pnmp/viz
     outs:
       - data/${item.scene}/${item.method}/fmm_pairs.npz
@@ -325,8 +340,10 @@ stages:
       - pnmp/registry.py
       - pnmp/robots
       - pnmp/scenes
+      - pnmp/schema.py
       - pnmp/solids.py
       - pnmp/training
+      - pnmp/training_config.py
       - pnmp/viz
     outs:
       - models/${item.scene}/${item.method}/model.pt
@@ -344,6 +361,7 @@ stages:
       - models/${item.scene}/${item.method}/model.pt
       - data/${item.scene}/queries.npz
       - conf/scenes/${item.scene}.yaml
+      - pipelines/baseline_conf.py
       - pipelines/cli.py
       - pipelines/conf.py
       - pipelines/context.py
@@ -376,7 +394,9 @@ stages:
       - pnmp/registry.py
       - pnmp/robots
       - pnmp/scenes
+      - pnmp/schema.py
       - pnmp/solids.py
+      - pnmp/training_config.py
       - pnmp/viz
     outs:
       - metrics/${item.scene}/${item.method}.json:
@@ -401,6 +421,7 @@ stages:
       - data/${item.scene}/queries.npz
       - conf/scenes/${item.scene}.yaml
       - pipelines/baseline.py
+      - pipelines/baseline_conf.py
       - pipelines/cli.py
       - pipelines/conf.py
       - pipelines/context.py
@@ -433,7 +454,9 @@ stages:
       - pnmp/registry.py
       - pnmp/robots
       - pnmp/scenes
+      - pnmp/schema.py
       - pnmp/solids.py
+      - pnmp/training_config.py
       - pnmp/viz
     outs:
       - metrics/${item.scene}/${item.baseline}.json:
@@ -461,6 +484,7 @@ stages:
       - data/${item.scene}/queries.npz
       - checkpoints/${item.scene}/${item.method}.seed${item.seed}/snapshots
       - conf/scenes/${item.scene}.yaml
+      - pipelines/baseline_conf.py
       - pipelines/cli.py
       - pipelines/conf.py
       - pipelines/context.py
@@ -494,7 +518,9 @@ stages:
       - pnmp/registry.py
       - pnmp/robots
       - pnmp/scenes
+      - pnmp/schema.py
       - pnmp/solids.py
+      - pnmp/training_config.py
       - pnmp/viz
     outs:
       - metrics/${item.scene}/${item.method}.seed${item.seed}_progress.json:
@@ -523,6 +549,7 @@ stages:
         - pnmp/bounds.py
         - pnmp/boxes.py
         - pnmp/config.py
+        - pnmp/data
         - pnmp/errors.py
         - pnmp/files.py
         - pnmp/geometry
@@ -535,7 +562,9 @@ stages:
         - pnmp/registry.py
         - pnmp/robots
         - pnmp/scenes
+        - pnmp/schema.py
         - pnmp/solids.py
+        - pnmp/training_config.py
         - pnmp/viz
       outs:
         - reports/${item}:

@@ -214,7 +214,7 @@ def compare(scene: Scene, preset: Preset = "cpu",
 def grid(name: Annotated[str, typer.Option("--name", help="The grid's name: its tables go to grids/<name>/reports/<scene>/, its MLflow runs are tagged grid=<name>.")],
          experiments: Annotated[Optional[list[str]], typer.Option("--experiment", "-e", help="DVC experiments in the grid (default: every one of the project).")] = None) -> None:
     """Compare a grid of finished DVC experiments (dvc exp run --queue ..., dvc queue start -j N): one table per scene, a method under several seeds one row."""
-    from pnmp.config import check_name
+    from pnmp.schema import check_name
     from pnmp_app import grid as stage
 
     stage.run(Path("."), check_name(name, "--name"), experiments)

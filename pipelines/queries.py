@@ -25,7 +25,8 @@ from pnmp.errors import PnmpError
 from pnmp.planning.evaluation import straight_solved
 from pnmp.planning.feasible import EnvQueries, feasible_queries
 from pnmp.planning.significance import wilson_interval
-from pnmp_app.conf import load_baseline_config, names
+from pnmp_app.baseline_conf import load_baseline_config
+from pnmp_app.conf import names
 from pnmp_app.context import StageContext
 from pnmp_app.data_files import command, read_data, write_data
 from pnmp_app.tracking import log_metrics, stage_run
