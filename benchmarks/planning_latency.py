@@ -38,38 +38,36 @@ def emit(**row) -> None:
 
 
 def profile_iteration(field, spec, queries, scene_name: str) -> None:
-    """One iteration of one query: network + derivatives by the training jets, by the torch pass and by the
-    compiled pass; the planner's own Python around them (a 1-iteration plan minus the compiled pass)."""
-    from pnmp.model.gradient import planning_pass
+    """One iteration of one query: network + derivatives by the training jets, by the torch module's forward
+    and autograd (backend torch) and by the compiled pass; the planner's own Python around them (a
+    1-iteration plan minus the compiled pass)."""
     from pnmp.planning.planner import plan
     from pnmp.planning.time_gradients import TimeGradients
 
     s, g, e = (queries[k][:1] for k in ("starts", "goals", "env"))
     ts, tg, te = torch.as_tensor(s, dtype=torch.float32), torch.as_tensor(g, dtype=torch.float32), torch.as_tensor(e)
-    torch_pass, grads = planning_pass(field), TimeGradients(field)
+    by_torch, grads = TimeGradients(field, backend="torch"), TimeGradients(field)
     with torch.no_grad():
         jets = timed(lambda: field.tau_jet(ts, tg, te, order=1), 200)
-        fused = timed(lambda: torch_pass(ts, tg, te), 200)
+    autograd = timed(lambda: by_torch.tau(s, g, e), 200)
     compiled = timed(lambda: grads(s, g, e), 500)
     one = spec.model_copy(update={"max_iters": 1, "straight_first": False, "lookahead_directions": 0, "checked": False,
                                   "connect_every": 0})   # one gradient step
     loop = timed(lambda: plan(field, s, g, e, one), 300)
     emit(benchmark="planning_latency", scene=scene_name, measure="iteration_profile", queries=1,
-         jets_network_and_derivatives_s=jets, torch_pass_s=fused, compiled_pass_s=compiled,
+         jets_network_and_derivatives_s=jets, torch_autograd_s=autograd, compiled_pass_s=compiled,
          planner_python_s=loop - compiled)
     for n in (1, 2, 4, 8, 16, 32, 64, 256, 1024, 4096):
         idx = np.arange(n) % len(queries["env"])
         s, g, e = (queries[k][idx] for k in ("starts", "goals", "env"))
-        ts, tg, te = (torch.as_tensor(a) for a in (s.astype(np.float32), g.astype(np.float32), e))
         repeat = max(5, 3200 // n)
-        with torch.no_grad():
-            t_torch = timed(lambda: torch_pass(ts, tg, te), repeat)
+        t_torch = timed(lambda: by_torch.tau(s, g, e), repeat)
         t_comp = timed(lambda: grads.compiled[0](s, g, e), repeat) if grads.compiled and len(grads.compiled) == 1 else None
         emit(benchmark="planning_latency", scene=scene_name, measure="crossover", queries=n,
-             torch_pass_s=t_torch, compiled_pass_s=t_comp)
+             torch_autograd_s=t_torch, compiled_pass_s=t_comp)
     if spec.lookahead_directions and grads.compiled:   # tau of a lookahead step's candidates, both ends
         k, d = spec.lookahead_directions + 1, queries["starts"].shape[1]
-        compiled, torch_only = TimeGradients(field, small_candidates=10**9), TimeGradients(field, small_candidates=0)
+        compiled, torch_only = TimeGradients(field, backend="compiled"), TimeGradients(field, backend="torch")
         for n in (1, 2, 4, 8, 16, 32, 64, 256, 1024, 4096):
             rng = np.random.default_rng(n)
             repeat = max(5, 3200 // n)

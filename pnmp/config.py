@@ -152,6 +152,9 @@ class PlannerSpec(Strict):
     free_beta: float | None = Field(None, gt=0)   # a gradient step of free_beta S where its segment is free
     smoothing: SmoothingSpec = SmoothingSpec()
     repair: RepairSpec = RepairSpec()
+    # grad tau by the torch module (forward and autograd), the compiled CPU pass built from it, or auto: the
+    # compiled pass for up to 4096 queries on the CPU where it computes the network, else the module
+    backend: Literal["torch", "compiled", "auto"] = "auto"
 
     @model_validator(mode="after")
     def _steps(self) -> PlannerSpec:

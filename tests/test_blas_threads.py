@@ -10,8 +10,8 @@ from threadpoolctl import ThreadpoolController
 from pnmp.config import ModelConfig, PlannerSpec
 from pnmp.model import TimeField
 from pnmp.model.network import PerEnvironmentField
-from pnmp.model.blas_threads import one_blas_thread
-from pnmp.model.cpu_pass import BLAS_ROWS
+from pnmp.model.compiled.blas_threads import one_blas_thread
+from pnmp.model.compiled.kernels import BLAS_ROWS
 from pnmp.planning.planner import plan
 
 

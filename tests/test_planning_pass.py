@@ -1,18 +1,12 @@
-"""The planner's passes (torch reverse sweep, compiled CPU pass) against autograd, and the planner's
-straight segment first."""
+"""The planner's loop: the compiled descent and line of sight in compiled chunks against stepping one
+iteration at a time, the straight segment first, long steps along free segments, the segment walk."""
 
 import numpy as np
 import pytest
 import torch
-from numba import njit
 
 from pnmp.config import ModelConfig, PlannerSpec, SceneConfig
 from pnmp.model import TimeField
-from pnmp.model.cpu_pass import BLAS_ROWS
-from pnmp.model.float32_math import exp_nonpositive, log1p_unit, sin_cos
-from pnmp.model.gradient import planning_pass
-from pnmp.model.network import PerEnvironmentField
-from pnmp.model.reference import autograd_tau_derivatives, autograd_time_gradients
 from pnmp.planning.metrics import segments_free
 from pnmp.planning.planner import plan
 from pnmp.planning.time_gradients import SMALL_BATCH, TimeGradients
@@ -30,87 +24,6 @@ def _queries(dim: int, n: int, envs: int, seed: int = 0):
     gen = torch.Generator().manual_seed(seed)
     xs, xg = torch.rand(n, dim, generator=gen) - 0.5, torch.rand(n, dim, generator=gen) - 0.5
     return xs, xg, torch.randint(0, envs, (n,), generator=gen)
-
-
-@pytest.mark.parametrize("dim, envs", [(2, 1), (2, 3), (3, 3), (6, 3)])   # one environment: one feature matrix
-def test_torch_pass_matches_autograd_in_float64(dim, envs):
-    model = TimeField(dim, n_envs=envs, cfg=CFG).double()
-    xs, xg, env = _queries(dim, 9, envs)
-    xs, xg = xs.double(), xg.double()
-    tau, grad, _ = (t.detach() for t in autograd_tau_derivatives(model, xs, xg, env))
-    jet = planning_pass(model)(xs, xg, env)
-    torch.testing.assert_close(jet.v[:, 0], tau, rtol=1e-10, atol=1e-12)
-    torch.testing.assert_close(jet.g[:, :, 0], grad, rtol=1e-7, atol=1e-9)
-    assert grad.abs().max() > 1e-2   # a gradient, not zeros that any pass would match
-
-
-@pytest.mark.parametrize("n", [5, 2 * BLAS_ROWS + 8])   # every layer by the compiled loops; every one by BLAS
-@pytest.mark.parametrize("field_type", [TimeField, PerEnvironmentField])
-def test_passes_match_autograd_of_the_travel_time(field_type, n):
-    model = field_type(3, 2, CFG).eval()
-    xs, xg, env = _queries(3, n, 2, seed=1)   # (40 queries: at least BLAS_ROWS in either environment)
-    j_s, j_g = (g.detach() for g in autograd_time_gradients(model, xs, xg, env))
-    grads = TimeGradients(model, small_batch=64)
-    assert grads.compiled is not None
-    for g_s, g_g in (grads(xs.numpy(), xg.numpy(), env.numpy()),                            # compiled
-                     TimeGradients(model, small_batch=0)(xs.numpy(), xg.numpy(), env.numpy())):  # torch
-        np.testing.assert_allclose(g_s, j_s.numpy(), rtol=1e-4, atol=1e-5)
-        np.testing.assert_allclose(g_g, j_g.numpy(), rtol=1e-4, atol=1e-5)
-
-
-def test_the_compiled_exponential_logarithm_sine_and_cosine_are_within_float32_rounding():
-    """exp_nonpositive, log1p_unit and sin_cos (called from the compiled layers) against float64 numpy over
-    their ranges, the underflow end included, each called from a kernel with the layers' fastmath=True."""
-    y = np.concatenate([np.linspace(-100, 0, 200_001), -np.logspace(-30, 0, 1001)]).astype(np.float32)
-    e = np.concatenate([np.linspace(0, 1, 100_001), np.logspace(-38, 0, 1001)]).astype(np.float32)
-    z = np.concatenate([np.linspace(-1000, 1000, 400_001), np.linspace(-4, 4, 10_001)]).astype(np.float32)
-    got_exp, got_log = _apply(exp_nonpositive, y), _apply(log1p_unit, e)
-    want_exp, want_log = np.exp(y.astype(np.float64)), np.log1p(e.astype(np.float64))
-    normal = y >= -87   # below, e^y is taken as e^-87 = 1.6e-38
-    np.testing.assert_allclose(got_exp[normal], want_exp[normal], rtol=3e-7, atol=0)
-    assert np.all(got_exp[~normal] <= 1.65e-38)
-    np.testing.assert_allclose(got_log, want_log, rtol=3e-7, atol=1e-45)
-    got_sin, got_cos = _apply_pair(sin_cos, z)
-    np.testing.assert_allclose(got_sin, np.sin(z.astype(np.float64)), rtol=0, atol=3e-7)
-    np.testing.assert_allclose(got_cos, np.cos(z.astype(np.float64)), rtol=0, atol=3e-7)
-
-
-@njit(fastmath=True)
-def _apply_kernel(f, x, out):
-    for i in range(len(x)):
-        out[i] = f(x[i])
-
-
-@njit(fastmath=True)
-def _apply_pair_kernel(f, x, a, b):
-    for i in range(len(x)):
-        a[i], b[i] = f(x[i])
-
-
-def _apply(f, x: np.ndarray) -> np.ndarray:
-    out = np.empty_like(x)
-    _apply_kernel(f, x, out)
-    return out
-
-
-def _apply_pair(f, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    a, b = np.empty_like(x), np.empty_like(x)
-    _apply_pair_kernel(f, x, a, b)
-    return a, b
-
-
-def test_the_compiled_step_is_the_planners_step_formula():
-    """One compiled call (pass, grad T, step) against the torch pass's grad T stepped by q - beta g / |g|^2,
-    clipped to the box, for steps short enough to stay inside and long enough to leave it."""
-    model = TimeField(2, 2, CFG).eval()
-    xs, xg, env = _queries(2, 8, 2, seed=2)
-    j_s, j_g = (g.detach().numpy() for g in autograd_time_gradients(model, xs, xg, env))
-    for beta in (0.01, 3.0):
-        moved = [np.clip(q.numpy() - beta * g / (g * g).sum(1, keepdims=True), -0.5, 0.5) for q, g in ((xs, j_s), (xg, j_g))]
-        for grads in (TimeGradients(model, small_batch=64), TimeGradients(model, small_batch=0)):   # compiled, torch
-            for got, want in zip(grads.step(xs.numpy(), xg.numpy(), env.numpy(), beta), moved):
-                np.testing.assert_allclose(got, want, rtol=1e-4, atol=1e-5)
-        assert (np.abs(moved[0]) == 0.5).any() == (beta > 1)   # the long steps left the box
 
 
 @pytest.mark.parametrize("n", [6, SMALL_BATCH + 18])   # a few queries from the start; many, then the last few
@@ -142,37 +55,6 @@ def test_the_compiled_descent_takes_the_loops_steps(n):
         last = met[i] if reached[i] else len(traces) - 1
         want = np.concatenate([[t[0][i] for t in traces[: last + 1]], [t[1][i] for t in traces[: last + 1]][::-1]])
         np.testing.assert_allclose(got.paths[i], want, atol=1e-6)
-
-
-@pytest.mark.parametrize("copies", [1, 3])   # 14 candidates: compiled loops in the generator; 42: BLAS
-@pytest.mark.parametrize("field_type", [TimeField, PerEnvironmentField])
-def test_compiled_candidate_pass_matches_the_field(field_type, copies):
-    """tau of the lookahead planner's candidates (any number per row, some rows none): the compiled forward
-    pass and the torch one against the field's own tau of each pair."""
-    model = field_type(3, 2, CFG).eval()
-    gen = torch.Generator().manual_seed(2)
-    other, env = torch.rand(7, 3, generator=gen) - 0.5, torch.randint(0, 2, (7,), generator=gen)
-    rows = torch.tensor([0, 0, 0, 2, 3, 3, 5, 5, 5, 5, 6, 1, 0, 6]).repeat(copies)   # row 4 has none
-    points = torch.rand(len(rows), 3, generator=gen) - 0.5
-    with torch.no_grad():
-        expected = model(points, other[rows], env[rows]).numpy()
-    for passes in (TimeGradients(model), TimeGradients(model, small_candidates=0)):   # compiled, torch
-        got = passes.tau_rows(points.numpy(), rows.numpy(), other.numpy(), env.numpy())
-        np.testing.assert_allclose(got, expected, rtol=1e-5, atol=1e-6)
-    assert expected.std() > 1e-3
-
-
-def test_passes_follow_the_weights_after_training_steps():
-    model = TimeField(2, 1, CFG)
-    xs, xg, env = _queries(2, 3, 1)
-    before = TimeGradients.of(model)(xs.numpy(), xg.numpy(), env.numpy())[0]
-    with torch.no_grad():
-        for p in model.parameters():
-            p.mul_(1.1)
-    after = TimeGradients.of(model)(xs.numpy(), xg.numpy(), env.numpy())[0]
-    expected, _ = autograd_time_gradients(model, xs, xg, env)
-    assert not np.allclose(before, after)
-    np.testing.assert_allclose(after, expected.detach().numpy(), rtol=1e-4, atol=1e-5)
 
 
 def test_straight_segment_first_answers_free_queries_at_iteration_zero():

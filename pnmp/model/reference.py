@@ -1,4 +1,5 @@
-"""Derivatives by autograd: the references the forward-mode jets and the planning passes are tested and timed against."""
+"""Derivatives by autograd: the references the forward-mode jets and the compiled pass are tested and timed
+against, and the planner's grad tau where the compiled pass does not answer (``TimeGradients``)."""
 
 from __future__ import annotations
 
@@ -29,3 +30,13 @@ def autograd_time_gradients(field: TimeField, xs: Tensor, xg: Tensor, env: Tenso
     x = torch.cat([xs, xg], 1).detach().requires_grad_(True)
     (grad,) = torch.autograd.grad(field.travel_time(x[:, :d], x[:, d:], env).sum(), x)
     return grad[:, :d], grad[:, d:]
+
+
+def autograd_tau_gradient(field: torch.nn.Module, xs: Tensor, xg: Tensor, env: Tensor) -> tuple[Tensor, Tensor]:
+    """tau (N,) and grad tau (N, 2d) in (start, goal) order, by one backward pass of the module's forward."""
+    d = xs.shape[1]
+    with torch.enable_grad():
+        x = torch.cat([xs, xg], 1).detach().requires_grad_(True)
+        tau = field(x[:, :d], x[:, d:], env)
+        (grad,) = torch.autograd.grad(tau.sum(), x)
+    return tau.detach(), grad

@@ -3,8 +3,8 @@
 Both ends move down the travel-time field, q <- q - beta S(q)^2 grad_q T(q_s, q_g), with S = 1/|grad T|,
 so each step has length beta S: long in open space, short near obstacles. A query stops when
 |q_s - q_g| < d_g; its path is the start's trace followed by the goal's trace reversed. The loop runs on
-numpy arrays; grad T comes from ``TimeGradients`` (a compiled pass for a few queries on the CPU, the torch
-pass for many or on a GPU).
+numpy arrays; grad T comes from ``TimeGradients`` (by ``backend``: the compiled CPU pass, the torch module, or
+``auto``: the compiled pass for a few queries on the CPU, the module for many or on a GPU).
 
 Given the scene's segment test (``segment_free``), additions of this project: with ``straight_first`` a
 query whose straight segment is free is answered by it before any step; ``checked`` joins the ends only
@@ -32,7 +32,7 @@ import torch
 from pnmp.config import PlannerSpec
 from pnmp.model import TimeField
 from pnmp.model.bellman_targets import pieces_for
-from pnmp.model.blas_threads import one_blas_thread
+from pnmp.model.compiled.blas_threads import one_blas_thread
 from pnmp.planning.lookahead import SegmentTest, SpeedArrays, SpreadDirections, lookahead_step
 from pnmp.planning.time_gradients import TimeGradients
 
@@ -101,7 +101,7 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
     between steps, or the field has no single compiled pass for the batch), the pauses between the compiled
     passes' BLAS products let OpenBLAS's threads fall asleep, to be woken again at a cost: it plans with one
     BLAS thread (``one_blas_thread``). A descent in compiled calls keeps OpenBLAS busy, and its threads."""
-    gradients = TimeGradients.of(field)
+    gradients = TimeGradients.of(field, spec.backend)
     decides = _decides_between_steps(spec, segment_free)
     stepwise = decides or gradients.compiled_one(len(starts)) is None
     with one_blas_thread(len(starts)) if stepwise else nullcontext():

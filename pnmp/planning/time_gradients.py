@@ -1,14 +1,16 @@
 """grad T at both ends of a batch of queries, and the planner's step down it, numpy in and out, by the
-fastest pass for the batch size.
+backend the planner's settings name (``planner.backend``).
 
 T(q_s, q_g) = |q_g - q_s| / tau, so with u = (q_g - q_s) / |q_g - q_s|:
 grad_s T = -u / tau - |q_g - q_s| grad_s tau / tau^2 and grad_g T = u / tau - |q_g - q_s| grad_g tau / tau^2.
 The step of each end is q <- q - beta grad T / |grad T|^2 (= q - beta S^2 grad T, S = 1 / |grad T|), kept
-in the box [-0.5, 0.5]^d. tau and grad tau come from the compiled CPU pass (``pnmp.model.cpu_pass``) for
-batches of at most ``small_batch`` queries on the CPU, else from the torch pass on the field's device
-(``pnmp.model.gradient``); with one compiled pass, a step is one compiled call (pass, gradients and step).
-The lookahead planner's tau of candidates (forward only) comes the same way: compiled for at most
-``small_candidates`` candidates, else the field's own ``tau_rows``.
+in the box [-0.5, 0.5]^d. tau and grad tau come from the torch module (its forward and autograd, on the
+field's device) or from the compiled CPU pass built from it (``pnmp.model.compiled``): ``torch`` always the
+module, ``compiled`` always the compiled pass (a network, device or dtype it does not compute is an error),
+``auto`` the compiled pass for batches of at most ``small_batch`` queries where it computes the network,
+else the module. With one compiled pass, a step is one compiled call (pass, gradients and step). The
+lookahead planner's tau of candidates (forward only) comes the same way: compiled for at most
+``small_candidates`` candidates (``auto``), else the field's own ``tau_rows``.
 """
 
 from __future__ import annotations
@@ -19,14 +21,18 @@ import numpy as np
 import torch
 from numba import njit
 
-from pnmp.model.cpu_pass import CpuPass, cpu_passes, tau_and_gradient
-from pnmp.model.gradient import planning_pass
+from pnmp.errors import PnmpError
+from pnmp.model.compiled.cpu_pass import CpuPass, cpu_passes
+from pnmp.model.compiled.folded_layers import UnsupportedNetwork
+from pnmp.model.compiled.kernels import tau_and_gradient
+from pnmp.model.reference import autograd_tau_gradient
 from pnmp.scenes.rows import rows_by_environment
 
-# sizes up to which the compiled passes are faster than the torch pass with one thread (benchmarks/
-# planning_latency.py, "crossover" and "candidate_crossover"); beyond, the torch pass
+# sizes up to which the compiled passes are faster than the torch module with one thread (benchmarks/
+# planning_latency.py, "crossover" and "candidate_crossover"); beyond, backend auto takes the module
 SMALL_BATCH = 4096  # queries
 SMALL_CANDIDATES = 8192  # the lookahead's candidates, forward only
+BACKENDS = ("torch", "compiled", "auto")
 
 
 @njit(cache=True, fastmath=True, error_model="numpy")
@@ -117,23 +123,36 @@ class TimeGradients:
     _built: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
     @classmethod
-    def of(cls, field: torch.nn.Module) -> TimeGradients:
-        """The passes of ``field``, rebuilt only after its weights change (in-place updates bump each
-        tensor's version counter)."""
+    def of(cls, field: torch.nn.Module, backend: str = "auto") -> TimeGradients:
+        """The passes of ``field`` by ``backend`` (one of BACKENDS), rebuilt only after its weights change
+        (in-place updates bump each tensor's version counter) or another backend is asked for."""
         cached = cls._built.get(field)
-        if cached is None or tuple(p._version for p in cached.params) != cached.versions:
-            cached = cls._built[field] = cls(field)
+        if (cached is None or cached.backend != backend
+                or tuple(p._version for p in cached.params) != cached.versions):
+            cached = cls._built[field] = cls(field, backend=backend)
         return cached
 
     def __init__(self, field: torch.nn.Module, small_batch: int = SMALL_BATCH,
-                 small_candidates: int = SMALL_CANDIDATES):
+                 small_candidates: int = SMALL_CANDIDATES, backend: str = "auto"):
         self.field = weakref.ref(field)   # the cache's key: a strong reference would keep it alive
         self.params = list(field.parameters())
         self.versions = tuple(p._version for p in self.params)
         self.device, self.dtype = self.params[0].device, self.params[0].dtype
-        self.torch_pass = planning_pass(field)
-        on_cpu = self.device.type == "cpu" and self.dtype == torch.float32
-        self.compiled = cpu_passes(self.torch_pass) if on_cpu else None
+        self.backend = backend
+        self.compiled = None
+        if backend == "compiled":
+            try:
+                self.compiled = cpu_passes(field)
+            except UnsupportedNetwork as exc:
+                raise PnmpError(f"planner.backend: compiled: {exc}") from None
+            small_batch = small_candidates = np.iinfo(np.int64).max
+        elif backend == "auto":
+            try:
+                self.compiled = cpu_passes(field)
+            except UnsupportedNetwork:
+                pass
+        elif backend != "torch":
+            raise PnmpError(f"planner.backend: {backend!r}: expected one of {', '.join(BACKENDS)}")
         self.small_batch, self.small_candidates = small_batch, small_candidates
 
     def _tensors(self, a: np.ndarray, b: np.ndarray, env: np.ndarray) -> tuple[torch.Tensor, ...]:
@@ -159,9 +178,8 @@ class TimeGradients:
             for compiled, sel, e in self._members(env):
                 tau[sel], grad[sel] = compiled(xs[sel], xg[sel], e)
             return tau, grad
-        with torch.inference_mode():   # no autograd bookkeeping per operation
-            jet = self.torch_pass(*self._tensors(xs, xg, env))
-        return jet.v[:, 0].cpu().numpy(), jet.g[:, :, 0].cpu().numpy()
+        tau, grad = autograd_tau_gradient(self.field(), *self._tensors(xs, xg, env))
+        return tau.cpu().numpy(), grad.cpu().numpy()
 
     def tau_rows(self, points: np.ndarray, rows: np.ndarray, other: np.ndarray, env: np.ndarray) -> np.ndarray:
         """tau(points_m, other_{rows_m}) (M,) for points (M, d), rows (M,), other (N, d), env (N,)."""

@@ -1,6 +1,6 @@
 """One BLAS thread while the planner runs.
 
-The compiled passes (``pnmp.model.cpu_pass``) multiply from BLAS_ROWS to a few thousand rows by 64- or
+The compiled passes (``pnmp.model.compiled``) multiply from BLAS_ROWS to a few thousand rows by 64- or
 128-wide layers through numba's np.dot, which calls scipy's OpenBLAS. Called back to back, its threads help
 a little; called between the planner's own Python steps, they fall asleep in each pause and waking them
 costs more than they gain (docs/results.md, "One BLAS thread in the planner"). :func:`one_blas_thread` sets
@@ -15,7 +15,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from functools import cache
 
-from pnmp.model.cpu_pass import BLAS_ROWS
+from pnmp.model.compiled.kernels import BLAS_ROWS
 
 
 @cache

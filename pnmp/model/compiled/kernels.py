@@ -1,12 +1,15 @@
-"""The planning pass (``pnmp.model.gradient``) compiled for the CPU with numba: one call per planner
-iteration instead of a hundred tensor operations. A layer of a few rows is a loop; of BLAS_ROWS or more,
-one BLAS product (numba's np.dot) plus a loop for the bias, so a batch of thousands of queries runs at
-BLAS speed, with the softplus layers and the Fourier features in vectorised float32 loops.
+"""tau and its gradient at both ends, compiled for the CPU with numba: one call per planner iteration
+instead of a hundred tensor operations. A layer of a few rows is a loop; of BLAS_ROWS or more, one BLAS
+product (numba's np.dot) plus a loop for the bias, so a batch of thousands of queries runs at BLAS speed,
+with the softplus layers and the Fourier features in vectorised float32 loops.
 
-The same folded weights and the same sweeps as the torch pass (its docstrings give the formulas):
-forward through the Fourier features, encoder, combination and generator, recording the softplus slopes;
-then dtau/dx backwards, for the start and the goal rows together. Compiled on first use (cached in the
-package's ``__pycache__``); float32 like the network.
+The network's layers with their constants folded in (``folded_layers``), forward through the Fourier
+features, encoder, combination and generator, recording the softplus slopes; then one reverse sweep of
+row vectors (tau is one number per query): for y = W x + b, dL/dx = W^T dL/dy; for a softplus,
+dL/du = sigmoid(u) dL/dy; a residual block's skip adds dL/dx once more; the combination passes
+dL/dA = p dL/dsmax + (1 - p) dL/dsmin, p = sigmoid(A - B); the Fourier features [sin z, cos z],
+z = 2 pi x B, pass dL/dx = (cos z dL/dsin - sin z dL/dcos) (2 pi B)^T. Starts and goals go through the
+encoder together. Compiled on first use (cached in the package's ``__pycache__``); float32 like the network.
 """
 
 from __future__ import annotations
@@ -14,8 +17,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from pnmp.model.float32_math import exp_nonpositive, log1p_unit, sin_cos
-from pnmp.model.gradient import _Field, _Members
+from pnmp.model.compiled.float32_math import exp_nonpositive, log1p_unit, sin_cos
 
 # Every kernel is plain loops over preallocated arrays: numba compiles them in seconds, where broadcasting
 # array expressions take a minute. fastmath lets the products vectorise, and so do numpy's error model (a
@@ -241,56 +243,3 @@ def tau_and_gradient(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c):
             for k in range(d):
                 grad[r % n, col + k] += g_z * b_e[k, j]
     return tau, grad
-
-
-class CpuPass:
-    """(xs, xg, env) numpy -> tau (N,) and its gradient (N, 2d), float32, for one TimeField on the CPU;
-    ``tau_rows`` the forward pass alone, for the lookahead planner's candidates.
-    Its layers' matrices lie one after another in two flat arrays, each W_i (out, in) in ``w`` and W_i^T
-    (in, out) in ``wt`` at offset dims[i, 2], and the biases zero-padded in one (L, out) array: a call passes
-    a few arrays, not forty, and each matrix is contiguous for BLAS."""
-
-    def __init__(self, field: _Field):
-        layers = [field.encoder_in, *[l for b in field.encoder_blocks for l in b], field.encoder_out,
-                  *[l for b in field.generator_blocks for l in b], field.generator_hidden, field.generator_out]
-        shapes = np.array([layer.weight.shape for layer in layers], np.int64)   # (out, in) per layer
-        sizes = shapes.prod(1)
-        dims = np.concatenate([shapes, (np.cumsum(sizes) - sizes)[:, None]], 1)   # (out, in, offset)
-        self.w = np.concatenate([layer.weight.cpu().numpy().ravel() for layer in layers]).astype(np.float32)
-        self.wt = np.concatenate([layer.weight_t.cpu().numpy().ravel() for layer in layers]).astype(np.float32)
-        self.bias = np.zeros((len(layers), shapes[:, 0].max()), np.float32)
-        for i, layer in enumerate(layers):
-            self.bias[i, : shapes[i, 0]] = layer.bias.cpu().numpy()
-        self.dims = dims
-        self.fourier = np.ascontiguousarray(field.w.cpu().numpy(), np.float32)
-        self.n_enc, self.n_gen = len(field.encoder_blocks), len(field.generator_blocks)
-        self.c = np.float32(field.c.item())
-        # what every kernel taking the whole network gets after the queries (tau_and_gradient's order)
-        self.weights = (self.fourier, self.w, self.wt, self.bias, self.dims, self.n_enc, self.n_gen, self.c)
-
-    @staticmethod
-    def inputs(xs: np.ndarray, xg: np.ndarray, env: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The queries as the kernels take them: contiguous float32 ends, int64 environments."""
-        return (np.ascontiguousarray(xs, np.float32), np.ascontiguousarray(xg, np.float32),
-                np.ascontiguousarray(env, np.int64))
-
-    def __call__(self, xs: np.ndarray, xg: np.ndarray, env: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        return tau_and_gradient(*self.inputs(xs, xg, env), *self.weights)
-
-    def tau_rows(self, points: np.ndarray, rows: np.ndarray, other: np.ndarray, env: np.ndarray) -> np.ndarray:
-        """tau(points_m, other_{rows_m}) (M,) for points (M, d), rows (M,), other (N, d), env (N,); each row's
-        ``other`` encoded once (``TimeField.tau_rows``)."""
-        m = len(points)
-        x = np.concatenate([points, other]).astype(np.float32)
-        env = np.asarray(env, np.int64)
-        rows = np.asarray(rows, np.int64)
-        return _tau_rows(x, np.concatenate([env[rows], env]), np.arange(m), m + rows, self.fourier, self.wt,
-                         self.bias, self.dims, self.n_enc, self.n_gen, self.c)
-
-
-def cpu_passes(torch_pass) -> list[CpuPass] | None:
-    """The compiled passes of a planning pass (``planning_pass``): one for a TimeField, one per member of a
-    PerEnvironmentField (member e answering environment e as its environment 0); None for other fields."""
-    if isinstance(torch_pass, _Members):
-        return [CpuPass(m) for m in torch_pass.members]
-    return [CpuPass(torch_pass)] if isinstance(torch_pass, _Field) else None
