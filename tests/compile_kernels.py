@@ -18,7 +18,8 @@ def main() -> None:
     ends = rng.uniform(-0.4, 0.4, (2, 4, 2))
     box_signed_distance(ends[0], centers, halves)
     boxes_segments_free(ends[0], ends[1], 0.01, 0.5, centers, halves)
-    gradients = TimeGradients.of(TimeField(2, 1, ModelConfig(fourier_features=4, encoder_width=8)).eval())
+    field = TimeField(2, 1, ModelConfig(fourier_features=4, encoder_width=8)).eval()   # alive while planned
+    gradients = TimeGradients.of(field)
     for n in (2, gradients.small_batch + 1):   # the compiled step, then the torch pass's gradients and step
         xs, xg = rng.uniform(-0.4, 0.4, (2, n, 2)).astype(np.float32)
         gradients.step(xs, xg, np.zeros(n, np.int64), 0.03)

@@ -3,7 +3,7 @@
 The compiled passes (``pnmp.model.compiled``) multiply from BLAS_ROWS to a few thousand rows by 64- or
 128-wide layers through numba's np.dot, which calls scipy's OpenBLAS. Called back to back, its threads help
 a little; called between the planner's own Python steps, they fall asleep in each pause and waking them
-costs more than they gain (docs/results.md, "One BLAS thread in the planner"). :func:`one_blas_thread` sets
+costs more than they gain (docs/results.md, "The compiled backend's parts"). :func:`one_blas_thread` sets
 every OpenBLAS library the process has loaded (scipy's, and numpy's, which the planner's numpy hardly uses)
 to one thread and gives each its count back afterwards. A BLAS of another kind (MKL, BLIS) is left as it
 is, and so are torch's own threads, which its pass for large batches uses.

@@ -2,7 +2,7 @@
 compiled passes' softplus layers and Fourier features: a loop over them vectorises (8 lanes with AVX2),
 where numba calls the C library's scalar exp, log1p, sin and cos per element. The first two are within
 3e-7 relative of the exact functions, sin and cos within 3e-7 absolute for |z| <= 1000
-(``tests/test_planning_pass.py``). Each is its own numba function with fast-math flags that exclude
+(``tests/test_compiled_pass.py``). Each is its own numba function with fast-math flags that exclude
 reassociation, which would fold the two- and three-part constants of their argument reductions into one
 (and lose up to 2.8e-5 in sin z at |z| = 1000); LLVM inlines them into a caller's loop with their own
 flags. Called from kernels compiled with ``error_model="numpy"`` (a division that may not raise is what

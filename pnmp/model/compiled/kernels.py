@@ -25,8 +25,7 @@ from pnmp.model.compiled.float32_math import exp_nonpositive, log1p_unit, sin_co
 # in the softplus layers and Fourier features; every exponential is of -|x|, so nothing overflows.
 ONE, ZERO = np.float32(1), np.float32(0)
 # rows from which a layer's product is one BLAS call (scipy's, as numba's np.dot): below, its fixed cost of
-# packing the weights exceeds the loop's time (docs/results.md, "BLAS products and vectorised Fourier
-# features")
+# packing the weights exceeds the loop's time (docs/results.md, "The compiled backend's parts")
 BLAS_ROWS = 16
 
 
