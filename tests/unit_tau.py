@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import torch
 
-from pnmp.model.jets import Jet
 from pnmp.model.network import TravelTimes
 
 
@@ -15,9 +14,6 @@ class UnitTau(TravelTimes, torch.nn.Module):
     def __init__(self):
         super().__init__()
         self.w = torch.nn.Parameter(torch.zeros(1))
-
-    def tau_jet(self, xs, xg, env, order=1):
-        return Jet(torch.ones(len(xs), 1) + 0 * self.w, torch.zeros(len(xs), 2 * xs.shape[1], 1))
 
     def forward(self, xs, xg, env):
         return torch.ones(len(xs)) + 0 * self.w

@@ -38,5 +38,5 @@ def autograd_tau_gradient(field: torch.nn.Module, xs: Tensor, xg: Tensor, env: T
     with torch.enable_grad():
         x = torch.cat([xs, xg], 1).detach().requires_grad_(True)
         tau = field(x[:, :d], x[:, d:], env)
-        (grad,) = torch.autograd.grad(tau.sum(), x)
+        (grad,) = torch.autograd.grad(tau.sum(), x, allow_unused=True, materialize_grads=True)   # a constant: 0
     return tau.detach(), grad
