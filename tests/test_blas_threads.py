@@ -11,8 +11,8 @@ from pnmp.config import PlannerSpec
 from pnmp.model.network import TimeField
 from pnmp.model.model_config import ModelConfig
 from pnmp.model.network import PerEnvironmentField
-from pnmp.model.blas_threads import one_blas_thread
-from pnmp.model.cpu_pass import BLAS_ROWS
+from pnmp.model.compiled.blas_threads import one_blas_thread
+from pnmp.model.compiled.kernels import BLAS_ROWS
 from pnmp.planning.planner import plan
 
 
