@@ -8,9 +8,10 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-from pnmp.config import PlannerSpec, RunConfig, planner_spec
+from pnmp.config import RunConfig
 from pnmp.errors import PnmpError
 from pnmp.files import read_yaml
+from pnmp.planning.planner_config import PlannerSpec, planner_spec
 from pnmp.scenes import Scene, build_scene
 from pnmp_app.conf import load_run_config, load_scene_config
 

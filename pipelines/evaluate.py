@@ -13,7 +13,7 @@ from pnmp.baselines import make_baseline
 from pnmp_app.conf import load_baseline_config
 from pnmp_app.queries import QuerySet, load, unfiltered_metrics, unfiltered_note
 from pnmp_app.summary import write_summary
-from pnmp.config import PlannerSpec
+from pnmp.planning.planner_config import PlannerSpec
 from pnmp.model import TimeField
 from pnmp.planning.evaluation import Evaluation, evaluate_neural
 from pnmp.planning.field_error import ReferenceTimes, field_error, field_error_supported, fmm_reference

@@ -14,13 +14,17 @@ speed_grid: auto         # S* read from a grid of at most this many nodes per en
 roadmap_nodes: auto      # free configurations per environment in the roadmap that bounds each target; null:
                          # none; auto: 4096 for a point robot, null for a robot
 roadmap_neighbours: 16   # nearest nodes each roadmap node is joined to
-# the planner (keys as a scene's `planner`): beta, the shortest step (a multiple of S); d_g, the distance at
-# which the ends are joined; lookahead_directions, spread steps compared by c + T; lookahead_pieces, pieces of
-# a step's cost; free_steps, candidates along free segments only; checked, joins through free segments only;
-# connect_every, iterations between line-of-sight tests; stall_window, iterations without closing by beta
-# before a restart; stall_jump, a restart's jump in steps; free_beta, the gradient step of free_beta S tried
-# first where its segment is free (null: every step the lookahead's)
-planner: {beta: 0.1, d_g: 0.15, lookahead_directions: 8, lookahead_pieces: 5, free_steps: true, checked: true,
-          connect_every: 5, stall_window: 50, stall_jump: 1.5, free_beta: 0.2}
+# the planner (keys as a scene's `planner`, docs/reference.md "How the neural planner answers a query"):
+# beta, the shortest step (a multiple of S); d_g, the distance at which the ends are joined
+planner:
+  beta: 0.1
+  d_g: 0.15
+  # each end first tries the gradient step of length S (free_segment) and where its segment is not free
+  # takes the lookahead's (pnmp/methods/bellman/lookahead_step.py): the best by c + T of the step towards
+  # the other end and of `directions` spread ones, a step's cost read at `pieces` pieces, only candidates
+  # along free segments (free_only)
+  step: {rule: free_segment, length: 0.2, fallback: {rule: lookahead, directions: 8, pieces: 5, free_only: true}}
+  join: {checked: true, line_of_sight_every: 5}   # joins through free segments only; line of sight every 5 iterations
+  restart: {window: 50, jump: 1.5}   # iterations without the ends closing by beta before a restart; its jump in steps
 overrides:
   train: {alpha: {schedule: constant, final: 1.0}}   # trained on S* itself (alpha = 1) from the first epoch

@@ -8,7 +8,7 @@ generator:
   seed: 0
   n_envs: 8
   params: {n_boxes: 10, sides: [5.0, 10.0], world_half: 20.0}   # boxes per environment, side lengths, the world's half-width
-planner: {beta: 0.03, d_g: 0.06, max_iters: 400, free_beta: 0.2}   # steps of 0.2 S along free segments, else 0.03 S
+planner: {beta: 0.03, d_g: 0.06, max_iters: 400, step: {rule: free_segment, length: 0.2}}   # steps of 0.2 S along free segments, else 0.03 S
 presets:
   cpu:   # eight environments share one model: 10 steps an epoch, 100 queries per environment
     model: {fourier_std: 0.5}   # the Fourier features' std in 3-D

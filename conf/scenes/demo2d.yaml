@@ -8,4 +8,4 @@ obstacles:
   - {type: box, center: [-0.22, 0.385], size: [0.12, 0.23]}   # left wall, above its door
   - {type: box, center: [0.22, 0.26], size: [0.12, 0.48]}     # right wall, above its door (door: y in [-0.27, -0.03])
   - {type: box, center: [0.22, -0.385], size: [0.12, 0.23]}   # right wall, below its door
-planner: {beta: 0.03, d_g: 0.05, max_iters: 400, free_beta: 0.2}   # steps of 0.2 S along free segments, else 0.03 S
+planner: {beta: 0.03, d_g: 0.05, max_iters: 400, step: {rule: free_segment, length: 0.2}}   # steps of 0.2 S along free segments, else 0.03 S

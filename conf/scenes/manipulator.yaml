@@ -18,11 +18,12 @@ generator:
   params: {doors: [false, true], shelves: [2, 3]}   # a door per environment; the number of shelves drawn from these
 # the planner's step and joins (keys: docs/reference.md, "How the neural planner answers a query"); no
 # straight segment first, no line of sight; repair: the repairing planner's own row
-planner: {beta: 0.02, d_g: 0.04, max_iters: 500, straight_first: false, connect_every: 0, repair: {enabled: true}}
-# bellman's planner on this scene: the scene's beta and d_g, 4 pieces per step's cost, steps without a
-# segment test, restarts of 15 steps (its S* grid and roadmap are off for a robot by default)
+planner: {beta: 0.02, d_g: 0.04, max_iters: 500, join: {straight_first: false, line_of_sight_every: 0},
+          repair: {enabled: true}}
+# bellman's planner on this scene: the scene's beta and d_g, 4 pieces per lookahead step's cost, its
+# candidates without a segment test, restarts of 15 steps (its S* grid and roadmap are off for a robot by default)
 methods:
-  bellman: {planner: {beta: 0.02, d_g: 0.04, lookahead_pieces: 4, free_steps: false, stall_jump: 15}}
+  bellman: {planner: {beta: 0.02, d_g: 0.04, step: {fallback: {pieces: 4, free_only: false}}, restart: {jump: 15}}}
 presets:
   smoke:
     data: {candidate_batch: 20000}     # configurations drawn per batch while sampling

@@ -8,10 +8,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from pnmp.bars import track
-from pnmp.config import PlannerSpec
 from pnmp.model import TimeField
 from pnmp.planning.metrics import PathCheck, check_path, segments_free
 from pnmp.planning.planner import PlanResult, plan
+from pnmp.planning.planner_config import PlannerSpec
 from pnmp.planning.repair import repair
 from pnmp.planning.smoothing import shortcut
 from pnmp.scenes import Scene
@@ -54,10 +54,10 @@ def summarise(checks: list[PathCheck], env: np.ndarray, times: np.ndarray | None
 def plan_queries(scene: Scene, field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarray,
                  spec: PlannerSpec) -> PlanResult:
     """The gradient planner on ``scene``; its segments (the straight one first, joins, line of sight) are
-    tested by the success check's own rule (``segments_free``), a lookahead one costs its steps by the
-    scene's speed."""
+    tested by the success check's own rule (``segments_free``); a step rule that needs the speed (the
+    lookahead) reads the scene's."""
     test = (lambda a, b, e: segments_free(scene, e, a, b)) if spec.tests_segments else None
-    speed = (lambda points, e: speeds(scene, points, e)) if spec.lookahead_directions else None  # noqa: E731
+    speed = (lambda points, e: speeds(scene, points, e)) if spec.step.needs_speed else None  # noqa: E731
     return plan(field, starts, goals, env, spec, test, speed)
 
 

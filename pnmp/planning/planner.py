@@ -1,24 +1,14 @@
-"""The bidirectional gradient planner of NTFields / P-NTFields, batched over queries.
+"""The bidirectional planner of NTFields / P-NTFields, batched over queries, as a loop over small rules.
 
-Both ends move down the travel-time field, q <- q - beta S(q)^2 grad_q T(q_s, q_g), with S = 1/|grad T|,
-so each step has length beta S: long in open space, short near obstacles. A query stops when
-|q_s - q_g| < d_g; its path is the start's trace followed by the goal's trace reversed. The loop runs on
-numpy arrays; grad T comes from ``TimeGradients`` (a compiled pass for a few queries on the CPU, the torch
-pass for many or on a GPU).
-
-Given the scene's segment test (``segment_free``), additions of this project: with ``straight_first`` a
-query whose straight segment is free is answered by it before any step; ``checked`` joins the ends only
-when the segment between them is free; every ``connect_every`` iterations they are joined as soon as it is
-(line of sight, at any distance). With ``stall_window``, an end pair whose distance has not shrunk by
-``beta`` over that many iterations is stalled, and both ends are restarted by a random jump of
-``stall_jump`` planner steps (a checked planner keeps an end whose jump is not free). With
-``lookahead_directions`` = K > 0 and the scene's speed (``speed(points, env)`` on numpy arrays, for the
-Bellman term's segment cost), each end instead takes the best of K spread steps of length beta and the one
-towards the other end by the Bellman rule: q <- argmin_q' c(q, q') + T(q', other end)
-(``pnmp.planning.lookahead``: both ends of every active query in one call). With ``free_beta``, a step is
-first tried as a gradient step of free_beta S; where the scene's test does not pass its segment, the end
-takes the planner's own step instead (the lookahead's, or a gradient step of beta S along the same line):
-long steps in open space at the cost of one segment test per end and iteration.
+Each iteration the step rule (``pnmp.planning.step_rules``: ``gradient``, q <- q - beta S(q)^2
+grad_q T(q_s, q_g) with S = 1/|grad T|; ``free_segment``, long steps where their segment is free; a
+method's own, such as ``bellman``'s ``lookahead``) moves both ends of every active query; the join rule
+(``pnmp.planning.joins``) stops a query whose ends are within d_g (or joined through a free segment, or by
+line of sight); with ``restart``, stalled queries jump (``pnmp.planning.stall_restart``). A query's path is
+the start's trace followed by the goal's trace reversed. The loop runs on numpy arrays; grad T comes from
+``TimeGradients`` (a compiled pass for a few queries on the CPU, the torch pass for many or on a GPU).
+Where the rules are ``plain`` (gradient steps joined by d_g and line of sight only) the descent up to the
+next line-of-sight iteration runs in one compiled call of many steps.
 """
 
 from __future__ import annotations
@@ -29,13 +19,13 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from pnmp.config import PlannerSpec
 from pnmp.model import TimeField
-from pnmp.model.bellman_targets import pieces_for
 from pnmp.model.blas_threads import one_blas_thread
-from pnmp.planning.lookahead import SegmentTest, SpeedArrays, SpreadDirections, lookahead_step
+from pnmp.planning.joins import Joins
+from pnmp.planning.planner_config import PlannerSpec
+from pnmp.planning.stall_restart import StallRestarts
+from pnmp.planning.step_rules import Planning, SegmentTest, SpeedArrays, StepRule, make_step
 from pnmp.planning.time_gradients import TimeGradients
-
 
 
 @dataclass
@@ -79,21 +69,6 @@ class _Traces:
         return np.split(out, np.cumsum(2 * counts)[:-1]), counts - 1
 
 
-def _restart(qs: np.ndarray, qg: np.ndarray, stalled: np.ndarray, env: np.ndarray, spec: PlannerSpec,
-             segment_free: SegmentTest | None, rng: np.random.Generator) -> None:
-    """Move both ends of the ``stalled`` queries by ``stall_jump`` steps in random directions, in place; a
-    checked planner keeps an end whose jump is not along a free segment."""
-    length = spec.stall_jump * spec.beta
-    for q in (qs, qg):
-        u = rng.standard_normal((len(stalled), q.shape[1])).astype(q.dtype)
-        moved = np.clip(q[stalled] + length * u / np.maximum(np.linalg.norm(u, axis=1, keepdims=True), 1e-12),
-                        -0.5, 0.5)
-        if segment_free is not None and spec.checked:
-            blocked = ~segment_free(q[stalled], moved, env[stalled])
-            moved[blocked] = q[stalled][blocked]
-        q[stalled] = moved
-
-
 def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarray, spec: PlannerSpec,
          segment_free: SegmentTest | None = None, speed: SpeedArrays | None = None,
          seed: int = 0) -> PlanResult:
@@ -102,59 +77,30 @@ def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarra
     passes' BLAS products let OpenBLAS's threads fall asleep, to be woken again at a cost: it plans with one
     BLAS thread (``one_blas_thread``). A descent in compiled calls keeps OpenBLAS busy, and its threads."""
     gradients = TimeGradients.of(field)
-    decides = _decides_between_steps(spec, segment_free)
-    stepwise = decides or gradients.compiled_one(len(starts)) is None
+    planning = Planning(gradients, np.shape(starts)[1], spec.beta, seed, segment_free, speed)
+    step, joins = make_step(spec.step, planning), Joins(spec.join, spec.d_g, segment_free)
+    plain = step.plain and joins.plain and spec.restart is None
+    stepwise = not plain or gradients.compiled_one(len(starts)) is None
     with one_blas_thread(len(starts)) if stepwise else nullcontext():
-        return _plan(gradients, starts, goals, env, spec, segment_free, speed, seed, plain=not decides)
-
-
-def _long_steps(spec: PlannerSpec, segment_free: SegmentTest | None) -> bool:
-    """Whether each step is first tried free_beta long (which needs the segment test)."""
-    return spec.free_beta is not None and segment_free is not None
-
-
-def _decides_between_steps(spec: PlannerSpec, segment_free: SegmentTest | None) -> bool:
-    """Whether anything but d_g and line of sight decides between steps (lookahead, stall restarts, long
-    steps, checked joins): else the descent runs in compiled calls of many steps."""
-    return bool(spec.lookahead_directions or spec.stall_window or _long_steps(spec, segment_free)
-                or (spec.checked and segment_free))
+        return _plan(gradients, starts, goals, env, spec, step, joins, seed, plain)
 
 
 def _plan(gradients: TimeGradients, starts: np.ndarray, goals: np.ndarray, env: np.ndarray, spec: PlannerSpec,
-          segment_free: SegmentTest | None, speed: SpeedArrays | None, seed: int, plain: bool) -> PlanResult:
-    """:func:`plan` with the field's passes; ``plain``: nothing but d_g and line of sight decides between
-    steps."""
+          step: StepRule, joins: Joins, seed: int, plain: bool) -> PlanResult:
+    """:func:`plan` with the field's passes and the call's rules; ``plain``: nothing but d_g and line of
+    sight decides between gradient steps."""
     dtype = np.float32 if gradients.dtype == torch.float32 else np.float64
     qs, qg = np.array(starts, dtype), np.array(goals, dtype)
     env = np.asarray(env, np.int64)
     n = len(qs)
-    spread = SpreadDirections(spec.lookahead_directions, qs.shape[1], seed)
-    pieces = pieces_for(spec.beta, spec.beta / spec.lookahead_pieces)
-    rng = None   # the restarts' generator, made at the first restart (a query answered at once needs none)
     traces = _Traces(qs, qg)
     done_at = np.full(n, -1)
-    restarts = np.zeros(n, int)
-    window = spec.stall_window
-    history = [np.linalg.norm(qs - qg, axis=1)]
-
-    def joinable(idx: np.ndarray, close: np.ndarray, any_distance: bool) -> np.ndarray:
-        """Which of the active queries ``idx`` are joined now: those with ends within d_g (``close``; when
-        ``checked``, only by a free segment) and, on a line-of-sight iteration, any whose segment is free."""
-        if segment_free is None:
-            return close
-        joined = np.zeros_like(close) if spec.checked else close.copy()
-        cand = (np.ones_like(close) if any_distance else close) & ~joined
-        if cand.any():
-            sel = idx[cand]
-            joined[cand] = segment_free(qs[sel], qg[sel], env[sel])
-        return joined
-
-    active = np.arange(n)
-    met = joinable(active, history[0] < spec.d_g, spec.straight_first or spec.connect_every > 0)
+    restarts = None if spec.restart is None else StallRestarts(
+        spec.restart, spec.beta, np.linalg.norm(qs - qg, axis=1), seed, joins.segment_free if joins.free_edges else None)
+    met = joins.first(qs, qg, env)
     done_at[met] = 0
-    active = active[~met]
-    every = spec.connect_every if segment_free is not None else 0
-    long_steps = _long_steps(spec, segment_free)
+    active = np.arange(n)[~met]
+    every = joins.every
     it = 1
     while it <= spec.max_iters and len(active):
         if plain and gradients.compiled_one(len(active)) is not None:
@@ -171,46 +117,24 @@ def _plan(gradients: TimeGradients, starts: np.ndarray, goals: np.ndarray, env: 
             active = active[met_at <= 0]
             it += chunk
             if every and (it - 1) % every == 0 and len(active):
-                met = joinable(active, np.zeros(len(active), bool), True)
+                met = joins.joined(qs, qg, env, active, np.zeros(len(active), bool), True)
                 done_at[active[met]] = it - 1
                 active = active[~met]
             continue
-        a_s, a_g, a_e = qs[active], qg[active], env[active]
-        if spec.lookahead_directions or long_steps:   # both ends in one call: the starts' rows, then the goals'
-            here, ends_env = np.concatenate([a_s, a_g]), np.concatenate([a_e, a_e])
-            if long_steps:   # a step of free_beta where its segment is free
-                moved = np.concatenate(gradients.step(a_s, a_g, a_e, spec.free_beta))
-                blocked = ~segment_free(here, moved, ends_env)
-            else:
-                moved, blocked = here.copy(), np.ones(len(here), bool)
-            if blocked.any() and spec.lookahead_directions:   # elsewhere the lookahead's step
-                moved[blocked] = lookahead_step(gradients, here[blocked], np.concatenate([a_g, a_s])[blocked],
-                                                ends_env[blocked], spread.take(int(blocked.sum())), speed,
-                                                spec.beta, pieces, segment_free if spec.free_steps else None)
-            elif blocked.any():   # or one of beta along the same line
-                moved[blocked] = here[blocked] + (spec.beta / spec.free_beta) * (moved[blocked] - here[blocked])
-            qs[active], qg[active] = moved[: len(active)], moved[len(active) :]
-        else:
-            qs[active], qg[active] = gradients.step(a_s, a_g, a_e, spec.beta)
+        qs[active], qg[active] = step.step(qs[active], qg[active], env[active])
         gap = np.linalg.norm(qs - qg, axis=1)
-        if window:
-            history.append(gap.copy())
-            if len(history) > window:
-                stalled = active[history[-window - 1][active] - gap[active] < spec.beta]
-                if len(stalled):
-                    traces.add(stalled, qs[stalled], qg[stalled])   # the step's end, where the jump starts
-                    rng = rng or np.random.default_rng(seed)
-                    _restart(qs, qg, stalled, env, spec, segment_free, rng)
-                    restarts[stalled] += 1
-                    history[-1][stalled] = np.linalg.norm(qs[stalled] - qg[stalled], axis=1)
-                    for h in history[-window - 1 : -1]:
-                        h[stalled] = np.inf
+        if restarts is not None:
+            stalled = restarts.stalled(active, gap)
+            if len(stalled):
+                traces.add(stalled, qs[stalled], qg[stalled])   # the step's end, where the jump starts
+                restarts.restart(qs, qg, env, stalled)
         traces.add(active, qs[active], qg[active])
-        met = joinable(active, gap[active] < spec.d_g, every > 0 and it % every == 0)
+        met = joins.joined(qs, qg, env, active, gap[active] < spec.d_g, every > 0 and it % every == 0)
         done_at[active[met]] = it
         active = active[~met]
         it += 1
     paths, entries = traces.paths()
-    last = entries - restarts   # a restart's iteration records two points: the step's end and the jump's
+    count = np.zeros(n, int) if restarts is None else restarts.restarts
+    last = entries - count   # a restart's iteration records two points: the step's end and the jump's
     reached = done_at >= 0
-    return PlanResult(paths=paths, reached=reached, iterations=last, restarts=restarts)
+    return PlanResult(paths=paths, reached=reached, iterations=last, restarts=count)

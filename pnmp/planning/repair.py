@@ -17,13 +17,26 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
+from pydantic import Field
 
-from pnmp.config import RepairSpec, SmoothingSpec
+from pnmp.config import Seed, Strict
 from pnmp.planning.metrics import segments_free
-from pnmp.planning.smoothing import shortcut
+from pnmp.planning.smoothing import SmoothingSpec, shortcut
 from pnmp.scenes import Scene
 
 _SEEDED: list[int] = []   # OMPL's RNG is seeded once per process (a later seed does not apply)
+
+
+class RepairSpec(Strict):
+    """Repair of a learned planner's failed paths (``pnmp.planning.repair``): the longest free prefix and
+    suffix are kept and the gap between them is joined by OMPL's RRT-Connect, then smoothed. Reported as
+    its own row (``repair_*`` metrics); the method's own row never includes it."""
+
+    enabled: bool = False
+    time_limit_s: float = Field(0.5, gt=0)     # RRT-Connect's budget per repaired query
+    smoothing_time_budget_s: float = Field(0.2, gt=0)   # smoothing's per repaired path (it keeps the planner's
+                                                        # long traces: more vertices than a finished path)
+    seed: Seed = 0                             # of OMPL's random number generator
 
 
 @dataclass

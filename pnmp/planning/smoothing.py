@@ -36,10 +36,22 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
+from pydantic import Field
 
-from pnmp.config import SmoothingSpec
+from pnmp.config import Seed, Strict
 from pnmp.planning.metrics import segments_free
 from pnmp.scenes import Scene
+
+
+class SmoothingSpec(Strict):
+    """Shortcut smoothing of a learned planner's successful paths (``pnmp.planning.smoothing``): a greedy
+    pass to the farthest visible vertex, then random shortcuts between points on the path, each one a
+    straight segment that passes the success check's own segment test. A failed path is left as it is."""
+
+    enabled: bool = True
+    time_budget_s: float = Field(0.05, gt=0)   # seconds per query (a batch of Q queries gets Q times this)
+    max_rounds: int = Field(100, ge=0)         # random-shortcut rounds at most (one try per query and round)
+    seed: Seed = 0                             # of the random shortcuts
 
 
 @dataclass

@@ -6,7 +6,8 @@ Each step draws one end q of the first B / reuse pairs of the batch (T is symmet
 equation holds) and computes the ``horizon``-step target T_B(q, other) of ``pnmp.model.bellman_targets`` with the
 segment cost read from the scheduled S*; the loss is the mean of rho + 1/rho - 2, rho = T / T_B, over a
 pool of the last ``reuse`` steps' targets, so that each target is fitted ``reuse`` times. Its YAML gives
-it the lookahead planner, which steps by the same rule.
+it the planner's ``lookahead`` step rule (``lookahead_step``, registered with this package), which steps by
+the same rule.
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ from torch import Tensor, nn
 from pnmp.config import MethodConfig, TrainConfig
 from pnmp.errors import PnmpError
 from pnmp.methods import Batch, LearnedMethod, ratio_penalty, register, scheduled_speed
+from pnmp.methods.bellman import lookahead_step  # noqa: F401  (registers the planner's lookahead step rule)
 from pnmp.model.bellman_targets import Speed, bellman_target
 from pnmp.model.roadmap import Roadmap
 from pnmp.scenes import Scene

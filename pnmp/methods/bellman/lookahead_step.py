@@ -1,4 +1,4 @@
-"""The lookahead planner's step on numpy arrays: ``best_step``'s rule (``pnmp.model.bellman_targets``) for one step
+"""The lookahead step rule of ``bellman``'s planner, on numpy arrays: ``best_step``'s rule (``pnmp.model.bellman_targets``) for one step
 length beta, without a tensor operation per piece of it.
 
 q <- argmin_q' c(q, q') + T(q', other) over the step of length beta towards the other end and along K
@@ -13,17 +13,16 @@ arrays, every piece of every such candidate in one call.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from typing import Any, Literal
 
 import numpy as np
 import torch
 from numba import njit
+from pydantic import Field
 
-from pnmp.model.bellman_targets import spread_directions
+from pnmp.model.bellman_targets import pieces_for, spread_directions
+from pnmp.planning.step_rules import Planning, SegmentTest, SpeedArrays, StepConfig, StepRule, register
 from pnmp.planning.time_gradients import TimeGradients
-
-SpeedArrays = Callable[[np.ndarray, np.ndarray], np.ndarray]   # (points (N, d), env (N,)) -> S (N,)
-SegmentTest = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]   # (a, b, env) -> (N,) bool
 
 
 class SpreadDirections:
@@ -136,3 +135,43 @@ def lookahead_step(passes: TimeGradients, q: np.ndarray, other: np.ndarray, env:
     tau = np.ones(len(row), np.float32)
     tau[step] = passes.tau_rows(ends[row[step], col[step]], row[step], other, env)
     return _choose(q, ends, other, row, col, at_pieces, tau)
+
+
+@register("lookahead")
+class LookaheadStep(StepRule):
+    class Config(StepConfig):
+        """``directions``: K spread steps of length beta compared with the one towards the other end;
+        ``pieces``: pieces of a step at which S is read for its cost; ``free_only``: only the candidates
+        along a segment the scene's test passes."""
+
+        rule: Literal["lookahead"] = "lookahead"
+        directions: int = Field(8, ge=1, le=1024)
+        pieces: int = Field(4, ge=1, le=1024)
+        free_only: bool = False
+
+        @property
+        def tests_segments(self) -> bool:
+            return self.free_only
+
+        @property
+        def needs_speed(self) -> bool:
+            return True
+
+    def __init__(self, cfg: Any, planning: Planning):
+        super().__init__(cfg, planning)
+        self.spread = SpreadDirections(cfg.directions, planning.dim, planning.seed)
+        self.pieces = pieces_for(planning.beta, planning.beta / cfg.pieces)
+        self.test = planning.segment_free if cfg.free_only else None
+
+    def step(self, qs: np.ndarray, qg: np.ndarray, env: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Both ends in one call: the starts' rows, then the goals'."""
+        moved = self._rows(np.concatenate([qs, qg]), np.concatenate([qg, qs]), np.concatenate([env, env]))
+        return moved[: len(qs)], moved[len(qs) :]
+
+    def instead(self, here: np.ndarray, other: np.ndarray, env: np.ndarray, long: np.ndarray,
+                length: float) -> np.ndarray:
+        return self._rows(here, other, env)
+
+    def _rows(self, here: np.ndarray, other: np.ndarray, env: np.ndarray) -> np.ndarray:
+        return lookahead_step(self.planning.gradients, here, other, env, self.spread.take(len(here)),
+                              self.planning.speed, self.planning.beta, self.pieces, self.test)
