@@ -2,7 +2,7 @@
 planner variant on the evaluate stage's held-out queries, judged by the shared success check.
 
 Variants, each adding to the one before, on the scene's own planner (its beta and d_g): the gradient
-planner; joining by checked segments only; + line-of-sight joins every 5 iterations; + stall restarts
+step rule, no restarts, no line of sight; joining by checked segments only; + line-of-sight joins every 5 iterations; + stall restarts
 (window 50, jumps of 15 steps); + lookahead steps (the Bellman rule on S*, 8 directions); + the
 training's step (beta 0.1, `bellman`'s shortest, d_g 0.15, 5 pieces, jumps of 1.5 steps: the same 0.15);
 + free steps (only candidates along free segments: `bellman`'s planner). Writes
@@ -16,28 +16,26 @@ from __future__ import annotations
 import argparse
 import time
 
-LEVERS = {
-    "gradient": {"checked": False, "connect_every": 0, "stall_window": 0, "lookahead_directions": 0,
-                 "free_steps": False},
-    "checked": {"checked": True},
-    "+ line of sight": {"connect_every": 5},
-    "+ stall restarts": {"stall_window": 50, "stall_jump": 15.0},
-    "+ lookahead": {"lookahead_directions": 8, "lookahead_pieces": 4},
-    "+ training's step": {"beta": 0.1, "d_g": 0.15, "lookahead_pieces": 5, "stall_jump": 1.5},
-    "+ free steps": {"free_steps": True},
+LEVERS = {   # changes to the planner's settings (docs/reference.md, "How the neural planner answers a query")
+    "gradient": {"step": {"rule": "gradient"}, "join": {"checked": False, "line_of_sight_every": 0}, "restart": None},
+    "checked": {"join": {"checked": True}},
+    "+ line of sight": {"join": {"line_of_sight_every": 5}},
+    "+ stall restarts": {"restart": {"window": 50, "jump": 15.0}},
+    "+ lookahead": {"step": {"rule": "lookahead", "directions": 8, "pieces": 4}},
+    "+ training's step": {"beta": 0.1, "d_g": 0.15, "step": {"pieces": 5}, "restart": {"jump": 1.5}},
+    "+ free steps": {"step": {"free_only": True}},
 }
 
 
 def cumulative(levers: dict[str, dict]) -> dict[str, dict]:
     """Each lever's variant: the changes of every lever up to it."""
+    from pnmp.planning.planner_config import merged
+
     out, so_far = {}, {}
     for name, change in levers.items():
-        so_far = {**so_far, **change}
+        so_far = merged(so_far, change)
         out[name] = so_far
     return out
-
-
-VARIANTS = cumulative(LEVERS)
 
 
 def main() -> None:
@@ -49,21 +47,22 @@ def main() -> None:
     from pnmp.model.checkpoint import load_time_field
     from pnmp.planning.evaluation import evaluate_neural
 
+    variants = cumulative(LEVERS)
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--scene", default="maze4")
     parser.add_argument("-m", "--method", action="append", required=True)
     args = parser.parse_args()
     ctx = make_context(args.scene)
     queries = query_set(ctx, None)
-    rows = ["| field | " + " | ".join(VARIANTS) + " |", "|---" * (len(VARIANTS) + 1) + "|"]
+    rows = ["| field | " + " | ".join(variants) + " |", "|---" * (len(variants) + 1) + "|"]
     metrics = {}
     for method in args.method:
         mctx = make_context(args.scene, method=method)
         field, _ = load_time_field(mctx.model_file, device())
         cells = []
-        for name, change in VARIANTS.items():
+        for name, change in variants.items():
             t0 = time.perf_counter()
-            ev = evaluate_neural(ctx.scene, field, queries, ctx.planner.model_copy(update=change), 0)
+            ev = evaluate_neural(ctx.scene, field, queries, ctx.planner.changed(change), 0)
             sr = ev.metrics["success_rate"]
             cells.append(f"{sr:.3f}")
             key = name.replace("+ ", "").replace(" ", "_")

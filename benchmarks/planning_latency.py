@@ -51,8 +51,8 @@ def profile_iteration(field, spec, queries, scene_name: str) -> None:
         jets = timed(lambda: field.tau_jet(ts, tg, te, order=1), 200)
         fused = timed(lambda: torch_pass(ts, tg, te), 200)
     compiled = timed(lambda: grads(s, g, e), 500)
-    one = spec.model_copy(update={"max_iters": 1, "straight_first": False, "lookahead_directions": 0, "checked": False,
-                                  "connect_every": 0})   # one gradient step
+    one = spec.changed({"max_iters": 1, "step": {"rule": "gradient"},
+                        "join": {"straight_first": False, "checked": False, "line_of_sight_every": 0}})   # one gradient step
     loop = timed(lambda: plan(field, s, g, e, one), 300)
     emit(benchmark="planning_latency", scene=scene_name, measure="iteration_profile", queries=1,
          jets_network_and_derivatives_s=jets, torch_pass_s=fused, compiled_pass_s=compiled,
@@ -67,8 +67,9 @@ def profile_iteration(field, spec, queries, scene_name: str) -> None:
         t_comp = timed(lambda: grads.compiled[0](s, g, e), repeat) if grads.compiled and len(grads.compiled) == 1 else None
         emit(benchmark="planning_latency", scene=scene_name, measure="crossover", queries=n,
              torch_pass_s=t_torch, compiled_pass_s=t_comp)
-    if spec.lookahead_directions and grads.compiled:   # tau of a lookahead step's candidates, both ends
-        k, d = spec.lookahead_directions + 1, queries["starts"].shape[1]
+    lookahead = _lookahead(spec)
+    if lookahead is not None and grads.compiled:   # tau of a lookahead step's candidates, both ends
+        k, d = lookahead.directions + 1, queries["starts"].shape[1]
         compiled, torch_only = TimeGradients(field, small_candidates=10**9), TimeGradients(field, small_candidates=0)
         for n in (1, 2, 4, 8, 16, 32, 64, 256, 1024, 4096):
             rng = np.random.default_rng(n)
@@ -82,16 +83,22 @@ def profile_iteration(field, spec, queries, scene_name: str) -> None:
                  compiled_pass_s=timed(lambda: compiled.tau_rows(cand, rows, other, e), repeat))
 
 
+def _lookahead(spec):
+    """The settings of the planner's lookahead step rule (its step or the fallback of a long one), or None."""
+    return next((s for s in (spec.step, getattr(spec.step, "fallback", None)) if s is not None
+                 and s.rule == "lookahead"), None)
+
+
 def neural(scene, field, spec, queries, single: int) -> None:
     from pnmp.planning.evaluation import judge, plan_queries
 
     starts, goals, env = queries["starts"], queries["goals"], queries["env"]
     for n in (1, 64):   # load the compiled code of both passes (a few queries; many, the torch pass's steps)
         plan_queries(scene, field, starts[:n], goals[:n], env[:n], spec)
-    variants = {"neural": spec, "neural_no_straight_first": spec.model_copy(update={"straight_first": False}),
-                "neural_no_line_of_sight": spec.model_copy(update={"connect_every": 0})}
-    if spec.free_beta is not None:   # every step beta S long, as before free_beta
-        variants["neural_short_steps_only"] = spec.model_copy(update={"free_beta": None})
+    variants = {"neural": spec, "neural_no_straight_first": spec.changed({"join": {"straight_first": False}}),
+                "neural_no_line_of_sight": spec.changed({"join": {"line_of_sight_every": 0}})}
+    if spec.step.rule == "free_segment":   # every step the fallback's (beta S long)
+        variants["neural_short_steps_only"] = spec.changed({"step": spec.step.fallback.model_dump()})
     for label, s in variants.items():
         times, iters, ok = [], [], []
         for i in range(min(single, len(env))):
@@ -142,7 +149,7 @@ def work_floor(scene, field, spec, queries) -> None:
         r = plan_queries(scene, field, queries["starts"], queries["goals"], queries["env"], spec)
     finally:
         del grads.tau_rows
-    gradient_steps = spec.free_beta is not None or not spec.lookahead_directions
+    gradient_steps = spec.step.rule != "lookahead"
     pairs = int(r.iterations.sum()) if gradient_steps else 0
     dims = grads.compiled[0].dims   # (out, in, offset) per layer: the encoder's, then the generator's
     n_enc = 2 + 2 * grads.compiled[0].n_enc
@@ -173,7 +180,8 @@ def work_floor(scene, field, spec, queries) -> None:
 def before(scene, field, spec, queries, single: int, commit: str) -> None:
     """The planner of an earlier commit (its ``pnmp/planning/planner.py``, read with ``git show``) on the
     same model and queries, one query at a time and batched, with the segment test it was given then
-    (only for ``checked`` planners)."""
+    (only for ``checked`` planners). The commit's planner takes this planner's settings: one with the
+    planner's step rules (``pnmp.planning.planner_config``)."""
     import importlib.util
     import subprocess
     import tempfile
@@ -191,9 +199,9 @@ def before(scene, field, spec, queries, single: int, commit: str) -> None:
         module_spec = importlib.util.spec_from_file_location("planner_before", path)
         old = sys.modules["planner_before"] = importlib.util.module_from_spec(module_spec)   # for its dataclass
         module_spec.loader.exec_module(old)
-    old_spec = spec.model_copy(update={"straight_first": False})
-    test = (lambda a, b, e: segments_free(scene, e, a, b)) if spec.checked else None  # noqa: E731
-    speed = SpeedOracle(scene) if spec.lookahead_directions else None
+    old_spec = spec.changed({"join": {"straight_first": False}})
+    test = (lambda a, b, e: segments_free(scene, e, a, b)) if spec.join.checked else None  # noqa: E731
+    speed = SpeedOracle(scene) if spec.step.needs_speed else None
     starts, goals, env = queries["starts"], queries["goals"], queries["env"]
     times, iters = [], []
     for i in range(min(single, len(env))):

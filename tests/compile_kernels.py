@@ -8,7 +8,7 @@ import numpy as np
 from pnmp.boxes import box_signed_distance, boxes_segments_free
 from pnmp.config import ModelConfig
 from pnmp.model import TimeField
-from pnmp.planning.lookahead import lookahead_step
+from pnmp.methods.bellman.lookahead_step import lookahead_step
 from pnmp.planning.time_gradients import TimeGradients
 
 

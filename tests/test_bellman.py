@@ -8,11 +8,12 @@ import numpy as np
 import pytest
 import torch
 
-from pnmp.config import ModelConfig, PlannerSpec
+from pnmp.config import ModelConfig
 from pnmp.errors import PnmpError
 from pnmp.model.bellman_targets import bellman_target, pieces_for, segment_cost
 from pnmp.planning.metrics import check_path, segments_free
 from pnmp.planning.planner import plan
+from pnmp.planning.planner_config import PlannerSpec
 from pnmp.methods.bellman import Bellman
 from pnmp.model.network import TimeField
 from pnmp.scenes.speed import speeds
@@ -124,9 +125,9 @@ def test_checked_planner_joins_only_through_free_segments_and_restarts_stalls():
     # T = |q_g - q_s| walks both ends along the blocked straight line; unchecked, some meet inside a wall
     unchecked = plan(UnitTau(), starts, goals, env, spec)
     assert not segments_free(scene, env[unchecked.reached], *_joins(unchecked)).all()
-    checked = plan(UnitTau(), starts, goals, env, spec.model_copy(update={"checked": True}), test)
+    checked = plan(UnitTau(), starts, goals, env, spec.changed({"join": {"checked": True}}), test)
     assert checked.reached.any() and segments_free(scene, env[checked.reached], *_joins(checked)).all()
-    restarting = spec.model_copy(update={"checked": True, "stall_window": 20})
+    restarting = spec.changed({"join": {"checked": True}, "restart": {"window": 20}})
     assert plan(UnitTau(), starts, goals, env, restarting, test).restarts.sum() > 0
 
 
@@ -146,12 +147,17 @@ def _edges(result, env) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return tuple(np.concatenate(part) for part in zip(*edges))
 
 
+LOOKAHEAD = {"rule": "lookahead", "directions": 8, "pieces": 5, "free_only": True}
+
+
 def test_long_gradient_steps_first_then_the_lookahead():
-    """With ``free_beta``, a lookahead planner takes a gradient step of free_beta where its segment is free and
-    the lookahead's step of beta where it is not: every edge of a reached path free, long ones and short ones."""
+    """With the ``free_segment`` step rule and the lookahead as its fallback, the planner takes a gradient step
+    of the long length where its segment is free and the lookahead's step of beta where it is not: every edge
+    of a reached path free, long ones and short ones."""
     scene, starts, goals, env = _maze_queries()
-    spec = PlannerSpec(beta=0.05, free_beta=0.15, d_g=0.07, max_iters=120, checked=True, free_steps=True,
-                       stall_window=10, stall_jump=4, lookahead_directions=8, lookahead_pieces=5)
+    spec = PlannerSpec.model_validate({"beta": 0.05, "d_g": 0.07, "max_iters": 120, "join": {"checked": True},
+                                       "step": {"rule": "free_segment", "length": 0.15, "fallback": LOOKAHEAD},
+                                       "restart": {"window": 10, "jump": 4}})
     test = lambda s, g, e: segments_free(scene, e, s, g)  # noqa: E731
     result = plan(UnitTau(), starts, goals, env, spec, test, lambda p, e: speeds(scene, p, e))
     assert result.reached.any()
@@ -160,25 +166,25 @@ def test_long_gradient_steps_first_then_the_lookahead():
     steps = lambda r: np.concatenate([np.linalg.norm(np.diff(p, axis=0), axis=1) for p in r.paths])  # noqa: E731
     lengths = steps(result)
     assert np.isclose(lengths, 0.15, atol=1e-5).sum() > 10 and np.isclose(lengths, 0.05, atol=1e-5).sum() > 10
-    plain = plan(UnitTau(), starts, goals, env, spec.model_copy(update={"free_beta": None}), test,
+    plain = plan(UnitTau(), starts, goals, env, spec.changed({"step": LOOKAHEAD}), test,
                  lambda p, e: speeds(scene, p, e))
     assert not np.isclose(steps(plain), 0.15, atol=1e-5).any()
 
 
 def test_free_steps_and_restarts_leave_every_edge_of_a_path_free():
-    """A lookahead planner with ``free_steps`` that restarts stalled pairs: every edge of every reached path
+    """A lookahead planner with ``free_only`` that restarts stalled pairs: every edge of every reached path
     passes the segment test (a restart records where its jump starts, so the path holds the tested
     jump, not a step and a jump in one edge); the iterations count iterations, not recorded points."""
     scene, starts, goals, env = _maze_queries()
-    spec = PlannerSpec(beta=0.05, d_g=0.07, max_iters=120, checked=True, free_steps=True, stall_window=10,
-                       stall_jump=3, lookahead_directions=8, lookahead_pieces=5)
+    spec = PlannerSpec.model_validate({"beta": 0.05, "d_g": 0.07, "max_iters": 120, "step": LOOKAHEAD,
+                                       "join": {"checked": True}, "restart": {"window": 10, "jump": 3}})
     result = plan(UnitTau(), starts, goals, env, spec, lambda s, g, e: segments_free(scene, e, s, g),
                   lambda p, e: speeds(scene, p, e))
     assert result.restarts.sum() > 0 and result.reached.any()
     a, b, e = _edges(result, env)
     assert segments_free(scene, e, a, b).all()
     lengths = np.concatenate([np.linalg.norm(np.diff(p, axis=0), axis=1) for p in result.paths])
-    jumps = np.abs(lengths - spec.stall_jump * spec.beta) < 1e-5   # the jumps themselves are edges
+    jumps = np.abs(lengths - spec.restart.jump * spec.beta) < 1e-5   # the jumps themselves are edges
     assert jumps.sum() >= result.restarts.sum() / 2   # each restart jumps both ends (unless blocked or clipped)
     assert (result.iterations[~result.reached] == spec.max_iters).all()
 
@@ -228,7 +234,7 @@ def test_lookahead_steps_around_what_the_gradient_walks_into(wall_scene):
     gradient = plan_queries(scene, UnitTau(), start, goal, np.zeros(1, int), spec)
     assert not scene.is_free(0, gradient.paths[0][1:2])[0]        # one step of -grad T lands in the wall
     lookahead = plan_queries(scene, UnitTau(), start, goal, np.zeros(1, int),
-                             spec.model_copy(update={"lookahead_directions": 8}))
+                             spec.changed({"step": {"rule": "lookahead", "directions": 8}}))
     step = lookahead.paths[0][1]
     assert scene.is_free(0, step[None])[0] and abs(np.linalg.norm(step - start[0]) - 0.03) < 1e-6
 
@@ -274,7 +280,7 @@ def test_planner_lookahead_decides_as_best_step(per_environment):
     towards the other end."""
     from pnmp.model.bellman_targets import best_step, spread_directions
     from pnmp.model.network import build_field
-    from pnmp.planning.lookahead import lookahead_step
+    from pnmp.methods.bellman.lookahead_step import lookahead_step
     from pnmp.planning.time_gradients import TimeGradients
 
     scene = load_scene("maze4")   # 8 environments, walls 0.04 thick

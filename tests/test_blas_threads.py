@@ -7,12 +7,13 @@ import numpy as np
 import pytest
 from threadpoolctl import ThreadpoolController
 
-from pnmp.config import ModelConfig, PlannerSpec
+from pnmp.config import ModelConfig
 from pnmp.model import TimeField
 from pnmp.model.network import PerEnvironmentField
 from pnmp.model.blas_threads import one_blas_thread
 from pnmp.model.cpu_pass import BLAS_ROWS
 from pnmp.planning.planner import plan
+from pnmp.planning.planner_config import PlannerSpec
 
 
 def _openblas_threads() -> list[int]:
@@ -47,7 +48,7 @@ def test_a_batch_plans_with_one_openblas_thread_and_gives_the_counts_back(two_op
     starts, goals = rng.uniform(-0.4, 0.4, (2, queries, 2))
     cfg = ModelConfig(fourier_features=8, encoder_width=8, encoder_blocks=1, generator_blocks=1)
     model = field_type(2, 2, cfg).eval()
-    spec = PlannerSpec(beta=0.03, d_g=0.05, max_iters=3, checked=checked)
+    spec = PlannerSpec(beta=0.03, d_g=0.05, max_iters=3, join={"checked": checked})
     plan(model, starts, goals, np.arange(queries) % 2, spec, segment_free)
     assert seen and set(seen) == {inside}
     assert set(_openblas_threads()) == {2}

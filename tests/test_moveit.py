@@ -137,7 +137,7 @@ environments:
   - {moveit_scene: scenes/scene0000.yaml}
   - {moveit_scene: scenes/scene0001.yaml}
 d_max: 0.041666666666666664
-planner: {beta: 0.02, d_g: 0.04, max_iters: 300, straight_first: false}
+planner: {beta: 0.02, d_g: 0.04, max_iters: 300, join: {straight_first: false}}
 presets:
   smoke:
     data: {pairs_per_env: 600, candidate_batch: 5000}
@@ -430,7 +430,7 @@ def test_sample_label_train_evaluate_and_plan_on_the_moveit_world(world, tmp_pat
     both = runner.invoke(app, ["plan", "--scene", str(world), "--preset", "smoke", "--request", request, "--start", "0,0,0"])
     assert both.exit_code == 2 and "--start and --goal, or --request" in both.output
     result = runner.invoke(app, ["plan", "--scene", str(world), "--preset", "smoke", "--out", str(out),
-                                 "--request", request, "--set", "evaluate.planner.straight_first=true"])
+                                 "--request", request, "--set", "evaluate.planner.join.straight_first=true"])
     _ok(result)
     planned = json.loads(result.output.splitlines()[-1])
     assert planned["success"] and planned["trajectory"] == str(out)
@@ -446,7 +446,7 @@ def test_sample_label_train_evaluate_and_plan_on_the_moveit_world(world, tmp_pat
     scaled.write_text(yaml.safe_dump(yaml.safe_load(Path(request).read_text())
                                      | {"max_velocity_scaling_factor": 0.5, "max_acceleration_scaling_factor": 0.25}))
     _ok(runner.invoke(app, ["plan", "--scene", str(world), "--preset", "smoke", "--out", str(out),
-                            "--request", str(scaled), "--set", "evaluate.planner.straight_first=true"]))
+                            "--request", str(scaled), "--set", "evaluate.planner.join.straight_first=true"]))
     _, slow = read_trajectory(out)
     assert slow.excess(Limits(np.full(3, 0.5), np.full(3, 0.5))) <= 1 + 1e-9
     assert slow.times[-1] == pytest.approx(2 * timed.times[-1])   # both factors halve the time scale

@@ -6,7 +6,7 @@ import pytest
 import torch
 from numba import njit
 
-from pnmp.config import ModelConfig, PlannerSpec, SceneConfig
+from pnmp.config import ModelConfig, SceneConfig
 from pnmp.model import TimeField
 from pnmp.model.cpu_pass import BLAS_ROWS
 from pnmp.model.float32_math import exp_nonpositive, log1p_unit, sin_cos
@@ -15,6 +15,7 @@ from pnmp.model.network import PerEnvironmentField
 from pnmp.model.reference import autograd_tau_derivatives, autograd_time_gradients
 from pnmp.planning.metrics import segments_free
 from pnmp.planning.planner import plan
+from pnmp.planning.planner_config import PlannerSpec
 from pnmp.planning.time_gradients import SMALL_BATCH, TimeGradients
 from pnmp.scenes import build_scene
 from pnmp.scenes.environment import BoxEnvironment
@@ -119,7 +120,7 @@ def test_the_compiled_descent_takes_the_loops_steps(n):
     left: the same ends at every iteration, and the same iteration of meeting, as stepping in a loop here."""
     model = TimeField(2, 1, CFG).eval()
     xs, xg, env = (a.numpy() for a in _queries(2, n, 1, seed=3))
-    spec = PlannerSpec(beta=0.03, d_g=0.05, max_iters=24, straight_first=False)
+    spec = PlannerSpec(beta=0.03, d_g=0.05, max_iters=24, join={"straight_first": False})
     got = plan(model, xs, xg, env, spec)
     grads, qs, qg = TimeGradients.of(model), xs.copy(), xg.copy()
     met, traces = np.full(len(xs), -1), [(qs.copy(), qg.copy())]
@@ -189,12 +190,13 @@ def test_straight_segment_first_answers_free_queries_at_iteration_zero():
     assert result.iterations.tolist()[0] == 0 and result.iterations.tolist()[2] == 0
     assert result.iterations[1] > 0
     np.testing.assert_allclose(result.paths[0], np.stack([starts[0], goals[0]]).astype(np.float32))
-    off = plan(model, starts, goals, env, spec.model_copy(update={"straight_first": False, "connect_every": 0}), test)
+    off = plan(model, starts, goals, env, spec.changed({"join": {"straight_first": False, "line_of_sight_every": 0}}), test)
     assert (off.iterations > 0).all()
 
 
 def test_long_steps_are_taken_along_free_segments_only():
-    """With ``free_beta``, a step is free_beta long where its segment is free and beta long where it is not:
+    """With the ``free_segment`` step rule, a step is its length long where its segment is free and beta long
+    where it is not:
     ends pointed at each other (tau = 1, so every step is the step length) step long in the open and short
     at a wall; in the open they meet in a third of the iterations that steps of beta take."""
     scene = build_scene(SceneConfig.model_validate(
@@ -203,7 +205,8 @@ def test_long_steps_are_taken_along_free_segments_only():
     starts, goals = np.array([[-0.4, -0.2], [-0.4, 0.3]]), np.array([[0.4, -0.2], [0.4, 0.3]])   # across the wall; in the open
     env = np.zeros(2, int)
     test = lambda a, b, e: segments_free(scene, e, a, b)  # noqa: E731
-    spec = PlannerSpec(beta=0.02, free_beta=0.06, d_g=0.07, max_iters=30, straight_first=False, connect_every=0)
+    spec = PlannerSpec(beta=0.02, d_g=0.07, max_iters=30, step={"rule": "free_segment", "length": 0.06},
+                       join={"straight_first": False, "line_of_sight_every": 0})
     result = plan(UnitTau(), starts, goals, env, spec, test)
     trace = result.paths[0][: result.iterations[0] + 1]              # the start's end, across the wall
     lengths = np.linalg.norm(np.diff(trace, axis=0), axis=1)
@@ -212,14 +215,14 @@ def test_long_steps_are_taken_along_free_segments_only():
     assert test(trace[:-1][long], trace[1:][long], env[:1].repeat(long.sum())).all()
     short = trace[:-1][~long]                                         # where a long step would not be free
     assert not test(short, short + [0.06, 0.0], env[:1].repeat(len(short))).any()
-    plain = plan(UnitTau(), starts[1:], goals[1:], env[1:], spec.model_copy(update={"free_beta": None}), test)
+    plain = plan(UnitTau(), starts[1:], goals[1:], env[1:], spec.changed({"step": {"rule": "gradient"}}), test)
     assert result.iterations[1] == 7 and plain.iterations[0] == 19   # gaps 0.8 - 0.12 k and 0.8 - 0.04 k below 0.07
-    with pytest.raises(ValueError, match="free_beta"):
-        PlannerSpec(beta=0.03, free_beta=0.03)
+    with pytest.raises(ValueError, match="step.length"):
+        PlannerSpec(beta=0.03, step={"rule": "free_segment", "length": 0.03})
 
 
 def test_line_of_sight_in_compiled_chunks_decides_as_the_loop(monkeypatch):
-    """With ``connect_every`` k, a few queries descend in compiled calls of up to k steps and are joined at
+    """With ``join.line_of_sight_every`` k, a few queries descend in compiled calls of up to k steps and are joined at
     every k-th iteration when their segment is free: the same iterations and paths as the loop that steps
     one iteration at a time (the torch pass) and tests the segment at the same iterations."""
     scene = build_scene(SceneConfig.model_validate(
@@ -232,7 +235,7 @@ def test_line_of_sight_in_compiled_chunks_decides_as_the_loop(monkeypatch):
     env = np.zeros(10, int)
     test = lambda a, b, e: segments_free(scene, e, a, b)  # noqa: E731
     model = TimeField(2, 1, CFG).eval()
-    spec = PlannerSpec(beta=0.03, d_g=0.05, max_iters=60, connect_every=3)
+    spec = PlannerSpec(beta=0.03, d_g=0.05, max_iters=60, join={"line_of_sight_every": 3})
     chunked = plan(model, xs, xg, env, spec, test)
     monkeypatch.setattr(TimeGradients, "compiled_one", lambda self, n: None)
     looped = plan(model, xs, xg, env, spec, test)

@@ -9,14 +9,14 @@ import time
 import numpy as np
 import pytest
 
-from pnmp.config import PlannerSpec, RepairSpec, SmoothingSpec, planner_spec
 from pnmp.errors import PnmpError
 from pnmp.planning.evaluation import Evaluation, judge, postprocess, summarise
 from pnmp.planning.metrics import check_path
 from pnmp.polyline import densify
 from pnmp.planning.planner import PlanResult
-from pnmp.planning.repair import free_ends, repair
-from pnmp.planning.smoothing import shortcut
+from pnmp.planning.planner_config import PlannerSpec, planner_spec
+from pnmp.planning.repair import RepairSpec, free_ends, repair
+from pnmp.planning.smoothing import SmoothingSpec, shortcut
 from pnmp_app.compare import derived_rows
 from pnmp_app.conf import load_run_config, load_scene, load_scene_config
 
@@ -142,7 +142,7 @@ def test_smoothing_and_repair_are_set_per_method_and_by_set(wall_scene):
                                                              "evaluate.planner.repair.enabled=true"])
     spec = planner_spec(config, path, run)
     assert spec.smoothing == SmoothingSpec(enabled=False, time_budget_s=0.05) and spec.repair.enabled
-    assert spec.lookahead_directions == 8   # the method's other planner keys kept
+    assert spec.step.fallback.directions == 8   # the method's other planner keys kept
     assert PlannerSpec().smoothing.enabled and not PlannerSpec().repair.enabled
     run = load_run_config(config, path, "smoke", "bellman", ["evaluate.planner.smoothing.rounds=3"])
     with pytest.raises(PnmpError, match=r"smoothing\.rounds: unknown key"):

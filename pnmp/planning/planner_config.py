@@ -46,6 +46,10 @@ class PlannerSpec(Strict):
         """Whether the planner needs the scene's segment test."""
         return self.step.tests_segments or self.join.tests_segments
 
+    def changed(self, changes: dict[str, Any]) -> PlannerSpec:
+        """This planner with ``changes`` (:func:`merged`), validated."""
+        return PlannerSpec.model_validate(merged(self.model_dump(), changes))
+
 
 def merged(base: dict[str, Any], changes: dict[str, Any]) -> dict[str, Any]:
     """``base`` with ``changes``, section by section (a dict in both is merged key by key, at any depth),
