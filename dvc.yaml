@@ -36,6 +36,7 @@ stages:
         - pnmp/grid.py
         - pnmp/methods
         - pnmp/model
+        - pnmp/planner_steps.py
         - pnmp/registry.py
         - pnmp/robots
         - pnmp/scenes
@@ -76,6 +77,7 @@ stages:
         - pnmp/grid.py
         - pnmp/methods
         - pnmp/model
+        - pnmp/planner_steps.py
         - pnmp/registry.py
         - pnmp/robots
         - pnmp/scenes
@@ -117,6 +119,7 @@ stages:
         - pnmp/grid.py
         - pnmp/methods
         - pnmp/model
+        - pnmp/planner_steps.py
         - pnmp/ompl_planning.py
         - pnmp/planning
         - pnmp/polyline.py
@@ -164,6 +167,7 @@ stages:
       - pnmp/grid.py
       - pnmp/methods
       - pnmp/model
+      - pnmp/planner_steps.py
       - pnmp/polyline.py
       - pnmp/registry.py
       - pnmp/robots
@@ -213,6 +217,7 @@ stages:
       - pnmp/grid.py
       - pnmp/methods
       - pnmp/model
+      - pnmp/planner_steps.py
       - pnmp/ompl_planning.py
       - pnmp/planning
       - pnmp/polyline.py
@@ -272,6 +277,7 @@ stages:
       - pnmp/grid.py
       - pnmp/methods
       - pnmp/model
+      - pnmp/planner_steps.py
       - pnmp/ompl_planning.py
       - pnmp/planning
       - pnmp/polyline.py
@@ -319,6 +325,7 @@ stages:
       - pnmp/grid.py
       - pnmp/methods
       - pnmp/model
+      - pnmp/planner_steps.py
       - pnmp/polyline.py
       - pnmp/registry.py
       - pnmp/robots
@@ -368,6 +375,7 @@ stages:
       - pnmp/grid.py
       - pnmp/methods
       - pnmp/model
+      - pnmp/planner_steps.py
       - pnmp/ompl_planning.py
       - pnmp/planning
       - pnmp/polyline.py
@@ -425,6 +433,7 @@ stages:
       - pnmp/grid.py
       - pnmp/methods
       - pnmp/model
+      - pnmp/planner_steps.py
       - pnmp/ompl_planning.py
       - pnmp/planning
       - pnmp/polyline.py
@@ -485,6 +494,7 @@ stages:
       - pnmp/grid.py
       - pnmp/methods
       - pnmp/model
+      - pnmp/planner_steps.py
       - pnmp/ompl_planning.py
       - pnmp/planning
       - pnmp/polyline.py
@@ -525,6 +535,7 @@ stages:
         - pnmp/grid.py
         - pnmp/methods
         - pnmp/model
+        - pnmp/planner_steps.py
         - pnmp/ompl_planning.py
         - pnmp/planning
         - pnmp/polyline.py

@@ -41,7 +41,7 @@ def cumulative(levers: dict[str, dict]) -> dict[str, dict]:
 def main() -> None:
     from pnmp_app.context import make_context
     from pnmp_app.trained import device
-    from pnmp_app.evaluate import query_set
+    from pnmp_app.evaluate import query_set, run_planner
     from pnmp_app.tracking import log_metrics, stage_run
     from pnmp.atomic import atomic_path
     from pnmp.model.checkpoint import load_time_field
@@ -62,7 +62,7 @@ def main() -> None:
         cells = []
         for name, change in variants.items():
             t0 = time.perf_counter()
-            ev = evaluate_neural(ctx.scene, field, queries, ctx.planner.changed(change), 0)
+            ev = evaluate_neural(ctx.scene, field, queries, run_planner(ctx).changed(change), 0)
             sr = ev.metrics["success_rate"]
             cells.append(f"{sr:.3f}")
             key = name.replace("+ ", "").replace(" ", "_")

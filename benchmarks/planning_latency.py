@@ -278,7 +278,7 @@ def classical(scene, queries, n: int, time_limit: float) -> None:
 def main() -> None:
     from pnmp_app.context import make_context
     from pnmp_app.trained import trained_field
-    from pnmp_app.evaluate import query_set
+    from pnmp_app.evaluate import query_set, run_planner
 
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--scene", default="c3d")
@@ -294,7 +294,7 @@ def main() -> None:
     ctx = make_context(args.scene, args.preset, args.method, args.set)
     field, _ = trained_field(ctx)
     queries = query_set(ctx, None)
-    spec = ctx.planner
+    spec = run_planner(ctx)
     emit(benchmark="planning_latency", scene=ctx.scene.name, measure="setup", method=args.method,
          queries=len(queries["env"]), threads=torch.get_num_threads(), device=str(next(field.parameters()).device))
     profile_iteration(field, spec, queries, ctx.scene.name)

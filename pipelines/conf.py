@@ -20,7 +20,6 @@ from pydantic import ValidationError
 from pnmp.config import BaselineConfig, MethodConfig, RunConfig, SceneConfig, check_name, validation_error
 from pnmp.errors import PnmpError, cut, short_repr
 from pnmp.files import is_file, parse_yaml, read_yaml
-from pnmp.planning.planner_config import scene_planner
 from pnmp.scenes import Scene
 from pnmp.scenes.scene import build_scene
 
@@ -62,11 +61,9 @@ def config_argument(folder: str, path: Path) -> str:
 def load_scene_config(scene: str) -> tuple[SceneConfig, Path]:
     path = config_file("scenes", scene, "--scene")
     try:
-        config = SceneConfig.model_validate(read_yaml(path))
+        return SceneConfig.model_validate(read_yaml(path)), path
     except ValidationError as exc:
         raise validation_error(str(path), exc) from None
-    scene_planner(config, path)   # its planner checked now, as every other key
-    return config, path
 
 
 def load_scene(scene: str, cache_dir: Path | None = None) -> Scene:

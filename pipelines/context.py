@@ -11,7 +11,6 @@ from pathlib import Path
 from pnmp.config import RunConfig
 from pnmp.errors import PnmpError
 from pnmp.files import read_yaml
-from pnmp.planning.planner_config import PlannerSpec, planner_spec
 from pnmp.scenes import Scene, build_scene
 from pnmp_app.conf import load_run_config, load_scene_config
 
@@ -36,11 +35,6 @@ class StageContext:
         if self.run.method is None:
             raise PnmpError("--method: this stage needs a learned method (conf/methods)")
         return self.run.method.name
-
-    @property
-    def planner(self) -> PlannerSpec:
-        """The scene's planner with this run's ``evaluate.planner`` changes."""
-        return planner_spec(self.scene.config, self.scene.source, self.run)
 
     def _output(self, *parts: str) -> Path:
         """``root/parts``, or a one-line error when it would lie outside the project root (checked on the

@@ -13,11 +13,11 @@ from pnmp.baselines import make_baseline
 from pnmp_app.conf import load_baseline_config
 from pnmp_app.queries import QuerySet, load, unfiltered_metrics, unfiltered_note
 from pnmp_app.summary import write_summary
-from pnmp.planning.planner_config import PlannerSpec
 from pnmp.model import TimeField
 from pnmp.planning.evaluation import Evaluation, evaluate_neural
 from pnmp.planning.field_error import ReferenceTimes, field_error, field_error_supported, fmm_reference
 from pnmp.planning.path_store import save_paths
+from pnmp.planning.planner_config import PlannerSpec, planner_spec
 from pnmp.planning.user_queries import load_queries
 from pnmp.planning.trajectory import arm_trajectory, write_trajectory
 from pnmp.viz.path_picture import path_picture
@@ -43,6 +43,12 @@ def field_reference(ctx: StageContext) -> list[ReferenceTimes] | None:
     return fmm_reference(ctx.scene, ctx.run.field_error, fmm_grid(ctx)) if field_error_supported(ctx.scene) else None
 
 
+def run_planner(ctx: StageContext) -> PlannerSpec:
+    """The scene's planner with the method's and then the run's ``evaluate.planner`` changes; a bad key is a
+    one-line error naming the file."""
+    return planner_spec(ctx.scene.config, ctx.scene.source, ctx.run)
+
+
 def without_repair(planner: PlannerSpec, smoothing: bool = True) -> PlannerSpec:
     """``planner`` without the repairing planner (and without smoothing when ``smoothing`` is False): what
     success alone needs, since neither changes the method's own verdicts."""
@@ -56,7 +62,7 @@ def measure(ctx: StageContext, field: TimeField, queries: dict[str, np.ndarray],
             planner: PlannerSpec | None = None) -> tuple[Evaluation, dict[str, float]]:
     """Plan ``queries`` with ``field`` by ``planner`` (default: the run's) and judge the paths
     (``evaluate_neural``), plus the field error ``field_mae`` against ``reference`` when given."""
-    ev = evaluate_neural(ctx.scene, field, queries, planner or ctx.planner, single_query_samples, progress)
+    ev = evaluate_neural(ctx.scene, field, queries, planner or run_planner(ctx), single_query_samples, progress)
     metrics = dict(ev.metrics)
     if reference is not None:
         metrics["field_mae"] = field_error(field, reference)
@@ -67,11 +73,12 @@ def dropped_success(ctx: StageContext, field: TimeField, qs: QuerySet) -> np.nda
     """Which of the set's dropped candidates ``field`` solves (for ``success_rate_unfiltered``)."""
     if qs.dropped is None or not len(qs.dropped["env"]):
         return np.zeros(0, bool)
-    ev, _ = measure(ctx, field, qs.dropped, 0, None, planner=without_repair(ctx.planner, smoothing=False))
+    ev, _ = measure(ctx, field, qs.dropped, 0, None, planner=without_repair(run_planner(ctx), smoothing=False))
     return np.array([c.success for c in ev.checks])
 
 
 def run(ctx: StageContext, queries_file: str | None = None) -> dict[str, float]:
+    run_planner(ctx)   # the planner's settings checked before the queries and the model
     qs = held_out(ctx, queries_file) if queries_file else None   # a user's file is checked before the model
     field, meta = trained_field(ctx)
     qs = qs or held_out(ctx, None)

@@ -18,6 +18,7 @@ from pnmp.planning.metrics import check_path
 from pnmp.planning.moveit_requests import request_ends, request_scaling
 from pnmp.planning.timing import Limits
 from pnmp.planning.evaluation import plan_queries
+from pnmp.planning.planner_config import planner_spec
 from pnmp.planning.smoothing import shortcut
 from pnmp.planning.trajectory import arm_limits, arm_trajectory, check_format, write_trajectory
 from pnmp.viz.path_picture import path_picture
@@ -62,7 +63,7 @@ def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot
     ctx.scene.check_point(env, s, given_by[0])
     ctx.scene.check_point(env, g, given_by[1])
     field, _ = trained_field(ctx)
-    spec = ctx.planner
+    spec = planner_spec(ctx.scene.config, ctx.scene.source, ctx.run)
     t0 = time.perf_counter()
     result = plan_queries(ctx.scene, field, s[None], g[None], np.array([env]), spec)
     path = result.paths[0] if result.reached[0] else None

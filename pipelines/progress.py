@@ -15,7 +15,7 @@ from pathlib import Path
 from pnmp.bars import track
 from pnmp_app.context import StageContext
 from pnmp_app.trained import trained_field
-from pnmp_app.evaluate import field_reference, measure, query_set, without_repair
+from pnmp_app.evaluate import field_reference, measure, query_set, run_planner, without_repair
 from pnmp_app.tracking import log_artifact_as, log_metrics, stage_run
 from pnmp.atomic import write_json
 from pnmp.errors import PnmpError
@@ -45,7 +45,7 @@ def run(ctx: StageContext) -> list[dict[str, float]]:
     with stage_run(ctx, "progress", note=note) as (client, run_id):
         for path in track(files, description=f"evaluating {len(files)} snapshots of {ctx.method}"):
             field, meta = trained_field(ctx, path)
-            ev, metrics = measure(ctx, field, queries, 0, reference, planner=without_repair(ctx.planner))
+            ev, metrics = measure(ctx, field, queries, 0, reference, planner=without_repair(run_planner(ctx)))
             row = {"snapshot": path.name, **{k: meta[k] for k in SNAPSHOT_KEYS},
                    **{k: metrics[k] for k in METRIC_KEYS if k in metrics}}
             rows.append(row)

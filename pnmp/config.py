@@ -168,7 +168,7 @@ class SceneConfig(Strict):
     d_min: float | None = Field(None, gt=0)   # None: chosen so that S* never prefers crossing an obstacle
     speed_check: bool | None = None           # null: on for a point robot, off for a robot; false: d_min as
                                               # set, or d_max / 10 (the paper's), unchecked
-    planner: FreeForm = {}   # the planner's settings (pnmp.planning.planner_config.PlannerSpec), checked on loading
+    planner: dict[str, Any] = {}   # PlannerSpec keys (pnmp.planning.planner_config), checked by the stages that plan
     plan_view_z: float | None = Field(None, ge=-0.5, le=0.5)  # 3-D: draw paths over the cut at this height
     presets: dict[str, dict[str, Any]] = {}
     # per method type, settings merged over the method's file for this scene (the step lengths of a 6-D

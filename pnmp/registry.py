@@ -15,7 +15,10 @@ from pnmp.errors import PnmpError
 
 
 class Registry:
-    def __init__(self, kind: str, package: str, entry_points: str | None = None):
+    """Plug-ins of one ``kind``: the modules of ``package``, imported on first lookup (None: those that the
+    modules registering into it registered as they were imported), and those of the entry-point group."""
+
+    def __init__(self, kind: str, package: str | None, entry_points: str | None = None):
         self.kind, self.package, self.entry_points = kind, package, entry_points
         self._items: dict[str, Any] = {}
         self._loaded = False
@@ -31,9 +34,10 @@ class Registry:
         """Import the package's modules and load the entry points, once."""
         if self._loaded:
             return
-        pkg = importlib.import_module(self.package)
-        for mod in pkgutil.iter_modules(pkg.__path__):
-            importlib.import_module(f"{self.package}.{mod.name}")
+        if self.package is not None:
+            pkg = importlib.import_module(self.package)
+            for mod in pkgutil.iter_modules(pkg.__path__):
+                importlib.import_module(f"{self.package}.{mod.name}")
         if self.entry_points:
             for ep in importlib.metadata.entry_points(group=self.entry_points):
                 try:

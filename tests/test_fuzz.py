@@ -37,6 +37,9 @@ class Case:
     files: dict[str, str | bytes] = field(default_factory=dict)
 
 
+PLANS = ("evaluate", "-s", "s.yaml", "-p", "smoke", "-m", "pntfields")   # a stage that plans
+
+
 def scene(name: str, body: str, *args: str, needle: str, extra: dict | None = None) -> Case:
     """``pnmp sample`` (or ``args``) on the scene file ``body``."""
     command = args or ("sample", "-s", "s.yaml", "-p", "smoke")
@@ -90,9 +93,19 @@ CASES = [
     scene("too many boxes", "name: x\ndim: 2\nobstacles:\n" + BOX * 1001, needle="at most 1000 items"),
     scene("no geometry", "name: x\ndim: 2\n", needle="exactly one of"),
     scene("two geometries", "name: x\ndim: 2\nobstacles: []\ngenerator: {type: maze}\n", needle="exactly one of"),
-    scene("planner beta inf", BOXED + "planner: {beta: .inf}\n", needle="planner.beta: Input should be a finite"),
-    scene("planner max_iters bool", BOXED + "planner: {max_iters: true}\n", needle="planner.max_iters"),
-    scene("planner max_iters huge", BOXED + "planner: {max_iters: 1000000000000}\n", needle="planner.max_iters: Input should be less"),
+    # a scene's planner is checked by the stages that plan, before the queries and the model
+    scene("planner beta inf", BOXED + "planner: {beta: .inf}\n", *PLANS, needle="planner.beta: Input should be a finite"),
+    scene("planner max_iters bool", BOXED + "planner: {max_iters: true}\n", *PLANS, needle="planner.max_iters"),
+    scene("planner max_iters huge", BOXED + "planner: {max_iters: 1000000000000}\n", *PLANS,
+          needle="planner.max_iters: Input should be less"),
+    scene("planner step rule unknown", BOXED + "planner: {step: {rule: sideways}}\n", *PLANS,
+          needle="planner.step: Value error, rule: unknown step rule 'sideways' (known: "),
+    scene("planner step key unknown", BOXED + "planner: {step: {rule: free_segment, length: 0.2, far: 1}}\n", *PLANS,
+          needle="planner.step.far: unknown key (got 1)"),
+    scene("planner long step too short", BOXED + "planner: {step: {rule: free_segment, length: 0.01}}\n", *PLANS,
+          needle="step.length: the step along free segments must be longer than beta (0.03), got 0.01"),
+    scene("planner restart window 0", BOXED + "planner: {restart: {window: 0}}\n", *PLANS,
+          needle="planner.restart.window: Input should be greater than or equal to 1 (got 0)"),
     scene("plan_view_z out of range", WALL + "plan_view_z: 2\n", needle="plan_view_z"),
     scene("scene preset bad", WALL + "presets: {smoke: {train: {epochs: 0}}}\n", needle="presets.smoke"),
     # scene files: names that would become paths

@@ -12,7 +12,7 @@ from pydantic import Field, ValidationError
 
 from pnmp.planning.planner import plan
 from pnmp.planning.planner_config import PlannerSpec
-from pnmp.planning.step_rules import StepConfig, StepRule, register
+from pnmp.planner_steps import StepConfig, StepRule, register
 
 from unit_tau import UnitTau
 

@@ -9,7 +9,7 @@ import numpy as np
 from pydantic import Field
 
 from pnmp.config import Strict
-from pnmp.planning.step_rules import SegmentTest
+from pnmp.planner_steps import SegmentTest
 
 
 class JoinSpec(Strict):

@@ -1,6 +1,6 @@
 """The bidirectional planner of NTFields / P-NTFields, batched over queries, as a loop over small rules.
 
-Each iteration the step rule (``pnmp.planning.step_rules``: ``gradient``, q <- q - beta S(q)^2
+Each iteration the step rule (``pnmp.planner_steps``: ``gradient``, q <- q - beta S(q)^2
 grad_q T(q_s, q_g) with S = 1/|grad T|; ``free_segment``, long steps where their segment is free; a
 method's own, such as ``bellman``'s ``lookahead``) moves both ends of every active query; the join rule
 (``pnmp.planning.joins``) stops a query whose ends are within d_g (or joined through a free segment, or by
@@ -24,7 +24,7 @@ from pnmp.model.blas_threads import one_blas_thread
 from pnmp.planning.joins import Joins
 from pnmp.planning.planner_config import PlannerSpec
 from pnmp.planning.stall_restart import StallRestarts
-from pnmp.planning.step_rules import Planning, SegmentTest, SpeedArrays, StepRule, make_step
+from pnmp.planner_steps import Planning, SegmentTest, SpeedArrays, StepRule, make_step
 from pnmp.planning.time_gradients import TimeGradients
 
 

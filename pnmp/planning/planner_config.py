@@ -15,13 +15,14 @@ from pnmp.planning.joins import JoinSpec
 from pnmp.planning.repair import RepairSpec
 from pnmp.planning.smoothing import SmoothingSpec
 from pnmp.planning.stall_restart import RestartSpec
-from pnmp.planning.step_rules import StepConfig, step_config
-from pnmp.planning.step_rules.gradient_step import GradientStep
+from pnmp.planner_steps import StepConfig, step_config
+from pnmp.planning import free_segment_step  # noqa: F401  (registers the free_segment step rule)
+from pnmp.planning.gradient_step import GradientStep
 
 
 class PlannerSpec(Strict):
     """Bidirectional planner (``pnmp.planning.planner``): ``step`` (a registered step rule and its settings,
-    ``pnmp.planning.step_rules``) moves both ends of each query until they are joined by ``join``
+    ``pnmp.planner_steps``) moves both ends of each query until they are joined by ``join``
     (``pnmp.planning.joins``: within ``d_g``, through free segments, by line of sight), at most ``max_iters``
     iterations; ``restart`` (null: none) restarts stalled queries (``pnmp.planning.stall_restart``);
     ``beta`` is the step's length scale: a gradient step is beta S long. ``smoothing`` and ``repair``

@@ -21,8 +21,7 @@ from numba import njit
 from pydantic import Field
 
 from pnmp.model.bellman_targets import pieces_for, spread_directions
-from pnmp.planning.step_rules import Planning, SegmentTest, SpeedArrays, StepConfig, StepRule, register
-from pnmp.planning.time_gradients import TimeGradients
+from pnmp.planner_steps import Passes, Planning, SegmentTest, SpeedArrays, StepConfig, StepRule, register
 
 
 class SpreadDirections:
@@ -113,7 +112,7 @@ def _choose(q, ends, other, row, col, at_pieces, tau):
     return chosen
 
 
-def lookahead_step(passes: TimeGradients, q: np.ndarray, other: np.ndarray, env: np.ndarray, spread: np.ndarray,
+def lookahead_step(passes: Passes, q: np.ndarray, other: np.ndarray, env: np.ndarray, spread: np.ndarray,
                    speed: SpeedArrays, beta: float, pieces: int,
                    segment_free: SegmentTest | None = None) -> np.ndarray:
     """The chosen q' (N, d) for rows q (N, d) going to ``other`` (N, d) in environments ``env`` (N,), among the

@@ -1,17 +1,20 @@
-"""Step rules of the neural planner as plug-ins: each module here registers one rule with ``@register("name")``.
+"""Step rules of the neural planner as plug-ins: a module registers its rule with ``@register("name")``.
 
 A rule is a :class:`StepRule` subclass with its settings (a :class:`StepConfig` subclass: the keys its
 ``planner.step`` section may set, ``rule`` naming it). Built once per call of ``pnmp.planning.planner.plan``
-with that call's :class:`Planning`, it moves both ends of every active query by one step. A rule from
-another package (``bellman``'s lookahead, in ``pnmp.methods.bellman``) registers itself when its package is
-imported. A new rule is one module plus its settings; the loop (``pnmp.planning.planner``) is unchanged.
+with that call's :class:`Planning`, it moves both ends of every active query by one step. The planner's
+own rules (``pnmp.planning.gradient_step``, ``pnmp.planning.free_segment_step``) register when its settings
+(``pnmp.planning.planner_config``) are imported; a method's rule (``bellman``'s lookahead, in
+``pnmp.methods.bellman``) when its package is, as the methods are. A new rule is one module plus its
+settings; the loop (``pnmp.planning.planner``) is unchanged. This interface imports no planning code, so
+that a method's package can hold a rule without its training depending on the planner.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import Any, ClassVar, Protocol
 
 import numpy as np
 from pydantic import BaseModel
@@ -20,11 +23,18 @@ from pnmp.config import Strict
 from pnmp.errors import PnmpError
 from pnmp.registry import Registry
 
-if TYPE_CHECKING:
-    from pnmp.planning.time_gradients import TimeGradients
-
 SpeedArrays = Callable[[np.ndarray, np.ndarray], np.ndarray]   # (points (N, d), env (N,)) -> S (N,)
 SegmentTest = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]   # (a, b, env) -> (N,) bool
+
+
+class Passes(Protocol):
+    """The field's passes a rule steps with (``pnmp.planning.time_gradients.TimeGradients``)."""
+
+    def step(self, xs: np.ndarray, xg: np.ndarray, env: np.ndarray, beta: float) -> tuple[np.ndarray, np.ndarray]:
+        """Both ends after the gradient step of beta S."""
+
+    def tau_rows(self, points: np.ndarray, rows: np.ndarray, other: np.ndarray, env: np.ndarray) -> np.ndarray:
+        """tau(points, other[rows]) in environments env[rows]."""
 
 
 class StepConfig(Strict):
@@ -52,7 +62,7 @@ class Planning:
     dimension, the planner's step length beta, the seed of the call's random draws, the scene's segment
     test and speed (None where not given)."""
 
-    gradients: TimeGradients
+    gradients: Passes
     dim: int
     beta: float
     seed: int
@@ -82,7 +92,7 @@ class StepRule:
         raise NotImplementedError(f"step rule {self.cfg.rule!r} cannot follow a blocked long step")
 
 
-_RULES = Registry("step rule", __name__)
+_RULES = Registry("step rule", None)
 register = _RULES.register
 
 

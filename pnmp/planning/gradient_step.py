@@ -8,7 +8,7 @@ from typing import Literal
 
 import numpy as np
 
-from pnmp.planning.step_rules import StepConfig, StepRule, register
+from pnmp.planner_steps import StepConfig, StepRule, register
 
 
 @register("gradient")

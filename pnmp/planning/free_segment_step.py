@@ -10,8 +10,8 @@ from typing import Annotated, Any, Literal
 import numpy as np
 from pydantic import BeforeValidator, Field, SerializeAsAny
 
-from pnmp.planning.step_rules import Planning, StepConfig, StepRule, make_step, register, step_config
-from pnmp.planning.step_rules.gradient_step import GradientStep
+from pnmp.planner_steps import Planning, StepConfig, StepRule, make_step, register, step_config
+from pnmp.planning.gradient_step import GradientStep
 
 
 @register("free_segment")
