@@ -1,5 +1,5 @@
 # Fitted value iteration: the time field regressed on its own Bellman targets, each kept within a roadmap's
-# bounds, and a planner stepping by the same rule (pnmp/methods/bellman.py; how it works: docs/reference.md,
+# bounds, and a planner stepping by the same rule (pnmp/methods/bellman/; how it works: docs/reference.md,
 # "Where detours are long: bellman").
 name: bellman
 type: bellman
