@@ -9,6 +9,7 @@ import trimesh
 
 from pnmp_app import label, sample, train
 from pnmp_app.context import make_context
+from pnmp_app.evaluate import run_planner
 from pnmp_app.trained import device
 from pnmp.model.checkpoint import load_time_field
 from pnmp.planning.metrics import check_path
@@ -44,7 +45,7 @@ def test_mesh_scene_plans_through_the_doorway(tmp_path):
     start, goal = np.array([-0.25, -0.3, 0.0]), np.array([0.25, -0.3, 0.0])
     assert not check_path(ctx.scene, 0, np.stack([start, goal]), start, goal).success
     field, _ = load_time_field(ctx.model_file, device())
-    result = plan(field, start[None], goal[None], np.array([0]), ctx.planner)
+    result = plan(field, start[None], goal[None], np.array([0]), run_planner(ctx))
     path = result.paths[0]
     check = check_path(ctx.scene, 0, path if result.reached[0] else None, start, goal)
     assert check.success, check.reason
