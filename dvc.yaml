@@ -36,6 +36,7 @@ stages:
         - pnmp/grid.py
         - pnmp/methods
         - pnmp/model
+        - pnmp/planner_steps.py
         - pnmp/registry.py
         - pnmp/robots
         - pnmp/scenes
@@ -78,6 +79,7 @@ stages:
         - pnmp/grid.py
         - pnmp/methods
         - pnmp/model
+        - pnmp/planner_steps.py
         - pnmp/registry.py
         - pnmp/robots
         - pnmp/scenes
@@ -122,6 +124,7 @@ stages:
         - pnmp/grid.py
         - pnmp/methods
         - pnmp/model
+        - pnmp/planner_steps.py
         - pnmp/ompl_planning.py
         - pnmp/planning
         - pnmp/polyline.py
@@ -172,6 +175,7 @@ stages:
       - pnmp/grid.py
       - pnmp/methods
       - pnmp/model
+      - pnmp/planner_steps.py
       - pnmp/polyline.py
       - pnmp/registry.py
       - pnmp/robots
@@ -225,6 +229,7 @@ stages:
       - pnmp/grid.py
       - pnmp/methods
       - pnmp/model
+      - pnmp/planner_steps.py
       - pnmp/ompl_planning.py
       - pnmp/planning
       - pnmp/polyline.py
@@ -287,6 +292,7 @@ stages:
       - pnmp/grid.py
       - pnmp/methods
       - pnmp/model
+      - pnmp/planner_steps.py
       - pnmp/ompl_planning.py
       - pnmp/planning
       - pnmp/polyline.py
@@ -336,6 +342,7 @@ stages:
       - pnmp/grid.py
       - pnmp/methods
       - pnmp/model
+      - pnmp/planner_steps.py
       - pnmp/polyline.py
       - pnmp/registry.py
       - pnmp/robots
@@ -388,6 +395,7 @@ stages:
       - pnmp/grid.py
       - pnmp/methods
       - pnmp/model
+      - pnmp/planner_steps.py
       - pnmp/ompl_planning.py
       - pnmp/planning
       - pnmp/polyline.py
@@ -448,6 +456,7 @@ stages:
       - pnmp/grid.py
       - pnmp/methods
       - pnmp/model
+      - pnmp/planner_steps.py
       - pnmp/ompl_planning.py
       - pnmp/planning
       - pnmp/polyline.py
@@ -512,6 +521,7 @@ stages:
       - pnmp/grid.py
       - pnmp/methods
       - pnmp/model
+      - pnmp/planner_steps.py
       - pnmp/ompl_planning.py
       - pnmp/planning
       - pnmp/polyline.py
@@ -556,6 +566,7 @@ stages:
         - pnmp/grid.py
         - pnmp/methods
         - pnmp/model
+        - pnmp/planner_steps.py
         - pnmp/ompl_planning.py
         - pnmp/planning
         - pnmp/polyline.py

@@ -68,7 +68,7 @@ def blas_threads(rounds: int) -> None:
     from threadpoolctl import ThreadpoolController
 
     import pnmp.planning.planner as planner
-    from pnmp.config import PlannerSpec
+    from pnmp.planning.planner_config import PlannerSpec
 
     field = TimeField(2, 1, CFG).eval()
     spec = PlannerSpec(beta=0.03, d_g=0.05, max_iters=100, straight_first=False, checked=True, connect_every=0)

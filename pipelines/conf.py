@@ -17,7 +17,7 @@ from typing import Any
 
 from pydantic import ValidationError
 
-from pnmp.config import RunConfig, scene_planner
+from pnmp.config import RunConfig
 from pnmp.errors import PnmpError, cut, short_repr
 from pnmp.files import is_file, parse_yaml, read_yaml
 from pnmp.methods.method_config import MethodConfig
@@ -62,14 +62,13 @@ def config_argument(folder: str, path: Path) -> str:
 
 
 def load_scene_config(scene: str) -> tuple[SceneConfig, Path]:
-    """The scene file validated, its ``planner`` section as the planner's settings too (``scene_planner``)."""
+    """The scene file validated (its ``planner`` section a mapping: the stages that plan check it as the
+    planner's settings, ``pnmp.planning.planner_config.scene_planner``)."""
     path = config_file("scenes", scene, "--scene")
     try:
-        config = SceneConfig.model_validate(read_yaml(path))
+        return SceneConfig.model_validate(read_yaml(path)), path
     except ValidationError as exc:
         raise validation_error(str(path), exc) from None
-    scene_planner(config, path)
-    return config, path
 
 
 def load_scene(scene: str, cache_dir: Path | None = None) -> Scene:

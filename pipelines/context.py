@@ -8,7 +8,7 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-from pnmp.config import PlannerSpec, RunConfig, planner_spec
+from pnmp.config import RunConfig
 from pnmp.errors import PnmpError
 from pnmp.files import read_yaml
 from pnmp.scenes import Scene, build_scene
@@ -35,11 +35,6 @@ class StageContext:
         if self.run.method is None:
             raise PnmpError("--method: this stage needs a learned method (conf/methods)")
         return self.run.method.name
-
-    @property
-    def planner(self) -> PlannerSpec:
-        """The scene's planner with this run's ``evaluate.planner`` changes."""
-        return planner_spec(self.scene.config, self.scene.source, self.run)
 
     def _output(self, *parts: str) -> Path:
         """``root/parts``, or a one-line error when it would lie outside the project root (checked on the

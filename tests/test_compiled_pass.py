@@ -8,7 +8,7 @@ import torch
 from numba import njit
 from torch import nn
 
-from pnmp.config import PlannerSpec
+from pnmp.planning.planner_config import PlannerSpec
 from pnmp.model.model_config import ModelConfig
 from pnmp.errors import PnmpError
 from pnmp.model.network import TimeField

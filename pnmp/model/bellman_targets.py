@@ -27,7 +27,7 @@ CandidateTimes = Callable[[Tensor, Tensor, Tensor], Tensor]
 
 def piece_midpoints(a, b, pieces: int):
     """a + t_j (b - a), t_j = (j + 1/2) / pieces: the midpoints of a segment's equal pieces, (N, pieces, d)
-    for a, b (N, d), torch tensors or numpy arrays (the planner's step, ``pnmp.planning.lookahead``)."""
+    for a, b (N, d), torch tensors or numpy arrays (the planner's step, ``pnmp.methods.bellman.lookahead_step``)."""
     t = (np.arange(pieces) + 0.5) / pieces
     if isinstance(a, Tensor):
         t = torch.as_tensor(t, dtype=a.dtype, device=a.device)
