@@ -71,7 +71,8 @@ def blas_threads(rounds: int) -> None:
     from pnmp.planning.planner_config import PlannerSpec
 
     field = TimeField(2, 1, CFG).eval()
-    spec = PlannerSpec(beta=0.03, d_g=0.05, max_iters=100, straight_first=False, checked=True, connect_every=0)
+    spec = PlannerSpec(beta=0.03, d_g=0.05, max_iters=100,
+                       join={"straight_first": False, "checked": True, "line_of_sight_every": 0})
     free = lambda a, b, e: np.ones(len(a), bool)  # noqa: E731
     juggling = planner.one_blas_thread
     rng = np.random.default_rng(0)

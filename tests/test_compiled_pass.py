@@ -203,8 +203,8 @@ def test_the_planner_takes_the_backend_of_its_settings():
     """planner.backend torch, compiled and auto plan the same paths (auto: compiled for these few queries)."""
     model = TimeField(2, 1, CFG).eval()
     xs, xg, env = (a.numpy() for a in _queries(2, 6, 1, seed=5))
-    results = {b: plan(model, xs, xg, env, PlannerSpec(beta=0.03, d_g=0.05, max_iters=20, straight_first=False,
-                                                       backend=b)) for b in ("torch", "compiled", "auto")}
+    results = {b: plan(model, xs, xg, env, PlannerSpec(beta=0.03, d_g=0.05, max_iters=20, backend=b,
+                                                       join={"straight_first": False})) for b in ("torch", "compiled", "auto")}
     assert TimeGradients.of(model, "auto").compiled is not None
     for b in ("torch", "compiled"):
         np.testing.assert_array_equal(results[b].iterations, results["auto"].iterations)

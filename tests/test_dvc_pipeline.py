@@ -136,7 +136,10 @@ def test_dvc_repro_smoke(tmp_path, empty_store):
     while "Queued" in (status := _sh([sys.executable, "-m", "dvc", "queue", "status"], project, env)) or "Running" in status:
         assert time.monotonic() < deadline, status
         time.sleep(3)
-    assert status.count("Success") == 2, status
+    if status.count("Success") != 2:
+        failed = [line.split()[1] for line in status.splitlines() if "Failed" in line]
+        logs = [_sh([sys.executable, "-m", "dvc", "queue", "logs", name], project, env) for name in failed]
+        pytest.fail(f"{status}\n" + "\n".join(log[-3000:] for log in logs))
     printed = _sh([sys.executable, "-m", "pnmp_app.cli", "grid", "--name", "g"], project, env)
     assert "tagged grid=g" in printed
     table = json.loads((project / "grids" / "g" / "reports" / "demo2d" / "comparison.json").read_text())
