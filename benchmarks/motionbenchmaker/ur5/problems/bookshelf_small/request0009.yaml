@@ -1,0 +1,29 @@
+workspace_parameters:
+  max_corner: [1, 1, 1]
+  min_corner: [-1, -1, -1]
+  header:
+    frame_id: ""
+max_velocity_scaling_factor: 0
+start_state:
+  joint_state:
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+allowed_planning_time: 60
+planner_id: BKPIECEGood
+num_planning_attempts: 2
+group_name: manipulator
+goal_constraints:
+  - joint_constraints:
+      - joint_name: shoulder_pan_joint
+        position: 0.0808639106030257
+      - position: -1.406298128340541
+        joint_name: shoulder_lift_joint
+      - joint_name: elbow_joint
+        position: 2.398929603087872
+      - joint_name: wrist_1_joint
+        position: 2.142342524339561
+      - position: -0.4581612280671233
+        joint_name: wrist_2_joint
+      - joint_name: wrist_3_joint
+        position: 0.004233265892644229
+max_acceleration_scaling_factor: 0

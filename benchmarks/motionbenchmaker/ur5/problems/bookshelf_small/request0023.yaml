@@ -1,0 +1,29 @@
+num_planning_attempts: 2
+max_velocity_scaling_factor: 0
+goal_constraints:
+  - joint_constraints:
+      - position: -0.2931702957319053
+        joint_name: shoulder_pan_joint
+      - joint_name: shoulder_lift_joint
+        position: -0.3386913448362984
+      - position: -1.753625747099007
+        joint_name: elbow_joint
+      - position: -1.048038985048407
+        joint_name: wrist_1_joint
+      - position: -1.254330796001148
+        joint_name: wrist_2_joint
+      - joint_name: wrist_3_joint
+        position: -0.007609260808266215
+planner_id: BKPIECEGood
+allowed_planning_time: 60
+start_state:
+  joint_state:
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+max_acceleration_scaling_factor: 0
+group_name: manipulator
+workspace_parameters:
+  max_corner: [1, 1, 1]
+  header:
+    frame_id: ""
+  min_corner: [-1, -1, -1]

@@ -1,0 +1,29 @@
+max_acceleration_scaling_factor: 0
+allowed_planning_time: 60
+goal_constraints:
+  - joint_constraints:
+      - joint_name: shoulder_pan_joint
+        position: -2.822503326118575
+      - joint_name: shoulder_lift_joint
+        position: -1.994655856391426
+      - position: -2.350327157595144
+        joint_name: elbow_joint
+      - position: -1.944726950782166
+        joint_name: wrist_1_joint
+      - position: -1.958641192476848
+        joint_name: wrist_2_joint
+      - joint_name: wrist_3_joint
+        position: 3.139528153649678
+start_state:
+  joint_state:
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+group_name: manipulator
+num_planning_attempts: 2
+workspace_parameters:
+  max_corner: [1, 1, 1]
+  min_corner: [-1, -1, -1]
+  header:
+    frame_id: ""
+max_velocity_scaling_factor: 0
+planner_id: BKPIECEGood

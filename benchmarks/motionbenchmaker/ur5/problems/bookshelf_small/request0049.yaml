@@ -1,0 +1,29 @@
+max_velocity_scaling_factor: 0
+workspace_parameters:
+  min_corner: [-1, -1, -1]
+  header:
+    frame_id: ""
+  max_corner: [1, 1, 1]
+num_planning_attempts: 2
+allowed_planning_time: 60
+planner_id: BKPIECEGood
+start_state:
+  joint_state:
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+max_acceleration_scaling_factor: 0
+goal_constraints:
+  - joint_constraints:
+      - position: -2.678641659530406
+        joint_name: shoulder_pan_joint
+      - position: -2.315931460278193
+        joint_name: shoulder_lift_joint
+      - joint_name: elbow_joint
+        position: 2.409052150403025
+      - joint_name: wrist_1_joint
+        position: -0.1198615063820184
+      - joint_name: wrist_2_joint
+        position: 0.3200539696982051
+      - joint_name: wrist_3_joint
+        position: -3.123524981779871
+group_name: manipulator

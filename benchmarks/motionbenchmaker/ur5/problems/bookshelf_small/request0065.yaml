@@ -1,0 +1,29 @@
+goal_constraints:
+  - joint_constraints:
+      - joint_name: shoulder_pan_joint
+        position: 2.154103389054749
+      - joint_name: shoulder_lift_joint
+        position: -1.607120981061669
+      - joint_name: elbow_joint
+        position: -1.207179641239602
+      - joint_name: wrist_1_joint
+        position: -0.3387484508015606
+      - position: 2.249440212682907
+        joint_name: wrist_2_joint
+      - position: -0.003776759916678875
+        joint_name: wrist_3_joint
+start_state:
+  joint_state:
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+num_planning_attempts: 2
+max_velocity_scaling_factor: 0
+planner_id: BKPIECEGood
+group_name: manipulator
+max_acceleration_scaling_factor: 0
+allowed_planning_time: 60
+workspace_parameters:
+  min_corner: [-1, -1, -1]
+  max_corner: [1, 1, 1]
+  header:
+    frame_id: ""

@@ -1,0 +1,29 @@
+group_name: manipulator
+start_state:
+  joint_state:
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+goal_constraints:
+  - joint_constraints:
+      - joint_name: shoulder_pan_joint
+        position: -1.821296456753426
+      - position: -0.9178218507227278
+        joint_name: shoulder_lift_joint
+      - position: -2.455191523386886
+        joint_name: elbow_joint
+      - position: 0.2425421769053102
+        joint_name: wrist_1_joint
+      - joint_name: wrist_2_joint
+        position: 0.7996696260597262
+      - position: -0.01178551434259474
+        joint_name: wrist_3_joint
+max_acceleration_scaling_factor: 0
+num_planning_attempts: 2
+workspace_parameters:
+  header:
+    frame_id: ""
+  min_corner: [-1, -1, -1]
+  max_corner: [1, 1, 1]
+max_velocity_scaling_factor: 0
+planner_id: BKPIECEGood
+allowed_planning_time: 60

@@ -1,0 +1,29 @@
+max_acceleration_scaling_factor: 0
+planner_id: BKPIECEGood
+num_planning_attempts: 2
+workspace_parameters:
+  min_corner: [-1, -1, -1]
+  header:
+    frame_id: ""
+  max_corner: [1, 1, 1]
+goal_constraints:
+  - joint_constraints:
+      - joint_name: shoulder_pan_joint
+        position: -2.063689634052834
+      - joint_name: shoulder_lift_joint
+        position: -1.081316241240496
+      - joint_name: elbow_joint
+        position: 2.069212588576429
+      - joint_name: wrist_1_joint
+        position: 2.178877787542347
+      - position: -0.3629389908838348
+        joint_name: wrist_2_joint
+      - position: -0.01729810800578891
+        joint_name: wrist_3_joint
+allowed_planning_time: 60
+group_name: manipulator
+max_velocity_scaling_factor: 0
+start_state:
+  joint_state:
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]

@@ -1,0 +1,29 @@
+allowed_planning_time: 60
+max_velocity_scaling_factor: 0
+start_state:
+  joint_state:
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+workspace_parameters:
+  header:
+    frame_id: ""
+  max_corner: [1, 1, 1]
+  min_corner: [-1, -1, -1]
+goal_constraints:
+  - joint_constraints:
+      - position: -0.0928544741888251
+        joint_name: shoulder_pan_joint
+      - position: -1.76722441487148
+        joint_name: shoulder_lift_joint
+      - position: 1.489167813285539
+        joint_name: elbow_joint
+      - joint_name: wrist_1_joint
+        position: 0.2689808313323817
+      - position: 0.949443564004995
+        joint_name: wrist_2_joint
+      - position: -3.129780201000346
+        joint_name: wrist_3_joint
+group_name: manipulator
+planner_id: BKPIECEGood
+num_planning_attempts: 2
+max_acceleration_scaling_factor: 0

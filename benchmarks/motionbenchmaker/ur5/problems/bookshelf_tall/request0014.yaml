@@ -1,0 +1,29 @@
+workspace_parameters:
+  max_corner: [1, 1, 1]
+  min_corner: [-1, -1, -1]
+  header:
+    frame_id: ""
+planner_id: BKPIECEGood
+allowed_planning_time: 60
+start_state:
+  joint_state:
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+num_planning_attempts: 2
+group_name: manipulator
+max_acceleration_scaling_factor: 0
+goal_constraints:
+  - joint_constraints:
+      - joint_name: shoulder_pan_joint
+        position: -0.4104325606016467
+      - joint_name: shoulder_lift_joint
+        position: -1.546178895997024
+      - joint_name: elbow_joint
+        position: 1.782807338048957
+      - joint_name: wrist_1_joint
+        position: 2.91350519002254
+      - position: -2.149394225358135
+        joint_name: wrist_2_joint
+      - position: 0.002646983309488096
+        joint_name: wrist_3_joint
+max_velocity_scaling_factor: 0

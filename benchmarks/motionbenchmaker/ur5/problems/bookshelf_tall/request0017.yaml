@@ -1,0 +1,29 @@
+workspace_parameters:
+  max_corner: [1, 1, 1]
+  header:
+    frame_id: ""
+  min_corner: [-1, -1, -1]
+num_planning_attempts: 2
+planner_id: BKPIECEGood
+group_name: manipulator
+allowed_planning_time: 60
+goal_constraints:
+  - joint_constraints:
+      - position: -1.264578143597866
+        joint_name: shoulder_pan_joint
+      - joint_name: shoulder_lift_joint
+        position: 0.1139294294421396
+      - position: -1.416869126462046
+        joint_name: elbow_joint
+      - joint_name: wrist_1_joint
+        position: -1.84633027675526
+      - position: -0.5069868516039402
+        joint_name: wrist_2_joint
+      - position: 0.007366105123238429
+        joint_name: wrist_3_joint
+max_acceleration_scaling_factor: 0
+start_state:
+  joint_state:
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+max_velocity_scaling_factor: 0

@@ -1,0 +1,29 @@
+allowed_planning_time: 60
+planner_id: BKPIECEGood
+group_name: manipulator
+goal_constraints:
+  - joint_constraints:
+      - joint_name: shoulder_pan_joint
+        position: 1.237208474484505
+      - position: -0.3590606287628825
+        joint_name: shoulder_lift_joint
+      - joint_name: elbow_joint
+        position: -1.530014247271872
+      - position: 1.88621291359059
+        joint_name: wrist_1_joint
+      - joint_name: wrist_2_joint
+        position: 1.903723081664846
+      - joint_name: wrist_3_joint
+        position: 3.13742997743526
+max_acceleration_scaling_factor: 0
+max_velocity_scaling_factor: 0
+workspace_parameters:
+  min_corner: [-1, -1, -1]
+  header:
+    frame_id: ""
+  max_corner: [1, 1, 1]
+num_planning_attempts: 2
+start_state:
+  joint_state:
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]

@@ -1,0 +1,29 @@
+max_acceleration_scaling_factor: 0
+workspace_parameters:
+  max_corner: [1, 1, 1]
+  header:
+    frame_id: ""
+  min_corner: [-1, -1, -1]
+allowed_planning_time: 60
+group_name: manipulator
+max_velocity_scaling_factor: 0
+num_planning_attempts: 2
+goal_constraints:
+  - joint_constraints:
+      - position: 1.489297288917812
+        joint_name: shoulder_pan_joint
+      - position: -1.519438964857952
+        joint_name: shoulder_lift_joint
+      - joint_name: elbow_joint
+        position: 2.069651668370343
+      - joint_name: wrist_1_joint
+        position: -0.5584548263929036
+      - joint_name: wrist_2_joint
+        position: 2.022739421622431
+      - joint_name: wrist_3_joint
+        position: -3.14115974809968
+start_state:
+  joint_state:
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+planner_id: BKPIECEGood

@@ -1,0 +1,29 @@
+goal_constraints:
+  - joint_constraints:
+      - position: 0.252123463310099
+        joint_name: shoulder_pan_joint
+      - joint_name: shoulder_lift_joint
+        position: -1.63853525858412
+      - joint_name: elbow_joint
+        position: 1.877963635106247
+      - joint_name: wrist_1_joint
+        position: 2.9108724073724
+      - position: -1.62285230682532
+        joint_name: wrist_2_joint
+      - position: 0.000574802585604319
+        joint_name: wrist_3_joint
+max_acceleration_scaling_factor: 0
+start_state:
+  joint_state:
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+allowed_planning_time: 60
+planner_id: BKPIECEGood
+group_name: manipulator
+num_planning_attempts: 2
+workspace_parameters:
+  max_corner: [1, 1, 1]
+  min_corner: [-1, -1, -1]
+  header:
+    frame_id: ""
+max_velocity_scaling_factor: 0

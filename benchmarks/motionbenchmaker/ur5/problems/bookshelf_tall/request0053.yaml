@@ -1,0 +1,29 @@
+max_acceleration_scaling_factor: 0
+num_planning_attempts: 2
+group_name: manipulator
+goal_constraints:
+  - joint_constraints:
+      - position: 2.502119632116287
+        joint_name: shoulder_pan_joint
+      - position: -1.372445664170312
+        joint_name: shoulder_lift_joint
+      - position: -1.981964888564242
+        joint_name: elbow_joint
+      - joint_name: wrist_1_joint
+        position: 0.2084921358707637
+      - position: 1.449887549555641
+        joint_name: wrist_2_joint
+      - joint_name: wrist_3_joint
+        position: 0.006518080665632119
+allowed_planning_time: 60
+max_velocity_scaling_factor: 0
+planner_id: BKPIECEGood
+workspace_parameters:
+  max_corner: [1, 1, 1]
+  min_corner: [-1, -1, -1]
+  header:
+    frame_id: ""
+start_state:
+  joint_state:
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]

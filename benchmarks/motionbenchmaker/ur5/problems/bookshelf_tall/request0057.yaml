@@ -1,0 +1,29 @@
+group_name: manipulator
+start_state:
+  joint_state:
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+max_acceleration_scaling_factor: 0
+max_velocity_scaling_factor: 0
+planner_id: BKPIECEGood
+allowed_planning_time: 60
+goal_constraints:
+  - joint_constraints:
+      - joint_name: shoulder_pan_joint
+        position: -2.501473112103753
+      - position: -0.6675826300973692
+        joint_name: shoulder_lift_joint
+      - position: 1.716747073011774
+        joint_name: elbow_joint
+      - position: -1.036245202345314
+        joint_name: wrist_1_joint
+      - joint_name: wrist_2_joint
+        position: 0.57453459768938
+      - joint_name: wrist_3_joint
+        position: 3.134041731815434
+num_planning_attempts: 2
+workspace_parameters:
+  max_corner: [1, 1, 1]
+  header:
+    frame_id: ""
+  min_corner: [-1, -1, -1]

@@ -1,0 +1,29 @@
+group_name: manipulator
+workspace_parameters:
+  max_corner: [1, 1, 1]
+  min_corner: [-1, -1, -1]
+  header:
+    frame_id: ""
+start_state:
+  joint_state:
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+max_acceleration_scaling_factor: 0
+max_velocity_scaling_factor: 0
+num_planning_attempts: 2
+goal_constraints:
+  - joint_constraints:
+      - position: -1.797929085935851
+        joint_name: shoulder_pan_joint
+      - position: -1.666584659788274
+        joint_name: shoulder_lift_joint
+      - position: 2.215315694648065
+        joint_name: elbow_joint
+      - position: -0.5533689088020856
+        joint_name: wrist_1_joint
+      - position: 1.188425919155226
+        joint_name: wrist_2_joint
+      - position: -3.140776695324063
+        joint_name: wrist_3_joint
+allowed_planning_time: 60
+planner_id: BKPIECEGood

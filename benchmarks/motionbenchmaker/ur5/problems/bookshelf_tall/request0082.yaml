@@ -1,0 +1,29 @@
+goal_constraints:
+  - joint_constraints:
+      - position: -1.098201523195927
+        joint_name: shoulder_pan_joint
+      - joint_name: shoulder_lift_joint
+        position: -1.898511456223974
+      - position: 1.581778615966323
+        joint_name: elbow_joint
+      - joint_name: wrist_1_joint
+        position: 0.3161390427779998
+      - joint_name: wrist_2_joint
+        position: 1.071302630073652
+      - position: -3.134434989724145
+        joint_name: wrist_3_joint
+workspace_parameters:
+  header:
+    frame_id: ""
+  min_corner: [-1, -1, -1]
+  max_corner: [1, 1, 1]
+allowed_planning_time: 60
+max_velocity_scaling_factor: 0
+start_state:
+  joint_state:
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+num_planning_attempts: 2
+planner_id: BKPIECEGood
+max_acceleration_scaling_factor: 0
+group_name: manipulator

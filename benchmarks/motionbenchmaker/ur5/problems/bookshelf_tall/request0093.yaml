@@ -1,0 +1,29 @@
+group_name: manipulator
+num_planning_attempts: 2
+max_velocity_scaling_factor: 0
+start_state:
+  joint_state:
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+allowed_planning_time: 60
+workspace_parameters:
+  max_corner: [1, 1, 1]
+  min_corner: [-1, -1, -1]
+  header:
+    frame_id: ""
+planner_id: BKPIECEGood
+goal_constraints:
+  - joint_constraints:
+      - position: -0.8014748142918739
+        joint_name: shoulder_pan_joint
+      - position: -0.8300332706388091
+        joint_name: shoulder_lift_joint
+      - joint_name: elbow_joint
+        position: 2.32019061227681
+      - position: -1.488678755199379
+        joint_name: wrist_1_joint
+      - position: 1.026495615075331
+        joint_name: wrist_2_joint
+      - joint_name: wrist_3_joint
+        position: 3.135507492282904
+max_acceleration_scaling_factor: 0

@@ -1,0 +1,29 @@
+start_state:
+  joint_state:
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+workspace_parameters:
+  min_corner: [-1, -1, -1]
+  header:
+    frame_id: ""
+  max_corner: [1, 1, 1]
+max_velocity_scaling_factor: 0
+max_acceleration_scaling_factor: 0
+allowed_planning_time: 60
+num_planning_attempts: 2
+group_name: manipulator
+planner_id: BKPIECEGood
+goal_constraints:
+  - joint_constraints:
+      - joint_name: shoulder_pan_joint
+        position: -2.135590169881676
+      - position: -1.098267724171103
+        joint_name: shoulder_lift_joint
+      - position: 1.216690620589114
+        joint_name: elbow_joint
+      - joint_name: wrist_1_joint
+        position: -0.1128995184329508
+      - position: 0.7592124394425303
+        joint_name: wrist_2_joint
+      - position: 3.134270773333672
+        joint_name: wrist_3_joint

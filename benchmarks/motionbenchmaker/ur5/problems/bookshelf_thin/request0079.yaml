@@ -1,0 +1,29 @@
+start_state:
+  joint_state:
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+allowed_planning_time: 60
+max_acceleration_scaling_factor: 0
+max_velocity_scaling_factor: 0
+workspace_parameters:
+  max_corner: [1, 1, 1]
+  header:
+    frame_id: ""
+  min_corner: [-1, -1, -1]
+goal_constraints:
+  - joint_constraints:
+      - joint_name: shoulder_pan_joint
+        position: 1.245853988724406
+      - joint_name: shoulder_lift_joint
+        position: 0.07480182476591299
+      - position: 1.301320628194696
+        joint_name: elbow_joint
+      - joint_name: wrist_1_joint
+        position: -1.368834196594925
+      - position: 1.640056221199685
+        joint_name: wrist_2_joint
+      - joint_name: wrist_3_joint
+        position: 3.13495272381245
+group_name: manipulator
+num_planning_attempts: 2
+planner_id: BKPIECEGood

@@ -1,0 +1,29 @@
+num_planning_attempts: 2
+allowed_planning_time: 60
+workspace_parameters:
+  min_corner: [-1, -1, -1]
+  max_corner: [1, 1, 1]
+  header:
+    frame_id: ""
+group_name: manipulator
+start_state:
+  joint_state:
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+planner_id: BKPIECEGood
+max_acceleration_scaling_factor: 0
+max_velocity_scaling_factor: 0
+goal_constraints:
+  - joint_constraints:
+      - position: -0.01366105619972968
+        joint_name: shoulder_pan_joint
+      - position: -0.2417557512816378
+        joint_name: shoulder_lift_joint
+      - position: 1.014055050249438
+        joint_name: elbow_joint
+      - position: -0.7833420082168121
+        joint_name: wrist_1_joint
+      - joint_name: wrist_2_joint
+        position: 0.8645730255342186
+      - joint_name: wrist_3_joint
+        position: -3.138863757846145

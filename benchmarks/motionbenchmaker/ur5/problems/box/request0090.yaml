@@ -1,0 +1,29 @@
+goal_constraints:
+  - joint_constraints:
+      - position: -1.483958662110964
+        joint_name: shoulder_pan_joint
+      - joint_name: shoulder_lift_joint
+        position: -0.3915497114809094
+      - joint_name: elbow_joint
+        position: 0.7534555311597879
+      - position: -1.932723672744979
+        joint_name: wrist_1_joint
+      - joint_name: wrist_2_joint
+        position: -1.573261183574999
+      - position: -0.1315900227044472
+        joint_name: wrist_3_joint
+allowed_planning_time: 60
+workspace_parameters:
+  min_corner: [-1, -1, -1]
+  max_corner: [1, 1, 1]
+  header:
+    frame_id: ""
+num_planning_attempts: 2
+max_acceleration_scaling_factor: 0
+max_velocity_scaling_factor: 0
+group_name: manipulator
+planner_id: BKPIECEGood
+start_state:
+  joint_state:
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]

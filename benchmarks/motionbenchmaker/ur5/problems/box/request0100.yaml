@@ -1,0 +1,29 @@
+max_velocity_scaling_factor: 0
+num_planning_attempts: 2
+start_state:
+  joint_state:
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+goal_constraints:
+  - joint_constraints:
+      - joint_name: shoulder_pan_joint
+        position: -2.554542573639738
+      - position: -2.490630736447536
+        joint_name: shoulder_lift_joint
+      - joint_name: elbow_joint
+        position: -1.175390756063083
+      - position: -1.041096697898521
+        joint_name: wrist_1_joint
+      - position: 1.568842251615204
+        joint_name: wrist_2_joint
+      - position: 0.1858344716941753
+        joint_name: wrist_3_joint
+group_name: manipulator
+planner_id: BKPIECEGood
+workspace_parameters:
+  header:
+    frame_id: ""
+  min_corner: [-1, -1, -1]
+  max_corner: [1, 1, 1]
+allowed_planning_time: 60
+max_acceleration_scaling_factor: 0

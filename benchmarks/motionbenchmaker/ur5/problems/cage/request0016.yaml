@@ -1,0 +1,29 @@
+max_acceleration_scaling_factor: 0
+start_state:
+  joint_state:
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+group_name: manipulator
+allowed_planning_time: 60
+num_planning_attempts: 2
+planner_id: BKPIECEGood
+goal_constraints:
+  - joint_constraints:
+      - position: -0.2155830706688326
+        joint_name: shoulder_pan_joint
+      - position: -0.6433542551081151
+        joint_name: shoulder_lift_joint
+      - joint_name: elbow_joint
+        position: 1.464551323129053
+      - position: -2.389176283365447
+        joint_name: wrist_1_joint
+      - position: -1.572155182409285
+        joint_name: wrist_2_joint
+      - joint_name: wrist_3_joint
+        position: -0.1826587950225814
+workspace_parameters:
+  header:
+    frame_id: ""
+  max_corner: [1, 1, 1]
+  min_corner: [-1, -1, -1]
+max_velocity_scaling_factor: 0

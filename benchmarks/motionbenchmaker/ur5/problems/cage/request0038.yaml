@@ -1,0 +1,29 @@
+planner_id: BKPIECEGood
+allowed_planning_time: 60
+num_planning_attempts: 2
+max_acceleration_scaling_factor: 0
+workspace_parameters:
+  min_corner: [-1, -1, -1]
+  header:
+    frame_id: ""
+  max_corner: [1, 1, 1]
+max_velocity_scaling_factor: 0
+start_state:
+  joint_state:
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+group_name: manipulator
+goal_constraints:
+  - joint_constraints:
+      - position: 0.3680477976245204
+        joint_name: shoulder_pan_joint
+      - position: -0.4950017803506246
+        joint_name: shoulder_lift_joint
+      - position: 1.274571914127901
+        joint_name: elbow_joint
+      - joint_name: wrist_1_joint
+        position: -2.360975638878621
+      - joint_name: wrist_2_joint
+        position: -1.579471168299182
+      - joint_name: wrist_3_joint
+        position: -0.04090554538025142

@@ -1,0 +1,29 @@
+planner_id: BKPIECEGood
+max_acceleration_scaling_factor: 0
+group_name: manipulator
+workspace_parameters:
+  max_corner: [1, 1, 1]
+  header:
+    frame_id: ""
+  min_corner: [-1, -1, -1]
+start_state:
+  joint_state:
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+max_velocity_scaling_factor: 0
+allowed_planning_time: 60
+goal_constraints:
+  - joint_constraints:
+      - joint_name: shoulder_pan_joint
+        position: -0.2176931435454214
+      - joint_name: shoulder_lift_joint
+        position: -0.2923770556404508
+      - position: 0.8462252539892563
+        joint_name: elbow_joint
+      - joint_name: wrist_1_joint
+        position: -2.115603144140803
+      - joint_name: wrist_2_joint
+        position: -1.573892837244578
+      - joint_name: wrist_3_joint
+        position: -0.1521326223899425
+num_planning_attempts: 2

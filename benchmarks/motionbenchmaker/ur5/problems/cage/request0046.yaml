@@ -1,0 +1,29 @@
+allowed_planning_time: 60
+planner_id: BKPIECEGood
+start_state:
+  joint_state:
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+workspace_parameters:
+  min_corner: [-1, -1, -1]
+  header:
+    frame_id: ""
+  max_corner: [1, 1, 1]
+goal_constraints:
+  - joint_constraints:
+      - position: -0.3734741419793285
+        joint_name: shoulder_pan_joint
+      - position: -0.2609851152702103
+        joint_name: shoulder_lift_joint
+      - position: 0.9144579595199198
+        joint_name: elbow_joint
+      - position: -2.233127844212226
+        joint_name: wrist_1_joint
+      - position: -1.566317298393449
+        joint_name: wrist_2_joint
+      - joint_name: wrist_3_joint
+        position: -0.0606491627056432
+group_name: manipulator
+num_planning_attempts: 2
+max_acceleration_scaling_factor: 0
+max_velocity_scaling_factor: 0

@@ -1,0 +1,29 @@
+group_name: manipulator
+max_velocity_scaling_factor: 0
+max_acceleration_scaling_factor: 0
+allowed_planning_time: 60
+start_state:
+  joint_state:
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+goal_constraints:
+  - joint_constraints:
+      - joint_name: shoulder_pan_joint
+        position: 3.066067730475498
+      - position: -2.732533051495348
+        joint_name: shoulder_lift_joint
+      - position: -0.990670982442706
+        joint_name: elbow_joint
+      - joint_name: wrist_1_joint
+        position: -0.9897155080326445
+      - position: 1.566521834915072
+        joint_name: wrist_2_joint
+      - position: 0.09424372738522194
+        joint_name: wrist_3_joint
+workspace_parameters:
+  max_corner: [1, 1, 1]
+  min_corner: [-1, -1, -1]
+  header:
+    frame_id: ""
+num_planning_attempts: 2
+planner_id: BKPIECEGood

@@ -1,0 +1,29 @@
+allowed_planning_time: 60
+group_name: manipulator
+planner_id: BKPIECEGood
+start_state:
+  joint_state:
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+max_velocity_scaling_factor: 0
+workspace_parameters:
+  header:
+    frame_id: ""
+  max_corner: [1, 1, 1]
+  min_corner: [-1, -1, -1]
+goal_constraints:
+  - joint_constraints:
+      - joint_name: shoulder_pan_joint
+        position: 0.2169139611027595
+      - position: -0.2765629154341417
+        joint_name: shoulder_lift_joint
+      - position: 0.7917658745874995
+        joint_name: elbow_joint
+      - position: -2.083267064111706
+        joint_name: wrist_1_joint
+      - joint_name: wrist_2_joint
+        position: -1.568638936525695
+      - position: 0.02035118948496185
+        joint_name: wrist_3_joint
+max_acceleration_scaling_factor: 0
+num_planning_attempts: 2

@@ -1,0 +1,29 @@
+planner_id: BKPIECEGood
+start_state:
+  joint_state:
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+max_acceleration_scaling_factor: 0
+max_velocity_scaling_factor: 0
+allowed_planning_time: 60
+workspace_parameters:
+  min_corner: [-1, -1, -1]
+  max_corner: [1, 1, 1]
+  header:
+    frame_id: ""
+goal_constraints:
+  - joint_constraints:
+      - position: -0.2753536653991964
+        joint_name: shoulder_pan_joint
+      - joint_name: shoulder_lift_joint
+        position: -0.557570690981304
+      - position: 1.335846710935904
+        joint_name: elbow_joint
+      - position: -2.340423214181333
+        joint_name: wrist_1_joint
+      - joint_name: wrist_2_joint
+        position: -1.577176458919879
+      - position: -0.1808296554515598
+        joint_name: wrist_3_joint
+group_name: manipulator
+num_planning_attempts: 2

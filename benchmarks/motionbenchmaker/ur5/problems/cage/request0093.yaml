@@ -1,0 +1,29 @@
+num_planning_attempts: 2
+workspace_parameters:
+  min_corner: [-1, -1, -1]
+  max_corner: [1, 1, 1]
+  header:
+    frame_id: ""
+allowed_planning_time: 60
+max_velocity_scaling_factor: 0
+goal_constraints:
+  - joint_constraints:
+      - position: 0.3687176503561046
+        joint_name: shoulder_pan_joint
+      - position: -0.4491611204970117
+        joint_name: shoulder_lift_joint
+      - joint_name: elbow_joint
+        position: 1.125503942742694
+      - joint_name: wrist_1_joint
+        position: -2.239565577447263
+      - joint_name: wrist_2_joint
+        position: -1.571508512391094
+      - joint_name: wrist_3_joint
+        position: -0.0466004405266288
+max_acceleration_scaling_factor: 0
+group_name: manipulator
+start_state:
+  joint_state:
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+planner_id: BKPIECEGood

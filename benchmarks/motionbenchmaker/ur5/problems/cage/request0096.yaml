@@ -1,0 +1,29 @@
+workspace_parameters:
+  min_corner: [-1, -1, -1]
+  header:
+    frame_id: ""
+  max_corner: [1, 1, 1]
+group_name: manipulator
+max_acceleration_scaling_factor: 0
+allowed_planning_time: 60
+planner_id: BKPIECEGood
+max_velocity_scaling_factor: 0
+start_state:
+  joint_state:
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0]
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint, robotiq_85_left_inner_knuckle_joint, robotiq_85_left_finger_tip_joint, robotiq_85_left_knuckle_joint, robotiq_85_right_inner_knuckle_joint, robotiq_85_right_finger_tip_joint, robotiq_85_right_knuckle_joint]
+num_planning_attempts: 2
+goal_constraints:
+  - joint_constraints:
+      - joint_name: shoulder_pan_joint
+        position: -0.642204458102786
+      - joint_name: shoulder_lift_joint
+        position: -0.6958665812879304
+      - joint_name: elbow_joint
+        position: 1.316978078052232
+      - joint_name: wrist_1_joint
+        position: -2.182496315108116
+      - joint_name: wrist_2_joint
+        position: -1.565060026225579
+      - joint_name: wrist_3_joint
+        position: -0.1697848586453356
