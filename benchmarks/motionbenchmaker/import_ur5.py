@@ -21,9 +21,9 @@ ROOT = "vamp_planner-0.6.4/"
 OUT = Path("benchmarks/motionbenchmaker/ur5")
 SCENES = Path("conf/scenes")
 SCENE_FILE = """\
-# MotionBenchMaker's {scenario} scenario for the UR5 with a Robotiq 85 gripper (100 planning scenes, request
-# i planned in scene i: --queries {requests}); written by benchmarks/motionbenchmaker/import_ur5.py
-# (docs/reference.md, "MotionBenchMaker (UR5)").
+# MotionBenchMaker's {scenario} scenario: the UR5 with a Robotiq 85 gripper among 100 planning scenes,
+# request i planned in scene i (--queries {requests}).
+# Written by benchmarks/motionbenchmaker/import_ur5.py (docs/reference.md, "MotionBenchMaker (UR5)").
 name: mbm_{scenario}
 dim: 6
 robot:

@@ -1,6 +1,6 @@
-# MotionBenchMaker's bookshelf_tall scenario for the UR5 with a Robotiq 85 gripper (100 planning scenes, request
-# i planned in scene i: --queries benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/requests.json); written by benchmarks/motionbenchmaker/import_ur5.py
-# (docs/reference.md, "MotionBenchMaker (UR5)").
+# MotionBenchMaker's bookshelf_tall scenario: the UR5 with a Robotiq 85 gripper among 100 planning scenes,
+# request i planned in scene i (--queries benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/requests.json).
+# Written by benchmarks/motionbenchmaker/import_ur5.py (docs/reference.md, "MotionBenchMaker (UR5)").
 name: mbm_bookshelf_tall
 dim: 6
 robot:

@@ -1,6 +1,6 @@
-# MotionBenchMaker's cage scenario for the UR5 with a Robotiq 85 gripper (100 planning scenes, request
-# i planned in scene i: --queries benchmarks/motionbenchmaker/ur5/problems/cage/requests.json); written by benchmarks/motionbenchmaker/import_ur5.py
-# (docs/reference.md, "MotionBenchMaker (UR5)").
+# MotionBenchMaker's cage scenario: the UR5 with a Robotiq 85 gripper among 100 planning scenes,
+# request i planned in scene i (--queries benchmarks/motionbenchmaker/ur5/problems/cage/requests.json).
+# Written by benchmarks/motionbenchmaker/import_ur5.py (docs/reference.md, "MotionBenchMaker (UR5)").
 name: mbm_cage
 dim: 6
 robot:

@@ -1,6 +1,6 @@
-# MotionBenchMaker's table_under_pick scenario for the UR5 with a Robotiq 85 gripper (100 planning scenes, request
-# i planned in scene i: --queries benchmarks/motionbenchmaker/ur5/problems/table_under_pick/requests.json); written by benchmarks/motionbenchmaker/import_ur5.py
-# (docs/reference.md, "MotionBenchMaker (UR5)").
+# MotionBenchMaker's table_under_pick scenario: the UR5 with a Robotiq 85 gripper among 100 planning scenes,
+# request i planned in scene i (--queries benchmarks/motionbenchmaker/ur5/problems/table_under_pick/requests.json).
+# Written by benchmarks/motionbenchmaker/import_ur5.py (docs/reference.md, "MotionBenchMaker (UR5)").
 name: mbm_table_under_pick
 dim: 6
 robot:
