@@ -1,0 +1,111 @@
+# MotionBenchMaker's bookshelf_small scenario: the UR5 with a Robotiq 85 gripper among 100 planning scenes,
+# request i planned in scene i (--queries benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/requests.json).
+# Written by benchmarks/motionbenchmaker/import_ur5.py (docs/reference.md, "MotionBenchMaker (UR5)").
+name: mbm_bookshelf_small
+dim: 6
+robot:
+  urdf: ../../benchmarks/motionbenchmaker/ur5/ur5.urdf
+  srdf: ../../benchmarks/motionbenchmaker/ur5/ur5.srdf
+  group: manipulator
+d_max: 0.041666666666666664
+environments:
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0001.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0002.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0003.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0004.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0005.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0006.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0007.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0008.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0009.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0010.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0011.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0012.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0013.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0014.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0015.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0016.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0017.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0018.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0019.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0020.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0021.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0022.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0023.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0024.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0025.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0026.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0027.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0028.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0029.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0030.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0031.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0032.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0033.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0034.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0035.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0036.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0037.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0038.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0039.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0040.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0041.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0042.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0043.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0044.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0045.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0046.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0047.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0048.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0049.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0050.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0051.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0052.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0053.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0054.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0055.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0056.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0057.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0058.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0059.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0060.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0061.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0062.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0063.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0064.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0065.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0066.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0067.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0068.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0069.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0070.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0071.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0072.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0073.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0074.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0075.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0076.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0077.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0078.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0079.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0080.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0081.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0082.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0083.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0084.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0085.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0086.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0087.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0088.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0089.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0090.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0091.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0092.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0093.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0094.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0095.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0096.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0097.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0098.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0099.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_small/scene0100.yaml}

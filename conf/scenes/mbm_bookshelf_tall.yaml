@@ -1,0 +1,111 @@
+# MotionBenchMaker's bookshelf_tall scenario: the UR5 with a Robotiq 85 gripper among 100 planning scenes,
+# request i planned in scene i (--queries benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/requests.json).
+# Written by benchmarks/motionbenchmaker/import_ur5.py (docs/reference.md, "MotionBenchMaker (UR5)").
+name: mbm_bookshelf_tall
+dim: 6
+robot:
+  urdf: ../../benchmarks/motionbenchmaker/ur5/ur5.urdf
+  srdf: ../../benchmarks/motionbenchmaker/ur5/ur5.srdf
+  group: manipulator
+d_max: 0.041666666666666664
+environments:
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0001.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0002.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0003.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0004.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0005.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0006.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0007.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0008.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0009.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0010.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0011.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0012.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0013.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0014.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0015.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0016.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0017.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0018.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0019.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0020.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0021.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0022.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0023.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0024.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0025.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0026.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0027.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0028.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0029.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0030.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0031.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0032.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0033.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0034.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0035.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0036.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0037.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0038.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0039.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0040.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0041.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0042.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0043.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0044.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0045.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0046.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0047.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0048.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0049.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0050.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0051.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0052.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0053.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0054.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0055.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0056.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0057.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0058.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0059.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0060.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0061.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0062.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0063.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0064.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0065.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0066.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0067.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0068.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0069.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0070.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0071.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0072.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0073.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0074.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0075.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0076.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0077.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0078.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0079.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0080.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0081.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0082.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0083.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0084.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0085.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0086.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0087.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0088.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0089.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0090.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0091.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0092.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0093.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0094.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0095.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0096.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0097.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0098.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0099.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_tall/scene0100.yaml}

@@ -1,0 +1,111 @@
+# MotionBenchMaker's bookshelf_thin scenario: the UR5 with a Robotiq 85 gripper among 100 planning scenes,
+# request i planned in scene i (--queries benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/requests.json).
+# Written by benchmarks/motionbenchmaker/import_ur5.py (docs/reference.md, "MotionBenchMaker (UR5)").
+name: mbm_bookshelf_thin
+dim: 6
+robot:
+  urdf: ../../benchmarks/motionbenchmaker/ur5/ur5.urdf
+  srdf: ../../benchmarks/motionbenchmaker/ur5/ur5.srdf
+  group: manipulator
+d_max: 0.041666666666666664
+environments:
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0001.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0002.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0003.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0004.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0005.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0006.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0007.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0008.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0009.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0010.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0011.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0012.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0013.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0014.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0015.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0016.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0017.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0018.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0019.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0020.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0021.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0022.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0023.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0024.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0025.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0026.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0027.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0028.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0029.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0030.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0031.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0032.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0033.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0034.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0035.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0036.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0037.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0038.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0039.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0040.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0041.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0042.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0043.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0044.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0045.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0046.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0047.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0048.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0049.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0050.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0051.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0052.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0053.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0054.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0055.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0056.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0057.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0058.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0059.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0060.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0061.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0062.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0063.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0064.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0065.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0066.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0067.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0068.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0069.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0070.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0071.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0072.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0073.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0074.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0075.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0076.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0077.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0078.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0079.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0080.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0081.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0082.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0083.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0084.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0085.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0086.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0087.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0088.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0089.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0090.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0091.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0092.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0093.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0094.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0095.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0096.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0097.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0098.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0099.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/bookshelf_thin/scene0100.yaml}

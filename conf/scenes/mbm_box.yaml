@@ -1,0 +1,111 @@
+# MotionBenchMaker's box scenario: the UR5 with a Robotiq 85 gripper among 100 planning scenes,
+# request i planned in scene i (--queries benchmarks/motionbenchmaker/ur5/problems/box/requests.json).
+# Written by benchmarks/motionbenchmaker/import_ur5.py (docs/reference.md, "MotionBenchMaker (UR5)").
+name: mbm_box
+dim: 6
+robot:
+  urdf: ../../benchmarks/motionbenchmaker/ur5/ur5.urdf
+  srdf: ../../benchmarks/motionbenchmaker/ur5/ur5.srdf
+  group: manipulator
+d_max: 0.041666666666666664
+environments:
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0001.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0002.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0003.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0004.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0005.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0006.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0007.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0008.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0009.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0010.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0011.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0012.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0013.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0014.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0015.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0016.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0017.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0018.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0019.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0020.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0021.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0022.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0023.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0024.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0025.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0026.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0027.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0028.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0029.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0030.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0031.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0032.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0033.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0034.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0035.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0036.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0037.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0038.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0039.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0040.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0041.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0042.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0043.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0044.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0045.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0046.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0047.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0048.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0049.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0050.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0051.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0052.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0053.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0054.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0055.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0056.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0057.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0058.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0059.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0060.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0061.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0062.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0063.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0064.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0065.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0066.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0067.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0068.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0069.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0070.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0071.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0072.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0073.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0074.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0075.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0076.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0077.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0078.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0079.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0080.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0081.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0082.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0083.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0084.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0085.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0086.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0087.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0088.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0089.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0090.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0091.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0092.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0093.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0094.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0095.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0096.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0097.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0098.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0099.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/box/scene0100.yaml}

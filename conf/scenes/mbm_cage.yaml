@@ -1,0 +1,111 @@
+# MotionBenchMaker's cage scenario: the UR5 with a Robotiq 85 gripper among 100 planning scenes,
+# request i planned in scene i (--queries benchmarks/motionbenchmaker/ur5/problems/cage/requests.json).
+# Written by benchmarks/motionbenchmaker/import_ur5.py (docs/reference.md, "MotionBenchMaker (UR5)").
+name: mbm_cage
+dim: 6
+robot:
+  urdf: ../../benchmarks/motionbenchmaker/ur5/ur5.urdf
+  srdf: ../../benchmarks/motionbenchmaker/ur5/ur5.srdf
+  group: manipulator
+d_max: 0.041666666666666664
+environments:
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0001.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0002.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0003.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0004.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0005.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0006.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0007.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0008.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0009.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0010.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0011.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0012.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0013.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0014.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0015.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0016.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0017.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0018.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0019.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0020.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0021.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0022.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0023.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0024.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0025.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0026.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0027.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0028.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0029.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0030.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0031.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0032.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0033.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0034.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0035.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0036.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0037.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0038.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0039.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0040.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0041.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0042.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0043.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0044.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0045.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0046.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0047.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0048.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0049.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0050.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0051.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0052.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0053.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0054.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0055.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0056.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0057.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0058.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0059.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0060.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0061.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0062.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0063.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0064.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0065.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0066.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0067.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0068.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0069.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0070.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0071.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0072.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0073.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0074.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0075.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0076.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0077.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0078.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0079.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0080.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0081.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0082.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0083.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0084.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0085.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0086.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0087.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0088.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0089.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0090.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0091.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0092.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0093.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0094.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0095.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0096.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0097.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0098.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0099.yaml}
+  - {moveit_scene: ../../benchmarks/motionbenchmaker/ur5/problems/cage/scene0100.yaml}
