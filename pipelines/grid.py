@@ -35,9 +35,9 @@ def _git(root: Path, *args: str) -> str:
 
 def experiments(root: Path, names: list[str] | None = None) -> dict[str, str]:
     """Experiment name -> its commit, for the DVC experiments of the project at ``root`` (``names``, in
-    that order; default every one, oldest first)."""
-    listed = _git(root, "for-each-ref", "--sort=committerdate", "--format=%(refname) %(objectname)", "refs/exps/")
-    found = {ref.rsplit("/", 1)[1]: rev for ref, rev in (line.split() for line in listed.splitlines())}
+    that order; default every one, by name)."""
+    listed = _git(root, "for-each-ref", "--format=%(refname) %(objectname)", "refs/exps/")
+    found = dict(sorted((ref.rsplit("/", 1)[1], rev) for ref, rev in (line.split() for line in listed.splitlines())))
     if names is None:
         if not found:
             raise PnmpError("no DVC experiments in this project (queue them with `dvc exp run --queue -S ...`, "
@@ -90,8 +90,8 @@ def tag_members(ctx: StageContext, experiment_names: list[str], grid: str) -> in
     found = tracker.get_experiment_by_name(ctx.scene.name)
     if found is None:
         return 0
-    quoted = ", ".join(f"'{n}'" for n in experiment_names)
-    runs = tracker.search_runs([found.experiment_id], f"tags.dvc_experiment IN ({quoted})") or []
+    runs = [run for name in experiment_names
+            for run in tracker.search_runs([found.experiment_id], f"tags.dvc_experiment = '{name}'") or []]
     for run in runs:
         tracker.set_tag(run.info.run_id, "grid", grid)
     return len(runs)

@@ -34,7 +34,7 @@ def test_dvc_repro_smoke(tmp_path, empty_store):
     copy_store(empty_store, project / "mlflow.db")   # the stages log to the project's own store
     for name in ("conf", "pnmp", "pipelines", "notebooks"):   # with __pycache__: numba's compiled kernels,
         shutil.copytree(REPO / name, project / name)            # valid for copies that keep the sources' mtimes
-    for name in ("dvc.yaml", ".gitignore"):
+    for name in ("dvc.yaml", ".gitignore", ".dvcignore"):
         shutil.copy(REPO / name, project / name)
     shutil.copy(REPO / "params.yaml", project / "params.yaml")
     env = {k: v for k, v in os.environ.items() if not k.startswith(("MLFLOW_", "PNMP_"))}
@@ -140,7 +140,8 @@ def test_dvc_repro_smoke(tmp_path, empty_store):
         failed = [line.split()[1] for line in status.splitlines() if "Failed" in line]
         logs = [_sh([sys.executable, "-m", "dvc", "queue", "logs", name], project, env) for name in failed]
         pytest.fail(f"{status}\n" + "\n".join(log[-3000:] for log in logs))
-    printed = _sh([sys.executable, "-m", "pnmp_app.cli", "grid", "--name", "g"], project, env)
+    printed = _sh([sys.executable, "-m", "pnmp_app.cli", "grid", "--name", "g", "-e", "grid-bellman", "-e", "grid-pntfields"],
+                  project, env)
     assert "tagged grid=g" in printed
     table = json.loads((project / "grids" / "g" / "reports" / "demo2d" / "comparison.json").read_text())
     rows = {r["method"]: r for r in table["methods"]}
