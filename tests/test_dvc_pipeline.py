@@ -154,7 +154,7 @@ def test_dvc_repro_smoke(tmp_path, empty_store):
         assert row["seeds"] == [0, 1] and row["success_rate_per_seed"] == [m["success_rate"] for m in per_seed]
         assert row["success_rate"] == pytest.approx(np.mean([m["success_rate"] for m in per_seed]))
         assert row["train_time_s_per_seed"] == [m["train_time_s"] for m in per_seed]
-    assert per_seed[0]["success_rate"] != per_seed[1]["success_rate"] or per_seed[0]["length_mean"] != per_seed[1]["length_mean"]
+    assert per_seed[0]["field_mae"] != per_seed[1]["field_mae"]   # two seeds, two trainings
     pairs = {(t["first"], t["second"]) for t in table["paired_tests"]}
     assert pairs == {("bellman", "pntfields"), ("bellman", "rrt_connect"), ("pntfields", "rrt_connect")}
     client = MlflowClient(f"sqlite:///{project / 'mlflow.db'}")   # the queued experiments logged to the project's store
