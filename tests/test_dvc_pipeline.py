@@ -129,13 +129,13 @@ def test_dvc_repro_smoke(tmp_path, empty_store):
     _sh([*git, "add", "-A"], project, env)
     _sh([*git, "commit", "-q", "-m", "the smoke pipeline's results"], project, env)
     for method in ("bellman", "pntfields"):
-        _sh([sys.executable, "-m", "dvc", "exp", "run", "--queue", "-n", f"grid-{method}", "-S", f"methods=[{method}]",
-             "-S", "seeds=[0,1]", "-S", "expert_methods=[]"], project, env)
+        _sh([sys.executable, "-m", "dvc", "exp", "run", "evaluate", "--queue", "-n", f"grid-{method}",   # up to evaluate:
+             "-S", f"methods=[{method}]", "-S", "seeds=[0,1]", "-S", "expert_methods=[]"], project, env)   # pnmp grid compares
     _sh([sys.executable, "-m", "dvc", "queue", "start", "-j", "2"], project, env)
     deadline = time.monotonic() + 900
     while "Queued" in (status := _sh([sys.executable, "-m", "dvc", "queue", "status"], project, env)) or "Running" in status:
         assert time.monotonic() < deadline, status
-        time.sleep(3)
+        time.sleep(1)
     if status.count("Success") != 2:
         failed = [line.split()[1] for line in status.splitlines() if "Failed" in line]
         logs = [_sh([sys.executable, "-m", "dvc", "queue", "logs", name], project, env) for name in failed]
@@ -161,7 +161,7 @@ def test_dvc_repro_smoke(tmp_path, empty_store):
     grid_runs = client.search_runs([client.get_experiment_by_name("demo2d").experiment_id], "tags.grid = 'g'")
     stages = sorted((r.data.tags["method"], r.data.tags["stage"]) for r in grid_runs)
     assert stages == sorted([(f"{m}.seed{k}", s) for m in ("bellman", "pntfields") for k in (0, 1)
-                             for s in ("train", "evaluate")] + [("compare", "compare")] * 3)
+                             for s in ("train", "evaluate")] + [("compare", "compare")])
 
 
 def _exp_refs(project: Path, env: dict) -> list[str]:

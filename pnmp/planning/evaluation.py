@@ -114,6 +114,8 @@ def evaluate_neural(scene: Scene, field: TimeField, queries: dict[str, np.ndarra
     first = min(single_query_samples, len(starts))
     timed = np.union1d(np.arange(first), np.flatnonzero(hard)[:single_query_samples])
     single = single_query_times(scene, field, queries, planner, timed, progress) if len(timed) else None
+    if single is None:   # no query planned alone: the batched time per query stands for each
+        first = None
     paths = [p if r else None for p, r in zip(result.paths, result.reached)]
     checks = judge(scene, queries, paths)
     if progress:
