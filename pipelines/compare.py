@@ -79,8 +79,6 @@ def collect(ctx: StageContext, names: list[str], queries_file: str | None = None
     for row in rows:
         if reference and row.get("kind") == "learned":
             row[f"time_ratio_to_{REFERENCE}"] = row["time_s_median"] / reference["time_s_median"]
-    if reference:
-        add_length_ratios(ctx, rows)
     return rows
 
 
@@ -92,11 +90,10 @@ def query_outcomes(ctx: StageContext, rows: list[dict]) -> dict[str, tuple[np.nd
     return {k: v for k, v in outcomes.items() if v is not None}
 
 
-def add_length_ratios(ctx: StageContext, rows: list[dict]) -> None:
+def add_length_ratios(rows: list[dict], outcomes: dict[str, tuple[np.ndarray, np.ndarray]]) -> None:
     """``length_ratio_to_<REFERENCE>``: a row's mean path length over the reference's on the queries both
-    solve (from the outcomes in the paths files; rows without one, and derived rows, get none), with
+    solve (``outcomes``, :func:`query_outcomes`; rows without one, and derived rows, get none), with
     ``both_solved``, how many queries that is."""
-    outcomes = query_outcomes(ctx, rows)
     if REFERENCE not in outcomes:
         return
     ref_ok, ref_length = outcomes[REFERENCE]
@@ -247,7 +244,9 @@ def run(ctx: StageContext, names: list[str], queries_file: str | None = None,
     data and SR against training time), or on a user's ``queries_file`` (``reports/<scene>/<file stem>/``);
     its MLflow run also tagged with ``tags``."""
     rows = collect(ctx, names, queries_file)
-    outcomes = {method: solved for method, (solved, _) in query_outcomes(ctx, rows).items()}
+    per_query = query_outcomes(ctx, rows)   # the paths files, read once
+    add_length_ratios(rows, per_query)
+    outcomes = {method: solved for method, (solved, _) in per_query.items()}
     rows = aggregate_seeds(rows, outcomes)   # a method run under several seeds: one row
     tests = paired_tests(rows, outcomes)
     report = ctx.queries_report_dir(queries_file) if queries_file else ctx.report_dir
