@@ -28,7 +28,8 @@ def _sh(args: list[str], cwd: Path, env: dict) -> str:
 
 
 @pytest.mark.slow
-def test_dvc_repro_smoke(tmp_path, empty_store):
+@pytest.mark.pipeline
+def test_dvc_repro_smoke(tmp_path, empty_store, monkeypatch):
     project = tmp_path / "project"
     project.mkdir()
     copy_store(empty_store, project / "mlflow.db")   # the stages log to the project's own store
@@ -106,7 +107,7 @@ def test_dvc_repro_smoke(tmp_path, empty_store):
     import nbformat
 
     notebook = nbformat.read(project / "notebooks" / "compare.ipynb", as_version=4)
-    os.environ["MLFLOW_TRACKING_URI"] = f"sqlite:///{project / 'mlflow.db'}"
+    monkeypatch.setenv("MLFLOW_TRACKING_URI", f"sqlite:///{project / 'mlflow.db'}")   # the notebook kernel's store
     nbclient.NotebookClient(notebook, timeout=300, kernel_name="python3",
                             resources={"metadata": {"path": str(project / "notebooks")}}).execute()
     shown = "".join(str(o.get("data", {}).get("text/plain", "")) for c in notebook.cells for o in c.get("outputs", []))
@@ -124,7 +125,6 @@ def test_dvc_repro_smoke(tmp_path, empty_store):
 
     # A 2 x 2 grid (two methods, two seeds each) through DVC's queue with two workers, its data and
     # baselines from DVC's run cache, then `pnmp grid`: one row per method over its seeds.
-    env.pop("MLFLOW_TRACKING_URI", None)
     git = ["git", "-c", "user.name=t", "-c", "user.email=t@t"]
     _sh([*git, "add", "-A"], project, env)
     _sh([*git, "commit", "-q", "-m", "the smoke pipeline's results"], project, env)

@@ -16,6 +16,8 @@ import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import pytest
+
 from conftest import REPO, WALL_SCENE as WALL
 
 BOX = "  - {type: box, center: [0.0, 0.0], size: [0.1, 0.1]}\n"
@@ -447,9 +449,14 @@ def _problems(case: Case, code: int, stderr: str, crash: str, statuses: list[str
     return found
 
 
-def test_bad_inputs_get_one_line_errors(tmp_path):
-    cases = CASES + _model_cases(tmp_path) + _robot_cases() + _trainer_cases()
-    assert len(cases) >= 160 and len({c.name for c in cases}) == len(cases)
+HALVES = 2   # the cases split in turn over this many tests, which the suite's workers run side by side
+
+
+@pytest.mark.parametrize("half", range(HALVES))
+def test_bad_inputs_get_one_line_errors(tmp_path, half):
+    every = CASES + _model_cases(tmp_path) + _robot_cases() + _trainer_cases()
+    assert len(every) >= 160 and len({c.name for c in every}) == len(every)
+    cases = every[half::HALVES]
     cases_dir = tmp_path / "cases"
     folders = []
     for i, case in enumerate(cases):

@@ -9,7 +9,7 @@ import pytest
 
 from pnmp.planning.evaluation import summarise
 from pnmp.planning.metrics import PathCheck
-from pnmp.planning.significance import intervals_overlap, mcnemar_p, wilson_interval
+from pnmp.planning.significance import fair_coin_two_sided_p, intervals_overlap, mcnemar_p, wilson_interval
 
 
 def test_wilson_interval_matches_the_closed_form():
@@ -35,6 +35,14 @@ def test_mcnemar_counts_only_the_queries_where_the_methods_differ():
     assert mcnemar_p(mixed, b) == pytest.approx(2 * (1 + 10 + 45) / 2**10)   # 2 P(X <= 2), X ~ B(10, 1/2)
     with pytest.raises(ValueError, match="not paired"):
         mcnemar_p(a, b[:10])
+
+
+def test_the_fair_coin_p_value_is_scipys_exact_binomial_test():
+    from scipy.stats import binomtest
+
+    for n in (1, 2, 7, 10, 51, 400):
+        for k in {0, 1, n // 3, n // 2, n - 1, n}:
+            assert fair_coin_two_sided_p(k, n) == pytest.approx(binomtest(k, n, 0.5).pvalue, rel=1e-9, abs=1e-300)
 
 
 def test_summarise_reports_the_hard_subset_and_the_spread_over_environments():

@@ -6,7 +6,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.stats import binomtest
 
 Z95 = 1.959963984540054   # the standard normal's 97.5 % quantile
 
@@ -38,7 +37,15 @@ def mcnemar_p(a: np.ndarray, b: np.ndarray) -> float:
     only_a, only_b = int((a & ~b).sum()), int((~a & b).sum())
     if only_a + only_b == 0:
         return 1.0
-    return float(binomtest(only_a, only_a + only_b, 0.5).pvalue)
+    return fair_coin_two_sided_p(only_a, only_a + only_b)
+
+
+def fair_coin_two_sided_p(k: int, n: int) -> float:
+    """The exact two-sided p-value of k heads in n tosses of a fair coin: min(1, 2 P(X <= min(k, n - k))),
+    X ~ Binomial(n, 1/2) (symmetric, so the outcomes as unlikely as k are the two tails), summed in
+    integers: sum_{i <= m} C(n, i) / 2^n."""
+    tail = sum(math.comb(n, i) for i in range(min(k, n - k) + 1))
+    return min(1.0, 2 * tail / 2**n)
 
 
 def paired_p(a: np.ndarray, b: np.ndarray, draws: int = 20_000, seed: int = 0) -> float:
