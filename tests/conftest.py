@@ -60,26 +60,30 @@ def pytest_sessionfinish(session) -> None:
 SLOW_FIXTURES = {"tiny_training", "trained", "labelled", "mlflow_server"}
 
 
-def pytest_collection_modifyitems(config, items) -> None:
+@pytest.hookimpl(wrapper=True)   # around every other implementation, ``-m`` and ``-k``'s deselection among them
+def pytest_collection_modifyitems(config, items):
     """Every test that trains (it asks for a fixture of :data:`SLOW_FIXTURES`, or is marked) is slow, out
-    of the quick loop (``-m "not slow"``). The order is made for xdist's ``worksteal``, which hands each of
-    the N workers one contiguous 1/N of the list and lets an idle one steal from the end of another's:
-    the slow tests are dealt round-robin to the N parts, the ``pipeline`` ones first, and the quick ones
-    fill the parts up in file order (a module's tests stay together, its fixtures made once). Each worker
-    starts on its share of the long tests and the short ones fill in; a worker holds the test after the
-    running one, so two long tests dealt to one worker in a row could not be stolen apart."""
+    of the quick loop (``-m "not slow"``). Then, over the tests selected, the order made for xdist's
+    ``worksteal``, which hands each of the N workers one contiguous 1/N of the list and lets an idle one
+    steal from the end of another's: the ``long`` tests, then the other slow ones, are dealt round-robin to
+    the N parts, and the rest fill the parts up in file order (a module's tests stay together, its fixtures
+    made once). Each worker starts on its share of the long tests and the short ones fill in; a worker
+    holds the test after the running one, so two long tests dealt to one worker in a row could not be
+    stolen apart."""
     for item in items:
         if SLOW_FIXTURES & set(getattr(item, "fixturenames", ())):
             item.add_marker(pytest.mark.slow)
+    yield
     workers = getattr(config, "workerinput", {}).get("workercount", 1)   # each xdist worker orders its own list
-    slow = sorted((item for item in items if item.get_closest_marker("slow")),
-                  key=lambda item: item.get_closest_marker("pipeline") is None)   # stable: file order within
-    quick = iter([item for item in items if not item.get_closest_marker("slow")])
-    parts = [slow[k::workers] for k in range(workers)]
+    rank = {item.nodeid: 0 if item.get_closest_marker("long") else 1 if item.get_closest_marker("slow") else 2
+            for item in items}
+    dealt = sorted((item for item in items if rank[item.nodeid] < 2), key=lambda item: rank[item.nodeid])
+    rest = iter([item for item in items if rank[item.nodeid] == 2])
+    parts = [dealt[k::workers] for k in range(workers)]
     sizes = [len(items) // workers] * (workers - 1) + [len(items) - len(items) // workers * (workers - 1)]
     for part, size in zip(parts, sizes):   # the parts as worksteal splits the list: n // N each, the rest last
-        part += [item for _, item in zip(range(size - len(part)), quick)]
-    items[:] = [item for part in parts for item in part] + list(quick)
+        part += [item for _, item in zip(range(size - len(part)), rest)]
+    items[:] = [item for part in parts for item in part] + list(rest)
 
 
 REPO = Path(__file__).resolve().parent.parent

@@ -28,7 +28,7 @@ def _sh(args: list[str], cwd: Path, env: dict) -> str:
 
 
 @pytest.mark.slow
-@pytest.mark.pipeline
+@pytest.mark.long
 def test_dvc_repro_smoke(tmp_path, empty_store, monkeypatch):
     project = tmp_path / "project"
     project.mkdir()

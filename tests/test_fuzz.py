@@ -452,6 +452,7 @@ def _problems(case: Case, code: int, stderr: str, crash: str, statuses: list[str
 HALVES = 2   # the cases split in turn over this many tests, which the suite's workers run side by side
 
 
+@pytest.mark.long
 @pytest.mark.parametrize("half", range(HALVES))
 def test_bad_inputs_get_one_line_errors(tmp_path, half):
     every = CASES + _model_cases(tmp_path) + _robot_cases() + _trainer_cases()
