@@ -41,6 +41,13 @@ def test_dvc_repro_smoke(tmp_path, empty_store, monkeypatch):
     env = {k: v for k, v in os.environ.items() if not k.startswith(("MLFLOW_", "PNMP_"))}
     env["DVC_NO_ANALYTICS"] = "1"
     env["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}"
+    # one kernel cache for the project and the queued experiments' temporary checkouts, seeded with the
+    # package's compiled kernels in its layout (pnmp/kernel_cache.py)
+    env.update(NUMBA_CACHE_DIR=str(tmp_path / "kernels"), NUMBA_CACHE_LOCATOR_CLASSES="pnmp.kernel_cache.PackagePathLocator")
+    for kernel in [*(REPO / "pnmp").rglob("__pycache__/*.nbi"), *(REPO / "pnmp").rglob("__pycache__/*.nbc")]:
+        seeded = tmp_path / "kernels" / kernel.parent.parent.relative_to(REPO) / kernel.name
+        seeded.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(kernel, seeded)
     _sh(["git", "init", "-q"], project, env)
     _sh(["git", "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-q", "--allow-empty", "-m", "init"], project, env)
     _sh([sys.executable, "-m", "dvc", "init", "-q"], project, env)
