@@ -58,6 +58,7 @@ Preset = Annotated[str, typer.Option("--preset", "-p", help="A preset in conf/pr
 Method = Annotated[str, typer.Option("--method", "-m", help="Method config in conf/methods, or a path to a method YAML.")]
 Sets = Annotated[Optional[list[str]], typer.Option("--set", help="Override a config key: --set train.epochs=10.")]
 TrainingSeed = Annotated[Optional[int], typer.Option("--seed", min=0, max=2**31 - 1, help="Training seed K (model.seed and train.seed): the method's results under <method>.seed<K>.")]
+ModelFile = Annotated[Optional[Path], typer.Option("--model", help="An environment-conditioned model file (model.environment: local_distance) trained on any scene of this dim: plan in this scene with it.")]
 QueriesFile = Annotated[Optional[Path], typer.Option("--queries", help='JSON {"starts": [[...]], "goals": [[...]]} or {"moveit_requests": ["request.yaml", ...]}, with "env": [...].')]
 
 
@@ -156,12 +157,12 @@ def train(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", se
 @app.command()
 @user_errors
 def evaluate(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None,
-             queries: QueriesFile = None, seed: TrainingSeed = None) -> None:
-    """Plan the held-out queries of `pnmp queries` (or given ones); write metrics/<scene>/<method>.json (<method>@<queries file stem>.json for --queries) and log to MLflow."""
+             queries: QueriesFile = None, seed: TrainingSeed = None, model: ModelFile = None) -> None:
+    """Plan the held-out queries of `pnmp queries` (or given ones); write metrics/<scene>/<method>.json (<method>@<queries file stem>.json for --queries, <method>@<training scene>.json for --model) and log to MLflow."""
     ctx = _context(scene, preset, method, set, seed)
     from pnmp_app import evaluate as stage
 
-    stage.run(ctx, str(queries) if queries else None)
+    stage.run(ctx, str(queries) if queries else None, str(model) if model else None)
 
 
 @app.command()
@@ -233,7 +234,7 @@ def plan(scene: Scene, start: Annotated[Optional[str], typer.Option(help="Start,
          goal: Annotated[Optional[str], typer.Option(help="Goal, e.g. '0.4,-0.3'.")] = None,
          request: Annotated[Optional[Path], typer.Option(help="With a robot: start and goal from a MoveIt motion-plan request (YAML) instead.")] = None,
          env: Annotated[int, typer.Option(help="Environment index of the scene.")] = 0,
-         preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None,
+         preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None, model: ModelFile = None,
          plot: Annotated[Optional[Path], typer.Option(help="Save a picture of the path (PNG).")] = None,
          out: Annotated[Optional[Path], typer.Option(help="With a robot: write a successful path as a joint trajectory (.json or .yaml).")] = None) -> None:
     """Plan one query with the trained model; print the path and its metrics as JSON."""
@@ -249,7 +250,7 @@ def plan(scene: Scene, start: Annotated[Optional[str], typer.Option(help="Start,
         given_by = (f"--request {request}: start", f"--request {request}: goal")
     else:
         ends, given_by = (_point(start, "--start"), _point(goal, "--goal")), ("--start", "--goal")
-    result = plan_one.run(ctx, *ends, env, plot, out, given_by, limits)
+    result = plan_one.run(ctx, *ends, env, plot, out, given_by, limits, model)
     if out is not None and result["trajectory"] is None:
         typer.echo(f"warning: --out: no successful path, {out} not written", err=True)
     typer.echo(json.dumps(result, allow_nan=False))

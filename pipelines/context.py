@@ -17,9 +17,11 @@ from pnmp_app.conf import load_run_config, load_scene_config
 PROGRESS_SUFFIX = "_progress.json"
 
 
-def result_name(name: str, queries_file: str | None) -> str:
+def result_name(name: str, queries_file: str | None, trained_on: str | None = None) -> str:
     """The name a method's or baseline's metrics, paths and picture are written under: its own for the
-    held-out queries, ``<name>@<file stem>`` for a query file, so neither overwrites the other."""
+    held-out queries, ``<name>@<file stem>`` for a query file, so neither overwrites the other; with a model
+    trained on another scene (``--model``), ``<name>@<that scene>`` first."""
+    name = name if trained_on is None else f"{name}@{trained_on}"
     return name if queries_file is None else f"{name}@{Path(queries_file).stem}"
 
 
@@ -86,9 +88,9 @@ class StageContext:
         """Every method's progress file of this scene, by name."""
         return sorted(p for p in self.metrics_dir.glob(f"*{PROGRESS_SUFFIX}") if "@" not in p.name)
 
-    def result_name(self, queries_file: str | None) -> str:
+    def result_name(self, queries_file: str | None, trained_on: str | None = None) -> str:
         """The name ``evaluate`` writes its metrics, paths and picture under (:func:`result_name`)."""
-        return result_name(self.method, queries_file)
+        return result_name(self.method, queries_file, trained_on)
 
     def paths_file(self, name: str) -> Path:
         """The paths of the first plotted queries: ``paths/<scene>/<name>.npz``."""

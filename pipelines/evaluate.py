@@ -3,6 +3,8 @@ metrics and a path picture."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 
 from pnmp_app.context import StageContext
@@ -77,13 +79,25 @@ def dropped_success(ctx: StageContext, field: TimeField, qs: QuerySet) -> np.nda
     return np.array([c.success for c in ev.checks])
 
 
-def run(ctx: StageContext, queries_file: str | None = None) -> dict[str, float]:
+def answering_model(model: str | None, meta: dict) -> dict:
+    """What the metrics and the MLflow run say about a model given by ``--model``: its file, the scene (the
+    family) it was trained on and on how many environments; empty for the method's own model."""
+    if model is None:
+        return {}
+    return {"model": model, "trained_on": meta.get("scene"), "trained_envs": meta.get("trained_envs")}
+
+
+def run(ctx: StageContext, queries_file: str | None = None, model: str | None = None) -> dict[str, float]:
+    """Plan the held-out queries (or ``queries_file``'s) with the method's model, or with the
+    environment-conditioned model ``model`` trained on any scene (its results under ``<method>@<that scene>``)."""
     run_planner(ctx)   # the planner's settings checked before the queries and the model
     qs = held_out(ctx, queries_file) if queries_file else None   # a user's file is checked before the model
-    field, meta = trained_field(ctx)
+    field, meta = trained_field(ctx, Path(model) if model else None, foreign=model is not None)
     qs = qs or held_out(ctx, None)
     queries = qs.queries
-    note = (f"{ctx.run.method.label or ctx.method} evaluated on {ctx.scene.name}: {len(queries['env'])} "
+    answered = answering_model(model, meta)
+    by = f" by {model} (trained on {answered['trained_on']}, {answered['trained_envs']} environments)" if model else ""
+    note = (f"{ctx.run.method.label or ctx.method} evaluated on {ctx.scene.name}{by}: {len(queries['env'])} "
             f"{'queries from ' + queries_file if queries_file else 'held-out queries'}, {ctx.run.preset} preset")
     with stage_run(ctx, "evaluate", note=note) as (client, run_id):
         reference = field_reference(ctx) if queries_file is None else None
@@ -91,16 +105,21 @@ def run(ctx: StageContext, queries_file: str | None = None) -> dict[str, float]:
         solved = np.array([c.success for c in ev.checks])
         metrics.update(unfiltered_metrics(qs, solved, dropped_success(ctx, field, qs)))
         metrics["train_time_s"] = float(meta.get("train_time_s", float("nan")))
+        if meta.get("encoding_s") is not None:   # an environment-conditioned model's grids, per environment
+            metrics["encoding_s"] = float(meta["encoding_s"])
         user = {"invalid_queries": list(qs.invalid)} if queries_file else {}   # requests not planned, and why
         if queries_file:
             metrics["n_queries_invalid"] = float(len(qs.invalid))
-        name = ctx.result_name(queries_file)
+        name = ctx.result_name(queries_file, answered.get("trained_on"))
+        if run_id is not None:
+            for key, value in answered.items():
+                client.set_tag(run_id, key, str(value))
         metrics_file = ctx.metrics_file(name)
         write_json(metrics_file, {"scene": ctx.scene.name, "method": ctx.method, "label": ctx.run.method.label or ctx.method,
                                   "kind": "learned", "supported": True, "preset": ctx.run.preset,
-                                  "data_stages": ctx.data_stages(), **user,
+                                  "data_stages": ctx.data_stages(), **user, **answered,
                                   "queries": queries_file or "held-out", **metrics})
-        if queries_file is None:   # the held-out queries' row of `dvc metrics show`
+        if queries_file is None and model is None:   # the held-out queries' row of `dvc metrics show`
             write_summary(ctx, name, metrics)
         log_metrics(client, run_id, metrics)
         save_results(ctx, client, run_id, name, queries, ev)

@@ -47,10 +47,13 @@ def request_query(ctx: StageContext, request: Path) -> tuple[tuple[list[float], 
 
 
 def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot: Path | None,
-        out: Path | None = None, given_by: tuple[str, str] = ("--start", "--goal"), limits: Limits | None = None) -> dict:
+        out: Path | None = None, given_by: tuple[str, str] = ("--start", "--goal"), limits: Limits | None = None,
+        model: Path | None = None) -> dict:
     """The query's path and metrics, JSON-ready (a missing length or margin is None); a successful path
     written to ``out`` as a joint trajectory (``trajectory``: the file, or None when none was written),
-    timed within ``limits`` (the robot's by default). ``given_by`` names the ends in messages."""
+    timed within ``limits`` (the robot's by default). ``given_by`` names the ends in messages. With
+    ``model``, an environment-conditioned model trained on any scene answers (``model``, ``trained_on`` and
+    ``encoding_s``, the seconds of reading each environment, apart from ``time_s``)."""
     if plot is not None and (plot.is_dir() or not plot.parent.is_dir()):
         raise PnmpError(f"--plot: {plot}: expected a PNG file name in an existing folder")
     if out is not None:
@@ -62,7 +65,7 @@ def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot
     s, g = np.asarray(start, float), np.asarray(goal, float)
     ctx.scene.check_point(env, s, given_by[0])
     ctx.scene.check_point(env, g, given_by[1])
-    field, _ = trained_field(ctx)
+    field, meta = trained_field(ctx, model, foreign=model is not None)
     spec = planner_spec(ctx.scene.config, ctx.scene.source, ctx.run)
     t0 = time.perf_counter()
     result = plan_queries(ctx.scene, field, s[None], g[None], np.array([env]), spec)
@@ -88,4 +91,5 @@ def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot
         "iterations": int(result.iterations[0]),
         "path": (path if path is not None else result.paths[0]).round(6).tolist(),
         "trajectory": str(written) if written is not None else None,
+        **({"model": str(model), "trained_on": meta.get("scene"), "encoding_s": meta["encoding_s"]} if model else {}),
     })

@@ -30,6 +30,7 @@ from pnmp.data.datamodule import PairDataModule
 from pnmp.errors import PnmpError, one_line, short_repr
 from pnmp.methods import LearnedMethod, make_method
 from pnmp.model.checkpoint import nonfinite_weights, save_time_field, snapshot_files
+from pnmp.model.conditioned_network import condition
 from pnmp.model.network import build_field
 from pnmp.training.callbacks import FieldImages, last_good_loss, training_callbacks
 from pnmp.training.clock import TrainingClock
@@ -288,6 +289,7 @@ def fit(ctx: StageContext, options: dict[str, Any], resume: bool = False,
         run_id = run_id_file.read_text().strip() if run_id_file.is_file() else None
     L.seed_everything(cfg.seed, workers=True, verbose=False)
     field = build_field(ctx.scene.dim, len(ctx.scene.envs), ctx.run.model)
+    condition(field, ctx.scene.envs)   # an environment-conditioned field reads the scene's distance grids
     module = TimeFieldModule(field, build_method(ctx), cfg)
     if resume:   # before the MLflow run is reopened: a checkpoint that cannot continue leaves it as it was
         check_checkpoint(last, run_identity(ctx), module.state_dict())

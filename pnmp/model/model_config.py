@@ -2,9 +2,21 @@
 
 from __future__ import annotations
 
+from typing import Literal
+
 from pydantic import Field
 
 from pnmp.schema import Seed, Strict
+
+
+class EncodingConfig(Strict):
+    """How an environment-conditioned field (``model.environment`` other than ``index``) reads its world:
+    the scene's signed distance sampled once per environment on a grid (``pnmp.model.distance_grid``)."""
+
+    grid: int = Field(32, ge=4, le=256)   # grid nodes per axis over [-0.5, 0.5]^dim
+    radii: list[float] = Field([0.05, 0.15], min_length=1, max_length=8)   # local_distance: offsets along +-each axis
+    distance_scale: float = Field(0.1, gt=0)   # distances are divided by this before the network reads them
+    code_width: int = Field(32, ge=1, le=1024)   # global_code: the CNN's code of the whole grid
 
 
 class ModelConfig(Strict):
@@ -17,4 +29,10 @@ class ModelConfig(Strict):
     smooth_scale: float = Field(10.0, gt=0)
     tau_scale: float = Field(0.1, gt=0)
     per_environment: bool = False   # one network per environment (NTFields) instead of one for all
+    # what tells environments apart: index, a Fourier matrix per environment of the training scene (the model
+    # answers those environments only); local_distance, the scene's distance at fixed offsets around each
+    # end, read from the environment's distance grid (the model plans in any scene of its dim); global_code,
+    # a code of the whole grid by a small CNN, added to the encoder's first layer
+    environment: Literal["index", "local_distance", "global_code"] = "index"
+    encoding: EncodingConfig = EncodingConfig()
     seed: Seed = 0

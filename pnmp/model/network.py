@@ -55,13 +55,14 @@ class TravelTimes:
 
 
 class TimeField(TravelTimes, nn.Module):
-    def __init__(self, dim: int, n_envs: int, cfg: ModelConfig):
+    def __init__(self, dim: int, n_envs: int, cfg: ModelConfig, extra_inputs: int = 0):
+        """``extra_inputs``: features a subclass's :meth:`_first_layer` reads beside the Fourier features."""
         super().__init__()
         self.dim, self.n_envs, self.cfg = dim, n_envs, cfg
         w, m = cfg.encoder_width, cfg.fourier_features
         gen = torch.Generator().manual_seed(cfg.seed)
         self.register_buffer("fourier_b", torch.randn(n_envs, dim, m, generator=gen) * cfg.fourier_std)
-        self.encoder_in = nn.Linear(2 * m, w)
+        self.encoder_in = nn.Linear(2 * m + extra_inputs, w)
         self.encoder_blocks = nn.ModuleList(ResidualBlock(w) for _ in range(cfg.encoder_blocks))
         self.encoder_out = nn.Linear(w, w)
         self.generator_blocks = nn.ModuleList(ResidualBlock(2 * w) for _ in range(cfg.generator_blocks))
@@ -78,9 +79,13 @@ class TimeField(TravelTimes, nn.Module):
                     mod.weight.uniform_(-bound, bound, generator=gen)
                     mod.bias.uniform_(-bound, bound, generator=gen)
 
+    def _first_layer(self, x: Tensor, env: Tensor, order: int) -> Jet:
+        """The encoder's first layer before its activation: W [sin, cos](2 pi x B_env) + b."""
+        return jets.linear(jets.fourier(x, self.fourier_b[env], order), self.encoder_in)
+
     def _encode(self, x: Tensor, env: Tensor, order: int) -> Jet:
         beta = self.cfg.softplus_beta
-        j = jets.softplus(jets.linear(jets.fourier(x, self.fourier_b[env], order), self.encoder_in), beta)
+        j = jets.softplus(self._first_layer(x, env, order), beta)
         for block in self.encoder_blocks:
             j = block.jet(j, beta)
         return jets.linear(j, self.encoder_out)
@@ -148,5 +153,10 @@ class PerEnvironmentField(TravelTimes, nn.Module):
 
 
 def build_field(dim: int, n_envs: int, cfg: ModelConfig) -> TimeField | PerEnvironmentField:
-    """The network a model config asks for."""
+    """The network a model config asks for (an environment-conditioned one: ``pnmp.model.conditioned_network``,
+    to be conditioned on a scene's environments before it answers)."""
+    if cfg.environment != "index":
+        from pnmp.model.conditioned_network import ConditionedField
+
+        return ConditionedField(dim, n_envs, cfg)
     return PerEnvironmentField(dim, n_envs, cfg) if cfg.per_environment else TimeField(dim, n_envs, cfg)

@@ -21,9 +21,11 @@ from pnmp.model.network import ResidualBlock, TimeField
 LAYOUT = (("encoder_in", nn.Linear), ("encoder_blocks", nn.ModuleList), ("encoder_out", nn.Linear),
           ("generator_blocks", nn.ModuleList), ("generator_hidden", nn.Linear), ("generator_out", nn.Linear))
 BLOCK_LAYOUT = (("inner", nn.Linear), ("outer", nn.Linear))
-# the ModelConfig options whose meaning the kernels follow (the rest of a config refuses the network)
+# the ModelConfig options whose meaning the kernels follow (the rest of a config refuses the network);
+# environment and encoding as a TimeField has them (index; an environment-conditioned field is refused as
+# another class)
 KNOWN_OPTIONS = {"fourier_features", "fourier_std", "encoder_width", "encoder_blocks", "generator_blocks",
-                 "softplus_beta", "smooth_scale", "tau_scale", "per_environment", "seed"}
+                 "softplus_beta", "smooth_scale", "tau_scale", "per_environment", "environment", "encoding", "seed"}
 
 
 class UnsupportedNetwork(ValueError):
