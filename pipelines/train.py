@@ -31,7 +31,7 @@ from pnmp.errors import PnmpError, one_line, short_repr
 from pnmp.methods import LearnedMethod, make_method
 from pnmp.model.checkpoint import nonfinite_weights, save_time_field, snapshot_files
 from pnmp.model.conditioned_network import condition
-from pnmp.model.network import build_field
+from pnmp.model.build_field import build_field
 from pnmp.training.callbacks import FieldImages, last_good_loss, training_callbacks
 from pnmp.training.clock import TrainingClock
 from pnmp.training.epoch_bar import EpochBar

@@ -260,7 +260,7 @@ def test_speed_grid_reads_the_scene_speed_within_its_bound(wall_scene):
 @pytest.mark.parametrize("per_environment", [False, True])
 def test_candidate_times_match_the_field_pair_by_pair(per_environment):
     """tau_candidates (the other end encoded once per row) equals the field's own tau on the pairs."""
-    from pnmp.model.network import build_field
+    from pnmp.model.build_field import build_field
 
     cfg = ModelConfig(fourier_features=8, encoder_width=16, encoder_blocks=1, generator_blocks=1,
                       per_environment=per_environment)
@@ -279,7 +279,7 @@ def test_planner_lookahead_decides_as_best_step(per_environment):
     the same spread directions: the same points, to float32 rounding, among joins, spread steps and steps
     towards the other end."""
     from pnmp.model.bellman_targets import best_step, spread_directions
-    from pnmp.model.network import build_field
+    from pnmp.model.build_field import build_field
     from pnmp.methods.bellman.lookahead_step import lookahead_step
     from pnmp.planning.time_gradients import TimeGradients
 

@@ -10,7 +10,8 @@ import torch
 from pnmp.atomic import atomic_path
 from pnmp.errors import PnmpError, one_line
 from pnmp.model.model_config import ModelConfig
-from pnmp.model.network import TimeField, build_field
+from pnmp.model.build_field import build_field
+from pnmp.model.network import TimeField
 
 SNAPSHOT_SUFFIX = ".pt"
 

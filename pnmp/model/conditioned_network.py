@@ -3,14 +3,13 @@ geometry instead of their index.
 
 Each environment's signed distance is sampled once on a grid (``pnmp.model.distance_grid``; the field's
 :meth:`ConditionedField.condition_on` holds the grids of the scene it answers, and ``env`` indexes them).
-The encoder of a point q reads, beside [sin, cos](2 pi q B) with one B shared by all worlds:
-  local_distance: d(q + o_k) / s for the offsets o = 0 and +-r e_k (r in ``encoding.radii``, e_k each
-    axis), s = ``encoding.distance_scale``: what the world looks like around q, the same function in any
-    world (translation-invariant); their jet has gradient grad d(q + o_k) / s and, d being multilinear in
-    each grid cell, a zero Laplacian;
-  global_code: W_z z_e, z_e = CNN(D_e) the code of environment e's whole grid, added to the first layer
-    (a constant in q: no gradient), computed once per environment when not training.
-The rest (encoder blocks, the symmetric combination, the generator, T = |q_g - q_s| / tau) is TimeField's.
+The encoder of a point q reads, beside [sin, cos](2 pi q B) with one B shared by all worlds, the local
+distance features (``model.environment: local_distance``) d(q + o_k) / s for the offsets o = 0 and +-r e_k
+(r in ``encoding.radii``, e_k each axis), s = ``encoding.distance_scale``: what the world looks like around
+q, the same function in any world (translation-invariant). Their jet has gradient grad d(q + o_k) / s and,
+d being multilinear in each grid cell, a zero Laplacian. The rest (encoder blocks, the symmetric
+combination, the generator, T = |q_g - q_s| / tau) is TimeField's. Why these features and not a global code
+of the grid: docs/reference.md, "Planning in unseen worlds".
 """
 
 from __future__ import annotations
@@ -19,7 +18,7 @@ import time
 from collections.abc import Sequence
 
 import torch
-from torch import Tensor, nn
+from torch import Tensor
 
 import pnmp.model.jets as jets
 from pnmp.errors import PnmpError
@@ -37,15 +36,6 @@ def local_offsets(dim: int, radii: list[float]) -> Tensor:
     return torch.cat([torch.zeros(1, dim)] + [s * r * eye for r in radii for s in (1.0, -1.0)])
 
 
-def code_network(dim: int, width: int) -> nn.Sequential:
-    """The global code's CNN: two stride-2 convolutions (8 and 16 channels), softplus, average-pooled to
-    2^dim cells, then a linear map to ``width``."""
-    conv = nn.Conv2d if dim == 2 else nn.Conv3d
-    pool = nn.AdaptiveAvgPool2d if dim == 2 else nn.AdaptiveAvgPool3d
-    return nn.Sequential(conv(1, 8, 3, stride=2, padding=1), nn.Softplus(), conv(8, 16, 3, stride=2, padding=1),
-                         nn.Softplus(), pool(2), nn.Flatten(), nn.Linear(16 * 2 ** dim, width))
-
-
 class ConditionedField(TimeField):
     """A TimeField whose first layer reads the environment's distance grid (module docstring)."""
 
@@ -53,46 +43,22 @@ class ConditionedField(TimeField):
         if dim not in POINT_DIMS:
             raise PnmpError(f"model.environment: {cfg.environment}: a point robot's 2-D or 3-D C-space only, "
                             f"not {dim}-D (use index)")
-        enc = cfg.encoding
-        local = cfg.environment == "local_distance"
-        offsets = local_offsets(dim, enc.radii) if local else torch.zeros(0, dim)
+        offsets = local_offsets(dim, cfg.encoding.radii)
         super().__init__(dim, 1, cfg, extra_inputs=len(offsets))
         self.n_envs = n_envs   # the training scene's; condition_on sets the scene it answers
         self.register_buffer("offsets", offsets, persistent=False)
-        self.register_buffer("grids", torch.zeros(0, enc.grid ** dim), persistent=False)
-        if not local:
-            self.code_net = code_network(dim, enc.code_width)
-            self.code_in = nn.Linear(enc.code_width, cfg.encoder_width, bias=False)
-        self._codes: Tensor | None = None
+        self.register_buffer("grids", torch.zeros(0, cfg.encoding.grid ** dim), persistent=False)
 
     def condition_on(self, grids: Tensor) -> None:
         """Answer the environments whose distance grids (E, grid^dim) are ``grids`` (``distance_grids``)."""
         self.grids = grids.to(self.fourier_b.device)
         self.n_envs = len(grids)
-        self._codes = None
-
-    def train(self, mode: bool = True) -> ConditionedField:
-        self._codes = None   # codes are cached only while the weights do not change
-        return super().train(mode)
-
-    def environment_codes(self) -> Tensor:
-        """z_e of every environment (E, code_width), once per conditioning when not training."""
-        if self._codes is not None:
-            return self._codes
-        n = self.cfg.encoding.grid
-        grids = (self.grids / self.cfg.encoding.distance_scale).reshape(-1, 1, *[n] * self.dim).to(self.fourier_b.dtype)
-        codes = self.code_net(grids)
-        if not self.training:
-            self._codes = codes.detach()
-        return codes
 
     def _first_layer(self, x: Tensor, env: Tensor, order: int) -> Jet:
+        """W [[sin, cos](2 pi x B), d(x + o_k) / s] + b."""
         if not len(self.grids):
             raise PnmpError("model.environment: the field has not been conditioned on a scene (condition_on)")
         fourier = jets.fourier(x, self.fourier_b.expand(len(x), -1, -1), order)
-        if self.cfg.environment == "global_code":
-            j = jets.linear(fourier, self.encoder_in)
-            return Jet(j.v + self.code_in(self.environment_codes())[env], j.g, j.l)
         scale = self.cfg.encoding.distance_scale
         value, grad = read_grid(self.grids, self.cfg.encoding.grid, env, x[:, None] + self.offsets, order >= 1)
         local = Jet(value / scale, None if grad is None else grad.transpose(1, 2) / scale,
@@ -106,15 +72,10 @@ def concat(a: Jet, b: Jet) -> Jet:
 
 
 def condition(field: torch.nn.Module, envs: Sequence[HasDistance]) -> float | None:
-    """Condition an environment-conditioned ``field`` on ``envs`` (their distance grids, and the global
-    codes when not training): the seconds this took per environment; None for a field of environment
-    indices, which needs nothing."""
+    """Condition an environment-conditioned ``field`` on ``envs`` (their distance grids): the seconds this
+    took per environment; None for a field of environment indices, which needs nothing."""
     if not isinstance(field, ConditionedField):
         return None
     t0 = time.perf_counter()
-    grids = distance_grids(envs, field.dim, field.cfg.encoding.grid).to(field.fourier_b.dtype)
-    field.condition_on(grids)
-    if field.cfg.environment == "global_code" and not field.training:
-        with torch.no_grad():
-            field.environment_codes()
+    field.condition_on(distance_grids(envs, field.dim, field.cfg.encoding.grid).to(field.fourier_b.dtype))
     return (time.perf_counter() - t0) / len(envs)

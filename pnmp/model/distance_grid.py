@@ -1,7 +1,8 @@
 """An environment's signed distance sampled once on a regular grid, and its multilinear interpolation with
 the gradient: what an environment-conditioned field (``pnmp.model.conditioned_network``) reads of a world.
 
-The grid has n nodes per axis over [-0.5, 0.5]^d (spacing h = 1 / (n - 1)). At a point p, with u = (p + 0.5)
+The grid is ``pnmp.grid.Grid.cube(n, d)``: n nodes per axis over [-0.5, 0.5]^d, spacing h = 1 / (n - 1);
+:func:`read_grid` is ``Grid.read_torch``'s multilinear read with its gradient beside it. At a point p, with u = (p + 0.5)
 / h, cell i = floor(u) and f = u - i, the read is d(p) = sum over the 2^d corners c of w_c D[i + c],
 w_c = prod_k (f_k if c_k else 1 - f_k), and d d / d p_k = (1 / h) sum_c D[i + c] (+-1) prod_{j != k} w_{c,j}
 (+ for c_k = 1). Multilinear in each cell, so each pure second derivative, hence the Laplacian, is zero
@@ -18,21 +19,18 @@ import numpy as np
 import torch
 from torch import Tensor
 
+from pnmp.grid import Grid
+
 
 class HasDistance(Protocol):
     def signed_distance(self, q: np.ndarray) -> np.ndarray: ...
 
 
-def grid_nodes(dim: int, n: int) -> np.ndarray:
-    """The grid's nodes (n^dim, dim), the last axis varying fastest."""
-    axis = np.linspace(-0.5, 0.5, n)
-    return np.stack(np.meshgrid(*[axis] * dim, indexing="ij"), -1).reshape(-1, dim)
-
-
 def distance_grids(envs: Sequence[HasDistance], dim: int, n: int) -> Tensor:
-    """Each environment's signed distance at the grid's nodes, (len(envs), n^dim) float32."""
-    nodes = grid_nodes(dim, n)
-    return torch.as_tensor(np.stack([np.asarray(e.signed_distance(nodes), np.float32) for e in envs]))
+    """Each environment's signed distance at the nodes of ``Grid.cube(n, dim)`` (C order), (len(envs), n^dim)
+    float32."""
+    grid = Grid.cube(n, dim)
+    return torch.as_tensor(np.stack([grid.sample(e.signed_distance, np.float32).reshape(-1) for e in envs]))
 
 
 def read_grid(grids: Tensor, n: int, env: Tensor, points: Tensor, gradient: bool) -> tuple[Tensor, Tensor | None]:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import Field
+from pydantic import Field, PositiveFloat
 
 from pnmp.schema import Seed, Strict
 
@@ -14,9 +14,8 @@ class EncodingConfig(Strict):
     the scene's signed distance sampled once per environment on a grid (``pnmp.model.distance_grid``)."""
 
     grid: int = Field(32, ge=4, le=256)   # grid nodes per axis over [-0.5, 0.5]^dim
-    radii: list[float] = Field([0.05, 0.15], min_length=1, max_length=8)   # local_distance: offsets along +-each axis
+    radii: list[PositiveFloat] = Field([0.05, 0.15], min_length=1, max_length=8)   # offsets along +-each axis at which d is read
     distance_scale: float = Field(0.1, gt=0)   # distances are divided by this before the network reads them
-    code_width: int = Field(32, ge=1, le=1024)   # global_code: the CNN's code of the whole grid
 
 
 class ModelConfig(Strict):
@@ -31,8 +30,7 @@ class ModelConfig(Strict):
     per_environment: bool = False   # one network per environment (NTFields) instead of one for all
     # what tells environments apart: index, a Fourier matrix per environment of the training scene (the model
     # answers those environments only); local_distance, the scene's distance at fixed offsets around each
-    # end, read from the environment's distance grid (the model plans in any scene of its dim); global_code,
-    # a code of the whole grid by a small CNN, added to the encoder's first layer
-    environment: Literal["index", "local_distance", "global_code"] = "index"
+    # end, read from the environment's distance grid (the model plans in any scene of its dim)
+    environment: Literal["index", "local_distance"] = "index"
     encoding: EncodingConfig = EncodingConfig()
     seed: Seed = 0

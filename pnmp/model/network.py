@@ -150,13 +150,3 @@ class PerEnvironmentField(TravelTimes, nn.Module):
                 local[idx] = torch.arange(len(idx), device=env.device)
                 out[mine] = member.tau_rows(points[mine], local[rows[mine]], other[idx], torch.zeros_like(idx))
         return out
-
-
-def build_field(dim: int, n_envs: int, cfg: ModelConfig) -> TimeField | PerEnvironmentField:
-    """The network a model config asks for (an environment-conditioned one: ``pnmp.model.conditioned_network``,
-    to be conditioned on a scene's environments before it answers)."""
-    if cfg.environment != "index":
-        from pnmp.model.conditioned_network import ConditionedField
-
-        return ConditionedField(dim, n_envs, cfg)
-    return PerEnvironmentField(dim, n_envs, cfg) if cfg.per_environment else TimeField(dim, n_envs, cfg)

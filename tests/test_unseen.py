@@ -1,0 +1,122 @@
+"""The environment-conditioned field: its grid read and jets against autograd, the refusals of ``--model``,
+and a tiny family model planning in a world it was not trained on."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import torch
+from typer.testing import CliRunner
+
+from pnmp.model.build_field import build_field
+from pnmp.model.checkpoint import save_time_field
+from pnmp.model.conditioned_network import condition
+from pnmp.grid import Grid
+from pnmp.model.distance_grid import distance_grids, read_grid
+from pnmp.model.model_config import ModelConfig
+from pnmp.model.network import TimeField
+from pnmp.model.reference import autograd_tau_derivatives
+from pnmp.scenes.environment import BoxEnvironment
+from pnmp_app.cli import app
+
+TINY = dict(fourier_features=8, encoder_width=16, encoder_blocks=1, generator_blocks=1)
+
+
+def boxes(dim: int) -> list[BoxEnvironment]:
+    rng = np.random.default_rng(dim)
+    return [BoxEnvironment(rng.uniform(-0.3, 0.3, (3, dim)), rng.uniform(0.05, 0.15, (3, dim))) for _ in range(2)]
+
+
+def family_scene(dim: int, seed: int, n_envs: int, name: str) -> str:
+    return f"""name: {name}
+dim: {dim}
+d_max: 0.1
+d_min: 0.01
+generator: {{type: random_boxes, seed: {seed}, n_envs: {n_envs}, params: {{n_boxes: 6, sides: [5.0, 8.0], world_half: 20.0}}}}
+planner: {{beta: 0.03, d_g: 0.05, max_iters: 200, step: {{rule: free_segment, length: 0.2}}}}
+"""
+
+
+def test_grid_read_is_the_distance_at_nodes_and_its_gradient_autograd_s():
+    envs = boxes(3)
+    grids = distance_grids(envs, 3, 9).double()
+    nodes = torch.as_tensor(Grid.cube(9, 3).nodes())
+    value, _ = read_grid(grids, 9, torch.ones(len(nodes), dtype=torch.long), nodes[:, None], False)
+    np.testing.assert_allclose(value[:, 0].numpy(), envs[1].signed_distance(nodes.numpy()), atol=1e-6)
+    points = (torch.rand(50, 4, 3, dtype=torch.float64) * 1.2 - 0.6).requires_grad_(True)   # some outside
+    env = torch.randint(0, 2, (50,))
+    value, grad = read_grid(grids, 9, env, points, True)
+    (auto,) = torch.autograd.grad(value.sum(), points)
+    torch.testing.assert_close(grad, auto)
+    assert grad.abs().max() > 0.5   # the check would see a missing term
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_conditioned_jet_matches_autograd(dim):
+    torch.manual_seed(0)
+    field = build_field(dim, 2, ModelConfig(**TINY, environment="local_distance", encoding={"grid": 8})).double()
+    condition(field, boxes(dim))
+    xs, xg = torch.rand(9, dim, dtype=torch.float64) - 0.5, torch.rand(9, dim, dtype=torch.float64) - 0.5
+    env = torch.randint(0, 2, (9,))
+    j = field.tau_jet(xs, xg, env, order=2)
+    tau, grad, lap = (t.detach() for t in autograd_tau_derivatives(field, xs, xg, env))
+    torch.testing.assert_close(j.v[:, 0], tau, rtol=1e-10, atol=1e-12)
+    torch.testing.assert_close(j.g[:, :, 0], grad, rtol=1e-8, atol=1e-10)
+    # atol 1e-7: torch's softplus is linear beyond beta x > 20, where autograd's second derivative is 0 and
+    # the jet's beta s (1 - s) is below 1e-7; the distance features reach that far
+    torch.testing.assert_close(j.l[:, :, 0], lap, rtol=1e-7, atol=1e-7)
+    assert lap.abs().max() > 1e-3
+    other = field(xs, xg, 1 - env)   # the other world answers otherwise
+    assert (other - tau).abs().max() > 1e-6
+
+
+def _evaluate_with(tmp_path, monkeypatch, field, meta) -> str:
+    monkeypatch.chdir(tmp_path)
+    scene = tmp_path / "family.yaml"
+    scene.write_text(family_scene(2, 1, 2, "family"))
+    save_time_field(tmp_path / "model.pt", field, meta)
+    result = CliRunner().invoke(app, ["evaluate", "--scene", str(scene), "--preset", "smoke",
+                                      "--model", str(tmp_path / "model.pt")])
+    assert result.exit_code != 0
+    return result.output.strip()
+
+
+def test_a_model_of_environment_indices_is_refused_in_one_line(tmp_path, monkeypatch):
+    out = _evaluate_with(tmp_path, monkeypatch, TimeField(2, 3, ModelConfig(**TINY)), {"scene": "c3d"})
+    assert len(out.splitlines()) == 1
+    assert "a model of environment indices (trained on scene 'c3d')" in out and "model.environment" in out
+
+
+def test_a_model_of_another_dim_is_refused_in_one_line(tmp_path, monkeypatch):
+    field = build_field(3, 4, ModelConfig(**TINY, environment="local_distance"))
+    out = _evaluate_with(tmp_path, monkeypatch, field, {"scene": "c3d_family"})
+    assert len(out.splitlines()) == 1
+    assert "a model of 3-D configurations, but scene family" in out and "is 2-D" in out
+
+
+@pytest.mark.slow
+def test_a_family_model_plans_in_an_unseen_world(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    train_scene, new_scene = tmp_path / "family.yaml", tmp_path / "new.yaml"
+    train_scene.write_text(family_scene(2, 0, 4, "family"))
+    new_scene.write_text(family_scene(2, 1, 1, "new"))
+    runner = CliRunner()
+    for stage, scene in (("sample", train_scene), ("label", train_scene), ("queries", new_scene)):
+        result = runner.invoke(app, [stage, "--scene", str(scene), "--preset", "smoke"])
+        assert result.exit_code == 0, result.output
+    result = runner.invoke(app, ["train", "--scene", str(train_scene), "--preset", "smoke", "--method", "pntfields_local"])
+    assert result.exit_code == 0, result.output
+    model = tmp_path / "models" / "family" / "pntfields_local" / "model.pt"
+    result = runner.invoke(app, ["evaluate", "--scene", str(new_scene), "--preset", "smoke", "--method",
+                                 "pntfields_local", "--model", str(model), "--set", "field_error.sources_per_env=1"])
+    assert result.exit_code == 0, result.output
+    saved = json.loads((tmp_path / "metrics" / "new" / "pntfields_local@family.json").read_text())
+    assert (saved["trained_on"], saved["trained_envs"], saved["model"]) == ("family", 4, str(model))
+    assert saved["n_queries"] == 10 and 0 <= saved["success_rate"] <= 1 and saved["encoding_s"] > 0
+    result = runner.invoke(app, ["plan", "--scene", str(new_scene), "--preset", "smoke", "--method", "pntfields_local",
+                                 "--model", str(model), "--start=-0.45,-0.45", "--goal=-0.4,-0.45"])
+    assert result.exit_code == 0, result.output
+    out = json.loads(result.stdout)
+    assert out["success"] and out["trained_on"] == "family" and out["encoding_s"] > 0
