@@ -4,8 +4,8 @@ For each n of ``--envs``: ``runs/c3d_family<n>.yaml`` (``conf/scenes/c3d_family.
 its pairs, labels and queries (quick preset), ``pnmp train --method pntfields_local`` for ``--minutes``
 (epochs 160, the schedule's period a third of them, stopped at the budget), then ``pnmp evaluate`` on
 ``c3d_unseen`` with ``--model`` (zero-shot) and on its own training worlds; a stage whose output is there
-is not rerun. Then RRT-Connect + simplify and the straight line on the unseen queries, and the picture
-``docs/img/unseen_sr_vs_envs.png``. One job at a time: run it on an otherwise idle machine for timings.
+is not rerun. Then RRT-Connect + simplify and the straight line on the unseen queries, the table of
+docs/results.md ("Unseen worlds") and the picture ``docs/img/unseen_sr_vs_envs.png``. One job at a time: run it on an otherwise idle machine for timings.
 Usage: python benchmarks/unseen_worlds.py [--envs 8 32 128] [--minutes 10] [--plot-only]
 """
 
@@ -56,6 +56,41 @@ def metrics(scene: str, name: str) -> dict:
     return json.loads((ROOT / "metrics" / scene / f"{name}.json").read_text())
 
 
+def epochs(n: int) -> int:
+    """The epochs the point's training ran within its budget (its model file's meta)."""
+    import torch
+
+    model = ROOT / "models" / f"c3d_family{n}" / METHOD / "model.pt"
+    return int(torch.load(model, weights_only=True)["meta"]["epochs"])
+
+
+def length_ratio(name: str, reference: str = "rrt_connect") -> float:
+    """Mean over the unseen queries both solve of ``name``'s path length over ``reference``'s."""
+    import numpy as np
+
+    a, b = (np.load(ROOT / "paths" / UNSEEN / f"{n}.npz") for n in (name, reference))
+    both = a["solved"] & b["solved"]
+    return float(np.mean(a["length"][both] / b["length"][both]))
+
+
+def table(envs: list[int]) -> str:
+    """The Markdown table of every point: unseen and seen SR (and on the hard queries), times, length."""
+    rows = ["| training worlds | epochs | unseen SR | unseen SR hard | seen SR | seen SR hard | median ms "
+            "(hard) | encoding ms per world | length / RRT-Connect's |", "|" + "---|" * 9]
+    for n in envs:
+        u, s = metrics(UNSEEN, f"{METHOD}@c3d_family{n}"), metrics(f"c3d_family{n}", METHOD)
+        rows.append(f"| {n} | {epochs(n)} | {u['success_rate']:.3f} [{u['success_rate_ci_low']:.2f}, "
+                    f"{u['success_rate_ci_high']:.2f}] | {u['hard_success_rate']:.3f} | {s['success_rate']:.3f} | "
+                    f"{s['hard_success_rate']:.3f} ({int(s['hard_n_queries'])}) | {1e3 * u['time_s_median']:.2f} "
+                    f"({1e3 * u['hard_time_s_median']:.1f}) | {1e3 * u['encoding_s']:.0f} | "
+                    f"{length_ratio(f'{METHOD}@c3d_family{n}'):.3f} |")
+    for b in ("rrt_connect", "straight_line"):
+        m = metrics(UNSEEN, b)
+        rows.append(f"| {b} (unseen) | | {m['success_rate']:.3f} | {m['hard_success_rate']:.3f} | | | "
+                    f"{1e3 * m['time_s_median']:.2f} ({1e3 * m['hard_time_s_median']:.1f}) | | |")
+    return "\n".join(rows)
+
+
 def plot(envs: list[int]) -> Path:
     import matplotlib
 
@@ -77,7 +112,7 @@ def plot(envs: list[int]) -> Path:
         ax.set_xlabel("training worlds (C3D-like, 10 boxes each)")
         ax.set_ylabel("success rate")
         ax.set_title(title)
-        ax.set_ylim(0, 1.02)
+        ax.set_ylim(0.8 if key == "success_rate" else 0, 1.02)
     axes[0].legend(loc="lower right", fontsize=8)
     minutes = unseen[0]["train_time_s"] / 60
     fig.suptitle(f"SR on {int(unseen[0]['n_queries'])} queries in 50 unseen worlds, about {minutes:.0f} min of training each")
@@ -100,6 +135,7 @@ def main() -> None:
                 pnmp("baseline", "--scene", UNSEEN, "--baseline", baseline)
         for n in args.envs:
             run_point(n, args.minutes)
+    print(table(args.envs))
     print(f"wrote {plot(args.envs)}")
 
 
