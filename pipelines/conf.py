@@ -2,16 +2,21 @@
 run's configuration is layered from them.
 
 A run's configuration is, in order: the preset (``conf/presets/<preset>.yaml``), then the method
-(``conf/methods/<method>.yaml`` or a path to a method YAML), then the scene's settings for the method's
-type (``methods.<type>`` in the scene file), then the scene's own per-preset overrides (``presets.<preset>``
-in the scene file), then ``--set key=value`` overrides. Every leaf remembers which
-layer set it, so a bad value is reported against the file that holds it.
+(``conf/methods/<method>.yaml`` or a path to a method YAML), then, for a scene with a robot, the robot
+defaults derived by rule from the robot (``pnmp.robots.robot_defaults``: the run sections and the method
+type's settings) and the preset's own ``robot:`` section, then the scene's settings for the method's type (``methods.<type>`` in the scene file),
+then the scene's own per-preset overrides (``presets.<preset>`` in the scene file), then ``--set
+key=value`` overrides. The planner's layers are the robot defaults' (``RunConfig.planner_defaults``), the
+scene's ``planner:``, the method's and ``evaluate.planner`` (``pnmp.planning.planner_config``). Every leaf
+remembers which layer set it, so a bad value is reported against the file that holds it (``robot
+defaults (rule)`` for the rules').
 """
 
 from __future__ import annotations
 
 import copy
 import os
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -136,16 +141,53 @@ def _method(section: dict[str, Any], sources: dict[tuple, str], default: str) ->
         raise validation_error(_source(sources, loc, default), exc, prefix="method.") from None
 
 
+ROBOT_RULE = "robot defaults (rule)"   # the layer of the settings derived from a scene's robot
+
+
+@lru_cache(maxsize=8)
+def _robot_size(robot_json: str, base_dir: Path):
+    """The rules' view of a scene's robot (``pnmp.robots.robot_defaults.robot_size``), once per robot."""
+    from pnmp.robots.arm import load_arm   # the arm's stack (torch, pytorch-kinematics) only for a robot
+    from pnmp.robots.robot_config import RobotSpec
+    from pnmp.robots.robot_defaults import robot_size
+
+    return robot_size(load_arm(RobotSpec.model_validate_json(robot_json), base_dir))
+
+
+def n_environments(scene: SceneConfig) -> int:
+    """How many environments the scene file describes (one model is trained for all of them)."""
+    if scene.environments is not None:
+        return len(scene.environments)
+    return scene.generator.n_envs if scene.generator is not None else 1
+
+
+def robot_layers(scene: SceneConfig, scene_path: Path, run: dict[str, Any]) -> dict[str, Any]:
+    """For a scene with a robot, the rules' settings (``pnmp.robots.robot_defaults``) over the run sections
+    ``run`` merged so far: the run sections, ``methods`` (per method type) and ``planner``; {} without one."""
+    if scene.robot is None:
+        return {}
+    from pnmp.robots.robot_defaults import method_defaults, planner_defaults, run_defaults
+
+    size = _robot_size(scene.robot.model_dump_json(), scene_path.parent)
+    return {**run_defaults(size, run, n_environments(scene)), "methods": method_defaults(size, scene.d_max),
+            "planner": planner_defaults(size, scene.d_max)}
+
+
 def load_run_config(scene: SceneConfig, scene_path: Path, preset: str, method: str | None,
                     overrides: list[str] = ()) -> RunConfig:
-    """Resolve preset <- method <- scene overrides <- --set, and validate with errors naming their file.
-    Without a method (stages that train nothing) the method layer is left out."""
+    """Resolve preset <- method <- robot defaults <- scene overrides <- --set, and validate with errors
+    naming their file. Without a method (stages that train nothing) the method layer is left out."""
     merged: dict[str, Any] = {}
     sources: dict[tuple, str] = {}
     preset_path = conf_dir() / "presets" / f"{check_name(preset, '--preset')}.yaml"
     if not preset_path.is_file():
         raise PnmpError(f"--preset: unknown preset {preset!r} (known: {', '.join(names('presets'))})")
-    _merge(merged, read_yaml(preset_path), shown(preset_path), sources)
+    preset_layer = read_yaml(preset_path)
+    for_robots = preset_layer.pop("robot", {}) or {}
+    if not isinstance(for_robots, dict):
+        raise PnmpError(f"{shown(preset_path)}: robot: expected a mapping of sections to their changes for a "
+                        f"scene with a robot, got {short_repr(for_robots)}")
+    _merge(merged, preset_layer, shown(preset_path), sources)
     if method is not None:
         method_path = config_file("methods", method, "--method")
         method_layer = read_yaml(method_path)
@@ -155,7 +197,15 @@ def load_run_config(scene: SceneConfig, scene_path: Path, preset: str, method: s
                             f"(data, model, train, ...), got {short_repr(method_overrides)}")
         _merge(merged, {"method": method_layer}, shown(method_path), sources)
         _merge(merged, method_overrides, shown(method_path), sources)
-        kind = method_layer.get("type")
+    robot = robot_layers(scene, scene_path, merged)
+    by_type, planner = robot.pop("methods", {}), robot.pop("planner", {})
+    _merge(merged, robot, ROBOT_RULE, sources)
+    if scene.robot is not None:
+        _merge(merged, for_robots, f"{shown(preset_path)} (robot)", sources)
+    if method is not None:
+        kind = merged["method"].get("type")
+        if isinstance(kind, str) and kind in by_type:
+            _merge(merged, {"method": by_type[kind]}, ROBOT_RULE, sources)
         if isinstance(kind, str) and kind in scene.methods:
             _merge(merged, {"method": scene.methods[kind]}, f"{scene_path} (methods.{kind})", sources)
     _merge(merged, scene.presets.get(preset, {}), f"{scene_path} (presets.{preset})", sources)
@@ -163,6 +213,7 @@ def load_run_config(scene: SceneConfig, scene_path: Path, preset: str, method: s
         keys, value = parse_override(text)
         _merge(merged, _nest(keys, value), f"--set {cut(text)}", sources)
     merged["preset"] = preset
+    merged["planner_defaults"] = planner
     if isinstance(merged.get("method"), dict):
         merged["method"] = _method(merged["method"], sources, shown(preset_path))
     try:

@@ -65,3 +65,6 @@ class RunConfig(Strict):
     supervised: SupervisedConfig = SupervisedConfig()
     field_error: FieldErrorConfig = FieldErrorConfig()
     baselines: dict[str, dict[str, Any]] = {}
+    # the planner's settings below the scene file's ``planner:`` (a robot's, by rule:
+    # ``pnmp.robots.robot_defaults.planner_defaults``); a run's own changes go in evaluate.planner
+    planner_defaults: dict[str, Any] = {}

@@ -22,7 +22,7 @@ def _check_the_rates_against_the_stored_paths(root, metrics: dict) -> None:
     share of the held-out queries whose segment the check passes."""
     scene = load_scene("manipulator")
     solved, _ = load_outcomes(root / "paths" / "manipulator" / "pntfields.npz")
-    assert len(solved) == 8 and metrics["success_rate"] == pytest.approx(solved.mean())
+    assert len(solved) == 10 and metrics["success_rate"] == pytest.approx(solved.mean())
     with np.load(root / "data" / "manipulator" / "queries.npz") as f:
         queries = {k: f[k] for k in ("starts", "goals", "env")}
     stored = load_paths(root / "paths" / "manipulator" / "pntfields.npz")
@@ -43,7 +43,7 @@ def test_manipulator_stages_run_end_to_end(tmp_path):
         assert result.exit_code == 0, f"{stage}: {result.output}"
 
     metrics = json.loads((tmp_path / "metrics" / "manipulator" / "pntfields.json").read_text())
-    assert metrics["n_queries"] == 8
+    assert metrics["n_queries"] == 10   # the smoke preset's 10 queries shared by the 2 cabinets (robot defaults)
     _check_the_rates_against_the_stored_paths(tmp_path, metrics)
     assert (tmp_path / "plots" / "manipulator" / "pntfields_paths.png").stat().st_size > 10_000
 

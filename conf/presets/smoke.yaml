@@ -19,3 +19,8 @@ baselines:
   fmm: {grid_2d: 65, grid_3d: 33}
 supervised: {sources_per_env: 4, pairs_per_source: 200}
 field_error: {sources_per_env: 2, points_per_source: 200}
+# What a scene with a robot changes at this preset, beside the robot defaults' rules (docs/reference.md,
+# "What a robot gets"): the first candidates, unfiltered, since a witness path is an exact collision test at
+# every robot.path_step_rad
+robot:
+  evaluate: {feasible: {enabled: false}}

@@ -16,25 +16,9 @@ generator:
   seed: 0
   n_envs: 2
   params: {doors: [false, true], shelves: [2, 3]}   # a door per environment; the number of shelves drawn from these
-# the planner's step and joins (keys: docs/reference.md, "How the neural planner answers a query"); no
-# straight segment first, no line of sight; repair: the repairing planner's own row
-planner: {beta: 0.02, d_g: 0.04, max_iters: 500, join: {straight_first: false, line_of_sight_every: 0},
-          repair: {enabled: true}}
-# bellman's planner on this scene: the scene's beta and d_g, 4 pieces per lookahead step's cost, its
-# candidates without a segment test, restarts of 15 steps (its S* grid and roadmap are off for a robot by default)
-methods:
-  bellman: {planner: {beta: 0.02, d_g: 0.04, step: {fallback: {pieces: 4, free_only: false}}, restart: {jump: 15}}}
+# everything else (the planner, bellman's planner, the data and the training at each preset) is the robot
+# defaults' (docs/reference.md, "What a robot gets"); a field snapshot every 300 s of training at the cpu
+# preset gives the arm's SR against training time (pnmp progress)
 presets:
-  smoke:
-    data: {candidate_batch: 20000}     # configurations drawn per batch while sampling
-    train: {field_images_every: 100}   # epochs between field pictures: one, at the end
-    # feasible.enabled false: the first candidates, unfiltered
-    evaluate: {queries_per_env: 4, single_query_samples: 1, plot_queries: 2, feasible: {enabled: false}}
-  cpu:   # 3.2M pair evaluations
-    # band_fraction: the share of starts in the band d_min < d < d_max, the rest anywhere
-    data: {pairs_per_env: 50000, band_fraction: 0.5, candidate_batch: 50000}
-    model: {fourier_std: 0.5}   # the Fourier features' std, as in 3-D scenes
-    # alpha reaches its cap 0.9 at epoch 180; a field snapshot every 300 s of training (pnmp progress)
-    train: {epochs: 320, steps_per_epoch: 5, alpha: {period_epochs: 112}, field_images_every: 80,
-            snapshot_every_s: 300}
-    evaluate: {queries_per_env: 100}
+  cpu:
+    train: {snapshot_every_s: 300}

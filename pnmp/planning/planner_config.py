@@ -69,21 +69,23 @@ def merged(base: dict[str, Any], changes: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-def scene_planner(scene: SceneConfig, scene_path: Path | str) -> PlannerSpec:
-    """The scene's own planner, or a one-line error naming the file and the key."""
+def scene_planner(scene: SceneConfig, scene_path: Path | str, defaults: dict[str, Any] | None = None) -> PlannerSpec:
+    """The scene's own planner over ``defaults`` (a robot's, by rule: ``RunConfig.planner_defaults``), or a
+    one-line error naming the file and the key."""
     try:
-        return PlannerSpec.model_validate(scene.planner)
+        return PlannerSpec.model_validate(merged(PlannerSpec.model_validate(defaults or {}).model_dump(), scene.planner))
     except ValidationError as exc:
         raise validation_error(str(scene_path), exc, prefix="planner.") from None
 
 
 def planner_spec(scene: SceneConfig, scene_path: Path, run: RunConfig) -> PlannerSpec:
-    """The scene's planner with the method's ``planner`` and then the run's ``evaluate.planner`` changes
-    (:func:`merged`)."""
+    """The scene's planner (over the run's ``planner_defaults``) with the method's ``planner`` and then the
+    run's ``evaluate.planner`` changes (:func:`merged`)."""
     changes: dict[str, Any] = {}
     for layer in (run.method.planner if run.method else {}, run.evaluate.planner):
         changes = merged(changes, layer)
     try:
-        return PlannerSpec.model_validate(merged(scene_planner(scene, scene_path).model_dump(), changes))
+        return PlannerSpec.model_validate(merged(scene_planner(scene, scene_path, run.planner_defaults).model_dump(),
+                                                 changes))
     except ValidationError as exc:
         raise validation_error(f"{scene_path} planner with {short_repr(changes)}", exc) from None
