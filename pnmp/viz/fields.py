@@ -34,11 +34,13 @@ def draw_slice_obstacles(ax, scene: Scene, env: int, rest: np.ndarray, resolutio
 
 
 def free_source(scene: Scene, env: int, near: tuple[float, ...] | None = None) -> np.ndarray:
-    """A deterministic free point with clearance, near ``near`` (default: the (-0.3, ..., -0.3) corner),
-    from a grid of at most 19 (and about 20,000 in all) values per axis."""
+    """A deterministic free point with clearance d_max (where no node has it, as for a robot whose links
+    always pass within d_max of each other, with the grid's largest clearance), near ``near`` (default: the
+    (-0.3, ..., -0.3) corner), from a grid of at most 19 (and about 20,000 in all) values per axis."""
     n = min(19, int(round(20_000 ** (1 / scene.dim))))
     grid = Grid((-0.45,) * scene.dim, (0.45,) * scene.dim, (n,) * scene.dim).nodes()
-    grid = grid[scene.envs[env].signed_distance(grid) >= scene.d_max]
+    d = scene.envs[env].signed_distance(grid)
+    grid = grid[d >= min(scene.d_max, d.max())]
     target = np.asarray(near if near is not None else [-0.3] * scene.dim)
     return grid[np.argmin(np.linalg.norm(grid - target, axis=1))]
 
