@@ -123,7 +123,11 @@ class StageContext:
         from pnmp.methods import method_type   # the registry imports torch, which stages of data do without
 
         where = f"method {self.method}: type"   # a one-line error for a context without a method
-        return list(method_type(self.run.method.type, where).data_stages)
+        kind = method_type(self.run.method.type, where)
+        why = kind.unsupported(self.scene)
+        if why is not None:
+            raise PnmpError(f"--method {self.method}: {why}")
+        return list(kind.data_stages)
 
     @property
     def queries_file(self) -> Path:

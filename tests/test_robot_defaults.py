@@ -19,6 +19,7 @@ from pnmp.robots.arm import load_arm
 from pnmp.robots.robot_config import RobotSpec
 from pnmp.robots.robot_defaults import link_corners, robot_size, shortest_step
 from pnmp_app.conf import ROBOT_RULE, conf_dir, load_run_config, load_scene_config
+from pnmp_app.context import make_context
 
 L1, L2 = 0.4, 0.25   # the planar arm's link lengths (metres)
 PLANAR = f"""<?xml version="1.0"?>
@@ -117,3 +118,12 @@ def test_a_bad_value_of_a_rule_names_the_rule(tmp_path, monkeypatch):
     config, path = load_scene_config("manipulator")
     with pytest.raises(PnmpError, match=f"^{re.escape(ROBOT_RULE)}: data.pairs_per_env"):
         load_run_config(config, path, "huge", None)
+
+
+def test_supervised_fmm_is_refused_in_one_line_on_a_6d_robot(tmp_path):
+    """FMM cannot grid a 6-D joint space: training the method that learns from its times says so."""
+    ctx = make_context("manipulator", "smoke", "supervised_fmm", root=tmp_path)
+    with pytest.raises(PnmpError, match=r"^--method supervised_fmm: trains on FMM travel times, which need a "
+                                        r"2-D or 3-D grid; manipulator is 6-D$"):
+        ctx.data_stages()
+    assert make_context("manipulator", "smoke", "bellman", root=tmp_path).data_stages() == ["sample", "label"]

@@ -32,6 +32,11 @@ class LearnedMethod:
     def __init__(self, cfg: MethodConfig, train: TrainConfig, scene: Scene):
         self.cfg, self.train = cfg, train
 
+    @classmethod
+    def unsupported(cls, scene: Scene) -> str | None:
+        """Why the method cannot train on ``scene``, or None where it can."""
+        return None
+
     def loss(self, field: nn.Module, batch: Batch, alpha: float) -> Tensor:
         raise NotImplementedError
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 from torch import Tensor, nn
 
 from pnmp.methods import Batch, LearnedMethod, register
+from pnmp.scenes import Scene
 
 
 def supervised_time_loss(tau: Tensor, tau_target: Tensor) -> Tensor:
@@ -17,6 +18,13 @@ def supervised_time_loss(tau: Tensor, tau_target: Tensor) -> Tensor:
 @register("supervised_fmm")
 class SupervisedFMM(LearnedMethod):
     data_stages = ("fmm_data",)
+
+    @classmethod
+    def unsupported(cls, scene: Scene) -> str | None:
+        """FMM grids a 2-D or 3-D space only (``pnmp fmm-data``)."""
+        if scene.dim not in (2, 3):
+            return f"trains on FMM travel times, which need a 2-D or 3-D grid; {scene.name} is {scene.dim}-D"
+        return None
 
     def loss(self, field: nn.Module, batch: Batch, alpha: float) -> Tensor:
         xs, xg = batch["starts"], batch["goals"]
