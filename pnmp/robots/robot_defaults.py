@@ -7,8 +7,9 @@ constant of the forward kinematics x -> p(x) over the links' collision surfaces:
 (a_i, o_i the world axis and origin of chain joint i, A the map from planned to chain joints; a prismatic
 joint's column is its axis), taken at seeded random configurations over the corners of each collision
 shape's bounding box in its link frame: J_p u is affine in p, so its norm is largest at a corner of any
-box holding the shape, and the corners bound every point of the link. A point robot, whose configuration is its position, has L = 1: the rules' constants
-are the point scenes' own settings read in units of d_max / L (docs/reference.md, "What a robot gets").
+box holding the shape, and the corners bound every point of the link. A point robot, whose configuration
+is its position, has L = 1: the rules' constants are the point scenes' own settings read in units of
+d_max / L (docs/reference.md, "What a robot gets").
 """
 
 from __future__ import annotations
@@ -31,6 +32,9 @@ RESTART_DIAGONAL = 0.1   # a stall restart jumps a tenth of the C-space's diagon
 POINT_DIM = 2          # the presets' data and epochs are those of a 2-D point scene
 ROBOT_BAND_FRACTION = 0.5   # of the starts drawn in the band d_min < d < d_max, the rest anywhere
 CANDIDATES_PER_START = 10   # candidates drawn per sampling batch: at most ten per band start wanted
+LEAST_BATCH = 1000          # data.candidate_batch's lower limit
+FOURIER_STD = 0.5           # the paper's, beyond two dimensions (a larger std starts with a Laplacian term
+                            # far too large in 3-D)
 ROBOT_PICTURES = 2     # path pictures of a robot: a strip of arm frames each
 
 
@@ -101,12 +105,14 @@ def run_defaults(size: RobotSize, run: dict[str, Any], n_envs: int) -> dict[str,
     path pictures."""
     f = size.dof / POINT_DIM
     data, train, evaluate = (run.get(k, {}) for k in ("data", "train", "evaluate"))
-    out: dict[str, Any] = {"data": {}, "train": {}, "model": {"fourier_std": 0.5}, "evaluate": {}}
+    out: dict[str, Any] = {"data": {}, "train": {}, "model": {"fourier_std": FOURIER_STD} if size.dof > 2 else {},
+                           "evaluate": {}}
     if "pairs_per_env" in data:
         pairs = max(1, math.ceil(data["pairs_per_env"] * f / n_envs))
         band = data.get("band_fraction", ROBOT_BAND_FRACTION)
-        batch = min(data.get("candidate_batch", 200_000), max(1000, CANDIDATES_PER_START * math.ceil(pairs * band)))
-        out["data"] = {"pairs_per_env": pairs, "band_fraction": band, "candidate_batch": batch}
+        wanted = max(LEAST_BATCH, CANDIDATES_PER_START * math.ceil(pairs * band))
+        out["data"] = {"pairs_per_env": pairs, "band_fraction": band,
+                       "candidate_batch": min(data.get("candidate_batch", wanted), wanted)}
     for key in ("epochs", "field_images_every"):
         if key in train:
             out["train"][key] = max(1, round(train[key] * f))
@@ -114,5 +120,5 @@ def run_defaults(size: RobotSize, run: dict[str, Any], n_envs: int) -> dict[str,
         out["train"]["alpha"] = {"period_epochs": train["alpha"]["period_epochs"] * f}
     if "queries_per_env" in evaluate:
         out["evaluate"]["queries_per_env"] = max(1, math.ceil(evaluate["queries_per_env"] / n_envs))
-    out["evaluate"]["plot_queries"] = min(evaluate.get("plot_queries", 12), ROBOT_PICTURES)
+    out["evaluate"]["plot_queries"] = min(evaluate.get("plot_queries", ROBOT_PICTURES), ROBOT_PICTURES)
     return {k: v for k, v in out.items() if v}
