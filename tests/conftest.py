@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import re
 import shutil
 import socket
 import sqlite3
@@ -34,10 +35,22 @@ def pytest_configure(config) -> None:
     torch.set_num_threads(int(os.environ["OMP_NUM_THREADS"]))
 
 
+def kernels_compiled_since_their_sources() -> bool:
+    """Whether every module of pnmp with cached numba kernels (a decorator with ``cache=True``) has one
+    compiled since its source last changed (an index file in its ``__pycache__`` newer than it)."""
+    for source in (Path(__file__).resolve().parent.parent / "pnmp").rglob("*.py"):
+        if re.search(r"^@.*cache=True", source.read_text(), re.M):
+            indexes = [i.stat().st_mtime for i in (source.parent / "__pycache__").glob(f"{source.stem}.*.nbi")]
+            if not indexes or max(indexes) < source.stat().st_mtime:
+                return False
+    return True
+
+
 def pytest_sessionstart(session) -> None:
     """In the controlling process (xdist's, or the only one): numba's kernels compiled in the background
-    (``compile_kernels.py``) while the workers start, for every test process to load."""
-    if not hasattr(session.config, "workerinput"):
+    (``compile_kernels.py``) while the workers start, for every test process to load, unless they are
+    compiled already."""
+    if not hasattr(session.config, "workerinput") and not kernels_compiled_since_their_sources():
         session.config.kernels_log = tempfile.TemporaryFile()   # Popen keeps no handle on a file it is given
         session.config.kernels = subprocess.Popen([sys.executable, str(Path(__file__).with_name("compile_kernels.py"))],
                                                   stdout=subprocess.DEVNULL, stderr=session.config.kernels_log)
