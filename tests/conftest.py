@@ -252,3 +252,20 @@ def mlflow_server(tmp_path, empty_store) -> Iterator[MlflowServer]:
         yield server
     finally:
         server.stop()
+
+
+def assert_jet_matches_autograd(field, xs, xg, env, laplacian_atol: float = 1e-9):
+    """The field's forward-mode value, gradient and Laplacians (order 2) against autograd's, in float64;
+    the Laplacians not trivially small (a missing second-order term would show). Returns autograd's tau."""
+    import torch
+
+    from pnmp.model.reference import autograd_tau_derivatives
+
+    j = field.tau_jet(xs, xg, env, order=2)
+    tau, grad, lap = (t.detach() for t in autograd_tau_derivatives(field, xs, xg, env))
+    torch.testing.assert_close(j.v[:, 0], tau, rtol=1e-10, atol=1e-12)
+    torch.testing.assert_close(j.g[:, :, 0], grad, rtol=1e-8, atol=1e-10)
+    torch.testing.assert_close(j.l[:, :, 0], lap, rtol=1e-7, atol=laplacian_atol)
+    assert lap.abs().max() > 1e-3
+    return tau
+

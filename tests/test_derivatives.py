@@ -3,9 +3,10 @@
 import pytest
 import torch
 
+from conftest import assert_jet_matches_autograd
 from pnmp.model.network import TimeField
 from pnmp.model.model_config import ModelConfig
-from pnmp.model.reference import autograd_tau_derivatives, autograd_time_gradients
+from pnmp.model.reference import autograd_time_gradients
 
 
 @pytest.mark.parametrize("dim", [2, 3, 6])
@@ -16,13 +17,7 @@ def test_jet_matches_autograd(dim):
     n = 7
     xs, xg = torch.rand(n, dim, dtype=torch.float64) - 0.5, torch.rand(n, dim, dtype=torch.float64) - 0.5
     env = torch.randint(0, 3, (n,))
-    j = model.tau_jet(xs, xg, env, order=2)
-    tau, grad, lap = (t.detach() for t in autograd_tau_derivatives(model, xs, xg, env))
-    torch.testing.assert_close(j.v[:, 0], tau, rtol=1e-10, atol=1e-12)
-    torch.testing.assert_close(j.g[:, :, 0], grad, rtol=1e-8, atol=1e-10)
-    torch.testing.assert_close(j.l[:, :, 0], lap, rtol=1e-7, atol=1e-9)
-    # Laplacians are not trivially small: the check would catch a missing second-order term.
-    assert lap.abs().max() > 1e-3
+    assert_jet_matches_autograd(model, xs, xg, env)
 
 
 def test_tau_is_symmetric_and_in_unit_interval():

@@ -10,6 +10,7 @@ import pytest
 import torch
 from typer.testing import CliRunner
 
+from conftest import assert_jet_matches_autograd
 from pnmp.model.build_field import build_field
 from pnmp.model.checkpoint import save_time_field
 from pnmp.model.conditioned_network import condition
@@ -17,7 +18,6 @@ from pnmp.grid import Grid
 from pnmp.model.distance_grid import distance_grids, read_grid
 from pnmp.model.model_config import ModelConfig
 from pnmp.model.network import TimeField
-from pnmp.model.reference import autograd_tau_derivatives
 from pnmp.scenes.environment import BoxEnvironment
 from pnmp_app.cli import app
 
@@ -60,14 +60,9 @@ def test_conditioned_jet_matches_autograd(dim):
     condition(field, boxes(dim))
     xs, xg = torch.rand(9, dim, dtype=torch.float64) - 0.5, torch.rand(9, dim, dtype=torch.float64) - 0.5
     env = torch.randint(0, 2, (9,))
-    j = field.tau_jet(xs, xg, env, order=2)
-    tau, grad, lap = (t.detach() for t in autograd_tau_derivatives(field, xs, xg, env))
-    torch.testing.assert_close(j.v[:, 0], tau, rtol=1e-10, atol=1e-12)
-    torch.testing.assert_close(j.g[:, :, 0], grad, rtol=1e-8, atol=1e-10)
-    # atol 1e-7: torch's softplus is linear beyond beta x > 20, where autograd's second derivative is 0 and
-    # the jet's beta s (1 - s) is below 1e-7; the distance features reach that far
-    torch.testing.assert_close(j.l[:, :, 0], lap, rtol=1e-7, atol=1e-7)
-    assert lap.abs().max() > 1e-3
+    # Laplacians to 1e-7: torch's softplus is linear beyond beta x > 20, where autograd's second derivative
+    # is 0 and the jet's beta s (1 - s) is below 1e-7; the distance features reach that far
+    tau = assert_jet_matches_autograd(field, xs, xg, env, laplacian_atol=1e-7)
     other = field(xs, xg, 1 - env)   # the other world answers otherwise
     assert (other - tau).abs().max() > 1e-6
 
