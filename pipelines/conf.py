@@ -154,13 +154,6 @@ def _robot_size(robot_json: str, base_dir: Path):
     return robot_size(load_arm(RobotSpec.model_validate_json(robot_json), base_dir))
 
 
-def n_environments(scene: SceneConfig) -> int:
-    """How many environments the scene file describes (one model is trained for all of them)."""
-    if scene.environments is not None:
-        return len(scene.environments)
-    return scene.generator.n_envs if scene.generator is not None else 1
-
-
 def robot_layers(scene: SceneConfig, scene_path: Path, run: dict[str, Any]) -> dict[str, Any]:
     """For a scene with a robot, the rules' settings (``pnmp.robots.robot_defaults``) over the run sections
     ``run`` merged so far: the run sections, ``methods`` (per method type) and ``planner``; {} without one."""
@@ -169,7 +162,7 @@ def robot_layers(scene: SceneConfig, scene_path: Path, run: dict[str, Any]) -> d
     from pnmp.robots.robot_defaults import method_defaults, planner_defaults, run_defaults
 
     size = _robot_size(scene.robot.model_dump_json(), scene_path.parent)
-    return {**run_defaults(size, run, n_environments(scene)), "methods": method_defaults(size, scene.d_max),
+    return {**run_defaults(size, run, scene.n_environments), "methods": method_defaults(size, scene.d_max),
             "planner": planner_defaults(size, scene.d_max)}
 
 

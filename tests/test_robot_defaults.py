@@ -17,7 +17,7 @@ from pnmp.files import read_yaml
 from pnmp.planning.planner_config import planner_spec
 from pnmp.robots.arm import load_arm
 from pnmp.robots.robot_config import RobotSpec
-from pnmp.robots.robot_defaults import link_corners, robot_size, shortest_step
+from pnmp.robots.robot_defaults import link_corners, robot_size, step_and_join
 from pnmp_app.conf import ROBOT_RULE, conf_dir, load_run_config, load_scene_config
 from pnmp_app.context import make_context
 
@@ -78,7 +78,7 @@ def test_a_robot_scene_without_settings_gets_the_rules():
     pairs and queries shared by the 100 worlds."""
     config, path, run = _resolved("mbm_bookshelf_small", "smoke", "bellman")
     size = robot_size(load_arm(config.robot, path.parent))
-    beta = shortest_step(size, config.d_max)
+    beta = step_and_join(size, config.d_max)["beta"]
     smoke = read_yaml(conf_dir() / "presets" / "smoke.yaml")
     assert run.data.pairs_per_env == math.ceil(smoke["data"]["pairs_per_env"] * 3 / 100)
     assert run.train.epochs == 3 * smoke["train"]["epochs"] and run.model.fourier_std == 0.5
@@ -98,7 +98,7 @@ def test_the_arms_settings_come_from_the_rules_not_its_scene_file():
     assert "planner" not in scene and "methods" not in scene and set(scene["presets"]) == {"cpu"}
     config, path, run = _resolved("manipulator", "cpu", "bellman")
     size = robot_size(load_arm(config.robot, path.parent))
-    assert run.planner_defaults["beta"] == pytest.approx(shortest_step(size, config.d_max))
+    assert run.planner_defaults["beta"] == pytest.approx(step_and_join(size, config.d_max)["beta"])
     assert run.train.epochs == 360 and run.train.alpha.period_epochs == pytest.approx(126)
     assert run.data.pairs_per_env == 150_000 and run.data.band_fraction == 0.5
     assert run.train.snapshot_every_s == 300   # the scene's own

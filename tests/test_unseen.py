@@ -109,7 +109,9 @@ def test_a_family_model_plans_in_an_unseen_world(tmp_path, monkeypatch):
     assert result.exit_code == 0, result.output
     saved = json.loads((tmp_path / "metrics" / "new" / "pntfields_local@family.json").read_text())
     assert (saved["trained_on"], saved["trained_envs"], saved["model"]) == ("family", 4, str(model))
-    assert saved["n_queries"] == 10 and 0 <= saved["success_rate"] <= 1 and saved["encoding_s"] > 0
+    assert saved["n_queries"] == 10 and saved["encoding_s"] > 0
+    solved = np.load(tmp_path / "paths" / "new" / "pntfields_local@family.npz")["solved"]   # the outcomes it saved
+    assert len(solved) == 10 and saved["success_rate"] == solved.mean() >= saved["straight_line_success_rate"]
     result = runner.invoke(app, ["plan", "--scene", str(new_scene), "--preset", "smoke", "--method", "pntfields_local",
                                  "--model", str(model), "--start=-0.45,-0.45", "--goal=-0.4,-0.45"])
     assert result.exit_code == 0, result.output

@@ -69,18 +69,20 @@ def robot_size(arm: SerialArm, samples: int = 256, seed: int = 0, eps: float = 1
     return RobotSize(arm.dof, math.sqrt(largest))
 
 
-def shortest_step(size: RobotSize, d_max: float) -> float:
-    """beta = STEP_CLEARANCE d_max / L: a step of beta S moves no link point by more than 0.3 d_max."""
-    return STEP_CLEARANCE * d_max / size.lipschitz
+def step_and_join(size: RobotSize, d_max: float) -> dict[str, float]:
+    """beta = STEP_CLEARANCE d_max / L (a step of beta S moves no link point by more than 0.3 d_max) and
+    d_g = JOIN_STEPS beta, as ``planner:`` keys."""
+    beta = STEP_CLEARANCE * d_max / size.lipschitz
+    return {"beta": beta, "d_g": JOIN_STEPS * beta}
 
 
 def planner_defaults(size: RobotSize, d_max: float) -> dict[str, Any]:
-    """The planner of a robot's scene (``planner:`` keys): beta by :func:`shortest_step`, d_g = 2 beta,
+    """The planner of a robot's scene (``planner:`` keys): beta and d_g by :func:`step_and_join`,
     max_iters = 7 sqrt(d) / beta; no straight segment first and no line of sight (a robot's segment test is
     the exact collision test every ``robot.path_step_rad``, which costs more than the steps it saves); the
     repairing planner's row on."""
-    beta = shortest_step(size, d_max)
-    return {"beta": beta, "d_g": JOIN_STEPS * beta, "max_iters": math.ceil(CROSSINGS * math.sqrt(size.dof) / beta),
+    steps = step_and_join(size, d_max)
+    return {**steps, "max_iters": math.ceil(CROSSINGS * math.sqrt(size.dof) / steps["beta"]),
             "join": {"straight_first": False, "line_of_sight_every": 0}, "repair": {"enabled": True}}
 
 
@@ -89,10 +91,9 @@ def method_defaults(size: RobotSize, d_max: float) -> dict[str, dict[str, Any]]:
     takes the scene's beta and d_g (its lookahead candidates are not segment-tested on a robot,
     ``free_only: false``, since each test is hundreds of exact ones: the step itself must be safe) and
     restarts that jump a tenth of the C-space's diagonal."""
-    beta = shortest_step(size, d_max)
-    jump = RESTART_DIAGONAL * math.sqrt(size.dof) / beta
-    return {"bellman": {"planner": {"beta": beta, "d_g": JOIN_STEPS * beta, "step": {"fallback": {"free_only": False}},
-                                    "restart": {"jump": jump}}}}
+    steps = step_and_join(size, d_max)
+    jump = RESTART_DIAGONAL * math.sqrt(size.dof) / steps["beta"]
+    return {"bellman": {"planner": {**steps, "step": {"fallback": {"free_only": False}}, "restart": {"jump": jump}}}}
 
 
 def run_defaults(size: RobotSize, run: dict[str, Any], n_envs: int) -> dict[str, Any]:

@@ -70,6 +70,13 @@ class SceneConfig(Strict):
     # joint space, say); validated by that method's config
     methods: dict[str, dict[str, Any]] = {}
 
+    @property
+    def n_environments(self) -> int:
+        """How many environments the file describes (one model is trained for all of them)."""
+        if self.environments is not None:
+            return len(self.environments)
+        return self.generator.n_envs if self.generator is not None else 1
+
     @field_validator("dim")
     @classmethod
     def _dim(cls, v: int, info: ValidationInfo) -> int:
