@@ -18,7 +18,6 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import DTypeLike
-from scipy.ndimage import map_coordinates
 
 from pnmp.bars import track
 from pnmp.errors import PnmpError
@@ -89,6 +88,8 @@ class Grid:
 
     def read(self, values: np.ndarray, points: np.ndarray) -> np.ndarray:
         """Multilinear read of ``values`` (``shape``) at ``points`` (N, dim), as float64 (N,)."""
+        from scipy.ndimage import map_coordinates   # scipy.ndimage: imported where a grid is read in numpy
+
         index = ((np.asarray(points, np.float64) - np.array(self.lower)) * self._index_scale()).T
         return map_coordinates(values, index, order=1, mode="nearest").astype(np.float64)
 
