@@ -1,7 +1,11 @@
 """Compiles numba's kernels (``cache=True``) into the package's ``__pycache__``: conftest runs this in the
 background as a test session starts, so that the test processes load the kernels instead of several of
 them compiling the same ones at once (a fresh clone has none). Each call takes the path real planning
-takes, so the compiled signatures are the ones the tests and stages use."""
+takes, so the compiled signatures are the ones the tests and stages use. Its argument, a file it writes
+when it ends (compiled or not), tells the tests that wait for it (conftest's ``compiled_kernels``)."""
+
+import sys
+from pathlib import Path
 
 import numpy as np
 
@@ -32,4 +36,7 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    finally:
+        Path(sys.argv[1]).touch()

@@ -49,11 +49,20 @@ def kernels_compiled_since_their_sources() -> bool:
 def pytest_sessionstart(session) -> None:
     """In the controlling process (xdist's, or the only one): numba's kernels compiled in the background
     (``compile_kernels.py``) while the workers start, for every test process to load, unless they are
-    compiled already."""
+    compiled already; the file it writes when it ends is ``config.kernels_ended``."""
     if not hasattr(session.config, "workerinput") and not kernels_compiled_since_their_sources():
+        session.config.kernels_ended = Path(tempfile.mkdtemp(prefix="pnmp-kernels-")) / "ended"
         session.config.kernels_log = tempfile.TemporaryFile()   # Popen keeps no handle on a file it is given
-        session.config.kernels = subprocess.Popen([sys.executable, str(Path(__file__).with_name("compile_kernels.py"))],
+        session.config.kernels = subprocess.Popen([sys.executable, str(Path(__file__).with_name("compile_kernels.py")),
+                                                   str(session.config.kernels_ended)],
                                                   stdout=subprocess.DEVNULL, stderr=session.config.kernels_log)
+
+
+@pytest.hookimpl(optionalhook=True)
+def pytest_configure_node(node) -> None:
+    """xdist: each worker learns where the background compile says it ended."""
+    ended = getattr(node.config, "kernels_ended", None)
+    node.workerinput["kernels_ended"] = str(ended) if ended else ""
 
 
 def pytest_sessionfinish(session) -> None:
@@ -67,6 +76,19 @@ def pytest_sessionfinish(session) -> None:
         session.config.kernels_log.seek(0)
         error = session.config.kernels_log.read().decode()[-2000:]
         print(f"\ntests/compile_kernels.py failed:\n{error}", file=sys.stderr)
+    if kernels is not None:
+        shutil.rmtree(session.config.kernels_ended.parent, ignore_errors=True)
+
+
+@pytest.fixture(scope="session")
+def compiled_kernels(pytestconfig) -> None:
+    """Once the session's background compile has ended (at most 5 minutes), for a test that copies the
+    package's compiled kernels or starts many processes that would each compile them."""
+    ended = pytestconfig.workerinput.get("kernels_ended") if hasattr(pytestconfig, "workerinput") else \
+        getattr(pytestconfig, "kernels_ended", None)
+    deadline = time.monotonic() + 300
+    while ended and not Path(ended).exists() and time.monotonic() < deadline:
+        time.sleep(0.5)
 
 
 # a test that asks for one of these trains a model (or starts a real MLflow server, seconds before it begins)

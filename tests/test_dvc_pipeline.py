@@ -29,7 +29,7 @@ def _sh(args: list[str], cwd: Path, env: dict) -> str:
 
 @pytest.mark.slow
 @pytest.mark.long
-def test_dvc_repro_smoke(tmp_path, empty_store, monkeypatch):
+def test_dvc_repro_smoke(tmp_path, empty_store, monkeypatch, request):
     project = tmp_path / "project"
     project.mkdir()
     copy_store(empty_store, project / "mlflow.db")   # the stages log to the project's own store
@@ -41,13 +41,6 @@ def test_dvc_repro_smoke(tmp_path, empty_store, monkeypatch):
     env = {k: v for k, v in os.environ.items() if not k.startswith(("MLFLOW_", "PNMP_"))}
     env["DVC_NO_ANALYTICS"] = "1"
     env["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}"
-    # one kernel cache for the project and the queued experiments' temporary checkouts, seeded with the
-    # package's compiled kernels in its layout (pnmp/kernel_cache.py)
-    env.update(NUMBA_CACHE_DIR=str(tmp_path / "kernels"), NUMBA_CACHE_LOCATOR_CLASSES="pnmp.kernel_cache.PackagePathLocator")
-    for kernel in [*(REPO / "pnmp").rglob("__pycache__/*.nbi"), *(REPO / "pnmp").rglob("__pycache__/*.nbc")]:
-        seeded = tmp_path / "kernels" / kernel.parent.parent.relative_to(REPO) / kernel.name
-        seeded.parent.mkdir(parents=True, exist_ok=True)
-        shutil.copy2(kernel, seeded)
     _sh(["git", "init", "-q"], project, env)
     _sh(["git", "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-q", "--allow-empty", "-m", "init"], project, env)
     _sh([sys.executable, "-m", "dvc", "init", "-q"], project, env)
@@ -55,6 +48,15 @@ def test_dvc_repro_smoke(tmp_path, empty_store, monkeypatch):
     default = _sh([sys.executable, "-m", "dvc", "stage", "list", "--name-only"], project, env).split()
     assert {"train@c3d-bellman-0", "evaluate@demo2d-pntfields_no_schedule-0", "baseline@c3d-fmm", "compare@c3d"} <= set(default)
     assert not any(s.startswith(("fmm_data", "train_expert", "progress")) for s in default)   # empty lists: no stages
+
+    # one kernel cache for the project and the queued experiments' temporary checkouts, seeded with the
+    # package's compiled kernels in its layout (pnmp/kernel_cache.py), once the session has compiled them
+    request.getfixturevalue("compiled_kernels")
+    env.update(NUMBA_CACHE_DIR=str(tmp_path / "kernels"), NUMBA_CACHE_LOCATOR_CLASSES="pnmp.kernel_cache.PackagePathLocator")
+    for kernel in [*(REPO / "pnmp").rglob("__pycache__/*.nbi"), *(REPO / "pnmp").rglob("__pycache__/*.nbc")]:
+        seeded = tmp_path / "kernels" / kernel.parent.parent.relative_to(REPO) / kernel.name
+        seeded.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(kernel, seeded)
 
     # The smoke pipeline: the learned method is the expert one, whose stages (fmm_data, train_expert,
     # evaluate_expert) are the same commands as train and evaluate (which the default list above resolves).
@@ -139,10 +141,12 @@ def test_dvc_repro_smoke(tmp_path, empty_store, monkeypatch):
         _sh([sys.executable, "-m", "dvc", "exp", "run", "evaluate", "--queue", "-n", f"grid-{method}",   # up to evaluate:
              "-S", f"methods=[{method}]", "-S", "seeds=[0,1]", "-S", "expert_methods=[]"], project, env)   # pnmp grid compares
     _sh([sys.executable, "-m", "dvc", "queue", "start", "-j", "2"], project, env)
-    deadline = time.monotonic() + 900
+    for method in ("bellman", "pntfields"):
+        _follow(project, env, f"grid-{method}")
+    deadline = time.monotonic() + 60   # the queue records an ended experiment's result within seconds
     while "Queued" in (status := _sh([sys.executable, "-m", "dvc", "queue", "status"], project, env)) or "Running" in status:
         assert time.monotonic() < deadline, status
-        time.sleep(1)
+        time.sleep(2)
     if status.count("Success") != 2:
         failed = [line.split()[1] for line in status.splitlines() if "Failed" in line]
         logs = [_sh([sys.executable, "-m", "dvc", "queue", "logs", name], project, env) for name in failed]
@@ -169,6 +173,19 @@ def test_dvc_repro_smoke(tmp_path, empty_store, monkeypatch):
     stages = sorted((r.data.tags["method"], r.data.tags["stage"]) for r in grid_runs)
     assert stages == sorted([(f"{m}.seed{k}", s) for m in ("bellman", "pntfields") for k in (0, 1)
                              for s in ("train", "evaluate")] + [("compare", "compare")])
+
+
+def _follow(project: Path, env: dict, name: str, timeout: float = 900) -> None:
+    """Until queued experiment ``name`` ends: ``dvc queue logs --follow`` (one process reading its log, where
+    polling ``dvc queue status`` costs a DVC process a second), retried while the queue has not started it."""
+    deadline = time.monotonic() + timeout
+    while True:
+        out = subprocess.run([sys.executable, "-m", "dvc", "queue", "logs", "--follow", name], cwd=project, env=env,
+                             capture_output=True, text=True, timeout=timeout)
+        if out.returncode == 0 or "has not been started" not in out.stderr + out.stdout:
+            return
+        assert time.monotonic() < deadline, out.stderr
+        time.sleep(1)
 
 
 def _exp_refs(project: Path, env: dict) -> list[str]:

@@ -44,7 +44,7 @@ def _pnmp(args: list[str], cwd: Path, env: dict) -> subprocess.CompletedProcess:
 
 
 @pytest.mark.slow
-def test_a_new_method_is_one_module_plus_one_yaml(tmp_path, wall_scene):
+def test_a_new_method_is_one_module_plus_one_yaml(tmp_path, wall_scene, compiled_kernels):
     code = tmp_path / "code"
     shutil.copytree(REPO / "pnmp", code / "pnmp")   # with numba's cached kernels (they key on the sources' mtimes)
     (code / "pnmp" / "methods" / "toy.py").write_text(TOY_MODULE)
