@@ -211,6 +211,7 @@ stages:
       - pipelines/locks.py
       - pipelines/mlflow_view.py
       - pipelines/queries.py
+      - pipelines/results_files.py
       - pipelines/stop_signals.py
       - pipelines/summary.py
       - pipelines/tracking.py
@@ -269,16 +270,12 @@ stages:
       - pipelines/conf.py
       - pipelines/context.py
       - pipelines/data_files.py
-      - pipelines/evaluate.py
       - pipelines/fmm_data.py
       - pipelines/locks.py
       - pipelines/mlflow_view.py
-      - pipelines/queries.py
       - pipelines/stop_signals.py
-      - pipelines/summary.py
       - pipelines/tracking.py
       - pipelines/tracking_log.py
-      - pipelines/trained.py
       - pnmp/atomic.py
       - pnmp/bars.py
       - pnmp/baselines
@@ -294,7 +291,6 @@ stages:
       - pnmp/model
       - pnmp/planner_steps.py
       - pnmp/ompl_planning.py
-      - pnmp/planning
       - pnmp/polyline.py
       - pnmp/registry.py
       - pnmp/robots
@@ -302,7 +298,6 @@ stages:
       - pnmp/schema.py
       - pnmp/solids.py
       - pnmp/training_config.py
-      - pnmp/viz
     outs:
       - data/${item.scene}/${item.method}/fmm_pairs.npz
       - metrics/${item.scene}/${item.method}_fmm_data.json:
@@ -377,6 +372,7 @@ stages:
       - pipelines/locks.py
       - pipelines/mlflow_view.py
       - pipelines/queries.py
+      - pipelines/results_files.py
       - pipelines/stop_signals.py
       - pipelines/summary.py
       - pipelines/tracking.py
@@ -434,15 +430,14 @@ stages:
       - pipelines/conf.py
       - pipelines/context.py
       - pipelines/data_files.py
-      - pipelines/evaluate.py
       - pipelines/locks.py
       - pipelines/mlflow_view.py
       - pipelines/queries.py
+      - pipelines/results_files.py
       - pipelines/stop_signals.py
       - pipelines/summary.py
       - pipelines/tracking.py
       - pipelines/tracking_log.py
-      - pipelines/trained.py
       - pnmp/atomic.py
       - pnmp/bars.py
       - pnmp/baselines
@@ -498,11 +493,12 @@ stages:
       - pipelines/conf.py
       - pipelines/context.py
       - pipelines/data_files.py
-      - pipelines/evaluate.py
       - pipelines/locks.py
       - pipelines/mlflow_view.py
+      - pipelines/evaluate.py
       - pipelines/progress.py
       - pipelines/queries.py
+      - pipelines/results_files.py
       - pipelines/stop_signals.py
       - pipelines/summary.py
       - pipelines/tracking.py

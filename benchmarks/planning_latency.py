@@ -88,7 +88,8 @@ def _lookahead(spec):
 
 
 def neural(scene, field, spec, queries, single: int) -> None:
-    from pnmp.planning.evaluation import judge, plan_queries
+    from pnmp.planning.evaluation import plan_queries
+    from pnmp.planning.judging import judge
 
     starts, goals, env = queries["starts"], queries["goals"], queries["env"]
     for n in (1, 64):   # load the compiled code of both passes (a few queries; many, the torch pass's steps)
@@ -185,7 +186,7 @@ def before(scene, field, spec, queries, single: int, commit: str) -> None:
     import tempfile
     from pathlib import Path
 
-    from pnmp.planning.evaluation import judge
+    from pnmp.planning.judging import judge
     from pnmp.planning.metrics import segments_free
     from pnmp.scenes.speed_oracle import SpeedOracle
 
@@ -245,7 +246,7 @@ def classical(scene, queries, n: int, time_limit: float) -> None:
     """RRT-Connect + simplify one query at a time in this process (its first solution and the simplified
     path's time), and the straight line (one segment test)."""
     from pnmp.ompl_planning import EnvPlanner, OmplParams
-    from pnmp.planning.evaluation import judge
+    from pnmp.planning.judging import judge
     from pnmp.planning.metrics import segments_free
 
     from ompl import util as ou

@@ -7,12 +7,12 @@ import numpy as np
 from pydantic import BaseModel
 
 from pnmp_app.context import StageContext, result_name
-from pnmp_app.evaluate import held_out, save_results
+from pnmp_app.results_files import held_out, save_results
 from pnmp_app.tracking import log_metrics, stage_run
 from pnmp.atomic import write_json
 from pnmp.baselines import Baseline, make_baseline
 from pnmp_app.baseline_conf import load_baseline_config
-from pnmp.planning.evaluation import Evaluation, judge, straight_solved, summarise
+from pnmp.planning.judging import Evaluation, judge, straight_solved, summarise
 from pnmp_app.queries import QuerySet, unfiltered_metrics, unfiltered_note
 from pnmp_app.summary import write_summary
 

@@ -5,12 +5,14 @@ from __future__ import annotations
 
 from pydantic import ValidationError
 
+from pnmp.baselines import make_baseline
 from pnmp.baselines.baseline_config import BaselineConfig
 from pnmp.config import RunConfig
 from pnmp.errors import PnmpError
 from pnmp.files import read_yaml
 from pnmp.schema import check_name, validation_error
 from pnmp_app.conf import conf_dir, names, shown
+from pnmp_app.context import StageContext
 
 
 def load_baseline_config(name: str, run: RunConfig) -> tuple[BaselineConfig, str]:
@@ -26,3 +28,10 @@ def load_baseline_config(name: str, run: RunConfig) -> tuple[BaselineConfig, str
     overrides = run.baselines.get(name, {})
     source = shown(path) + (f" with presets/{run.preset}.yaml baselines.{name}" if overrides else "")
     return cfg.model_copy(update={"params": {**cfg.params, **overrides}}), source
+
+
+def fmm_grid(ctx: StageContext) -> int:
+    """The FMM baseline's grid size for this scene: the field error uses the same grid."""
+    cfg, source = load_baseline_config("fmm", ctx.run)
+    baseline, params = make_baseline(cfg.type, cfg.params, source)
+    return baseline.grid_size(ctx.scene, params)

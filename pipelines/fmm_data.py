@@ -6,16 +6,15 @@ import time
 
 from pnmp_app.context import StageContext
 from pnmp_app.data_files import write_data
-from pnmp_app.evaluate import fmm_grid
+from pnmp_app.baseline_conf import fmm_grid
 from pnmp_app.tracking import log_metrics, stage_run
 from pnmp.atomic import write_json
 from pnmp.data.fmm_pairs import fmm_pairs
 from pnmp.errors import PnmpError
-from pnmp.planning.field_error import field_error_supported
 
 
 def run(ctx: StageContext) -> None:
-    if not field_error_supported(ctx.scene):
+    if ctx.scene.dim not in (2, 3):   # FMM's grids
         raise PnmpError(f"--scene: {ctx.scene.name} has dimension {ctx.scene.dim}; FMM labels need 2-D or 3-D")
     t0 = time.perf_counter()   # labelled before the MLflow run starts: a scene with no free node leaves no run behind
     arrays = fmm_pairs(ctx.scene, ctx.run.supervised, fmm_grid(ctx), progress=True)

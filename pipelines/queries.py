@@ -22,7 +22,7 @@ from pnmp.baselines import make_baseline
 from pnmp.ompl_planning import OmplParams
 from pnmp.data.sampling import candidate_queries
 from pnmp.errors import PnmpError
-from pnmp.planning.evaluation import straight_solved
+from pnmp.planning.judging import straight_solved
 from pnmp.planning.feasible import EnvQueries, feasible_queries
 from pnmp.planning.significance import wilson_interval
 from pnmp_app.baseline_conf import load_baseline_config

@@ -13,7 +13,7 @@ from pnmp.baselines import make_baseline
 from pnmp.baselines.baseline_config import BaselineConfig
 from pnmp_app.baseline_conf import load_baseline_config
 from pnmp_app.conf import load_run_config, load_scene_config
-from pnmp.planning.evaluation import judge
+from pnmp.planning.judging import judge
 from pnmp_app.conf import load_scene
 
 FAST = {"rrt_connect": {"time_limit": 1.0}, "rrt_star": {"time_limit": 0.5},

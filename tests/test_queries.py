@@ -12,7 +12,7 @@ from conftest import ENCLOSED
 from pnmp.ompl_planning import solve_seeded
 from pnmp.data.sampling import candidate_queries, sample_queries
 from pnmp.errors import PnmpError
-from pnmp.planning.evaluation import judge
+from pnmp.planning.judging import judge
 from pnmp.planning.feasible import candidate_seed, feasible_queries
 from pnmp.planning.metrics import check_path, segments_free
 from pnmp_app import baseline, queries

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from pnmp.planning.evaluation import summarise
+from pnmp.planning.judging import summarise
 from pnmp.planning.metrics import PathCheck
 from pnmp.planning.significance import fair_coin_two_sided_p, intervals_overlap, mcnemar_p, wilson_interval
 

@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from pnmp.errors import PnmpError
-from pnmp.planning.evaluation import Evaluation, judge, postprocess, summarise
+from pnmp.planning.evaluation import postprocess
+from pnmp.planning.judging import Evaluation, judge, summarise
 from pnmp.planning.metrics import check_path
 from pnmp.polyline import densify
 from pnmp.planning.planner import PlanResult
