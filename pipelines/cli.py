@@ -59,6 +59,7 @@ Method = Annotated[str, typer.Option("--method", "-m", help="Method config in co
 Sets = Annotated[Optional[list[str]], typer.Option("--set", help="Override a config key: --set train.epochs=10.")]
 TrainingSeed = Annotated[Optional[int], typer.Option("--seed", min=0, max=2**31 - 1, help="Training seed K (model.seed and train.seed): the method's results under <method>.seed<K>.")]
 ModelFile = Annotated[Optional[Path], typer.Option("--model", help="An environment-conditioned model file (model.environment: local_distance) trained on any scene of this dim: plan in this scene with it.")]
+StartFile = Annotated[Optional[Path], typer.Option("--init-from", help="A model file to start the training from (fast adaptation): the same network; an environment-conditioned one adapts to any scene of its dim.")]
 QueriesFile = Annotated[Optional[Path], typer.Option("--queries", help='JSON {"starts": [[...]], "goals": [[...]]} or {"moveit_requests": ["request.yaml", ...]}, with "env": [...].')]
 
 
@@ -146,12 +147,12 @@ def queries(scene: Scene, preset: Preset = "cpu", set: Sets = None) -> None:
 @user_errors
 def train(scene: Scene, preset: Preset = "cpu", method: Method = "pntfields", set: Sets = None,
           resume: Annotated[bool, typer.Option(help="Resume from the last checkpoint of this scene and method.")] = False,
-          seed: TrainingSeed = None) -> None:
-    """Train the time field (Lightning; progress bar, MLflow logging, checkpoints)."""
+          seed: TrainingSeed = None, init_from: StartFile = None) -> None:
+    """Train the time field (Lightning; progress bar, MLflow logging, checkpoints), from random weights or a model's (--init-from)."""
     ctx = _context(scene, preset, method, set, seed)
     from pnmp_app import train as stage
 
-    stage.run(ctx, resume=resume)
+    stage.run(ctx, resume=resume, init_from=init_from)
 
 
 @app.command()

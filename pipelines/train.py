@@ -32,6 +32,7 @@ from pnmp.methods import LearnedMethod, make_method
 from pnmp.model.checkpoint import nonfinite_weights, save_time_field, snapshot_files
 from pnmp.model.conditioned_network import condition
 from pnmp.model.build_field import build_field
+from pnmp.model.warm_start import StartingModel, starting_model
 from pnmp.training.callbacks import FieldImages, last_good_loss, training_callbacks
 from pnmp.training.clock import TrainingClock
 from pnmp.training.epoch_bar import EpochBar
@@ -158,16 +159,24 @@ def trainer_options(ctx: StageContext) -> dict[str, Any]:
     return options
 
 
-def run(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = ()) -> TrainResult:
-    """:func:`fit`, once the Trainer's options are checked (:func:`trainer_options`) and rank 0 (or the only
-    process) has checked that the output folders are writable and taken the lock of the scene and method
-    (:func:`output_lock`)."""
+def run(ctx: StageContext, resume: bool = False, callbacks: list[Callback] = (),
+        init_from: Path | None = None) -> TrainResult:
+    """:func:`fit`, once the Trainer's options and the starting model ``init_from`` (``--init-from``:
+    :func:`~pnmp.model.warm_start.starting_model`) are checked (:func:`trainer_options`) and rank 0 (or the
+    only process) has checked that the output folders are writable and taken the lock of the scene and
+    method (:func:`output_lock`)."""
     options = trainer_options(ctx)
+    start = None
+    if init_from is not None:
+        if resume:
+            raise PnmpError(f"--init-from: {init_from}: not with --resume, which continues from the last "
+                            f"checkpoint's weights")
+        start = starting_model(init_from, ctx.scene.dim, len(ctx.scene.envs), ctx.scene.name, ctx.run.model)
     if not launched_as_rank_zero():
-        return fit(ctx, options, resume, callbacks)
+        return fit(ctx, options, resume, callbacks, start)
     check_writable([ctx.model_file.parent, ctx.checkpoint_dir])
     with output_lock(ctx):
-        return fit(ctx, options, resume, callbacks)
+        return fit(ctx, options, resume, callbacks, start)
 
 
 def check_writable(folders: list[Path]) -> None:
@@ -273,12 +282,13 @@ class ReplacingCheckpoint(ModelCheckpoint):
 
 
 def fit(ctx: StageContext, options: dict[str, Any], resume: bool = False,
-        callbacks: list[Callback] = ()) -> TrainResult:
+        callbacks: list[Callback] = (), start: StartingModel | None = None) -> TrainResult:
     """Train (or resume) ``ctx``'s method on its scene with the Trainer ``options`` (:func:`trainer_options`),
     in one process or, with ``train.devices`` > 1, in one per rank, each running this function: rank 0 owns
     the MLflow run and the files (``rank_zero_stage_run``), and replaces the last training's files once it
     has written its first checkpoint (:class:`PreviousTraining`). ``callbacks`` (e.g. a test's) run after
-    the project's own and before the checkpoint."""
+    the project's own and before the checkpoint. With ``start``, the field starts from its weights and the
+    model file and MLflow run name it (``init_from``, ``init_from_scene``)."""
     cfg = ctx.run.train
     arrays = training_arrays(ctx)
     ckpt_dir = ctx.checkpoint_dir
@@ -289,13 +299,16 @@ def fit(ctx: StageContext, options: dict[str, Any], resume: bool = False,
         run_id = run_id_file.read_text().strip() if run_id_file.is_file() else None
     L.seed_everything(cfg.seed, workers=True, verbose=False)
     field = build_field(ctx.scene.dim, len(ctx.scene.envs), ctx.run.model)
+    if start is not None:
+        field.load_state_dict(start.field.state_dict())
     condition(field, ctx.scene.envs)   # an environment-conditioned field reads the scene's distance grids
     module = TimeFieldModule(field, build_method(ctx), cfg)
     if resume:   # before the MLflow run is reopened: a checkpoint that cannot continue leaves it as it was
         check_checkpoint(last, run_identity(ctx), module.state_dict())
     data = PairDataModule(arrays, cfg.batch_size, cfg.steps_per_epoch, cfg.seed)
     note = (f"training of {ctx.method} on {ctx.scene.name}: {cfg.epochs} epochs of {cfg.steps_per_epoch} batches "
-            f"of {cfg.batch_size} pairs, {ctx.run.preset} preset")
+            f"of {cfg.batch_size} pairs, {ctx.run.preset} preset"
+            + (f", from {start.path} (trained on {start.scene})" if start is not None else ""))
     with rank_zero_stage_run(ctx, "train", run_id=run_id, note=note) as (client, run_id):
         ckpt_dir.mkdir(parents=True, exist_ok=True)
         previous = None
@@ -305,9 +318,11 @@ def fit(ctx: StageContext, options: dict[str, Any], resume: bool = False,
                 with atomic_path(started_path(ctx)) as tmp:
                     tmp.write_text(run_id)
             previous = PreviousTraining.of(ctx, run_id, resume)
+            for key, value in (start.meta() if start is not None and run_id is not None else {}).items():
+                client.set_tag(run_id, key, value)
         logger = lightning_logger(client or Tracker(tracking_uri()), run_id, ctx.scene.name)
         clock = TrainingClock(budget_s=cfg.time_budget_s)
-        snapshots = (FieldSnapshots(cfg.snapshot_every_s, ctx.snapshot_dir, model_meta(ctx, run_id), clock)
+        snapshots = (FieldSnapshots(cfg.snapshot_every_s, ctx.snapshot_dir, model_meta(ctx, run_id, start), clock)
                      if cfg.snapshot_every_s is not None else None)
         images = (FieldImages(cfg.field_images_every, functools.partial(field_figure, ctx.scene),
                               functools.partial(client.log_figure, run_id)) if client is not None else None)
@@ -327,7 +342,7 @@ def fit(ctx: StageContext, options: dict[str, Any], resume: bool = False,
                    **module.epoch_metrics}
         model_file = None
         if trainer.is_global_zero:   # training seconds of all fits of this run, snapshot writing excluded
-            model_file = export(ctx, module, client, run_id, metrics, trainer)
+            model_file = export(ctx, module, client, run_id, metrics, trainer, start)
     return TrainResult(metrics, module, trainer, model_file)
 
 
@@ -336,9 +351,9 @@ def run_identity(ctx: StageContext) -> dict[str, str]:
     return {"scene": ctx.scene.name, "method": ctx.method, "preset": ctx.run.preset}
 
 
-def model_meta(ctx: StageContext, run_id: str | None) -> dict[str, str]:
-    """What a model file or snapshot says about where it comes from."""
-    return {**run_identity(ctx), "run_id": run_id or ""}
+def model_meta(ctx: StageContext, run_id: str | None, start: StartingModel | None = None) -> dict[str, str]:
+    """What a model file or snapshot says about where it comes from (and the model it started from)."""
+    return {**run_identity(ctx), "run_id": run_id or "", **(start.meta() if start is not None else {})}
 
 
 def check_trained(ctx: StageContext, module: TimeFieldModule, trainer: L.Trainer) -> None:
@@ -353,12 +368,12 @@ def check_trained(ctx: StageContext, module: TimeFieldModule, trainer: L.Trainer
 
 
 def export(ctx: StageContext, module: TimeFieldModule, client, run_id: str, metrics: dict[str, float],
-           trainer: L.Trainer) -> Path:
+           trainer: L.Trainer, start: StartingModel | None = None) -> Path:
     """Write the model file (unless :func:`check_trained` refuses it) and log it, the last checkpoint and
     the final metrics to MLflow."""
     check_trained(ctx, module, trainer)
     field = module.field.to("cpu").float()
-    save_time_field(ctx.model_file, field, {**model_meta(ctx, run_id), "epochs": trainer.current_epoch,
+    save_time_field(ctx.model_file, field, {**model_meta(ctx, run_id, start), "epochs": trainer.current_epoch,
                                             "train_time_s": metrics["train_time_s"]})
     client.log_artifact(run_id, str(ctx.model_file), "checkpoints")
     last = Path(ctx.checkpoint_dir) / LAST

@@ -214,20 +214,36 @@ CASES = [
 
 
 def _model_cases(tmp_path: Path) -> list[Case]:
-    """A 3-D model where the 2-D wall scene's model belongs."""
+    """A 3-D model where the 2-D wall scene's model belongs; models a training on the wall scene cannot start
+    from (``--init-from``): a 3-D one, another network, an index model of 3 environments (the wall has 1)."""
     from pnmp.model.checkpoint import save_time_field
     from pnmp.model.model_config import ModelConfig
     from pnmp.model.network import TimeField
 
+    def model_bytes(dim: int, n_envs: int, cfg: ModelConfig) -> bytes:
+        save_time_field(tmp_path / "model.pt", TimeField(dim, n_envs, cfg), {"scene": "elsewhere"})
+        model = (tmp_path / "model.pt").read_bytes()
+        (tmp_path / "model.pt").unlink()
+        return model
+
     tiny = ModelConfig(fourier_features=4, encoder_width=8, encoder_blocks=0, generator_blocks=0)
-    save_time_field(tmp_path / "model.pt", TimeField(3, 1, tiny), {})
-    model = (tmp_path / "model.pt").read_bytes()
-    (tmp_path / "model.pt").unlink()
-    files = {MODEL_FILE: model, "q.json": '{"starts": [[0.3, 0.0]], "goals": [[0.3, 0.1]]}'}
+    smoke = ModelConfig(fourier_features=16, encoder_width=32, encoder_blocks=1, generator_blocks=1)   # the preset's
+    files = {MODEL_FILE: model_bytes(3, 1, tiny), "q.json": '{"starts": [[0.3, 0.0]], "goals": [[0.3, 0.1]]}'}
+    adapt = ("train", "-p", "smoke", "--init-from", "start.pt")
     return [wall_scene("plan with a 3-D model", "plan", "-p", "smoke", "--start", "0.3,0", "--goal", "0.3,0.1",
                        needle="a model of 3-D configurations", files=files),
             wall_scene("evaluate with a 3-D model", "evaluate", "-p", "smoke", "--queries", "q.json",
-                       needle="a model of 3-D configurations", files=files)]
+                       needle="a model of 3-D configurations", files=files),
+            wall_scene("init-from missing file", *adapt, needle="--init-from: start.pt: model checkpoint not found"),
+            wall_scene("init-from a 3-D model", *adapt, needle="--init-from: start.pt: a model of 3-D configurations, "
+                       "but scene wall is 2-D", files={"start.pt": model_bytes(3, 1, smoke)}),
+            wall_scene("init-from another network", *adapt, needle="--init-from: start.pt: model.fourier_features: 4 "
+                       "in the starting model, 16 in this run", files={"start.pt": model_bytes(2, 1, tiny)}),
+            wall_scene("init-from an index model of other environments", *adapt,
+                       needle="--init-from: start.pt: a model of environment indices for 3 environment(s) (trained on "
+                       "scene 'elsewhere'), but scene wall has 1", files={"start.pt": model_bytes(2, 3, smoke)}),
+            wall_scene("init-from with resume", *adapt, "--resume", needle="--init-from: start.pt: not with --resume",
+                       files={"start.pt": model_bytes(2, 1, smoke)})]
 
 
 URDF = "robot/arm3_description/urdf/arm3.urdf"

@@ -117,3 +117,47 @@ def test_a_family_model_plans_in_an_unseen_world(tmp_path, monkeypatch):
     assert result.exit_code == 0, result.output
     out = json.loads(result.stdout)
     assert out["success"] and out["trained_on"] == "family" and out["encoding_s"] > 0
+
+
+
+@pytest.mark.slow
+def test_adapting_a_family_model_to_a_new_world_lowers_its_loss_there(tmp_path, monkeypatch):
+    """``train --init-from``: a tiny ``bellman_local`` model trained on 4 worlds, then trained on an unseen
+    world's own pairs starting from its weights: on that world's pairs the adapted model's loss is below the
+    zero-shot model's, and its file names the model it started from."""
+
+    from pnmp.data.datamodule import PairDataset
+    from pnmp.methods import make_method
+    from pnmp.model.checkpoint import load_time_field
+    from pnmp_app.context import make_context
+    from pnmp_app.train import training_arrays
+
+    monkeypatch.chdir(tmp_path)
+    family, new = tmp_path / "family.yaml", tmp_path / "new.yaml"
+    family.write_text(family_scene(2, 0, 4, "family"))
+    new.write_text(family_scene(2, 1, 1, "new"))
+    runner = CliRunner()
+    sets = ["method.roadmap_nodes=null", "method.speed_grid=null", "train.epochs=10"]   # seconds, not minutes
+    fast = [part for key in sets for part in ("--set", key)]
+    start = tmp_path / "models" / "family" / "bellman_local" / "model.pt"
+    for args in (["sample", "--scene", str(family)], ["label", "--scene", str(family)],
+                 ["sample", "--scene", str(new)], ["label", "--scene", str(new)],
+                 ["train", "--scene", str(family), "--method", "bellman_local", *fast],
+                 ["train", "--scene", str(new), "--method", "bellman_local", *fast, "--init-from", str(start)]):
+        result = runner.invoke(app, [*args, "--preset", "smoke"])
+        assert result.exit_code == 0, result.output
+    ctx = make_context(str(new), "smoke", "bellman_local", sets)
+    pairs = PairDataset(training_arrays(ctx))
+    batch = pairs[torch.arange(len(pairs))]
+    method = make_method(ctx.run.method, ctx.run.train, ctx.scene)
+
+    def loss(path) -> float:
+        field, _ = load_time_field(path)
+        condition(field, ctx.scene.envs)
+        torch.manual_seed(0)   # the ends and spread directions of the targets
+        return float(method.loss(field, batch, 1.0))
+
+    adapted = tmp_path / "models" / "new" / "bellman_local" / "model.pt"
+    assert loss(adapted) < loss(start), (loss(adapted), loss(start))
+    meta = torch.load(adapted, weights_only=True)["meta"]
+    assert (meta["scene"], meta["init_from"], meta["init_from_scene"]) == ("new", str(start), "family")

@@ -12,6 +12,7 @@ the same rule.
 
 from __future__ import annotations
 
+import math
 import time
 
 import torch
@@ -33,7 +34,8 @@ from pnmp.training_config import TrainConfig
 
 ROADMAP_BYTES = 2 * 2**30   # the roadmap's all-pairs travel times, float32, summed over environments
 POINT_SPEED_GRID = 2**21    # "auto" speed_grid: nodes of the S* grid per environment of a point robot
-POINT_ROADMAP_NODES = 4096  # "auto" roadmap_nodes: free configurations per environment of a point robot
+POINT_ROADMAP_NODES = 4096  # "auto" roadmap_nodes: free configurations per environment of a point robot (fewer
+                            # in a family: family_roadmap_nodes)
 
 
 def by_robot(value: int | str | None, scene: Scene, for_points: int) -> int | None:
@@ -43,6 +45,13 @@ def by_robot(value: int | str | None, scene: Scene, for_points: int) -> int | No
     if value != "auto":
         return value
     return for_points if scene.robot is None else None
+
+
+def family_roadmap_nodes(n_envs: int) -> int:
+    """``auto`` roadmap nodes per environment of a point robot: POINT_ROADMAP_NODES, or fewer where the
+    all-pairs tables of ``n_envs`` environments would pass ROADMAP_BYTES: the largest n with
+    n_envs n^2 4 bytes <= ROADMAP_BYTES (2048 at 128 environments)."""
+    return min(POINT_ROADMAP_NODES, math.isqrt(ROADMAP_BYTES // (4 * n_envs)))
 
 
 @register("bellman")
@@ -69,7 +78,8 @@ class Bellman(LearnedMethod):
 
     def __init__(self, cfg: Config, train: TrainConfig, scene: Scene):
         cfg = cfg.model_copy(update={"speed_grid": by_robot(cfg.speed_grid, scene, POINT_SPEED_GRID),
-                                     "roadmap_nodes": by_robot(cfg.roadmap_nodes, scene, POINT_ROADMAP_NODES)})
+                                     "roadmap_nodes": by_robot(cfg.roadmap_nodes, scene,
+                                                                family_roadmap_nodes(len(scene.envs)))})
         super().__init__(cfg, train, scene)
         self.speed = SpeedOracle(scene, cfg.speed_grid)
         self.pool: list[tuple[Tensor, ...]] = []   # the targets of the last ``reuse`` steps
