@@ -115,7 +115,7 @@ def plot(envs: list[int]) -> Path:
         ax.set_ylim(0.8 if key == "success_rate" else 0, 1.02)
     axes[0].legend(loc="lower right", fontsize=8)
     minutes = unseen[0]["train_time_s"] / 60
-    fig.suptitle(f"SR on {int(unseen[0]['n_queries'])} queries in 50 unseen worlds, about {minutes:.0f} min of training each")
+    fig.suptitle(f"SR on {int(unseen[0]['n_queries'])} queries in unseen worlds, about {minutes:.0f} min of training each")
     out = ROOT / "docs" / "img" / "unseen_sr_vs_envs.png"
     fig.savefig(out, dpi=110)
     return out

@@ -307,10 +307,11 @@ def test_planner_lookahead_decides_as_best_step(per_environment):
 
 def test_auto_grid_and_roadmap_serve_point_robots_and_stay_off_for_a_robot(wall_scene, tmp_path):
     """``auto`` (the method file's): the S* grid and the roadmap for a point robot, neither for an arm, so
-    `bellman` trains on any robot without a line of YAML; a value set explicitly is kept."""
+    `bellman` trains on any robot without a line of YAML; a value set explicitly is kept; a family's roadmap
+    has as many nodes per environment as its all-pairs tables' budget allows."""
     from test_moveit import write_world
 
-    from pnmp.methods.bellman import POINT_ROADMAP_NODES, POINT_SPEED_GRID, Bellman
+    from pnmp.methods.bellman import POINT_ROADMAP_NODES, POINT_SPEED_GRID, ROADMAP_BYTES, Bellman, family_roadmap_nodes
     from pnmp.scenes.scene import load_scene_file
     from pnmp.training_config import TrainConfig
 
@@ -322,3 +323,7 @@ def test_auto_grid_and_roadmap_serve_point_robots_and_stay_off_for_a_robot(wall_
     assert (arm.cfg.speed_grid, arm.cfg.roadmap_nodes) == (None, None)
     kept = Bellman(auto.model_copy(update={"roadmap_nodes": 64}), train, load_scene_file(wall_scene))
     assert kept.cfg.roadmap_nodes == 64
+    for n_envs in (1, 32, 100, 128, 1000):   # a family: the most nodes whose tables fit the budget
+        n = family_roadmap_nodes(n_envs)
+        assert n <= POINT_ROADMAP_NODES and n_envs * n ** 2 * 4 <= ROADMAP_BYTES
+        assert n == POINT_ROADMAP_NODES or n_envs * (n + 1) ** 2 * 4 > ROADMAP_BYTES
