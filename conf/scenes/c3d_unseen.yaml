@@ -13,4 +13,5 @@ planner: {beta: 0.03, d_g: 0.06, max_iters: 400, step: {rule: free_segment, leng
 presets:
   quick:
     model: {fourier_std: 0.5}   # c3d_family's: a model trained here (from scratch or --init-from) is a family model's network
+    data: {pairs_per_env: 12500}   # c3d_family's pairs per world, for a training here (adaptation)
     evaluate: {queries_per_env: 10}   # 1,000 queries in all
