@@ -9,7 +9,8 @@ evaluated zero-shot (``--model``: ``bellman_local@c3d_family<n>``); the unseen w
 scene's own model) and as long from scratch (``--seed 0``, the same config: ``bellman_local.seed0``), both
 without the roadmap (its build alone takes minutes), each evaluated on the same queries. Every query is
 also planned alone (``evaluate.single_query_samples``), smoothing included. Prints the table of
-docs/results.md ("Unseen worlds", "The gate") and the gate's checks.
+docs/results.md ("Unseen worlds", "The gate": with P-NTFields' row where ``unseen_worlds.py --envs <n>`` has
+evaluated its model of the same family) and the gate's checks.
 Usage: python benchmarks/unseen_gate.py [--envs 128] [--minutes 30] [--adapt-seconds 60]
 """
 
@@ -90,17 +91,20 @@ def table(n: int, adapt_s: float) -> tuple[str, dict[str, float]]:
             (f"`bellman_local` adapted {adapt_s:g} s (`--init-from`)", METHOD, model_file(UNSEEN)),
             (f"`bellman_local` from scratch {adapt_s:g} s", f"{METHOD}.seed0", model_file(UNSEEN, f"{METHOD}.seed0")),
             ("RRT-Connect + simplify", "rrt_connect", None), ("straight line", "straight_line", None)]
-    out = ["| method | training | SR | SR hard | median ms (hard) | encoding ms per world | length / RRT-Connect's "
-           "(mean ratio; ratio of means) |", "|" + "---|" * 7]
+    if (ROOT / "metrics" / UNSEEN / f"pntfields_local@{name}.json").is_file():   # unseen_worlds.py's model of this family
+        rows.insert(3, (f"P-NTFields, local features, zero-shot ({n} worlds; median of 100 queries)",
+                        f"pntfields_local@{name}", model_file(name, "pntfields_local")))
+    out = ["| method | training | SR | SR hard | median ms (hard) | encoding ms per world | T error | length / "
+           "RRT-Connect's (mean ratio; ratio of means) |", "|" + "---|" * 8]
     for label, result, model in rows:
         m = metrics(UNSEEN, result)
         encoding = f"{1e3 * m['encoding_s']:.0f}" if "encoding_s" in m else ""
-        ratio = "" if result == "rrt_connect" or m["success_rate"] == 0 or result == "straight_line" else \
-            "{:.3f}; {:.3f}".format(*lengths(result))
+        error = f"{m['field_mae']:.3f}" if "field_mae" in m else ""
+        ratio = "{:.3f}; {:.3f}".format(*lengths(result)) if model else ""   # the learned rows
         out.append(f"| {label} | {training(model) if model else ''} | {m['success_rate']:.3f} "
                    f"[{m['success_rate_ci_low']:.3f}, {m['success_rate_ci_high']:.3f}] | {m['hard_success_rate']:.3f} "
                    f"({int(m['hard_n_queries'])}) | {1e3 * m['time_s_median']:.2f} ({1e3 * m['hard_time_s_median']:.1f}) | "
-                   f"{encoding} | {ratio} |")
+                   f"{encoding} | {error} | {ratio} |")
     zero, adapted = metrics(UNSEEN, f"{METHOD}@{name}"), metrics(UNSEEN, METHOD)
     values = {"sr": zero["success_rate"], "median_ms": 1e3 * zero["time_s_median"],
               "encoding_ms": 1e3 * zero["encoding_s"], "length_ratio": lengths(f"{METHOD}@{name}")[1],

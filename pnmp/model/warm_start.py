@@ -36,6 +36,7 @@ class StartingModel:
 
 
 def _flat(tree: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+    """A nested config as ``{"encoding.grid": 32, ...}``."""
     out: dict[str, Any] = {}
     for key, value in tree.items():
         if isinstance(value, dict):
