@@ -23,12 +23,17 @@ def slice_points(gx: np.ndarray, gy: np.ndarray, rest: np.ndarray) -> np.ndarray
     return np.concatenate([pts, np.broadcast_to(rest, (len(pts), len(rest)))], 1)
 
 
-def draw_slice_obstacles(ax, scene: Scene, env: int, rest: np.ndarray, resolution: int = 161) -> None:
-    """Obstacle outlines in the plane of the first two coordinates (the others fixed at ``rest``): the zero
-    level set of the environment's exact clearance, so any environment draws, not only boxes."""
+def slice_clearance(scene: Scene, env: int, rest: np.ndarray, resolution: int = 161) -> tuple[np.ndarray, ...]:
+    """The environment's exact clearance on a ``resolution``-square grid of the plane of the first two
+    coordinates (the others fixed at ``rest``): (gx, gy, d), whose zero level set outlines the obstacles of
+    any environment, not only boxes."""
     xs = np.linspace(-0.5, 0.5, resolution)
     gx, gy = np.meshgrid(xs, xs, indexing="xy")
-    d = scene.clearance(env, slice_points(gx, gy, rest)).reshape(gx.shape)
+    return gx, gy, scene.clearance(env, slice_points(gx, gy, rest)).reshape(gx.shape)
+
+
+def draw_outline(ax, gx: np.ndarray, gy: np.ndarray, d: np.ndarray) -> None:
+    """The zero level set of the clearance ``d`` (:func:`slice_clearance`) in white, where it has one."""
     if d.min() < 0 < d.max():
         ax.contour(gx, gy, d, levels=[0.0], colors="white", linewidths=1.2)
 
@@ -73,14 +78,14 @@ def field_figure(scene: Scene, field: TimeField, title: str = "", env: int = 0, 
     xs = np.linspace(-0.5, 0.5, resolution)
     gx, gy = np.meshgrid(xs, xs, indexing="xy")
     pts = slice_points(gx, gy, rest)
-    outline = outline_resolution or (161 if scene.robot is None else 41)
+    outline = slice_clearance(scene, env, rest, outline_resolution or (161 if scene.robot is None else 41))
     times, speeds = predicted_fields(field, env, source, pts)
     truth = scene.speed(env, pts)
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.6), constrained_layout=True)
     for ax, values, name in ((axes[0], truth, "ground-truth speed S*"), (axes[1], speeds, "predicted speed S")):
         mesh = ax.pcolormesh(gx, gy, values.reshape(gx.shape), vmin=0, vmax=1, cmap="viridis", shading="auto")
         ax.contour(gx, gy, times.reshape(gx.shape), levels=np.arange(0, 3, 0.05), cmap="bone", linewidths=0.6)
-        draw_slice_obstacles(ax, scene, env, rest, outline)
+        draw_outline(ax, *outline)
         ax.plot(*source[:2], "r*", ms=12)
         ax.set(aspect="equal", xlim=(-0.5, 0.5), ylim=(-0.5, 0.5), title=name)
     fig.colorbar(mesh, ax=axes, shrink=0.85, label="speed")
