@@ -2,14 +2,15 @@
 run's configuration is layered from them.
 
 A run's configuration is, in order: the preset (``conf/presets/<preset>.yaml``), then the method
-(``conf/methods/<method>.yaml`` or a path to a method YAML), then, for a scene with a robot, the robot
+(``conf/methods/<method>.yaml`` or a path to a method YAML), then the preset's settings for the method's
+type (``methods.<type>`` in the preset file: a budget's sizes), then, for a scene with a robot, the robot
 defaults derived by rule from the robot (``pnmp.robots.robot_defaults``: the run sections and the method
-type's settings) and the preset's own ``robot:`` section, then the scene's settings for the method's type (``methods.<type>`` in the scene file),
-then the scene's own per-preset overrides (``presets.<preset>`` in the scene file), then ``--set
-key=value`` overrides. The planner's layers are the robot defaults' (``RunConfig.planner_defaults``), the
-scene's ``planner:``, the method's and ``evaluate.planner`` (``pnmp.planning.planner_config``). Every leaf
-remembers which layer set it, so a bad value is reported against the file that holds it (``robot
-defaults (rule)`` for the rules').
+type's settings) and the preset's own ``robot:`` section, then the scene's settings for the method's type
+(``methods.<type>`` in the scene file), then the scene's own per-preset overrides (``presets.<preset>`` in
+the scene file), then ``--set key=value`` overrides. The planner's layers are the robot defaults'
+(``RunConfig.planner_defaults``), the scene's ``planner:``, the method's and ``evaluate.planner``
+(``pnmp.planning.planner_config``). Every leaf remembers which layer set it, so a bad value is reported
+against the file that holds it (``robot defaults (rule)`` for the rules').
 """
 
 from __future__ import annotations
@@ -168,8 +169,9 @@ def robot_layers(scene: SceneConfig, scene_path: Path, run: dict[str, Any]) -> d
 
 def load_run_config(scene: SceneConfig, scene_path: Path, preset: str, method: str | None,
                     overrides: list[str] = ()) -> RunConfig:
-    """Resolve preset <- method <- robot defaults <- scene overrides <- --set, and validate with errors
-    naming their file. Without a method (stages that train nothing) the method layer is left out."""
+    """Resolve preset <- method <- the preset's methods.<type> <- robot defaults <- scene overrides <- --set,
+    and validate with errors naming their file. Without a method (stages that train nothing) the method
+    layer is left out."""
     merged: dict[str, Any] = {}
     sources: dict[tuple, str] = {}
     preset_path = conf_dir() / "presets" / f"{check_name(preset, '--preset')}.yaml"
@@ -180,6 +182,10 @@ def load_run_config(scene: SceneConfig, scene_path: Path, preset: str, method: s
     if not isinstance(for_robots, dict):
         raise PnmpError(f"{shown(preset_path)}: robot: expected a mapping of sections to their changes for a "
                         f"scene with a robot, got {short_repr(for_robots)}")
+    preset_methods = preset_layer.pop("methods", {}) or {}
+    if not isinstance(preset_methods, dict) or not all(isinstance(v, dict) for v in preset_methods.values()):
+        raise PnmpError(f"{shown(preset_path)}: methods: expected a mapping of method types to their settings, "
+                        f"got {short_repr(preset_methods)}")
     _merge(merged, preset_layer, shown(preset_path), sources)
     if method is not None:
         method_path = config_file("methods", method, "--method")
@@ -190,6 +196,9 @@ def load_run_config(scene: SceneConfig, scene_path: Path, preset: str, method: s
                             f"(data, model, train, ...), got {short_repr(method_overrides)}")
         _merge(merged, {"method": method_layer}, shown(method_path), sources)
         _merge(merged, method_overrides, shown(method_path), sources)
+        kind = merged["method"].get("type")
+        if isinstance(kind, str) and kind in preset_methods:
+            _merge(merged, {"method": preset_methods[kind]}, f"{shown(preset_path)} (methods.{kind})", sources)
     robot = robot_layers(scene, scene_path, merged)
     by_type, planner = robot.pop("methods", {}), robot.pop("planner", {})
     _merge(merged, robot, ROBOT_RULE, sources)

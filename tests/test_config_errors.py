@@ -160,3 +160,35 @@ def test_the_alias_guard_counts_what_aliases_add_not_the_document(monkeypatch):
     assert len(parse_yaml(f"a: &a {row}\nb: [{', '.join(['*a'] * 10)}]\n", "small")["b"]) == 10   # adds 1,000
     with pytest.raises(PnmpError, match="aliases expand it by more than 1000 values"):
         parse_yaml(f"a: &a {row}\nb: [{', '.join(['*a'] * 11)}]\n", "bomb")   # adds 1,100
+
+
+def test_a_presets_method_settings_come_after_the_method_file_and_before_the_scene(tmp_path, wall_scene, monkeypatch):
+    """``methods.<type>`` in a preset: over the method file, under the scene's ``methods.<type>`` and --set;
+    a bad value is one line naming the preset's section."""
+    import shutil
+
+    from pnmp_app.context import make_context
+
+    from conftest import REPO
+
+    conf = tmp_path / "conf"
+    shutil.copytree(REPO / "conf", conf)
+    monkeypatch.setenv("PNMP_CONF_DIR", str(conf))
+    smoke = (conf / "presets" / "smoke.yaml").read_text().split("\nmethods:")[0]   # the smoke preset without its own
+
+    def preset(methods: str) -> None:
+        (conf / "presets" / "tiny.yaml").write_text(f"{smoke}\nmethods: {methods}\n")
+
+    preset("{bellman: {speed_grid: 4096, horizon: 2}}")
+    assert make_context(str(wall_scene), "tiny", "bellman").run.method.speed_grid == 4096
+    assert make_context(str(wall_scene), "tiny", "pntfields").run.method.type == "pntfields"   # another type's
+    scene = tmp_path / "scene.yaml"
+    scene.write_text(wall_scene.read_text() + "methods:\n  bellman: {speed_grid: 1024}\n")
+    run = make_context(str(scene), "tiny", "bellman").run
+    assert (run.method.speed_grid, run.method.horizon) == (1024, 2)
+    assert make_context(str(scene), "tiny", "bellman", ["method.speed_grid=512"]).run.method.speed_grid == 512
+    preset("{bellman: {speed_grid: 3}}")
+    _assert_one_line_error(*_run("train", "--scene", str(wall_scene), "--preset", "tiny", "--method", "bellman"),
+                           "tiny.yaml (methods.bellman)", "method.speed_grid")
+    preset("[bellman]")
+    _assert_one_line_error(*_run("sample", "--scene", str(wall_scene), "--preset", "tiny"), "tiny.yaml", "methods")

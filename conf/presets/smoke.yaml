@@ -24,3 +24,5 @@ field_error: {sources_per_env: 2, points_per_source: 200}
 # every robot.path_step_rad
 robot:
   evaluate: {feasible: {enabled: false}}
+methods:   # per method type, over its method file (a robot's rules and the scene's methods.<type> come after)
+  bellman: {speed_grid: 65536, roadmap_nodes: 512}   # S* grid nodes and roadmap nodes per environment
