@@ -539,12 +539,13 @@ stages:
     foreach: ${scenes}
     do:
       cmd: pnmp compare --scene ${item} --preset ${preset}
-      params: [methods, expert_methods, baselines]
+      params: [scenes, methods, expert_methods, baselines]   # scenes: whether a scene is the pipeline's (its default rows)
       deps:
         - metrics/${item}
         - paths/${item}
         - pipelines/cli.py
         - pipelines/compare.py
+        - pipelines/compare_rows.py
         - pipelines/conf.py
         - pipelines/context.py
         - pipelines/locks.py

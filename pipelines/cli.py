@@ -200,14 +200,15 @@ def fmm_data(scene: Scene, preset: Preset = "cpu", method: Method = "supervised_
 @app.command()
 @user_errors
 def compare(scene: Scene, preset: Preset = "cpu",
-            methods: Annotated[Optional[list[str]], typer.Option("--method", "-m", help="Rows, in order (default: params.yaml's methods, expert_methods, baselines).")] = None,
+            methods: Annotated[Optional[list[str]], typer.Option("--method", "-m", help="Rows, in order: a method or baseline, or <method>@<training scene> (evaluate --model). Default: a scene of params.yaml, its methods, expert_methods, baselines and every model of another scene evaluated here; any other scene, every result in metrics/<scene>/.")] = None,
             queries: QueriesFile = None) -> None:
-    """Side-by-side table (Markdown, CSV, JSON), SR-against-time plot and every method's paths; logged to MLflow. With --queries, the rows' results on that file (reports/<scene>/<file stem>/)."""
+    """Side-by-side table (Markdown, CSV, JSON), SR-against-time plot and every method's paths; logged to MLflow. A model of another scene is labelled unseen, beside its seen row (its training worlds' queries). With --queries, the rows' results on that file (reports/<scene>/<file stem>/)."""
     from pnmp_app import compare as stage
-    from pnmp_app.context import pipeline_rows
+    from pnmp_app.compare_rows import default_rows
 
     ctx = _context(scene, preset, None, None)
-    stage.run(ctx, methods or pipeline_rows(ctx.scene.name), str(queries) if queries else None)
+    queries_file = str(queries) if queries else None
+    stage.run(ctx, methods or default_rows(ctx, queries_file), queries_file)
 
 
 @app.command()

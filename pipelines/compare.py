@@ -10,6 +10,7 @@ from itertools import combinations
 
 import numpy as np
 
+from pnmp_app.compare_rows import row_name, seen_row, trained_elsewhere
 from pnmp_app.context import StageContext, result_name
 from pnmp_app.seeds import aggregate_seeds
 from pnmp_app.summary import csv_text, write_plot_data
@@ -18,7 +19,6 @@ from pnmp.atomic import atomic_path, write_json
 from pnmp.errors import PnmpError
 from pnmp.planning.path_store import load_outcomes, load_paths
 from pnmp.planning.significance import intervals_overlap, paired_p
-from pnmp.schema import check_name
 from pnmp.viz.comparison_plots import all_paths_figure, sr_vs_time_figure, sr_vs_train_time_figure
 from pnmp.viz.save import save_png
 
@@ -63,21 +63,24 @@ def data_time(ctx: StageContext, stage: str, method: str) -> float:
 
 def collect(ctx: StageContext, names: list[str], queries_file: str | None = None) -> list[dict]:
     """One row per method, in the order given (its results on the held-out queries, or on ``queries_file``:
-    ``results`` names the files); data-generation time added to the learned methods."""
+    ``results`` names the files), a model of another scene's labelled unseen and followed on the held-out
+    queries by its seen row where there is one (``pnmp_app.compare_rows``); data-generation time added to
+    the learned methods."""
     rows = []
     for name in names:
-        results = result_name(check_name(name, "--method"), queries_file)
+        results = result_name(row_name(name), queries_file)
         path = ctx.metrics_file(results)
         if not path.is_file():
             again = f" --queries {queries_file}" if queries_file else ""
             raise PnmpError(f"{path}: no metrics for {name!r} (run its evaluate or baseline stage{again} first)")
-        row = {**_read(path), "method": name, "results": results}
-        if "data_stages" in row:
+        row = trained_elsewhere(ctx, {**_read(path), "method": name, "results": results})
+        if "data_stages" in row and "trained_on" not in row:   # a model of another scene: not this scene's data
             row["data_time_s"] = sum(data_time(ctx, stage, name) for stage in row["data_stages"])
-        rows += [row, *derived_rows(row)]
+        seen = seen_row(ctx, row) if queries_file is None else None
+        rows += [row, *derived_rows(row), *([seen] if seen else [])]
     reference = next((r for r in rows if r["method"] == REFERENCE and r.get("supported", True)), None)
     for row in rows:
-        if reference and row.get("kind") == "learned":
+        if reference and row.get("kind") == "learned" and "other_queries" not in row:
             row[f"time_ratio_to_{REFERENCE}"] = row["time_s_median"] / reference["time_s_median"]
     return rows
 
@@ -129,7 +132,7 @@ def _interval(row: dict) -> tuple[float, float]:
 def ranking_note(rows: list[dict], tests: list[dict]) -> list[str]:
     """Which rows' SR intervals overlap the best row's (not ranked apart at this number of queries), and
     the paired tests as a table."""
-    rated = [r for r in rows if r.get("supported", True) and "success_rate_ci_low" in r]
+    rated = [r for r in rows if r.get("supported", True) and "success_rate_ci_low" in r and "other_queries" not in r]
     if len(rated) < 2:
         return []
     best = max(rated, key=lambda r: r["success_rate"])
@@ -184,6 +187,15 @@ def seeds_note(rows: list[dict]) -> list[str]:
     return ["", "Rows over several training seeds give mean ± standard deviation; per seed:", *lines] if lines else []
 
 
+def seen_note(rows: list[dict]) -> list[str]:
+    """What the rows on another scene's queries (``other_queries``, a model's seen row) are."""
+    seen = [r for r in rows if "other_queries" in r]
+    return ["", "Rows marked seen: the same model and planner on the held-out queries of the scene it was "
+                "trained on (" + "; ".join(f"{r['label']}: {int(r.get('n_queries', 0))} queries, "
+                                           f"{int(r.get('hard_n_queries', 0))} hard" for r in seen) +
+            "), other queries than the rest: no paired test and no ranking against them."] if seen else []
+
+
 def query_note(queries: dict | None) -> list[str]:
     """What the query set is, from the ``queries`` stage's metrics file (nothing without one)."""
     if queries is None:
@@ -206,7 +218,8 @@ def query_note(queries: dict | None) -> list[str]:
 
 def markdown_table(rows: list[dict], scene: str, queries: dict | None = None, tests: list[dict] = ()) -> str:
     head = ["method", *[c[1] for c in COLUMNS]]
-    lines = [f"# {scene}: every method on the same {int(rows[0].get('n_queries', 0)) if rows else 0} queries",
+    seen = " (the seen rows: on their training scene's)" if any("other_queries" in r for r in rows) else ""
+    lines = [f"# {scene}: every method on the same {int(rows[0].get('n_queries', 0)) if rows else 0} queries{seen}",
              *query_note(queries), "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for row in rows:
         if not row.get("supported", True):
@@ -218,14 +231,16 @@ def markdown_table(rows: list[dict], scene: str, queries: dict | None = None, te
     if ratios:
         lines += ["", f"Median time per query relative to {REFERENCE} on the same queries: " + ", ".join(ratios) + "."]
     lines += seeds_note(rows)
+    lines += seen_note(rows)
     lines += ranking_note(rows, list(tests))
     return "\n".join(lines) + "\n"
 
 
-def csv_table(rows: list[dict]) -> str:
-    return csv_text(["method", "label", "kind", *[c[0] for c in COLUMNS]],
-                    ([row["method"], row["label"], row.get("kind", ""), *[row.get(c[0], "") for c in COLUMNS]]
-                     for row in rows))
+def csv_table(rows: list[dict], scene: str) -> str:
+    """One line per row; ``queries_of``: the scene whose queries the row is on (another for a seen row)."""
+    return csv_text(["method", "label", "kind", "queries_of", *[c[0] for c in COLUMNS]],
+                    ([row["method"], row["label"], row.get("kind", ""), row.get("other_queries", scene),
+                      *[row.get(c[0], "") for c in COLUMNS]] for row in rows))
 
 
 def shown_queries(paths: dict[str, dict[int, tuple]], n: int = 4) -> list[int]:
@@ -238,19 +253,25 @@ def shown_queries(paths: dict[str, dict[int, tuple]], n: int = 4) -> list[int]:
     return (hard + [q for q in ids if q not in hard])[:n]
 
 
-def run(ctx: StageContext, names: list[str], queries_file: str | None = None,
-        tags: dict[str, str] | None = None) -> list[dict]:
-    """The comparison of ``names`` on the held-out queries (``reports/<scene>/``, with the pipeline's plot
-    data and SR against training time), or on a user's ``queries_file`` (``reports/<scene>/<file stem>/``);
-    its MLflow run also tagged with ``tags``."""
+def table(ctx: StageContext, names: list[str], queries_file: str | None = None) -> tuple[list[dict], list[dict]]:
+    """The comparison's rows (:func:`collect`, with length ratios and a method's seeds as one row) and the
+    paired tests between the rows on the same queries."""
     rows = collect(ctx, names, queries_file)
     per_query = query_outcomes(ctx, rows)   # the paths files, read once
     add_length_ratios(rows, per_query)
     outcomes = {method: solved for method, (solved, _) in per_query.items()}
     rows = aggregate_seeds(rows, outcomes)   # a method run under several seeds: one row
-    tests = paired_tests(rows, outcomes)
+    return rows, paired_tests(rows, outcomes)
+
+
+def run(ctx: StageContext, names: list[str], queries_file: str | None = None,
+        tags: dict[str, str] | None = None) -> list[dict]:
+    """The comparison of ``names`` on the held-out queries (``reports/<scene>/``, with the pipeline's plot
+    data and SR against training time), or on a user's ``queries_file`` (``reports/<scene>/<file stem>/``);
+    its MLflow run also tagged with ``tags``."""
+    rows, tests = table(ctx, names, queries_file)
     report = ctx.queries_report_dir(queries_file) if queries_file else ctx.report_dir
-    supported = [r for r in rows if r.get("supported", True)]
+    supported = [r for r in rows if r.get("supported", True) and "other_queries" not in r]   # on these queries
     stats = ctx.stats_file("queries")
     queries = _read(stats) if stats.is_file() and queries_file is None else None
     on = f"queries from {queries_file}" if queries_file else "the held-out queries"
@@ -258,7 +279,7 @@ def run(ctx: StageContext, names: list[str], queries_file: str | None = None,
     with stage_run(ctx, "compare", method="compare", note=note) as (client, run_id):
         for key, value in (tags or {}).items():
             client.set_tag(run_id, key, value)
-        for suffix, text in (("md", markdown_table(rows, ctx.scene.name, queries, tests)), ("csv", csv_table(rows))):
+        for suffix, text in (("md", markdown_table(rows, ctx.scene.name, queries, tests)), ("csv", csv_table(rows, ctx.scene.name))):
             with atomic_path(report / f"comparison.{suffix}") as tmp:
                 tmp.write_text(text)
         write_json(report / "comparison.json", {"scene": ctx.scene.name, "queries": queries_file or "held-out",
@@ -266,7 +287,7 @@ def run(ctx: StageContext, names: list[str], queries_file: str | None = None,
         save_png(sr_vs_time_figure(supported, ctx.scene.name), report / "sr_vs_time.png")
         if queries_file is None:
             progress = [_read(path) for path in ctx.progress_files()]
-            write_plot_data(ctx, rows, progress)
+            write_plot_data(ctx, supported, progress)
             if progress:
                 save_png(sr_vs_train_time_figure(progress, ctx.scene.name), report / "sr_vs_train_time.png")
         paths = {r["method"]: load_paths(ctx.paths_file(r["results"])) for r in supported
