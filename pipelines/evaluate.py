@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from pnmp_app.context import StageContext
-from pnmp_app.trained import trained_field
+from pnmp_app.trained import answering_model, trained_field
 from pnmp_app.tracking import log_artifact_as, log_metrics, stage_run
 from pnmp.atomic import write_json
 from pnmp.baselines import make_baseline
@@ -77,14 +77,6 @@ def dropped_success(ctx: StageContext, field: TimeField, qs: QuerySet) -> np.nda
         return np.zeros(0, bool)
     ev, _ = measure(ctx, field, qs.dropped, 0, None, planner=without_repair(run_planner(ctx), smoothing=False))
     return np.array([c.success for c in ev.checks])
-
-
-def answering_model(model: str | None, meta: dict) -> dict:
-    """What the metrics and the MLflow run say about a model given by ``--model``: its file, the scene (the
-    family) it was trained on and on how many environments; empty for the method's own model."""
-    if model is None:
-        return {}
-    return {"model": model, "trained_on": meta.get("scene"), "trained_envs": meta.get("trained_envs")}
 
 
 def run(ctx: StageContext, queries_file: str | None = None, model: str | None = None) -> dict[str, float]:

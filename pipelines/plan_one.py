@@ -11,7 +11,8 @@ from typing import Any
 import numpy as np
 
 from pnmp_app.context import StageContext
-from pnmp_app.trained import trained_field
+from pnmp_app.trained import answering_model, trained_field
+from pnmp.model.conditioned_network import ConditionedField
 from pnmp.errors import PnmpError
 from pnmp.files import read_yaml
 from pnmp.planning.metrics import check_path
@@ -52,8 +53,9 @@ def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot
     """The query's path and metrics, JSON-ready (a missing length or margin is None); a successful path
     written to ``out`` as a joint trajectory (``trajectory``: the file, or None when none was written),
     timed within ``limits`` (the robot's by default). ``given_by`` names the ends in messages. With
-    ``model``, an environment-conditioned model trained on any scene answers (``model``, ``trained_on`` and
-    ``encoding_s``, the seconds of reading each environment, apart from ``time_s``)."""
+    ``model``, an environment-conditioned model trained on any scene answers, conditioned on environment
+    ``env`` alone (``model``, ``trained_on``, ``trained_envs`` and ``encoding_s``, the seconds of reading that
+    environment, apart from ``time_s``)."""
     if plot is not None and (plot.is_dir() or not plot.parent.is_dir()):
         raise PnmpError(f"--plot: {plot}: expected a PNG file name in an existing folder")
     if out is not None:
@@ -65,25 +67,27 @@ def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot
     s, g = np.asarray(start, float), np.asarray(goal, float)
     ctx.scene.check_point(env, s, given_by[0])
     ctx.scene.check_point(env, g, given_by[1])
-    field, meta = trained_field(ctx, model, foreign=model is not None)
-    spec = planner_spec(ctx.scene.config, ctx.scene.source, ctx.run)
+    field, meta = trained_field(ctx, model, foreign=model is not None, world=env)
+    # a conditioned field read the world it plans in alone: plan in that world's scene, where it is index 0
+    scene, at = (ctx.scene.one_world(env), 0) if isinstance(field, ConditionedField) else (ctx.scene, env)
+    spec = planner_spec(scene.config, scene.source, ctx.run)
     t0 = time.perf_counter()
-    result = plan_queries(ctx.scene, field, s[None], g[None], np.array([env]), spec)
+    result = plan_queries(scene, field, s[None], g[None], np.array([at]), spec)
     path = result.paths[0] if result.reached[0] else None
     raw = path
     if path is not None and spec.smoothing.enabled:
-        path = shortcut(ctx.scene, [path], np.array([env]), spec.smoothing).paths[0]
+        path = shortcut(scene, [path], np.array([at]), spec.smoothing).paths[0]
     seconds = time.perf_counter() - t0
-    check = check_path(ctx.scene, env, path, s, g)
-    raw_check = check_path(ctx.scene, env, raw, s, g) if raw is not path else check
+    check = check_path(scene, at, path, s, g)
+    raw_check = check_path(scene, at, raw, s, g) if raw is not path else check
     if raw_check.success and not check.success:   # smoothing keeps a successful path successful; if not, the raw one
         path, check = raw, raw_check
     if plot is not None:
         shown = path if path is not None else result.paths[0]
-        save_png(path_picture(ctx.scene, env, [shown], [check.success], f"{ctx.method}: {check.reason}"), plot)
+        save_png(path_picture(scene, at, [shown], [check.success], f"{ctx.method}: {check.reason}"), plot)
     written = out if out is not None and check.success else None
     if written is not None:
-        write_trajectory(written, arm_trajectory(ctx.scene, path, limits))
+        write_trajectory(written, arm_trajectory(scene, path, limits))
     return finite_or_null({
         "scene": ctx.scene.name, "env": env, "method": ctx.method, "success": check.success,
         "reason": check.reason if result.reached[0] else "planner did not converge",
@@ -91,5 +95,5 @@ def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot
         "iterations": int(result.iterations[0]),
         "path": (path if path is not None else result.paths[0]).round(6).tolist(),
         "trajectory": str(written) if written is not None else None,
-        **({"model": str(model), "trained_on": meta.get("scene"), "encoding_s": meta["encoding_s"]} if model else {}),
+        **({**answering_model(model, meta), "encoding_s": meta["encoding_s"]} if model else {}),
     })

@@ -20,11 +20,12 @@ def device() -> torch.device:
     return torch.device("cuda" if torch.cuda.is_available() else "cpu")
 
 
-def trained_field(ctx: StageContext, path: Path | None = None,
-                  foreign: bool = False) -> tuple[TimeField, dict[str, Any]]:
+def trained_field(ctx: StageContext, path: Path | None = None, foreign: bool = False,
+                  world: int | None = None) -> tuple[TimeField, dict[str, Any]]:
     """The field in ``path`` (default: the method's model file) on :func:`device`, and its metadata with
-    ``encoding_s``, the seconds per environment of conditioning it on the scene (absent for a field of
-    environment indices). A one-line error when it was trained for another dimension or, unless it is
+    ``encoding_s``, the seconds per environment of conditioning it on the scene's environments (only on
+    environment ``world``, then its index 0, when given; absent for a field of environment indices) and
+    ``trained_envs``. A one-line error when it was trained for another dimension or, unless it is
     environment-conditioned, another scene or number of environments; with ``foreign`` (``--model``: a
     model trained on any scene), when it is not environment-conditioned."""
     path = path or ctx.model_file
@@ -47,4 +48,13 @@ def trained_field(ctx: StageContext, path: Path | None = None,
                             f"{scene.name} (train this method on this scene again)")
         return field, meta
     trained_envs = field.n_envs   # the training scene's, until conditioned on this one
-    return field, {**meta, "trained_envs": trained_envs, "encoding_s": condition(field, scene.envs)}
+    envs = scene.envs if world is None else scene.envs[world : world + 1]
+    return field, {**meta, "trained_envs": trained_envs, "encoding_s": condition(field, envs)}
+
+
+def answering_model(model: Path | str | None, meta: dict[str, Any]) -> dict[str, Any]:
+    """What a result says about a model given by ``--model``: its file, the scene (the family) it was
+    trained on and on how many environments (``trained_field``'s ``meta``); empty for the method's own model."""
+    if model is None:
+        return {}
+    return {"model": str(model), "trained_on": meta.get("scene"), "trained_envs": meta.get("trained_envs")}

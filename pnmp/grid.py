@@ -92,21 +92,27 @@ class Grid:
         index = ((np.asarray(points, np.float64) - np.array(self.lower)) * self._index_scale()).T
         return map_coordinates(values, index, order=1, mode="nearest").astype(np.float64)
 
-    def read_torch(self, values: Tensor, points: Tensor, env: Tensor | None = None,
-                   chunk: int = 65_536) -> Tensor:
+    def read_torch(self, values: Tensor, points: Tensor, env: Tensor | None = None, chunk: int = 65_536,
+                   gradient: bool = False) -> Tensor | tuple[Tensor, Tensor]:
         """Multilinear read at ``points`` (..., dim) -> (...), in the dtype of ``values``: of one grid of
         values (``shape``), or, with ``env`` (...), of grid env[j] of a stack (E, *shape). ``chunk``
-        points at a time, so that the temporaries stay in cache (1.7 times as fast on a CPU as one pass)."""
+        points at a time, so that the temporaries stay in cache (1.7 times as fast on a CPU as one pass).
+        With ``gradient``, (read, its gradient (..., dim)): d read / d x_k = (1 / h_k) sum_c v_c (+-1)
+        prod_{i != k} w_{c,i} (+ for the corner's upper node along k), zero across a boundary face outside
+        the grid; multilinear in each cell, so its pure second derivatives are zero there. Both are
+        differentiable in ``points`` by autograd too."""
         import torch
 
         flat = points.reshape(-1, self.dim)
         env = None if env is None else env.reshape(-1).to(points.device)
-        parts = [self._read_chunk(values, flat[i : i + chunk], None if env is None else env[i : i + chunk])
+        parts = [self._read_chunk(values, flat[i : i + chunk], None if env is None else env[i : i + chunk], gradient)
                  for i in range(0, max(len(flat), 1), chunk)]
-        return torch.cat(parts).reshape(points.shape[:-1])
+        read = torch.cat([value for value, _ in parts]).reshape(points.shape[:-1])
+        return (read, torch.cat([grad for _, grad in parts]).reshape(points.shape)) if gradient else read
 
-    def _read_chunk(self, values: Tensor, points: Tensor, env: Tensor | None) -> Tensor:
-        """:meth:`read_torch` of points (N, dim), env (N,) or None -> (N,)."""
+    def _read_chunk(self, values: Tensor, points: Tensor, env: Tensor | None,
+                    gradient: bool) -> tuple[Tensor, Tensor | None]:
+        """:meth:`read_torch` of points (N, dim), env (N,) or None -> (N,), and with ``gradient`` (N, dim)."""
         import torch
 
         by_axis = points.T.contiguous()   # (dim, N): contiguous rows are faster
@@ -120,15 +126,18 @@ class Grid:
         origin = sum(index * stride for index, stride in zip(base.long(), strides))
         if env is not None:
             origin = origin + env * self.size
-        weights = [torch.ones(len(points), dtype=values.dtype, device=points.device)]
-        for t in frac:   # corner weights prod_i (1 - t_i or t_i), in itertools.product order
-            lo = 1 - t
-            weights = [w * f for w in weights for f in (lo, t)]
         flat = values.reshape(-1)
-        out = torch.zeros_like(weights[0])
-        for weight, corner in zip(weights, itertools.product((0, 1), repeat=self.dim)):
-            out = out + weight * flat.index_select(0, origin + int(np.dot(corner, strides)))
-        return out
+        offsets = [int(np.dot(corner, strides)) for corner in itertools.product((0, 1), repeat=self.dim)]
+        ones = torch.ones(len(points), dtype=values.dtype, device=points.device)
+        read = _combine(flat, origin, offsets, _corner_weights(ones, [(1 - t, t) for t in frac]))
+        if not gradient:
+            return read, None
+        inside = ((by_axis - lower) * scale > 0) & ((by_axis - lower) * scale < top)   # (dim, N)
+        rate = scale * inside   # d t_k / d x_k: 1 / h_k inside the grid, 0 where the read is the face's
+        grad = [_combine(flat, origin, offsets, _corner_weights(ones, [(-rate[k], rate[k]) if i == k else (1 - t, t)
+                                                            for i, t in enumerate(frac)]))
+                for k in range(self.dim)]
+        return read, torch.stack(grad, -1)
 
     def travel_time(self, speed: np.ndarray, source: np.ndarray, blocked: np.ndarray | None = None) -> np.ndarray:
         """T(source, node) at every node for |grad T| = 1 / speed (``speed`` of ``shape``): scikit-fmm from the
@@ -146,6 +155,25 @@ class Grid:
         inside = np.asarray(phi < 0) if blocked is None else np.ma.filled(phi < 0, False)
         t[inside] = (radius / speed)[inside]
         return t
+
+
+def _corner_weights(ones: Tensor, factors: list[tuple[Tensor, Tensor]]) -> list[Tensor]:
+    """prod_i (a_i or b_i) for each corner in ``itertools.product((0, 1), ...)`` order, from the factors
+    (a_i, b_i) of each axis: the read's weights with (1 - t_i, t_i)."""
+    weights = [ones]
+    for lo, hi in factors:
+        weights = [w * f for w in weights for f in (lo, hi)]
+    return weights
+
+
+def _combine(flat: Tensor, origin: Tensor, offsets: list[int], weights: list[Tensor]) -> Tensor:
+    """sum_c weights_c flat[origin + offsets_c] (each corner's indices made as it is read: they stay in cache)."""
+    import torch
+
+    out = torch.zeros_like(weights[0])
+    for weight, offset in zip(weights, offsets):
+        out = out + weight * flat.index_select(0, origin + offset)
+    return out
 
 
 def grid_nodes_where(mask: np.ndarray, where: str, what: str) -> np.ndarray:

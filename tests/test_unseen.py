@@ -15,11 +15,12 @@ from pnmp.model.build_field import build_field
 from pnmp.model.checkpoint import save_time_field
 from pnmp.model.conditioned_network import condition
 from pnmp.grid import Grid
-from pnmp.model.distance_grid import distance_grids, read_grid
+from pnmp.model.distance_grid import distance_grids
 from pnmp.model.model_config import ModelConfig
 from pnmp.model.network import TimeField
 from pnmp.scenes.environment import BoxEnvironment
 from pnmp_app.cli import app
+from pnmp_app.context import make_context
 
 TINY = dict(fourier_features=8, encoder_width=16, encoder_blocks=1, generator_blocks=1)
 
@@ -41,13 +42,14 @@ planner: {{beta: 0.03, d_g: 0.05, max_iters: 200, step: {{rule: free_segment, le
 
 def test_grid_read_is_the_distance_at_nodes_and_its_gradient_autograd_s():
     envs = boxes(3)
-    grids = distance_grids(envs, 3, 9).double()
-    nodes = torch.as_tensor(Grid.cube(9, 3).nodes())
-    value, _ = read_grid(grids, 9, torch.ones(len(nodes), dtype=torch.long), nodes[:, None], False)
-    np.testing.assert_allclose(value[:, 0].numpy(), envs[1].signed_distance(nodes.numpy()), atol=1e-6)
+    grids, grid = distance_grids(envs, 3, 9).double(), Grid.cube(9, 3)
+    nodes = torch.as_tensor(grid.nodes())
+    value = grid.read_torch(grids, nodes, torch.ones(len(nodes), dtype=torch.long))
+    np.testing.assert_allclose(value.numpy(), envs[1].signed_distance(nodes.numpy()), atol=1e-6)
     points = (torch.rand(50, 4, 3, dtype=torch.float64) * 1.2 - 0.6).requires_grad_(True)   # some outside
-    env = torch.randint(0, 2, (50,))
-    value, grad = read_grid(grids, 9, env, points, True)
+    env = torch.randint(0, 2, (50, 4))
+    value, grad = grid.read_torch(grids, points, env, chunk=64, gradient=True)   # chunks of the points too
+    torch.testing.assert_close(value, grid.read_torch(grids, points, env))
     (auto,) = torch.autograd.grad(value.sum(), points)
     torch.testing.assert_close(grad, auto)
     assert grad.abs().max() > 0.5   # the check would see a missing term
@@ -117,3 +119,24 @@ def test_a_family_model_plans_in_an_unseen_world(tmp_path, monkeypatch):
     assert result.exit_code == 0, result.output
     out = json.loads(result.stdout)
     assert out["success"] and out["trained_on"] == "family" and out["encoding_s"] > 0
+
+
+def test_plan_with_a_model_reads_only_the_world_it_plans_in(tmp_path, monkeypatch):
+    import pnmp.model.conditioned_network as conditioned
+
+    monkeypatch.chdir(tmp_path)
+    scene = tmp_path / "new.yaml"
+    scene.write_text(family_scene(2, 1, 3, "new"))
+    torch.manual_seed(0)
+    save_time_field(tmp_path / "model.pt", build_field(2, 4, ModelConfig(**TINY, environment="local_distance")),
+                    {"scene": "family"})
+    read = []
+    monkeypatch.setattr(conditioned, "distance_grids", lambda envs, *a: read.append(envs) or distance_grids(envs, *a))
+    result = CliRunner().invoke(app, ["plan", "--scene", str(scene), "--preset", "smoke", "--method", "pntfields_local",
+                                      "--model", "model.pt", "--env", "2", "--start=-0.45,-0.45", "--goal=-0.4,-0.45"])
+    assert result.exit_code == 0, result.output
+    out = json.loads(result.stdout)
+    assert (out["env"], out["trained_on"], out["trained_envs"], out["model"]) == (2, "family", 4, "model.pt")
+    world = make_context(str(scene), "smoke").scene.envs[2]
+    assert len(read) == 1 and len(read[0]) == 1   # one grid, of environment 2
+    np.testing.assert_array_equal(read[0][0].centers, world.centers)

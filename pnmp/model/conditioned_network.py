@@ -22,7 +22,8 @@ from torch import Tensor
 
 import pnmp.model.jets as jets
 from pnmp.errors import PnmpError
-from pnmp.model.distance_grid import HasDistance, distance_grids, read_grid
+from pnmp.grid import Grid
+from pnmp.model.distance_grid import HasDistance, distance_grids
 from pnmp.model.jets import Jet
 from pnmp.model.model_config import ModelConfig
 from pnmp.model.network import TimeField
@@ -60,7 +61,10 @@ class ConditionedField(TimeField):
             raise PnmpError("model.environment: the field has not been conditioned on a scene (condition_on)")
         fourier = jets.fourier(x, self.fourier_b.expand(len(x), -1, -1), order)
         scale = self.cfg.encoding.distance_scale
-        value, grad = read_grid(self.grids, self.cfg.encoding.grid, env, x[:, None] + self.offsets, order >= 1)
+        at = x[:, None] + self.offsets   # (N, K, dim)
+        read = Grid.cube(self.cfg.encoding.grid, self.dim).read_torch(self.grids, at, env[:, None].expand(at.shape[:-1]),
+                                                                      gradient=order >= 1)
+        value, grad = read if order >= 1 else (read, None)
         local = Jet(value / scale, None if grad is None else grad.transpose(1, 2) / scale,
                     torch.zeros_like(value)[:, None] if order >= 2 else None)
         return jets.linear(concat(fourier, local), self.encoder_in)

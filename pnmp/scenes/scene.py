@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field, fields, replace
 from functools import cached_property
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -95,6 +95,10 @@ class Scene(SceneParts):
     def path_norm(self) -> float:
         """The norm of a path step: Euclidean for a point robot, the largest joint motion for an arm."""
         return 2 if self.robot is None else np.inf
+
+    def one_world(self, env: int) -> Scene:
+        """The scene of environment ``env`` alone (its index 0), with the same speed model."""
+        return replace(self, envs=self.envs[env : env + 1])
 
     def in_workspace(self, points: np.ndarray, tol: float = 1e-9) -> np.ndarray:
         return np.all(np.abs(points) <= WORKSPACE_HALF + tol, axis=-1)
