@@ -11,6 +11,7 @@ import torch
 from typer.testing import CliRunner
 
 from conftest import assert_jet_matches_autograd
+from pnmp.errors import PnmpError
 from pnmp.model.build_field import build_field
 from pnmp.model.checkpoint import save_time_field
 from pnmp.model.conditioned_network import condition
@@ -140,3 +141,33 @@ def test_plan_with_a_model_reads_only_the_world_it_plans_in(tmp_path, monkeypatc
     world = make_context(str(scene), "smoke").scene.envs[2]
     assert len(read) == 1 and len(read[0]) == 1   # one grid, of environment 2
     np.testing.assert_array_equal(read[0][0].centers, world.centers)
+
+
+class BallWorld:
+    """A robot's world stand-in: clearance |x - c| - 0.1 in joint space, float32 on the CPU, as
+    ``ArmEnvironment.signed_distance_torch`` gives it."""
+
+    def __init__(self, centre):
+        self.centre = torch.tensor(centre, dtype=torch.float32)
+
+    def signed_distance_torch(self, x):
+        return (x - self.centre).norm(dim=-1) - 0.1
+
+
+def test_a_robot_reads_its_clearance_with_a_differenced_gradient_and_no_second_derivatives():
+    torch.manual_seed(0)
+    worlds = [BallWorld([0.3] * 6), BallWorld([-0.2] * 6)]
+    field = build_field(6, 2, ModelConfig(**TINY, environment="local_distance", encoding={"difference_step": 1e-3}))
+    condition(field, worlds)
+    xs, xg, env = torch.rand(7, 6) - 0.5, torch.rand(7, 6) - 0.5, torch.tensor([0, 1, 0, 1, 0, 1, 1])
+    value, grad = field.robot.read(env, xs[:, None], 1)
+    centres = torch.stack([worlds[e].centre for e in env])
+    torch.testing.assert_close(value[:, 0], (xs - centres).norm(dim=-1) - 0.1)
+    torch.testing.assert_close(grad[:, 0], (xs - centres) / (xs - centres).norm(dim=-1, keepdim=True), atol=2e-3, rtol=0)
+    j = field.tau_jet(xs, xg, env, order=1)   # the jet's gradient and autograd's through the differenced read
+    x = xs.clone().requires_grad_(True)
+    (auto,) = torch.autograd.grad(field.tau_jet(x, xg, env, order=0).v[:, 0].sum(), x)
+    torch.testing.assert_close(j.g[:, :6, 0], auto)
+    assert auto.abs().max() > 1e-3
+    with pytest.raises(PnmpError, match="no second derivatives.*train with bellman"):
+        field.tau_jet(xs, xg, env, order=2)

@@ -9,7 +9,9 @@ distance features (``model.environment: local_distance``) d(q + o_k) / s for the
 q, the same function in any world (translation-invariant). Their jet has gradient grad d(q + o_k) / s and,
 d being multilinear in each grid cell, a zero Laplacian. The rest (encoder blocks, the symmetric
 combination, the generator, T = |q_g - q_s| / tau) is TimeField's. Why these features and not a global code
-of the grid: docs/reference.md, "Planning in unseen worlds".
+of the grid: docs/reference.md, "Planning in unseen worlds". For a robot (an arm's joint space, which no
+grid covers), d(q + o_k) is the robot's clearance in the world, read where needed, its gradient by central
+differences and no second derivatives (``pnmp.model.robot_clearances``).
 """
 
 from __future__ import annotations
@@ -27,8 +29,9 @@ from pnmp.model.distance_grid import HasDistance, distance_grids
 from pnmp.model.jets import Jet
 from pnmp.model.model_config import ModelConfig
 from pnmp.model.network import TimeField
+from pnmp.model.robot_clearances import RobotClearances
 
-POINT_DIMS = (2, 3)   # the grids sample a point robot's C-space
+POINT_DIMS = (2, 3)   # the grids sample a point robot's C-space; a robot's clearance is read where needed
 
 
 def local_offsets(dim: int, radii: list[float]) -> Tensor:
@@ -38,33 +41,41 @@ def local_offsets(dim: int, radii: list[float]) -> Tensor:
 
 
 class ConditionedField(TimeField):
-    """A TimeField whose first layer reads the environment's distance grid (module docstring)."""
+    """A TimeField whose first layer reads the environment's distance grid, or a robot's clearance
+    (module docstring)."""
 
     def __init__(self, dim: int, n_envs: int, cfg: ModelConfig):
-        if dim not in POINT_DIMS:
-            raise PnmpError(f"model.environment: {cfg.environment}: a point robot's 2-D or 3-D C-space only, "
-                            f"not {dim}-D (use index)")
         offsets = local_offsets(dim, cfg.encoding.radii)
         super().__init__(dim, 1, cfg, extra_inputs=len(offsets))
         self.n_envs = n_envs   # the training scene's; condition_on sets the scene it answers
         self.register_buffer("offsets", offsets, persistent=False)
-        self.register_buffer("grids", torch.zeros(0, cfg.encoding.grid ** dim), persistent=False)
+        self.register_buffer("grids", torch.zeros(0), persistent=False)
+        self.robot: RobotClearances | None = None
 
-    def condition_on(self, grids: Tensor) -> None:
-        """Answer the environments whose distance grids (E, grid^dim) are ``grids`` (``distance_grids``)."""
-        self.grids = grids.to(self.fourier_b.device)
-        self.n_envs = len(grids)
+    def condition_on(self, worlds: Tensor | RobotClearances) -> None:
+        """Answer the environments whose distance grids (E, grid^dim) are ``worlds`` (``distance_grids``), or
+        a robot's worlds."""
+        if isinstance(worlds, RobotClearances):
+            self.robot = worlds
+        else:
+            self.grids, self.robot = worlds.to(self.fourier_b.device), None
+        self.n_envs = len(worlds)
+
+    def _read(self, env: Tensor, at: Tensor, order: int) -> tuple[Tensor, Tensor | None]:
+        """d at ``at`` (N, K, dim) in environment env_i, (N, K), and with ``order`` >= 1 its gradient."""
+        if self.robot is not None:
+            return self.robot.read(env, at, order)
+        if not len(self.grids):
+            raise PnmpError("model.environment: the field has not been conditioned on a scene (condition_on)")
+        read = Grid.cube(self.cfg.encoding.grid, self.dim).read_torch(self.grids, at, env[:, None].expand(at.shape[:-1]),
+                                                                      gradient=order >= 1)
+        return read if order >= 1 else (read, None)
 
     def _first_layer(self, x: Tensor, env: Tensor, order: int) -> Jet:
         """W [[sin, cos](2 pi x B), d(x + o_k) / s] + b."""
-        if not len(self.grids):
-            raise PnmpError("model.environment: the field has not been conditioned on a scene (condition_on)")
         fourier = jets.fourier(x, self.fourier_b.expand(len(x), -1, -1), order)
         scale = self.cfg.encoding.distance_scale
-        at = x[:, None] + self.offsets   # (N, K, dim)
-        read = Grid.cube(self.cfg.encoding.grid, self.dim).read_torch(self.grids, at, env[:, None].expand(at.shape[:-1]),
-                                                                      gradient=order >= 1)
-        value, grad = read if order >= 1 else (read, None)
+        value, grad = self._read(env, x[:, None] + self.offsets, order)
         local = Jet(value / scale, None if grad is None else grad.transpose(1, 2) / scale,
                     torch.zeros_like(value)[:, None] if order >= 2 else None)
         return jets.linear(concat(fourier, local), self.encoder_in)
@@ -81,5 +92,11 @@ def condition(field: torch.nn.Module, envs: Sequence[HasDistance]) -> float | No
     if not isinstance(field, ConditionedField):
         return None
     t0 = time.perf_counter()
-    field.condition_on(distance_grids(envs, field.dim, field.cfg.encoding.grid).to(field.fourier_b.dtype))
+    if all(hasattr(e, "signed_distance_torch") for e in envs):   # a robot's worlds: its clearance, read as needed
+        field.condition_on(RobotClearances(envs, field.cfg.encoding.difference_step))
+    elif field.dim not in POINT_DIMS:
+        raise PnmpError(f"model.environment: {field.cfg.environment}: a {field.dim}-D C-space without a robot: "
+                        f"the distance grid samples a point robot's 2-D or 3-D one only (use index)")
+    else:
+        field.condition_on(distance_grids(envs, field.dim, field.cfg.encoding.grid).to(field.fourier_b.dtype))
     return (time.perf_counter() - t0) / len(envs)

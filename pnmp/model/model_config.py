@@ -16,6 +16,9 @@ class EncodingConfig(Strict):
     grid: int = Field(32, ge=4, le=256)   # grid nodes per axis over [-0.5, 0.5]^dim
     radii: list[PositiveFloat] = Field([0.05, 0.15], min_length=1, max_length=8)   # offsets along +-each axis at which d is read
     distance_scale: float = Field(0.1, gt=0)   # distances are divided by this before the network reads them
+    # a robot's features (its clearance, pnmp.model.robot_clearances): the step h of their gradient's central
+    # differences, in normalised joint units
+    difference_step: float = Field(0.005, gt=0, le=0.1)
 
 
 class ModelConfig(Strict):
