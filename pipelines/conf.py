@@ -163,8 +163,8 @@ def robot_layers(scene: SceneConfig, scene_path: Path, run: dict[str, Any]) -> d
     from pnmp.robots.robot_defaults import method_defaults, planner_defaults, run_defaults
 
     size = _robot_size(scene.robot.model_dump_json(), scene_path.parent)
-    return {**run_defaults(size, run, scene.n_environments), "methods": method_defaults(size, scene.d_max),
-            "planner": planner_defaults(size, scene.d_max)}
+    return {**run_defaults(size, run, scene.n_environments), "planner": planner_defaults(size, scene.d_max),
+            "methods": method_defaults(size, scene.d_max, run.get("method") or {})}
 
 
 def load_run_config(scene: SceneConfig, scene_path: Path, preset: str, method: str | None,

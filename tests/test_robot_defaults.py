@@ -86,7 +86,10 @@ def test_a_robot_scene_without_settings_gets_the_rules():
     planner = planner_spec(config, path, run)
     assert planner.beta == pytest.approx(beta) and planner.d_g == pytest.approx(2 * beta)
     assert planner.restart.jump == pytest.approx(0.1 * math.sqrt(6) / beta) and not planner.step.fallback.free_only
+    assert run.method.speed_grid is None and run.method.roadmap_nodes is None   # over the smoke preset's sizes
     plain = planner_spec(config, path, load_run_config(config, path, "smoke", "pntfields"))
+    local = load_run_config(config, path, "smoke", "bellman_local")   # bellman's training, the scene's planner
+    assert planner_spec(config, path, local) == plain and local.method.speed_grid is None
     assert plain.max_iters == math.ceil(7 * math.sqrt(6) / beta) and not plain.join.straight_first
     assert plain.repair.enabled and plain.join.line_of_sight_every == 0
 

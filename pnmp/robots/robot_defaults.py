@@ -86,14 +86,23 @@ def planner_defaults(size: RobotSize, d_max: float) -> dict[str, Any]:
             "join": {"straight_first": False, "line_of_sight_every": 0}, "repair": {"enabled": True}}
 
 
-def method_defaults(size: RobotSize, d_max: float) -> dict[str, dict[str, Any]]:
-    """Per method type, what a robot changes in its file (``methods.<type>`` keys). ``bellman``'s planner
-    takes the scene's beta and d_g (its lookahead candidates are not segment-tested on a robot,
-    ``free_only: false``, since each test is hundreds of exact ones: the step itself must be safe) and
-    restarts that jump a tenth of the C-space's diagonal."""
-    steps = step_and_join(size, d_max)
-    jump = RESTART_DIAGONAL * math.sqrt(size.dof) / steps["beta"]
-    return {"bellman": {"planner": {**steps, "step": {"fallback": {"free_only": False}}, "restart": {"jump": jump}}}}
+def method_defaults(size: RobotSize, d_max: float, method: dict[str, Any]) -> dict[str, dict[str, Any]]:
+    """Per method type, what a robot changes in its file ``method`` (``methods.<type>`` keys). ``bellman``
+    reads S* from the robot's clearance and bounds no target by a roadmap (``speed_grid`` and
+    ``roadmap_nodes`` null, as their ``auto`` gives a robot, over a preset's sizes for point robots: no grid
+    covers a joint space, and a roadmap's edges would be exact segment tests). Where the file has a planner
+    of its own, it takes the scene's beta and d_g and restarts that jump a tenth of the C-space's diagonal,
+    and where its step falls back on the lookahead, the lookahead's candidates are not segment-tested
+    (``free_only: false``, since each test is hundreds of exact ones: the step itself must be safe)."""
+    bellman: dict[str, Any] = {"speed_grid": None, "roadmap_nodes": None}
+    own = method.get("planner") or {}
+    if own:
+        steps = step_and_join(size, d_max)
+        jump = RESTART_DIAGONAL * math.sqrt(size.dof) / steps["beta"]
+        bellman["planner"] = {**steps, "restart": {"jump": jump}}
+        if "fallback" in (own.get("step") or {}):
+            bellman["planner"]["step"] = {"fallback": {"free_only": False}}
+    return {"bellman": bellman}
 
 
 def run_defaults(size: RobotSize, run: dict[str, Any], n_envs: int) -> dict[str, Any]:
