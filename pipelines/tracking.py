@@ -32,6 +32,7 @@ from mlflow.protos.databricks_pb2 import (  # noqa: E402
     INVALID_PARAMETER_VALUE, RESOURCE_ALREADY_EXISTS, RESOURCE_DOES_NOT_EXIST, ErrorCode)
 from mlflow.tracking import MlflowClient  # noqa: E402
 
+from pnmp.schema import flatten
 from pnmp_app.context import StageContext
 from pnmp_app.locks import waiting_lock
 from pnmp_app.mlflow_view import experiment_tags, run_url
@@ -66,17 +67,6 @@ def _git_commit() -> str:
         return out.stdout.strip() or "unknown"
     except (OSError, subprocess.SubprocessError):
         return "unknown"
-
-
-def flatten(d: dict[str, Any], prefix: str = "") -> dict[str, Any]:
-    out: dict[str, Any] = {}
-    for k, v in d.items():
-        key = f"{prefix}{k}"
-        if isinstance(v, dict):
-            out.update(flatten(v, f"{key}."))
-        else:
-            out[key] = v
-    return out
 
 
 def experiment_id(client: MlflowClient, name: str) -> str:

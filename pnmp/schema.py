@@ -26,6 +26,17 @@ def check_name(name: str, option: str) -> str:
     return name
 
 
+def flatten(tree: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+    """A nested config as dotted keys: ``{"encoding": {"grid": 32}}`` -> ``{"encoding.grid": 32}``."""
+    out: dict[str, Any] = {}
+    for key, value in tree.items():
+        if isinstance(value, dict):
+            out.update(flatten(value, f"{prefix}{key}."))
+        else:
+            out[f"{prefix}{key}"] = value
+    return out
+
+
 def _nonfinite_key(value: Any, key: str = "") -> str | None:
     """The key path of the first NaN or infinity in nested dicts and lists, else None."""
     if isinstance(value, float) and not math.isfinite(value):

@@ -18,6 +18,7 @@ from pnmp.errors import PnmpError, short_repr
 from pnmp.model.checkpoint import load_time_field
 from pnmp.model.model_config import ModelConfig
 from pnmp.model.network import TimeField
+from pnmp.schema import flatten
 
 INIT_ONLY = ("fourier_std", "seed")   # model keys that only draw the initial weights
 
@@ -35,17 +36,6 @@ class StartingModel:
         return {"init_from": str(self.path), "init_from_scene": self.scene or ""}
 
 
-def _flat(tree: dict[str, Any], prefix: str = "") -> dict[str, Any]:
-    """A nested config as ``{"encoding.grid": 32, ...}``."""
-    out: dict[str, Any] = {}
-    for key, value in tree.items():
-        if isinstance(value, dict):
-            out.update(_flat(value, f"{prefix}{key}."))
-        else:
-            out[f"{prefix}{key}"] = value
-    return out
-
-
 def starting_model(path: Path, dim: int, n_envs: int, scene: str, cfg: ModelConfig) -> StartingModel:
     """The model in ``path``, checked to start a training of ``cfg``'s network on the ``dim``-D scene ``scene``
     of ``n_envs`` environments (module docstring); a one-line error naming ``--init-from``, the file and the
@@ -57,7 +47,7 @@ def starting_model(path: Path, dim: int, n_envs: int, scene: str, cfg: ModelConf
         raise PnmpError(f"--init-from: {exc}") from None
     if field.dim != dim:
         raise PnmpError(f"{where}: a model of {field.dim}-D configurations, but scene {scene} is {dim}-D")
-    have, want = _flat(field.cfg.model_dump()), _flat(cfg.model_dump())
+    have, want = flatten(field.cfg.model_dump()), flatten(cfg.model_dump())
     key = next((k for k in want if k not in INIT_ONLY and have.get(k) != want[k]), None)
     if key is not None:
         raise PnmpError(f"{where}: model.{key}: {short_repr(have.get(key))} in the starting model, "
