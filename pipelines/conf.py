@@ -167,6 +167,16 @@ def robot_layers(scene: SceneConfig, scene_path: Path, run: dict[str, Any]) -> d
             "methods": method_defaults(size, scene.d_max, run.get("method") or {})}
 
 
+def _popped_section(layer: dict[str, Any], key: str, where: str, expected: str,
+                   of_mappings: bool = False) -> dict[str, Any]:
+    """``layer``'s section ``key``, taken out of it ({} when absent), or a one-line error naming ``where``
+    when it is not a mapping (of mappings, with ``of_mappings``)."""
+    section = layer.pop(key, {}) or {}
+    if not isinstance(section, dict) or (of_mappings and not all(isinstance(v, dict) for v in section.values())):
+        raise PnmpError(f"{where}: {key}: expected {expected}, got {short_repr(section)}")
+    return section
+
+
 def load_run_config(scene: SceneConfig, scene_path: Path, preset: str, method: str | None,
                     overrides: list[str] = ()) -> RunConfig:
     """Resolve preset <- method <- the preset's methods.<type> <- robot defaults <- scene overrides <- --set,
@@ -178,22 +188,16 @@ def load_run_config(scene: SceneConfig, scene_path: Path, preset: str, method: s
     if not preset_path.is_file():
         raise PnmpError(f"--preset: unknown preset {preset!r} (known: {', '.join(names('presets'))})")
     preset_layer = read_yaml(preset_path)
-    for_robots = preset_layer.pop("robot", {}) or {}
-    if not isinstance(for_robots, dict):
-        raise PnmpError(f"{shown(preset_path)}: robot: expected a mapping of sections to their changes for a "
-                        f"scene with a robot, got {short_repr(for_robots)}")
-    preset_methods = preset_layer.pop("methods", {}) or {}
-    if not isinstance(preset_methods, dict) or not all(isinstance(v, dict) for v in preset_methods.values()):
-        raise PnmpError(f"{shown(preset_path)}: methods: expected a mapping of method types to their settings, "
-                        f"got {short_repr(preset_methods)}")
+    for_robots = _popped_section(preset_layer, "robot", shown(preset_path),
+                                 "a mapping of sections to their changes for a scene with a robot")
+    preset_methods = _popped_section(preset_layer, "methods", shown(preset_path),
+                                     "a mapping of method types to their settings", of_mappings=True)
     _merge(merged, preset_layer, shown(preset_path), sources)
     if method is not None:
         method_path = config_file("methods", method, "--method")
         method_layer = read_yaml(method_path)
-        method_overrides = method_layer.pop("overrides", {}) or {}
-        if not isinstance(method_overrides, dict):
-            raise PnmpError(f"{shown(method_path)}: overrides: expected a mapping of sections to their changes "
-                            f"(data, model, train, ...), got {short_repr(method_overrides)}")
+        method_overrides = _popped_section(method_layer, "overrides", shown(method_path),
+                                           "a mapping of sections to their changes (data, model, train, ...)")
         _merge(merged, {"method": method_layer}, shown(method_path), sources)
         _merge(merged, method_overrides, shown(method_path), sources)
         kind = merged["method"].get("type")
