@@ -48,7 +48,7 @@ def trained_field(ctx: StageContext, path: Path | None = None, foreign: bool = F
                             f"{scene.name} (train this method on this scene again)")
         return field, meta
     trained_envs = field.n_envs   # the training scene's, until conditioned on this one
-    envs = scene.envs if world is None else scene.envs[world : world + 1]
+    envs = scene.envs if world is None else scene.one_world(world).envs
     return field, {**meta, "trained_envs": trained_envs, "encoding_s": condition(field, envs)}
 
 

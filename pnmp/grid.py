@@ -120,7 +120,8 @@ class Grid:
         like = {"dtype": points.dtype, "device": points.device}
         top, lower, scale = (torch.tensor(x, **like)[:, None]
                              for x in (np.array(self.shape) - 1.0, self.lower, self._index_scale()))
-        u = ((by_axis - lower) * scale).clamp(torch.zeros_like(top), top)
+        raw = (by_axis - lower) * scale   # the points in grid units
+        u = raw.clamp(torch.zeros_like(top), top)
         base = u.floor().clamp_(max=top - 1)
         frac = u - base
         strides = [int(np.prod(self.shape[axis + 1 :])) for axis in range(self.dim)]
@@ -133,7 +134,7 @@ class Grid:
         read = _combine(flat, origin, offsets, _corner_weights(ones, [(1 - t, t) for t in frac]))
         if not gradient:
             return read, None
-        inside = ((by_axis - lower) * scale > 0) & ((by_axis - lower) * scale < top)   # (dim, N)
+        inside = (raw > 0) & (raw < top)   # (dim, N)
         rate = scale * inside   # d t_k / d x_k: 1 / h_k inside the grid, 0 where the read is the face's
         grad = [_combine(flat, origin, offsets, _corner_weights(ones, [(-rate[k], rate[k]) if i == k else (1 - t, t)
                                                             for i, t in enumerate(frac)]))

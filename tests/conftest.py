@@ -84,8 +84,8 @@ def pytest_sessionfinish(session) -> None:
 def compiled_kernels(pytestconfig) -> None:
     """Once the session's background compile has ended (at most 5 minutes), for a test that copies the
     package's compiled kernels or starts many processes that would each compile them."""
-    ended = pytestconfig.workerinput.get("kernels_ended") if hasattr(pytestconfig, "workerinput") else \
-        getattr(pytestconfig, "kernels_ended", None)
+    ended = (getattr(pytestconfig, "workerinput", {}).get("kernels_ended")   # an xdist worker's, or the session's
+             or getattr(pytestconfig, "kernels_ended", None))
     deadline = time.monotonic() + 300
     while ended and not Path(ended).exists() and time.monotonic() < deadline:
         time.sleep(0.5)
