@@ -1,8 +1,8 @@
 # `bellman` conditioned on the environment's geometry: its fitted value iteration trains a field that reads
 # the scene's distance around each end (model.environment: local_distance), so one model trained on a family
 # plans in worlds it has not seen (`pnmp evaluate --scene c3d_unseen --model models/<family>/bellman_local/model.pt`).
-# It plans with the scene's gradient planner, not `bellman`'s lookahead: that lookahead solves C3D-like worlds
-# with an untrained field (docs/results.md, "Unseen worlds"), so the field would not be what is measured.
+# It plans with the scene's gradient planner, not `bellman`'s lookahead, so that the field alone plans (why:
+# docs/reference.md, "Planning in unseen worlds").
 name: bellman_local
 type: bellman
 label: Bellman, local distance features
