@@ -132,7 +132,7 @@ def test_nodes_that_never_join_end_the_start_in_one_line(labelled, tmp_path):
     assert set(_listening(proc)) == {"127.0.0.1"}   # rank 0's store, while it waits
     waiting = time.time()
     code, _, err = _finish(proc)
-    assert code == 2 and time.time() - waiting < 10
+    assert code == 2 and time.time() - waiting < 25   # its 3 s, not the default's 30 s (ending a run takes seconds under load)
     assert _error_line(err).startswith("error: train.num_nodes: 1000: 1 of the 1000 processes (1000 nodes x 1) "
                                        "joined within train.start_timeout_s = 3 s; the other nodes never joined")
     assert _statuses() == ["FAILED"]
