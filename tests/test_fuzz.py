@@ -1,17 +1,15 @@
 """Bad input through the CLI, many kinds at once: every case exits with code 2 and one line on stderr that
 starts with ``error: ``, with no traceback, writes nothing outside its own folder and leaves no MLflow run
-RUNNING. Each case runs in a fresh folder as its working directory, one after the other in one child
-process (the CLI in process, through typer's CliRunner); most fail at validation, a few reach sampling with
-the smoke preset."""
+RUNNING. Each case runs in a fresh folder as its working directory, one after the other in the test's own
+process (the CLI through typer's CliRunner, as a user's shell would run it but without a new interpreter's
+imports per case), each within a time limit; most fail at validation, a few reach sampling with the smoke
+preset."""
 
 from __future__ import annotations
 
-import base64
 import os
-import pickle
+import signal
 import sqlite3
-import subprocess
-import sys
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -421,28 +419,40 @@ def _tree(root: Path) -> dict[str, tuple[int, int]]:
     return {str(p.relative_to(root)): (p.stat().st_size, p.stat().st_mtime_ns) for p in root.rglob("*") if p.is_file()}
 
 
-def _run(case: Case, work: str) -> tuple[int, str, str, list[str]]:
-    """In a worker: the case in its folder; (exit code, stderr, the exception if not an exit, MLflow run statuses)."""
+CASE_SECONDS = 60   # a case that has not ended by then is a hang
+
+
+class _Hang(BaseException):
+    """Raised by the alarm: not an Exception, so that no handler of the code under test can take it."""
+
+
+def _alarm(signum, frame):
+    raise _Hang(f"no exit within {CASE_SECONDS} s")
+
+
+def _run(case: Case, work: Path) -> tuple[int, str, str, list[str]]:
+    """The case in its folder: (exit code, stderr, the exception if not an exit, MLflow run statuses)."""
     from typer.testing import CliRunner
 
     from pnmp_app.cli import app
 
     os.chdir(work)
-    env = {"PNMP_CONF_DIR": str(REPO / "conf"), "MLFLOW_TRACKING_URI": f"sqlite:///{Path(work) / 'mlflow.db'}"}
-    result = CliRunner().invoke(app, list(case.args), env=env)
+    env = {"PNMP_CONF_DIR": str(REPO / "conf"), "MLFLOW_TRACKING_URI": f"sqlite:///{work / 'mlflow.db'}"}
+    previous = signal.signal(signal.SIGALRM, _alarm)
+    signal.alarm(CASE_SECONDS)
+    try:
+        result = CliRunner().invoke(app, list(case.args), env=env)
+    except _Hang as exc:
+        return 1, "", repr(exc), []
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, previous)
     crash = "" if isinstance(result.exception, SystemExit) or result.exception is None else repr(result.exception)
     statuses = []
-    if (Path(work) / "mlflow.db").is_file():
-        with sqlite3.connect(Path(work) / "mlflow.db") as db:
+    if (work / "mlflow.db").is_file():
+        with sqlite3.connect(work / "mlflow.db") as db:
             statuses = [row[0] for row in db.execute("SELECT status FROM runs")]
     return result.exit_code, result.stderr, crash, statuses
-
-
-def _run_all() -> None:
-    """The child process: (case, folder) pairs pickled on stdin, run in turn; their outcomes pickled on the
-    last line of stdout."""
-    outcomes = [_run(case, work) for case, work in pickle.loads(sys.stdin.buffer.read())]
-    print("\nOUTCOMES " + base64.b64encode(pickle.dumps(outcomes)).decode())
 
 
 def _problems(case: Case, code: int, stderr: str, crash: str, statuses: list[str], folder: Path) -> list[str]:
@@ -485,12 +495,8 @@ def test_bad_inputs_get_one_line_errors(tmp_path, half):
         folders.append(work.parent)
     conf, parent, repo = _tree(REPO / "conf"), sorted(os.listdir(tmp_path.parent)), sorted(os.listdir(REPO))
 
-    # one child process, the cases in turn: it cannot lose a task the way a process pool whose worker dies
-    # does (both multiprocessing's Pool and, on Python 3.11, ProcessPoolExecutor hung here once each)
-    child = subprocess.run([sys.executable, __file__], input=pickle.dumps(list(zip(cases, [str(f / "work") for f in folders]))),
-                           capture_output=True, timeout=600, cwd=tmp_path)
-    assert child.returncode == 0, child.stderr.decode()[-3000:]
-    outcomes = pickle.loads(base64.b64decode(child.stdout.decode().splitlines()[-1].removeprefix("OUTCOMES ")))
+    outcomes = [_run(case, folder / "work") for case, folder in zip(cases, folders)]
+    os.chdir(tmp_path)
 
     failures = [f"{case.name}: {problem}" for case, outcome, folder in zip(cases, outcomes, folders)
                 for problem in _problems(case, *outcome, folder)]
@@ -501,6 +507,3 @@ def test_bad_inputs_get_one_line_errors(tmp_path, half):
     assert sorted(os.listdir(REPO)) == repo
     assert _tree(REPO / "conf") == conf
 
-
-if __name__ == "__main__":
-    _run_all()
