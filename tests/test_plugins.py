@@ -38,9 +38,12 @@ class Toy(LearnedMethod):
 '''
 
 
-def _pnmp(args: list[str], cwd: Path, env: dict) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "pnmp_app.cli", *args], cwd=cwd, env=env, capture_output=True,
-                          text=True, timeout=300)
+def _pnmp(commands: list[list[str]], cwd: Path, env: dict) -> list[tuple[int, str, str]]:
+    """``pnmp`` commands in turn in one new process (``cli_in_child.py``): (exit code, stdout, stderr) each."""
+    child = subprocess.run([sys.executable, str(Path(__file__).with_name("cli_in_child.py"))], input=json.dumps(commands),
+                           cwd=cwd, env=env, capture_output=True, text=True, timeout=300)
+    assert child.returncode == 0, child.stderr[-3000:]
+    return [tuple(outcome) for outcome in json.loads(child.stdout.splitlines()[-1])]
 
 
 @pytest.mark.slow
@@ -62,16 +65,17 @@ def test_a_new_method_is_one_module_plus_one_yaml(tmp_path, wall_scene, compiled
     for stage in ("sample", "label", "queries"):
         assert runner.invoke(app, [stage, "--scene", str(wall_scene), "--preset", "smoke"]).exit_code == 0
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(code), str(plugin)]), "PNMP_CONF_DIR": str(conf)}
-    for stage in ("train", "evaluate"):   # the module's method through both stages
-        out = _pnmp([stage, "--scene", str(wall_scene), "--preset", "smoke", "--method", "toy"], tmp_path, env)
-        assert out.returncode == 0, out.stderr[-3000:]
+    toy = [[stage, "--scene", str(wall_scene), "--preset", "smoke", "--method", "toy"] for stage in ("train", "evaluate")]
+    # the entry point's method is found by the same registry lookup: its own config model checks the --set
+    # (before training starts: the toy module's run is what training and evaluation do with a type)
+    bad = ["train", "--scene", str(wall_scene), "--preset", "smoke", "--method", str(tmp_path / "toy_ep.yaml"),
+           "--set", "method.scale=-1"]
+    *ran, refused = _pnmp([*toy, bad], tmp_path, env)
+    for exit_code, _, err in ran:   # the module's method through both stages
+        assert exit_code == 0, err[-3000:]
     metrics = json.loads((tmp_path / "metrics" / "wall" / "toy.json").read_text())
     assert metrics["n_queries"] == 10 and metrics["kind"] == "learned" and metrics["label"] == "toy method"
-    # the entry point's method is found by the same registry lookup: its own config model checks the --set
-    # (before training starts: the toy module's run above is what training and evaluation do with a type)
-    bad = _pnmp(["train", "--scene", str(wall_scene), "--preset", "smoke", "--method", str(tmp_path / "toy_ep.yaml"),
-                 "--set", "method.scale=-1"], tmp_path, env)
-    assert bad.returncode == 2 and bad.stderr.strip().splitlines() == [
+    assert refused[0] == 2 and refused[2].strip().splitlines() == [
         "error: --set method.scale=-1: method.scale: Input should be greater than 0 (got -1)"]
     # the installed package knows no toy type: the registry names the ones it has
     unknown = runner.invoke(app, ["train", "--scene", str(wall_scene), "--preset", "smoke", "--method",
