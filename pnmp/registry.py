@@ -1,11 +1,13 @@
 """Named plug-ins of one kind (scene generators, baselines, learned methods): each is a module of a package
-that registers its function or class with ``@register("name")``; the package's modules are imported on
-first lookup, so a new plug-in is one new file. Plug-ins from other installed packages come in through the
+that registers its function or class with ``@register("name")``; on a lookup, the package's module of that
+name first (a plug-in named as its module costs only its own imports), else all of its modules, so a new
+plug-in is one new file. Plug-ins from other installed packages come in through the
 entry-point group given (``[project.entry-points."pnmp.methods"] name = "module:Class"``), as in
 nerfstudio's method registry."""
 
 from __future__ import annotations
 
+import contextlib
 import importlib
 import importlib.metadata
 import pkgutil
@@ -53,6 +55,11 @@ class Registry:
 
     def get(self, name: str, where: str) -> Any:
         """The plug-in ``name``, or a one-line error at ``where`` listing the known ones."""
+        if name not in self._items and self.package is not None and name.isidentifier():
+            with contextlib.suppress(ModuleNotFoundError):   # no module of that name: the full load below
+                importlib.import_module(f"{self.package}.{name}")
+        if name in self._items:
+            return self._items[name]
         self._load()
         if name not in self._items:
             raise PnmpError(f"{where}: unknown {self.kind} {name!r} (known: {', '.join(sorted(self._items))})")
