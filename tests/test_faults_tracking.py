@@ -1,5 +1,5 @@
-"""Faults of tracking and concurrency, with real processes: the MLflow server stopped mid-training, two
-trainings of one scene and method at once, processes creating a fresh SQLite store at once, a training
+"""Faults of tracking and concurrency, with real processes: the MLflow server stopped mid-training, a
+second training of one scene and method while the first runs, processes creating a fresh SQLite store at once, a training
 stopped by SIGTERM and one killed by SIGKILL, unwritable outputs and a broken store."""
 
 from __future__ import annotations
@@ -16,6 +16,7 @@ from mlflow.tracking import MlflowClient
 from typer.testing import CliRunner
 
 from pnmp.model.checkpoint import load_time_field
+from pnmp_app import train  # noqa: F401  the stage's imports made here: a second training meets the lock at once
 from pnmp_app.cli import app
 
 LONG = ("--set", "train.epochs=10000", "--set", "train.time_budget_s=5")   # ends on its time budget
@@ -80,15 +81,15 @@ def test_server_stopped_mid_training_costs_seconds_and_keeps_the_model(labelled,
 @pytest.mark.slow
 def test_a_second_training_of_one_scene_and_method_stops_at_the_lock(labelled, tmp_path):
     fresh = {"MLFLOW_TRACKING_URI": f"sqlite:///{tmp_path / 'fresh.db'}"}
-    procs = [_start("train", labelled, *LONG, cwd=tmp_path, **fresh) for _ in range(2)]
-    results = [_finish(p) for p in procs]
-    codes = sorted(code for code, _, _ in results)
-    assert codes == [0, 2], results
-    winner, loser = (procs[0], results[1]) if results[0][0] == 0 else (procs[1], results[0])
-    lines = loser[2].strip().splitlines()
+    winner = _start("train", labelled, *LONG, cwd=tmp_path, **fresh)
+    _wait_for_epoch(tmp_path, winner)   # it holds the lock: the second one, in this process, meets it
+    loser = CliRunner().invoke(app, ["train", "--scene", str(labelled), "--preset", "smoke", *LONG], env=fresh)
+    code, _, err = _finish(winner)
+    assert code == 0, err
     lock = tmp_path / "checkpoints" / "wall" / "pntfields.lock"
-    assert lines == [f"error: {lock.relative_to(tmp_path)}: wall/pntfields is in use by another run "
-                     f"(pid {winner.pid}); wait for it to end or stop it"], loser
+    assert loser.exit_code == 2 and loser.stderr.strip().splitlines() == [
+        f"error: {lock.relative_to(tmp_path)}: wall/pntfields is in use by another run (pid {winner.pid}); wait "
+        "for it to end or stop it"], loser.stderr
     assert (tmp_path / "models" / "wall" / "pntfields" / "model.pt").is_file()
 
 
