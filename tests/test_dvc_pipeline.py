@@ -14,8 +14,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from typer.testing import CliRunner
 
 from conftest import copy_store
+from pnmp_app.cli import app
 from pnmp.planning.significance import wilson_interval
 
 REPO = Path(__file__).resolve().parent.parent
@@ -151,9 +153,11 @@ def test_dvc_repro_smoke(tmp_path, empty_store, monkeypatch, request):
         failed = [line.split()[1] for line in status.splitlines() if "Failed" in line]
         logs = [_sh([sys.executable, "-m", "dvc", "queue", "logs", name], project, env) for name in failed]
         pytest.fail(f"{status}\n" + "\n".join(log[-3000:] for log in logs))
-    printed = _sh([sys.executable, "-m", "pnmp_app.cli", "grid", "--name", "g", "-e", "grid-bellman", "-e", "grid-pntfields"],
-                  project, env)
-    assert "tagged grid=g" in printed
+    for name in [k for k in os.environ if k.startswith(("MLFLOW_", "PNMP_"))]:   # the project's store and conf,
+        monkeypatch.delenv(name)                                                    # as the stages had them
+    monkeypatch.chdir(project)
+    printed = CliRunner().invoke(app, ["grid", "--name", "g", "-e", "grid-bellman", "-e", "grid-pntfields"])
+    assert printed.exit_code == 0 and "tagged grid=g" in printed.stdout, printed.output
     table = json.loads((project / "grids" / "g" / "reports" / "demo2d" / "comparison.json").read_text())
     rows = {r["method"]: r for r in table["methods"]}
     assert list(rows) == ["bellman", "pntfields", "rrt_connect"]
