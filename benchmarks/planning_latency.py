@@ -7,6 +7,7 @@ Uses the pipeline's trained model (``models/<scene>/<method>/model.pt``) and the
 Run on an idle machine with one thread:
 
     OMP_NUM_THREADS=1 python benchmarks/planning_latency.py --scene c3d [--method pntfields] [--ompl 200]
+        [--smooth N]        # the first N queries planned and smoothed one at a time, and all at once
         [--before COMMIT]   # also the planner of that commit, on the same model and queries
         [--set KEY=VALUE]   # the overrides the query set was made with (pnmp queries --set ...)
 """
@@ -119,6 +120,43 @@ def neural(scene, field, spec, queries, single: int) -> None:
              single_s_per_iteration=float(times.sum() / max(1, iters.sum())),
              single_success_rate=float(np.mean(ok)),
              batched_queries=len(env), batched_per_query_s=batched / len(env), **_batched_quality(checks))
+
+
+def smoothed(scene, field, spec, queries, single: int) -> None:
+    """Planning with the evaluate stage's smoothing: each of the first ``single`` queries planned alone and
+    its path smoothed alone, as ``pnmp plan`` answers a query (its test of which segments are free
+    included, the segments its planner tested remembered), then all of them planned and smoothed at once; the success rate and mean length of
+    the planner's own paths and of the smoothed ones."""
+    from pnmp.planning.evaluation import plan_queries
+    from pnmp.planning.judging import judge
+    from pnmp.planning.metrics import remembering
+    from pnmp.planning.smoothing import shortcut
+
+    n = min(single, len(queries["env"]))
+    part = {k: v[:n] for k, v in queries.items()}
+    starts, goals, env = part["starts"], part["goals"], part["env"]
+
+    def planned(rows: slice) -> tuple[list, list, float, float]:
+        with remembering(scene):   # as ``pnmp plan`` answers one query
+            t0 = time.perf_counter()
+            r = plan_queries(scene, field, starts[rows], goals[rows], env[rows], spec)
+            t1 = time.perf_counter()
+            raw = [p if ok else None for p, ok in zip(r.paths, r.reached)]
+            out = shortcut(scene, raw, env[rows], spec.smoothing).paths if spec.smoothing.enabled else raw
+            return raw, out, t1 - t0, time.perf_counter() - t1
+
+    planned(slice(0, 1))   # the compiled passes loaded
+    alone = [planned(slice(i, i + 1)) for i in range(n)]
+    plan_s, smooth_s = np.array([a[2] for a in alone]), np.array([a[3] for a in alone])
+    raw, out, batch_plan, batch_smooth = planned(slice(0, n))
+    quality = {f"{label}_{k}": v for label, paths in (("raw", raw), ("smoothed", out))
+               for k, v in _batched_quality(judge(scene, part, paths)).items()}
+    same = judge(scene, part, [a[1][0] for a in alone])
+    emit(benchmark="planning_latency", scene=scene.name, measure="neural_smoothed", queries=n,
+         single_median_s=float(np.median(plan_s + smooth_s)), single_plan_median_s=float(np.median(plan_s)),
+         single_smoothing_median_s=float(np.median(smooth_s)), single_mean_s=float((plan_s + smooth_s).mean()),
+         single_success_rate=float(np.mean([c.success for c in same])),
+         batched_per_query_s=(batch_plan + batch_smooth) / n, batched_plan_per_query_s=batch_plan / n, **quality)
 
 
 def work_floor(scene, field, spec, queries) -> None:
@@ -284,6 +322,7 @@ def main() -> None:
     parser.add_argument("--method", default="pntfields")
     parser.add_argument("--preset", default="cpu")
     parser.add_argument("--single", type=int, default=200, help="queries planned one at a time")
+    parser.add_argument("--smooth", type=int, default=0, help="queries planned and smoothed one at a time (0: skip)")
     parser.add_argument("--ompl", type=int, default=200, help="queries for RRT-Connect (0: skip)")
     parser.add_argument("--ompl-time-limit", type=float, default=5.0)
     parser.add_argument("--throughput", type=int, default=10_000, help="queries planned at once (0: skip)")
@@ -297,7 +336,10 @@ def main() -> None:
     emit(benchmark="planning_latency", scene=ctx.scene.name, measure="setup", method=args.method,
          queries=len(queries["env"]), threads=torch.get_num_threads(), device=str(next(field.parameters()).device))
     profile_iteration(field, spec, queries, ctx.scene.name)
-    neural(ctx.scene, field, spec, queries, args.single)
+    if args.single:
+        neural(ctx.scene, field, spec, queries, args.single)
+    if args.smooth:
+        smoothed(ctx.scene, field, spec, queries, args.smooth)
     work_floor(ctx.scene, field, spec, queries)
     if args.before:
         before(ctx.scene, field, spec, queries, args.single, args.before)

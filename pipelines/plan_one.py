@@ -15,7 +15,7 @@ from pnmp_app.trained import answering_model, trained_field
 from pnmp.model.conditioned_network import ConditionedField
 from pnmp.errors import PnmpError
 from pnmp.files import read_yaml
-from pnmp.planning.metrics import check_path
+from pnmp.planning.metrics import check_path, remembering
 from pnmp.planning.moveit_requests import request_ends, request_scaling
 from pnmp.planning.timing import Limits
 from pnmp.planning.evaluation import plan_queries
@@ -72,11 +72,12 @@ def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot
     scene, at = (ctx.scene.one_world(env), 0) if isinstance(field, ConditionedField) else (ctx.scene, env)
     spec = planner_spec(scene.config, scene.source, ctx.run)
     t0 = time.perf_counter()
-    result = plan_queries(scene, field, s[None], g[None], np.array([at]), spec)
-    path = result.paths[0] if result.reached[0] else None
-    raw = path
-    if path is not None and spec.smoothing.enabled:
-        path = shortcut(scene, [path], np.array([at]), spec.smoothing).paths[0]
+    with remembering(scene):   # smoothing's first test is of the segments the planner's joins tested
+        result = plan_queries(scene, field, s[None], g[None], np.array([at]), spec)
+        path = result.paths[0] if result.reached[0] else None
+        raw = path
+        if path is not None and spec.smoothing.enabled:
+            path = shortcut(scene, [path], np.array([at]), spec.smoothing).paths[0]
     seconds = time.perf_counter() - t0
     check = check_path(scene, at, path, s, g)
     raw_check = check_path(scene, at, raw, s, g) if raw is not path else check

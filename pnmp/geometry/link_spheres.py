@@ -171,16 +171,25 @@ class ArmBalls:
             square = step if square is None else square.add_(step)
         return square.sqrt_() - (radii[a] + radii[b]).to(centers.dtype)[:, None]
 
+    def ball_gaps(self, centers: torch.Tensor, sdf) -> tuple[torch.Tensor, torch.Tensor]:
+        """At world ``centers`` (S, 3, N) of the covering balls: each ball's sdf(c_k) - r_k (S, N), and each
+        covering ball pair of non-adjacent links' |c_i - c_j| - r_i - r_j (R, N), in ``cover_a``'s order."""
+        return (sdf(centers) - self.radii[:, None].to(centers.dtype),
+                self._gaps(centers, self.cover_a, self.cover_b, self.radii))
+
     def proof_gaps(self, centers: torch.Tensor, sdf) -> tuple[torch.Tensor, torch.Tensor]:
         """At world ``centers`` (S, 3, N) of the covering balls: per link, min over its balls of
         sdf(c_k) - r_k (L, N), and per pair of non-adjacent links, min over their ball pairs of
         |c_i - c_j| - r_i - r_j (len(self_pairs), N). A gap > 0 proves the link clear of the scene, or the
         pair apart."""
-        n = centers.shape[-1]
-        scene = torch.full((len(self.links), n), torch.inf, dtype=centers.dtype)
-        scene.scatter_reduce_(0, self.owner[:, None].expand(-1, n),
-                              sdf(centers) - self.radii[:, None].to(centers.dtype), "amin")
-        pairs = torch.full((self.pair_count, n), torch.inf, dtype=centers.dtype)
-        pairs.scatter_reduce_(0, self.cover_pair[:, None].expand(-1, n),
-                              self._gaps(centers, self.cover_a, self.cover_b, self.radii), "amin")
-        return scene, pairs
+        return self.link_gaps(*self.ball_gaps(centers, sdf))
+
+    def link_gaps(self, balls: torch.Tensor, pairs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """:meth:`ball_gaps`' per ball and per ball pair, reduced to per link (L, N) and per pair of links
+        (len(self_pairs), N) by the minimum."""
+        n = balls.shape[-1]
+        scene = torch.full((len(self.links), n), torch.inf, dtype=balls.dtype)
+        scene.scatter_reduce_(0, self.owner[:, None].expand(-1, n), balls, "amin")
+        own = torch.full((self.pair_count, n), torch.inf, dtype=balls.dtype)
+        own.scatter_reduce_(0, self.cover_pair[:, None].expand(-1, n), pairs, "amin")
+        return scene, own

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 import numpy as np
@@ -15,9 +17,9 @@ from pnmp.scenes.scene import WORKSPACE_HALF
 def segments_free(scene: Scene, env: np.ndarray, a: np.ndarray, b: np.ndarray, coarse: int = 16) -> np.ndarray:
     """Whether each straight segment a_i -> b_i (in environment env_i) would pass the success check: every
     point at the scene's path resolution free. Where the scene's clearance is a Euclidean distance
-    (``Scene.clearance_is_distance``), by :func:`_advance`; else collisions are first looked for ``coarse``
-    times more sparsely, so a blocked segment usually costs few tests."""
-    if scene.clearance_is_distance:
+    (``Scene.clearance_is_distance``) or the scene is an arm's, by :func:`_advance`; else collisions are
+    first looked for ``coarse`` times more sparsely, so a blocked segment usually costs few tests."""
+    if scene.clearance_is_distance or scene.robot is not None:
         return _advance(scene, env, np.asarray(a, np.float64), np.asarray(b, np.float64))
     free = np.ones(len(a), bool)
     for resolution in (coarse * scene.path_resolution, scene.path_resolution):
@@ -40,12 +42,13 @@ def segments_free(scene: Scene, env: np.ndarray, a: np.ndarray, b: np.ndarray, c
 
 def _advance(scene: Scene, env: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """The check's points t_k = k / (n - 1) of each segment, n = ceil(L / resolution) + 1, visited by
-    conservative advancement in the environment's compiled walk (``segments_free`` of an environment whose
-    clearance is a distance): a point of clearance c > 0 frees every point closer than c (the clearance is
-    1-Lipschitz), so from point k the next one tested is k + ceil(c / step), step = L / (n - 1). The same
-    verdicts as testing every point, in a few tests per segment away from obstacles. Both ends in the
-    workspace put the whole segment in it (the workspace is convex). Box environments: all rows in one call
-    (``Scene.boxes``)."""
+    conservative advancement in the environment's own walk (its ``segments_free``): where the clearance is
+    a distance, a point of clearance c > 0 frees every point closer than c (the clearance is 1-Lipschitz),
+    so from point k the next one tested is k + ceil(c / step), step = L / (n - 1) (a compiled walk); an arm
+    frees the points that its covering balls cannot reach from a tested one
+    (``pnmp.scenes.arm_segments``). The same verdicts as testing every point, in a few tests per segment
+    away from obstacles. Both ends in the workspace put the whole segment in it (the workspace is convex).
+    Box environments: all rows in one call (``Scene.boxes``)."""
     bound = WORKSPACE_HALF + 1e-9   # Scene.in_workspace's tolerance
     if scene.boxes is not None:
         return scene.boxes.segments_free(a, b, env, scene.path_resolution, bound)
@@ -53,6 +56,21 @@ def _advance(scene: Scene, env: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.
     for e, rows in rows_by_environment(env):
         free[rows] = scene.envs[e].segments_free(a[rows], b[rows], scene.path_resolution, bound)
     return free
+
+
+@contextmanager
+def remembering(scene: Scene) -> Iterator[None]:
+    """Within it, :func:`segments_free` tests a segment of an arm's environment once (its verdict kept
+    until the end): one query's planning and smoothing, whose first step tests the path that the planner's
+    joins have just tested. A scene without a robot tests as before."""
+    memos = [e.verdicts for e in scene.envs if hasattr(e, "verdicts")]
+    for memo in memos:
+        memo.open()
+    try:
+        yield
+    finally:
+        for memo in memos:
+            memo.close()
 
 
 @dataclass

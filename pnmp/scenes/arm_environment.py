@@ -6,12 +6,14 @@ scene's signed distance, smaller balls for self-collision; metres, ``pnmp.geomet
 for sampling, labels and the speed oracle (``signed_distance_torch``); ``clearance`` is python-fcl's exact
 robot-scene distance, 0 where two non-adjacent links touch. ``is_free`` gives fcl's collision test's
 verdicts, asking fcl only about the links and link pairs that the covering balls do not prove free: the
-same verdicts at a fraction of the cost.
+same verdicts at a fraction of the cost. ``segments_free`` is the success check's segment test, by
+conservative advancement from the balls' gaps (``pnmp.scenes.arm_segments``).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -22,6 +24,7 @@ from pnmp.geometry.link_spheres import ArmBalls
 from pnmp.geometry.sdf_grid import SdfGrid
 from pnmp.robots.arm import SerialArm
 from pnmp.robots.robot_config import RobotSpec
+from pnmp.scenes import arm_segments
 from pnmp.solids import Obstacles
 
 
@@ -38,6 +41,7 @@ class ArmEnvironment:
     proof_margin: float = 1e-4
     chunk: int = 4096    # configurations per pass: the temporaries stay in cache
                          # (docs/results.md#labelling-and-distance-benchmarks)
+    verdicts: arm_segments.Verdicts = field(default_factory=arm_segments.Verdicts, compare=False, repr=False)
 
     @classmethod
     def build(cls, arm: SerialArm, obstacles: Obstacles, balls: ArmBalls, spec: RobotSpec,
@@ -154,3 +158,13 @@ class ArmEnvironment:
         if len(rest):
             free[rest] = self.exact.is_free_where(q[rest], links[rest], pairs[rest])
         return free
+
+    @cached_property
+    def speeds(self) -> arm_segments.BallSpeeds:
+        """How fast the covering balls can move per unit of each normalised joint (from the chain)."""
+        return arm_segments.BallSpeeds.of(self.arm, self.balls)
+
+    def segments_free(self, a: np.ndarray, b: np.ndarray, resolution: float, bound: float) -> np.ndarray:
+        """Whether every point of each segment a_i -> b_i at ``resolution`` (largest joint step) is free by
+        :meth:`is_free`, both ends within ``bound`` of 0 (``pnmp.scenes.arm_segments``)."""
+        return arm_segments.segments_free(self, a, b, resolution, bound)
