@@ -107,7 +107,7 @@ def segments_free(env, a: np.ndarray, b: np.ndarray, resolution: float, bound: f
     return np.array([known[key] for key in keys], bool).reshape(len(keys))
 
 
-def _walk(env, a: np.ndarray, b: np.ndarray, resolution: float, bound: float, spacing: int = 4) -> np.ndarray:
+def _walk(env, a: np.ndarray, b: np.ndarray, resolution: float, bound: float, spacing: int = 16) -> np.ndarray:
     """:func:`segments_free` of segments not tested before: the two rounds of the module docstring."""
     seg = b - a
     n = np.maximum(1, np.ceil(np.abs(seg).max(1, initial=0) / resolution)).astype(int) + 1
