@@ -125,8 +125,8 @@ def neural(scene, field, spec, queries, single: int) -> None:
 def smoothed(scene, field, spec, queries, single: int) -> None:
     """Planning with the evaluate stage's smoothing: each of the first ``single`` queries planned alone and
     its path smoothed alone, as ``pnmp plan`` answers a query (its test of which segments are free
-    included, the segments its planner tested remembered), then all of them planned and smoothed at once; the success rate and mean length of
-    the planner's own paths and of the smoothed ones."""
+    included, the segments its planner tested remembered), then all of them planned and smoothed at once;
+    the success rate and mean length of the planner's own paths and of the smoothed ones."""
     from pnmp.planning.evaluation import plan_queries
     from pnmp.planning.judging import judge
     from pnmp.planning.metrics import remembering

@@ -51,30 +51,32 @@ def _above(kin: ChainKinematics, link: str) -> np.ndarray:
     return out
 
 
-def point_speeds(kin: ChainKinematics, links: list[str], points: np.ndarray, lower: np.ndarray,
-                 upper: np.ndarray) -> np.ndarray:
-    """W (K, dof): |p_k(x + dx) - p_k(x)| <= W_k . |dx| for the points ``points`` (K, 3), each in the frame
-    of its link ``links[k]``, with x the normalised joints of the range [lower, upper] (module docstring)."""
+def _lever_table(kin: ChainKinematics, links: list[str], points: np.ndarray, lower: np.ndarray,
+                 upper: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """lever_J of every point (K, J), and the factor (J, dof) that turns levers into W: |A_Ji| span_i."""
     spread = np.abs(kin.spread.numpy())
     span = np.asarray(upper, float) - np.asarray(lower, float)
     # the largest |theta_J| a joint reaches: |b_J| + sum_i |A_Ji| max(|lo_i|, |hi_i|)
     travel = np.abs(kin.offset.numpy()) + spread @ np.maximum(np.abs(lower), np.abs(upper))
     levers = np.stack([_levers(kin, link, p, travel) for link, p in zip(links, points)]) if len(links) else \
         np.zeros((0, len(spread)))
-    return (levers @ spread) * span
+    return levers, spread * span
+
+
+def point_speeds(kin: ChainKinematics, links: list[str], points: np.ndarray, lower: np.ndarray,
+                 upper: np.ndarray) -> np.ndarray:
+    """W (K, dof): |p_k(x + dx) - p_k(x)| <= W_k . |dx| for the points ``points`` (K, 3), each in the frame
+    of its link ``links[k]``, with x the normalised joints of the range [lower, upper] (module docstring)."""
+    levers, scale = _lever_table(kin, links, points, lower, upper)
+    return levers @ scale
 
 
 def pair_speeds(kin: ChainKinematics, links: list[str], points: np.ndarray, lower: np.ndarray,
                 upper: np.ndarray, first: np.ndarray, second: np.ndarray) -> np.ndarray:
     """W (P, dof): | |p_i - p_j|(x + dx) - |p_i - p_j|(x) | <= W . |dx| for the point pairs (first[r],
     second[r]) of :func:`point_speeds`' points, over the joints above exactly one of the two links."""
-    spread = np.abs(kin.spread.numpy())
-    span = np.asarray(upper, float) - np.asarray(lower, float)
-    travel = np.abs(kin.offset.numpy()) + spread @ np.maximum(np.abs(lower), np.abs(upper))
-    levers = np.stack([_levers(kin, link, p, travel) for link, p in zip(links, points)])   # (K, J)
-    names = sorted(set(links))
-    above = {name: _above(kin, name) for name in names}
-    owner = np.array([names.index(link) for link in links])
-    masks = np.stack([above[n] for n in names])                                             # (links, J)
-    alone = masks[owner[first]] != masks[owner[second]]                                     # (P, J)
-    return ((levers[first] + levers[second]) * alone) @ spread * span
+    levers, scale = _lever_table(kin, links, points, lower, upper)
+    above = {name: _above(kin, name) for name in set(links)}
+    masks = np.stack([above[link] for link in links])                                       # (K, J)
+    alone = masks[first] != masks[second]                                                   # (P, J)
+    return ((levers[first] + levers[second]) * alone) @ scale

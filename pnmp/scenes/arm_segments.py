@@ -93,8 +93,9 @@ class Verdicts:
 
 def segments_free(env, a: np.ndarray, b: np.ndarray, resolution: float, bound: float) -> np.ndarray:
     """Whether every check point of each segment a_i -> b_i (module docstring) is free in the arm's
-    environment ``env`` (the segments in ``env.verdicts``, while open, not tested again); both ends within
-    ``bound`` of 0 in every joint put the whole segment in the workspace (it is convex)."""
+    environment ``env`` (an ``ArmEnvironment``; the segments in ``env.verdicts``, while open, are not tested
+    again); both ends within ``bound`` of 0 in every joint put the whole segment in the workspace (it is
+    convex)."""
     a, b = np.asarray(a, np.float64), np.asarray(b, np.float64)
     known = env.verdicts.known
     if known is None:
