@@ -104,10 +104,14 @@ class SerialArm:
     def link_poses(self, x: np.ndarray | torch.Tensor, dtype: torch.dtype = torch.float64) -> dict[str, torch.Tensor]:
         """World poses (N, 4, 4) of every collision link at normalised configurations (N, dof)."""
         theta = self.joints(torch.as_tensor(np.asarray(x), dtype=dtype))
-        rotations, translations = self.kinematics.poses(theta, self.links)
+        return self.pose_matrices(*self.kinematics.poses(theta, self.links))
+
+    def pose_matrices(self, rotations: list[torch.Tensor], translations: list[torch.Tensor]) -> dict[str, torch.Tensor]:
+        """World poses (N, 4, 4) of every collision link from :meth:`ChainKinematics.poses`' transposed
+        rotations (3, 3, N) and translations (3, N), in ``arm.links``' order."""
         out = {}
         for link, r, t in zip(self.links, rotations, translations):
-            pose = torch.zeros(len(theta), 4, 4, dtype=dtype)
+            pose = torch.zeros(r.shape[-1], 4, 4, dtype=r.dtype)
             pose[:, :3, :3] = r.permute(2, 1, 0)
             pose[:, :3, 3] = t.T
             pose[:, 3, 3] = 1

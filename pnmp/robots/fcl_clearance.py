@@ -108,9 +108,12 @@ class FclArmChecker:
         ``scene_links[i, l]`` (``arm.links``' order) touches the scene or a pair k with ``link_pairs[i, k]``
         (``arm.self_pairs``' order) touches; the tests not asked for are taken as passed (a caller that
         has proven them). Only the links tested are posed."""
-        poses = self._poses(q)
+        return self.free_where_posed(self._poses(q), scene_links, link_pairs)
+
+    def free_where_posed(self, poses: dict[str, np.ndarray], scene_links: np.ndarray, link_pairs: np.ndarray) -> np.ndarray:
+        """:meth:`is_free_where` of configurations given as link poses (link -> (N, 4, 4), float64)."""
         return np.array([not self._collides_where(poses, i, np.flatnonzero(scene_links[i]), np.flatnonzero(link_pairs[i]))
-                         for i in range(len(q))], bool)
+                         for i in range(len(scene_links))], bool)
 
     def _collides_where(self, poses: dict[str, np.ndarray], i: int, links: np.ndarray, pairs: np.ndarray) -> bool:
         request = fcl.CollisionRequest()
