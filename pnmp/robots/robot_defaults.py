@@ -78,8 +78,8 @@ def step_and_join(size: RobotSize, d_max: float) -> dict[str, float]:
 
 def planner_defaults(size: RobotSize, d_max: float) -> dict[str, Any]:
     """The planner of a robot's scene (``planner:`` keys): beta and d_g by :func:`step_and_join`,
-    max_iters = 7 sqrt(d) / beta; no straight segment first and no line of sight (a robot's segment test is
-    the exact collision test every ``robot.path_step_rad``, which costs more than the steps it saves); the
+    max_iters = 7 sqrt(d) / beta; no straight segment first and no line of sight (a robot's segment is a
+    check point every ``robot.path_step_rad``, whose tests cost more than the steps they save); the
     repairing planner's row on."""
     steps = step_and_join(size, d_max)
     return {**steps, "max_iters": math.ceil(CROSSINGS * math.sqrt(size.dof) / steps["beta"]),
