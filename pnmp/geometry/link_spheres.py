@@ -177,16 +177,9 @@ class ArmBalls:
         return (sdf(centers) - self.radii[:, None].to(centers.dtype),
                 self._gaps(centers, self.cover_a, self.cover_b, self.radii))
 
-    def proof_gaps(self, centers: torch.Tensor, sdf) -> tuple[torch.Tensor, torch.Tensor]:
-        """At world ``centers`` (S, 3, N) of the covering balls: per link, min over its balls of
-        sdf(c_k) - r_k (L, N), and per pair of non-adjacent links, min over their ball pairs of
-        |c_i - c_j| - r_i - r_j (len(self_pairs), N). A gap > 0 proves the link clear of the scene, or the
-        pair apart."""
-        return self.link_gaps(*self.ball_gaps(centers, sdf))
-
     def link_gaps(self, balls: torch.Tensor, pairs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """:meth:`ball_gaps`' per ball and per ball pair, reduced to per link (L, N) and per pair of links
-        (len(self_pairs), N) by the minimum."""
+        (len(self_pairs), N) by the minimum. A gap > 0 proves the link clear of the scene, or the pair apart."""
         n = balls.shape[-1]
         scene = torch.full((len(self.links), n), torch.inf, dtype=balls.dtype)
         scene.scatter_reduce_(0, self.owner[:, None].expand(-1, n), balls, "amin")

@@ -103,15 +103,12 @@ class FclArmChecker:
             out[i] = not data.result.is_collision and not self._self_collides()
         return out
 
-    def is_free_where(self, q: np.ndarray, scene_links: np.ndarray, link_pairs: np.ndarray) -> np.ndarray:
-        """:meth:`is_free` with only some of its tests: configuration i is free unless a link l with
-        ``scene_links[i, l]`` (``arm.links``' order) touches the scene or a pair k with ``link_pairs[i, k]``
-        (``arm.self_pairs``' order) touches; the tests not asked for are taken as passed (a caller that
-        has proven them). Only the links tested are posed."""
-        return self.free_where_posed(self._poses(q), scene_links, link_pairs)
-
     def free_where_posed(self, poses: dict[str, np.ndarray], scene_links: np.ndarray, link_pairs: np.ndarray) -> np.ndarray:
-        """:meth:`is_free_where` of configurations given as link poses (link -> (N, 4, 4), float64)."""
+        """:meth:`is_free` with only some of its tests, of configurations given as link poses (link ->
+        (N, 4, 4), float64): configuration i is free unless a link l with ``scene_links[i, l]``
+        (``arm.links``' order) touches the scene or a pair k with ``link_pairs[i, k]`` (``arm.self_pairs``'
+        order) touches; the tests not asked for are taken as passed (a caller that has proven them). Only the
+        links tested are placed."""
         return np.array([not self._collides_where(poses, i, np.flatnonzero(scene_links[i]), np.flatnonzero(link_pairs[i]))
                          for i in range(len(scene_links))], bool)
 

@@ -128,36 +128,51 @@ class ArmEnvironment:
         return best
 
     @torch.no_grad()
-    def unproven(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """What the covering balls leave to fcl at each configuration: the links they do not prove clear of
-        the scene, (N, L) bool in ``arm.links``' order, and the pairs of links they do not prove apart,
-        (N, P) bool in ``arm.self_pairs``' order; a proof needs a gap above ``proof_margin``
-        (``ArmBalls.proof_gaps``)."""
-        x = torch.as_tensor(np.asarray(q, dtype=np.float32).reshape(-1, self.arm.dof))
-        links, pairs = [], []
-        for i in range(0, len(x), self.chunk):
-            rotations, translations = self.arm.kinematics.poses(self.arm.joints(x[i : i + self.chunk]), self.arm.links)
-            scene, own = self.balls.proof_gaps(self.balls.world(rotations, translations), self.grid)
-            links.append((scene <= self.proof_margin).T.numpy())
-            pairs.append((own <= self.proof_margin).T.numpy())
-        if not links:
-            return np.zeros((0, len(self.arm.links)), bool), np.zeros((0, len(self.arm.self_pairs)), bool)
-        return np.concatenate(links), np.concatenate(pairs)
+    def ball_gaps(self, q: np.ndarray) -> tuple[tuple[list[torch.Tensor], list[torch.Tensor]], torch.Tensor, torch.Tensor]:
+        """For at most ``chunk`` configurations q (N, dof): one float64 kinematics pass, its link rotations
+        and translations (which pose fcl), and from its float32 copy the covering balls' gaps per ball
+        (S, N) and per ball pair of non-adjacent links (R, N) (``ArmBalls.ball_gaps``)."""
+        exact = self.arm.kinematics.poses(self.arm.joints(torch.as_tensor(q, dtype=torch.float64)), self.arm.links)
+        rotations, translations = ([p.float() for p in parts] for parts in exact)
+        return exact, *self.balls.ball_gaps(self.balls.world(rotations, translations), self.grid)
+
+    def _unproven(self, balls: torch.Tensor, pairs: torch.Tensor) -> tuple[np.ndarray, np.ndarray]:
+        """The links the balls do not prove clear of the scene, (N, L) bool in ``arm.links``' order, and the
+        pairs of links they do not prove apart, (N, P) in ``arm.self_pairs``' order: a proof needs a gap above
+        ``proof_margin``."""
+        links, own = self.balls.link_gaps(balls, pairs)
+        return (links <= self.proof_margin).T.numpy(), (own <= self.proof_margin).T.numpy()
+
+    def decide(self, exact: tuple[list[torch.Tensor], list[torch.Tensor]], balls: torch.Tensor,
+               pairs: torch.Tensor) -> tuple[np.ndarray, np.ndarray]:
+        """At the configurations of one :meth:`ball_gaps` pass: fcl's collision verdict (N,) bool, fcl asked
+        only about the links and pairs that the balls do not prove, and whether the balls proved each."""
+        links, own = self._unproven(balls, pairs)
+        proven = ~(links.any(1) | own.any(1))
+        free = proven.copy()
+        rest = np.flatnonzero(~proven)
+        if len(rest):
+            rows = torch.as_tensor(rest)
+            poses = self.arm.pose_matrices(*([p.index_select(-1, rows) for p in parts] for parts in exact))
+            free[rest] = self.exact.free_where_posed({k: v.numpy() for k, v in poses.items()}, links[rest], own[rest])
+        return free, proven
+
+    def _chunks(self, q: np.ndarray) -> list[np.ndarray]:
+        q = np.asarray(q, dtype=np.float64).reshape(-1, self.arm.dof)
+        return [q[i : i + self.chunk] for i in range(0, len(q), self.chunk)]
 
     def certainly_free(self, q: np.ndarray) -> np.ndarray:
         """Whether the covering balls prove each configuration free, (N,) bool."""
-        links, pairs = self.unproven(q)
-        return ~(links.any(1) | pairs.any(1))
+        out = [np.zeros(0, bool)]
+        for part in self._chunks(q):
+            links, own = self._unproven(*self.ball_gaps(part)[1:])
+            out.append(~(links.any(1) | own.any(1)))
+        return np.concatenate(out)
 
     def is_free(self, q: np.ndarray) -> np.ndarray:
-        """fcl's collision verdict of each configuration, (N,) bool, fcl asked only what is unproven."""
-        q = np.asarray(q, dtype=np.float64).reshape(-1, self.arm.dof)
-        links, pairs = self.unproven(q)
-        free = ~(links.any(1) | pairs.any(1))
-        rest = np.flatnonzero(~free)
-        if len(rest):
-            free[rest] = self.exact.is_free_where(q[rest], links[rest], pairs[rest])
-        return free
+        """fcl's collision verdict of each configuration, (N,) bool, fcl asked only what the balls leave
+        unproven."""
+        return np.concatenate([np.zeros(0, bool)] + [self.decide(*self.ball_gaps(part))[0] for part in self._chunks(q)])
 
     @cached_property
     def speeds(self) -> arm_segments.BallSpeeds:

@@ -54,30 +54,15 @@ def _test(env, x: np.ndarray, direction: np.ndarray) -> tuple[np.ndarray, np.nda
     (module docstring) along its segment's ``direction`` |b - a| (N, dof), in units of t; 0 where the
     balls do not prove the configuration."""
     margin = env.proof_margin
-    xs = torch.as_tensor(x, dtype=torch.float64)
     free, radius = np.empty(len(x), bool), np.empty(len(x))
     for i in range(0, len(x), env.chunk):
         part = slice(i, i + env.chunk)
-        with torch.no_grad():   # one float64 pass: its float32 copy for the balls, itself for fcl
-            exact = env.arm.kinematics.poses(env.arm.joints(xs[part]), env.arm.links)
-            rotations, translations = ([p.float() for p in parts] for parts in exact)
-            balls, pairs = env.balls.ball_gaps(env.balls.world(rotations, translations), env.grid)
-            links, own = env.balls.link_gaps(balls, pairs)
-            unproven_links, unproven_pairs = (links <= margin).T.numpy(), (own <= margin).T.numpy()
-            step = torch.as_tensor(direction[part], dtype=torch.float32).T
-            speeds = env.speeds
-            reach = torch.minimum(((balls - margin) / (speeds.balls @ step)).amin(0),
-                                  ((pairs - margin) / (speeds.pairs @ step)).amin(0)).double().numpy()
-        proven = ~(unproven_links.any(1) | unproven_pairs.any(1))
-        rest = np.flatnonzero(~proven)
-        ok = proven.copy()
-        if len(rest):
-            rows = torch.as_tensor(rest)
-            poses = env.arm.pose_matrices([r.index_select(-1, rows) for r in exact[0]],
-                                          [t.index_select(-1, rows) for t in exact[1]])
-            ok[rest] = env.exact.free_where_posed({k: v.numpy() for k, v in poses.items()}, unproven_links[rest],
-                                                  unproven_pairs[rest])
-        free[part], radius[part] = ok, np.where(proven, reach, 0.0)
+        exact, balls, pairs = env.ball_gaps(x[part])
+        free[part], proven = env.decide(exact, balls, pairs)
+        step = torch.as_tensor(direction[part], dtype=torch.float32).T
+        reach = torch.minimum(((balls - margin) / (env.speeds.balls @ step)).amin(0),
+                              ((pairs - margin) / (env.speeds.pairs @ step)).amin(0)).double().numpy()
+        radius[part] = np.where(proven, reach, 0.0)
     return free, radius
 
 
