@@ -91,8 +91,20 @@ def compiled_kernels(pytestconfig) -> None:
         time.sleep(0.5)
 
 
-# a test that asks for one of these trains a model (or starts a real MLflow server, seconds before it begins)
-SLOW_FIXTURES = {"tiny_training", "trained", "labelled", "mlflow_server"}
+@pytest.fixture(scope="session")
+def fork_server(compiled_kernels):
+    """This worker's :class:`forked_cli.ForkServer`: stage processes forked from one that has imported the
+    stages (once the kernels are compiled, so that no child compiles them)."""
+    from forked_cli import ForkServer
+
+    server = ForkServer()
+    yield server
+    server.close()
+
+
+# a test that asks for one of these trains a model (or starts a real MLflow server or stage processes,
+# seconds before it begins)
+SLOW_FIXTURES = {"tiny_training", "trained", "labelled", "mlflow_server", "fork_server"}
 
 
 @pytest.hookimpl(wrapper=True)   # around every other implementation, ``-m`` and ``-k``'s deselection among them

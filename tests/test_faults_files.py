@@ -21,6 +21,7 @@ import torch
 from typer.testing import CliRunner
 
 from conftest import WALL_SCENE, copy_store
+from forked_cli import ForkedProcess, ForkServer
 from pnmp_app import label, sample, train
 from pnmp_app.cli import app
 from pnmp_app.context import make_context
@@ -38,12 +39,17 @@ def cli(*args: str) -> subprocess.CompletedProcess:
     return subprocess.CompletedProcess(args, result.exit_code, result.stdout, result.stderr)
 
 
-def start(*args: str) -> subprocess.Popen:
+def start(*args: str, server: ForkServer | None = None) -> subprocess.Popen | ForkedProcess:
+    """``pnmp args`` in a new process: forked by ``server``, or a fresh interpreter (whose imports take the
+    first seconds of its life)."""
+    env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    if server is not None:
+        return server.start(list(args), env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     return subprocess.Popen([sys.executable, "-m", "pnmp_app.cli", *args], stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL, env={**os.environ, "OMP_NUM_THREADS": "1"})
+                            stderr=subprocess.DEVNULL, env=env)
 
 
-def kill_when(proc: subprocess.Popen, ready, timeout: float = 120, after: float = 0.0) -> None:
+def kill_when(proc: subprocess.Popen | ForkedProcess, ready, timeout: float = 120, after: float = 0.0) -> None:
     """kill -9 ``proc`` ``after`` seconds once ``ready()`` holds; fail if it ends first."""
     t0 = time.monotonic()
     while not ready():
@@ -238,13 +244,13 @@ def test_bad_files_are_one_line_errors(project, monkeypatch):
 
 
 @pytest.mark.slow
-def test_kill_training_past_epochs_then_resume(trained, tmp_path, wall_scene):
+def test_kill_training_past_epochs_then_resume(trained, tmp_path, wall_scene, fork_server):
     """Forced rollbacks push training past ``train.epochs``; kill -9 mid-epoch there, then ``--resume``
     finishes and the model records more epochs than ``train.epochs``."""
     shutil.copytree(trained / "data", tmp_path / "data")
     args = (*TRAIN, "--set", "train.spike.eta=1.0001", "--set", "train.epochs=3", "--set", "train.steps_per_epoch=8",
             "--set", "train.field_images_every=1000")
-    kill_when(start(*args), lambda: checkpoint_epoch(tmp_path / CKPT) >= 3, after=0.5)
+    kill_when(start(*args, server=fork_server), lambda: checkpoint_epoch(tmp_path / CKPT) >= 3, after=0.5)
     assert not (tmp_path / MODEL).exists(), "training ended before the kill"
     resumed = cli(*args, "--resume")
     assert resumed.returncode == 0, resumed.stderr[-2000:]
@@ -254,9 +260,9 @@ def test_kill_training_past_epochs_then_resume(trained, tmp_path, wall_scene):
 
 
 @pytest.mark.slow
-def test_kill_sample_leaves_no_partial_output(tmp_path, wall_scene):
+def test_kill_sample_leaves_no_partial_output(tmp_path, wall_scene, fork_server):
     """kill -9 while ``sample`` writes: no file at the output path, and the next run leaves no temp."""
-    proc = start("sample", "-s", "wall.yaml", "-p", "smoke", "--set", "data.pairs_per_env=3000000")
+    proc = start("sample", "-s", "wall.yaml", "-p", "smoke", "--set", "data.pairs_per_env=3000000", server=fork_server)
     kill_when(proc, lambda: bool(temps(tmp_path / "data")))
     assert not (tmp_path / PAIRS).exists() and temps(tmp_path / "data")
     again = cli("sample", "-s", "wall.yaml", "-p", "smoke")

@@ -6,14 +6,14 @@ from __future__ import annotations
 
 import os
 import signal
-import subprocess
-import sys
 import time
 from pathlib import Path
 
 import pytest
 from mlflow.tracking import MlflowClient
 from typer.testing import CliRunner
+
+from forked_cli import ForkedProcess, ForkServer
 
 from pnmp.model.checkpoint import load_time_field
 from pnmp_app import train  # noqa: F401  the stage's imports made here: a second training meets the lock at once
@@ -27,14 +27,14 @@ def _cli(*args: str) -> "CliRunner.invoke":
     return CliRunner().invoke(app, list(args))
 
 
-def _start(command: str, scene: Path, *sets: str, cwd: Path | None = None, **env: str) -> subprocess.Popen:
+def _start(server: ForkServer, command: str, scene: Path, *sets: str, cwd: Path | None = None,
+           **env: str) -> ForkedProcess:
     """``pnmp <command>`` of ``scene`` (smoke preset) in a new process."""
-    return subprocess.Popen([sys.executable, "-m", "pnmp_app.cli", command, "--scene", str(scene), "--preset", "smoke",
-                             *sets], cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            env={**os.environ, "OMP_NUM_THREADS": "1", **env})
+    return server.start([command, "--scene", str(scene), "--preset", "smoke", *sets], cwd=cwd,
+                        env={**os.environ, "OMP_NUM_THREADS": "1", **env})
 
 
-def _wait_for_epoch(root: Path, proc: subprocess.Popen, old_run: str = "", timeout: float = 60) -> None:
+def _wait_for_epoch(root: Path, proc: ForkedProcess, old_run: str = "", timeout: float = 60) -> None:
     """Until ``proc``'s training has recorded a run other than ``old_run`` and written a checkpoint."""
     deadline = time.time() + timeout
     while not (_run_id(root) not in ("", old_run) and (root / LAST_CKPT).is_file()):
@@ -43,7 +43,7 @@ def _wait_for_epoch(root: Path, proc: subprocess.Popen, old_run: str = "", timeo
         time.sleep(0.1)
 
 
-def _finish(proc: subprocess.Popen) -> tuple[int, str, str]:
+def _finish(proc: ForkedProcess) -> tuple[int, str, str]:
     out, err = proc.communicate(timeout=120)
     return proc.returncode, out, err
 
@@ -61,9 +61,9 @@ def _status(run_id: str) -> str:
 LAST_CKPT = Path("checkpoints/wall/pntfields/last.ckpt")
 
 
-def test_server_stopped_mid_training_costs_seconds_and_keeps_the_model(labelled, tmp_path, mlflow_server):
+def test_server_stopped_mid_training_costs_seconds_and_keeps_the_model(labelled, tmp_path, mlflow_server, fork_server):
     """Decided: the command exits 0 with one warning line; the model is written and loads."""
-    proc = _start("train", labelled, *LONG, cwd=tmp_path, MLFLOW_TRACKING_URI=mlflow_server.url)
+    proc = _start(fork_server, "train", labelled, *LONG, cwd=tmp_path, MLFLOW_TRACKING_URI=mlflow_server.url)
     _wait_for_epoch(tmp_path, proc)   # an epoch logged to the server
     mlflow_server.stop()
     died = time.time()
@@ -79,9 +79,9 @@ def test_server_stopped_mid_training_costs_seconds_and_keeps_the_model(labelled,
 
 
 @pytest.mark.slow
-def test_a_second_training_of_one_scene_and_method_stops_at_the_lock(labelled, tmp_path):
+def test_a_second_training_of_one_scene_and_method_stops_at_the_lock(labelled, tmp_path, fork_server):
     fresh = {"MLFLOW_TRACKING_URI": f"sqlite:///{tmp_path / 'fresh.db'}"}
-    winner = _start("train", labelled, *LONG, cwd=tmp_path, **fresh)
+    winner = _start(fork_server, "train", labelled, *LONG, cwd=tmp_path, **fresh)
     _wait_for_epoch(tmp_path, winner)   # it holds the lock: the second one, in this process, meets it
     loser = CliRunner().invoke(app, ["train", "--scene", str(labelled), "--preset", "smoke", *LONG], env=fresh)
     code, _, err = _finish(winner)
@@ -94,12 +94,12 @@ def test_a_second_training_of_one_scene_and_method_stops_at_the_lock(labelled, t
 
 
 @pytest.mark.slow
-def test_processes_creating_a_fresh_store_at_once(wall_scene, tmp_path):
+def test_processes_creating_a_fresh_store_at_once(wall_scene, tmp_path, fork_server):
     uri = f"sqlite:///{tmp_path / 'fresh.db'}"
     roots = [tmp_path / f"root{i}" for i in range(2)]
     for root in roots:
         root.mkdir()
-    procs = [_start("sample", wall_scene, cwd=root, MLFLOW_TRACKING_URI=uri) for root in roots]
+    procs = [_start(fork_server, "sample", wall_scene, cwd=root, MLFLOW_TRACKING_URI=uri) for root in roots]
     for code, _, err in map(_finish, procs):
         assert code == 0 and "Traceback" not in err and "already exists" not in err, err
         assert "Updating database tables" not in err
@@ -109,8 +109,8 @@ def test_processes_creating_a_fresh_store_at_once(wall_scene, tmp_path):
 
 
 @pytest.mark.slow
-def test_a_stopped_training_ends_failed_and_a_killed_one_is_failed_at_the_next_start(labelled, tmp_path):
-    proc = _start("train", labelled, *LONG, cwd=tmp_path)
+def test_a_stopped_training_ends_failed_and_a_killed_one_is_failed_at_the_next_start(labelled, tmp_path, fork_server):
+    proc = _start(fork_server, "train", labelled, *LONG, cwd=tmp_path)
     _wait_for_epoch(tmp_path, proc)
     proc.send_signal(signal.SIGTERM)
     code, _, err = _finish(proc)
@@ -119,7 +119,7 @@ def test_a_stopped_training_ends_failed_and_a_killed_one_is_failed_at_the_next_s
     stopped = _run_id(tmp_path)
     assert _status(stopped) == "FAILED"
 
-    proc = _start("train", labelled, *LONG, cwd=tmp_path)
+    proc = _start(fork_server, "train", labelled, *LONG, cwd=tmp_path)
     _wait_for_epoch(tmp_path, proc, old_run=stopped)
     proc.kill()
     proc.wait()
@@ -133,7 +133,7 @@ def test_a_stopped_training_ends_failed_and_a_killed_one_is_failed_at_the_next_s
     assert _status(killed) == "FAILED" and _status(finished) == "FINISHED"
 
     # killed in its first epoch, before any checkpoint: the run-id file still names the finished run
-    proc = _start("train", labelled, "--set", "train.steps_per_epoch=1000000", cwd=tmp_path)
+    proc = _start(fork_server, "train", labelled, "--set", "train.steps_per_epoch=1000000", cwd=tmp_path)
     started = tmp_path / "checkpoints" / "wall" / "pntfields.mlflow_run_started"
     deadline = time.time() + 60
     while not (started.is_file() and started.read_text().strip() != finished):

@@ -7,8 +7,6 @@ from __future__ import annotations
 
 import os
 import signal
-import subprocess
-import sys
 import time
 from pathlib import Path
 
@@ -17,6 +15,8 @@ import pytest
 import torch
 from mlflow.tracking import MlflowClient
 from typer.testing import CliRunner
+
+from forked_cli import ForkedProcess, ForkServer
 
 from pnmp.training_config import TrainConfig
 from pnmp_app.cli import app
@@ -36,15 +36,13 @@ def _train(scene: Path, *args: str):
     return _cli("train", "--scene", str(scene), "--preset", "smoke", *args)
 
 
-def _start(scene: Path, *sets: str, script: str | None = None) -> subprocess.Popen:
+def _start(server: ForkServer, scene: Path, *sets: str, script: str | None = None) -> ForkedProcess:
     """``pnmp train`` of ``scene`` (smoke preset), or ``script`` with the scene as its argument, in a new process."""
-    cmd = (["-c", script, str(scene)] if script is not None
-           else ["-m", "pnmp_app.cli", "train", "--scene", str(scene), "--preset", "smoke", *sets])
-    return subprocess.Popen([sys.executable, *cmd], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            env={**os.environ, "OMP_NUM_THREADS": "1"})
+    args = [str(scene)] if script is not None else ["train", "--scene", str(scene), "--preset", "smoke", *sets]
+    return server.start(args, script=script, env={**os.environ, "OMP_NUM_THREADS": "1"})
 
 
-def _listening(proc: subprocess.Popen, timeout: float = 60) -> list[str]:
+def _listening(proc: ForkedProcess, timeout: float = 60) -> list[str]:
     """The addresses ``proc`` listens on, once it listens on one."""
     deadline = time.time() + timeout
     while True:
@@ -56,7 +54,7 @@ def _listening(proc: subprocess.Popen, timeout: float = 60) -> list[str]:
         time.sleep(0.1)
 
 
-def _finish(proc: subprocess.Popen, timeout: float = 60) -> tuple[int, str, str]:
+def _finish(proc: ForkedProcess, timeout: float = 60) -> tuple[int, str, str]:
     try:
         out, err = proc.communicate(timeout=timeout)
     finally:
@@ -122,13 +120,13 @@ def test_refused_trainer_options_leave_the_last_training_which_then_resumes(labe
     assert _statuses() == ["FINISHED"]
 
 
-def test_nodes_that_never_join_end_the_start_in_one_line(labelled, tmp_path):
+def test_nodes_that_never_join_end_the_start_in_one_line(labelled, tmp_path, fork_server):
     previous = {CHECKPOINTS / "pntfields" / LAST: b"a checkpoint", CHECKPOINTS / "pntfields.mlflow_run_id": b"0" * 32,
                 CHECKPOINTS / "pntfields" / "snapshots" / "t0000001.00.pt": b"a snapshot"}   # a training's, as files
     for path, content in previous.items():
         (tmp_path / path).parent.mkdir(parents=True, exist_ok=True)
         (tmp_path / path).write_bytes(content)
-    proc = _start(labelled, *HOPELESS, "--set", "train.start_timeout_s=3")
+    proc = _start(fork_server, labelled, *HOPELESS, "--set", "train.start_timeout_s=3")
     assert set(_listening(proc)) == {"127.0.0.1"}   # rank 0's store, while it waits
     waiting = time.time()
     code, _, err = _finish(proc)
@@ -141,8 +139,8 @@ def test_nodes_that_never_join_end_the_start_in_one_line(labelled, tmp_path):
     assert TrainConfig.model_fields["start_timeout_s"].default <= 45
 
 
-def test_two_sigterms_while_the_nodes_do_not_join_end_the_start(labelled, tmp_path):
-    proc = _start(labelled, *HOPELESS)   # the default timeout
+def test_two_sigterms_while_the_nodes_do_not_join_end_the_start(labelled, tmp_path, fork_server):
+    proc = _start(fork_server, labelled, *HOPELESS)   # the default timeout
     _listening(proc)
     proc.send_signal(signal.SIGTERM)
     proc.send_signal(signal.SIGTERM)   # at once, so that it also arrives before the stage has ended
@@ -169,8 +167,8 @@ with signals_stop_the_stage(), stage_run(make_context(sys.argv[1], "smoke", "pnt
 
 
 @pytest.mark.slow
-def test_a_second_signal_ends_a_stage_stuck_in_c_code_with_its_run_failed(wall_scene):
-    proc = _start(wall_scene, script=STUCK)
+def test_a_second_signal_ends_a_stage_stuck_in_c_code_with_its_run_failed(wall_scene, fork_server):
+    proc = _start(fork_server, wall_scene, script=STUCK)
     assert proc.stdout.readline() == "waiting\n", proc.communicate()
     time.sleep(0.3)
     proc.send_signal(signal.SIGTERM)
