@@ -106,13 +106,14 @@ class SerialArm:
         theta = self.joints(torch.as_tensor(np.asarray(x), dtype=dtype))
         return self.pose_matrices(*self.kinematics.poses(theta, self.links))
 
-    def pose_matrices(self, rotations: list[torch.Tensor], translations: list[torch.Tensor]) -> dict[str, torch.Tensor]:
+    def pose_matrices(self, rotations: list, translations: list) -> dict:
         """World poses (N, 4, 4) of every collision link from :meth:`ChainKinematics.poses`' transposed
-        rotations (3, 3, N) and translations (3, N), in ``arm.links``' order."""
+        rotations (3, 3, N) and translations (3, N), in ``arm.links``' order; numpy arrays for numpy ones."""
         out = {}
         for link, r, t in zip(self.links, rotations, translations):
-            pose = torch.zeros(r.shape[-1], 4, 4, dtype=r.dtype)
-            pose[:, :3, :3] = r.permute(2, 1, 0)
+            numeric = isinstance(r, np.ndarray)
+            pose = (np.zeros if numeric else torch.zeros)((r.shape[-1], 4, 4), dtype=r.dtype)
+            pose[:, :3, :3] = r.transpose(2, 1, 0) if numeric else r.permute(2, 1, 0)
             pose[:, :3, 3] = t.T
             pose[:, 3, 3] = 1
             out[link] = pose

@@ -14,6 +14,7 @@ are an affine map of the planned ones, theta_all = A theta + b (``pnmp.robots.ar
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 import pytorch_kinematics as pk
@@ -65,33 +66,59 @@ class ChainKinematics:
                    torch.as_tensor(base_pose, dtype=torch.float64), index,
                    torch.as_tensor(spread, dtype=torch.float64), torch.as_tensor(offset, dtype=torch.float64))
 
-    def poses(self, theta: torch.Tensor, wanted: list[str]) -> tuple[list[torch.Tensor], list[torch.Tensor]]:
+    @cached_property
+    def _float64(self) -> _Constants:
+        """The constants of :meth:`poses` as numpy float64 arrays, made once."""
+        return _Constants.of(self, torch.float64, lambda t: t.numpy())
+
+    def poses(self, theta: torch.Tensor | np.ndarray, wanted: list[str]) -> tuple[list, list]:
         """Transposed world rotations (3, 3, N) (element [k, i, n] = R[i, k] of configuration n) and
-        translations (3, N) of the ``wanted`` frames at planned joint values ``theta`` (N, dof), in theta's dtype.
+        translations (3, N) of the ``wanted`` frames at planned joint values ``theta`` (N, dof), in theta's dtype,
+        as torch tensors or, for a numpy ``theta`` (float64), numpy arrays: the same products without torch's
+        cost per operation, which dominates at small batches (docs/results.md, "The arm's query with smoothing").
         The batch is the last axis so that every step is a contiguous elementwise op or one small matrix
         product: R_p [A | A K | A K^2] is (9, 3) x (3, 3N) in this layout."""
-        like, n = theta.dtype, len(theta)
-        weights = self.rotations.to(like).permute(0, 1, 3, 2).reshape(-1, 9, 3)  # per frame [A|AK|AK^2]^T
-        off, slide = self.offsets.to(like), self.slides.to(like)
-        angles = torch.addmm(self.offset.to(like)[:, None], self.spread.to(like), theta.T)   # (J, N)
-        sines, cosines = torch.sin(angles), 1 - torch.cos(angles)
+        if isinstance(theta, np.ndarray):
+            c, trig, expand = self._float64, np, np.broadcast_to
+        else:
+            c, trig, expand = _Constants.of(self, theta.dtype, lambda t: t), torch, torch.Tensor.expand
+        n = len(theta)
+        angles = c.offset[:, None] + c.spread @ theta.T                              # (J, N)
+        sines, cosines = trig.sin(angles), 1 - trig.cos(angles)
         world_r, world_t = [], []
         for f, (p, j) in enumerate(zip(self.parents, self.joint)):
-            if p < 0:
-                pr, pt = self.base[:3, :3].T.to(like)[..., None], self.base[:3, 3].to(like)[:, None]
-            else:
-                pr, pt = world_r[p], world_t[p]
+            pr, pt = (c.base_r, c.base_t) if p < 0 else (world_r[p], world_t[p])
             flat = pr.reshape(3, -1)                                 # (3, 3 N) or (3, 3) unbatched
-            prod = (weights[f] @ flat).reshape(9, 3, -1)             # [k, i, n] of R_p A, R_p A K, R_p A K^2
-            local_t = off[f][:, None]
+            prod = (c.weights[f] @ flat).reshape(9, 3, -1)           # [k, i, n] of R_p A, R_p A K, R_p A K^2
+            local_t = c.offsets[f][:, None]
             if j < 0 or self.prismatic[f]:
                 r = prod[:3]
                 if j >= 0:
-                    local_t = local_t + slide[f][:, None] * angles[j]
+                    local_t = local_t + c.slides[f][:, None] * angles[j]
             else:
                 r = prod[:3] + sines[j] * prod[3:6] + cosines[j] * prod[6:]
             world_r.append(r)
             world_t.append(pt + (pr * local_t[:, None]).sum(0) if local_t.shape[1] > 1
                            else pt + (local_t[:, 0] @ flat).reshape(3, -1))
         picked = [self.frames[w] for w in wanted]
-        return ([world_r[i].expand(3, 3, n) for i in picked], [world_t[i].expand(3, n) for i in picked])
+        return ([expand(world_r[i], (3, 3, n)) for i in picked], [expand(world_t[i], (3, n)) for i in picked])
+
+
+@dataclass(frozen=True)
+class _Constants:
+    """:class:`ChainKinematics`' constants in one dtype and array type, in :meth:`ChainKinematics.poses`' layout."""
+
+    weights: torch.Tensor | np.ndarray   # (F, 9, 3): per frame [A | A K | A K^2]^T
+    offsets: torch.Tensor | np.ndarray   # (F, 3)
+    slides: torch.Tensor | np.ndarray    # (F, 3)
+    spread: torch.Tensor | np.ndarray    # (J, dof)
+    offset: torch.Tensor | np.ndarray    # (J,)
+    base_r: torch.Tensor | np.ndarray    # (3, 3, 1): the base rotation, transposed
+    base_t: torch.Tensor | np.ndarray    # (3, 1)
+
+    @classmethod
+    def of(cls, kin: ChainKinematics, dtype: torch.dtype, array) -> _Constants:
+        def like(t: torch.Tensor):
+            return array(t.to(dtype).contiguous())
+        return cls(like(kin.rotations.permute(0, 1, 3, 2).reshape(-1, 9, 3)), like(kin.offsets), like(kin.slides),
+                   like(kin.spread), like(kin.offset), like(kin.base[:3, :3].T[..., None]), like(kin.base[:3, 3][:, None]))
