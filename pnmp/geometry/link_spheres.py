@@ -27,6 +27,7 @@ balls contain the links' surfaces.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 import torch
@@ -118,10 +119,11 @@ class ArmBalls:
 
         def pairs(counts: list[int]) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
             """Index pairs (i < j) of the stacked balls whose links are not adjacent, and each one's pair of
-            links (its index in ``self_pairs``)."""
+            links (its index in ``self_pairs``), grouped by that pair."""
             owner = np.repeat(np.arange(len(links)), counts)
-            ijk = [(i, j, apart[frozenset((owner[i], owner[j]))]) for i in range(len(owner))
-                   for j in range(i + 1, len(owner)) if frozenset((owner[i], owner[j])) in apart]
+            ijk = sorted(((i, j, apart[frozenset((owner[i], owner[j]))]) for i in range(len(owner))
+                          for j in range(i + 1, len(owner)) if frozenset((owner[i], owner[j])) in apart),
+                         key=lambda p: p[2])
             return tuple(torch.tensor([p[k] for p in ijk], dtype=torch.long) for k in (0, 1, 2))
 
         def f32(parts: list[np.ndarray]) -> torch.Tensor:
@@ -138,15 +140,25 @@ class ArmBalls:
         ends = np.cumsum(counts)
         return [slice(int(e - c), int(e)) for c, e in zip(counts, ends)]
 
-    def world(self, rotations: list[torch.Tensor], translations: list[torch.Tensor], which: str = "cover") -> torch.Tensor:
+    @cached_property
+    def float64(self) -> BallArrays:
+        """The covering balls as numpy float64 arrays (:meth:`world` and :meth:`ball_gaps` of numpy poses)."""
+        starts = lambda groups, count: np.searchsorted(groups, np.arange(count))  # noqa: E731
+        return BallArrays(self.centers.double().numpy(), self.radii.double().numpy(), self.cover_a.numpy(),
+                          self.cover_b.numpy(), starts(self.owner.numpy(), len(self.links)),
+                          starts(self.cover_pair.numpy(), self.pair_count))
+
+    def world(self, rotations: list, translations: list, which: str = "cover"):
         """Centres in the world, (K, 3, N): R_l c + t_l with the link poses of :meth:`ChainKinematics.poses`
         ((3, 3, N) transposed rotations, (3, N) translations), of the covering balls, the self-collision
-        balls (``which``: "cover" | "self")."""
-        local, counts = {"cover": (self.centers, self.counts), "self": (self.self_centers, self.self_counts)}[which]
+        balls (``which``: "cover" | "self"); numpy float64 for numpy poses (covering balls only)."""
+        numeric = isinstance(rotations[0], np.ndarray)
+        local, counts = {"cover": (self.float64.centers if numeric else self.centers, self.counts),
+                         "self": (self.self_centers, self.self_counts)}[which]
         n = rotations[0].shape[-1]
-        out = torch.empty(len(local), 3, n, dtype=rotations[0].dtype)
+        out = (np.empty if numeric else torch.empty)((len(local), 3, n), dtype=rotations[0].dtype)
         for part, r, t in zip(self._slices(counts), rotations, translations):
-            c = local[part].to(r.dtype)
+            c = local[part] if numeric else local[part].to(r.dtype)
             out[part] = (c @ r.reshape(3, -1)).reshape(len(c), 3, n) + t
         return out
 
@@ -161,9 +173,16 @@ class ArmBalls:
         return self._gaps(centers, self.pair_a, self.pair_b, self.self_radii).amin(0).clamp_max(cap)
 
     @staticmethod
-    def _gaps(centers: torch.Tensor, a: torch.Tensor, b: torch.Tensor, radii: torch.Tensor) -> torch.Tensor:
+    def _gaps(centers, a, b, radii):
         """|c_a - c_b| - r_a - r_b for the ball pairs (a, b), (P, N); one coordinate at a time, so the
-        temporaries are (P, N)."""
+        temporaries are (P, N); numpy for numpy centres."""
+        if isinstance(centers, np.ndarray):
+            square = np.zeros((len(a), centers.shape[-1]))
+            for axis in range(3):
+                c = centers[:, axis]
+                step = np.subtract(c[a], c[b])
+                square += np.square(step, out=step)
+            return np.sqrt(square, out=square) - (radii[a] + radii[b])[:, None]
         square = None
         for axis in range(3):
             c = centers[:, axis]
@@ -171,18 +190,49 @@ class ArmBalls:
             square = step if square is None else square.add_(step)
         return square.sqrt_() - (radii[a] + radii[b]).to(centers.dtype)[:, None]
 
-    def ball_gaps(self, centers: torch.Tensor, sdf) -> tuple[torch.Tensor, torch.Tensor]:
+    def ball_gaps(self, centers, sdf):
         """At world ``centers`` (S, 3, N) of the covering balls: each ball's sdf(c_k) - r_k (S, N), and each
-        covering ball pair of non-adjacent links' |c_i - c_j| - r_i - r_j (R, N), in ``cover_a``'s order."""
+        covering ball pair of non-adjacent links' |c_i - c_j| - r_i - r_j (R, N), in ``cover_a``'s order;
+        numpy float64 for numpy centres."""
+        if isinstance(centers, np.ndarray):
+            b = self.float64
+            return sdf(centers) - b.radii[:, None], self._gaps(centers, b.cover_a, b.cover_b, b.radii)
         return (sdf(centers) - self.radii[:, None].to(centers.dtype),
                 self._gaps(centers, self.cover_a, self.cover_b, self.radii))
 
-    def link_gaps(self, balls: torch.Tensor, pairs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    def link_gaps(self, balls, pairs):
         """:meth:`ball_gaps`' per ball and per ball pair, reduced to per link (L, N) and per pair of links
         (len(self_pairs), N) by the minimum. A gap > 0 proves the link clear of the scene, or the pair apart."""
+        if isinstance(balls, np.ndarray):
+            return self.float64.per_link(balls), self.float64.per_pair(pairs)
         n = balls.shape[-1]
         scene = torch.full((len(self.links), n), torch.inf, dtype=balls.dtype)
         scene.scatter_reduce_(0, self.owner[:, None].expand(-1, n), balls, "amin")
         own = torch.full((self.pair_count, n), torch.inf, dtype=balls.dtype)
         own.scatter_reduce_(0, self.cover_pair[:, None].expand(-1, n), pairs, "amin")
         return scene, own
+
+
+@dataclass(frozen=True)
+class BallArrays:
+    """:class:`ArmBalls`' covering balls as numpy float64 arrays, and where each link's balls and each pair
+    of links' ball pairs start (both are stacked group after group; every link has balls, a pair of links
+    without ball pairs reads +inf)."""
+
+    centers: np.ndarray       # (S, 3)
+    radii: np.ndarray         # (S,)
+    cover_a: np.ndarray       # (R,)
+    cover_b: np.ndarray       # (R,)
+    link_start: np.ndarray    # (L,)
+    pair_start: np.ndarray    # (len(self_pairs),)
+
+    def per_link(self, values: np.ndarray) -> np.ndarray:
+        """min over each link's balls of values (S, N) -> (L, N)."""
+        return np.minimum.reduceat(values, self.link_start, axis=0)
+
+    def per_pair(self, values: np.ndarray) -> np.ndarray:
+        """min over each pair of links' ball pairs of values (R, N) -> (len(self_pairs), N)."""
+        some = np.diff(np.append(self.pair_start, len(values))) > 0
+        out = np.full((len(self.pair_start), values.shape[1]), np.inf)
+        out[some] = np.minimum.reduceat(values, self.pair_start[some], axis=0)
+        return out

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import hashlib
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -112,9 +113,23 @@ class SdfGrid:
         """Largest amount by which a read is below m(x): 2 |x - g*| <= sqrt(3) h."""
         return 2 * self.grid.error_bound(1.0)
 
-    def __call__(self, points: torch.Tensor) -> torch.Tensor:
-        """m(g) - |x - g*| at world points (..., 3, N) (coordinates on the second-last axis) -> (..., N).
-        The node index is kept in float32 (exact below 2^24 nodes), one product with the strides."""
+    @cached_property
+    def _flat16(self) -> np.ndarray:
+        """The values, flat, as a numpy array (float16)."""
+        return self.values.reshape(-1).numpy()
+
+    def __call__(self, points: torch.Tensor | np.ndarray) -> torch.Tensor | np.ndarray:
+        """m(g) - |x - g*| at world points (..., 3, N) (coordinates on the second-last axis) -> (..., N), a
+        numpy array for numpy points (no torch cost per operation at small batches). The node index is kept
+        in float32 (exact below 2^24 nodes), one product with the strides."""
+        nx, ny, nz = self.grid.shape
+        if isinstance(points, np.ndarray):
+            u = (points - np.asarray(self.grid.lower)[:, None]) / np.asarray(self.grid.spacing)[:, None]
+            node = np.clip(np.rint(u), 0, np.array(self.grid.shape)[:, None] - 1)
+            w = np.square(u - np.rint(u))
+            offset = np.sqrt(w[..., 0, :] + w[..., 1, :] + w[..., 2, :]) * float(self.grid.spacing[0])
+            flat = (np.array([ny * nz, nz, 1.0]) @ node).astype(np.int64)
+            return self._flat16[flat] - offset
         like = points.dtype
         scale = torch.tensor(1 / self.grid.spacing, dtype=like)[:, None]
         shift = torch.tensor(-np.array(self.grid.lower) / self.grid.spacing, dtype=like)[:, None]
@@ -124,7 +139,6 @@ class SdfGrid:
         offset = (w[..., 0, :] + w[..., 1, :]).add_(w[..., 2, :]).sqrt_().mul_(float(self.grid.spacing[0]))
         for axis, n in enumerate(self.grid.shape):
             node[..., axis, :].clamp_(0, n - 1)
-        nx, ny, nz = self.grid.shape
         strides = torch.tensor([ny * nz, nz, 1], dtype=like)
         flat = (strides @ node).to(torch.int32).reshape(-1)
         return self.values.reshape(-1).index_select(0, flat).reshape(offset.shape).to(like).sub_(offset)

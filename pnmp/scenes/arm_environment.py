@@ -37,7 +37,7 @@ class ArmEnvironment:
     exact: FclArmChecker
     cap: float           # the approximation is capped at 2 d_max: beyond it only "far" matters
     # a proof of freedom needs the covering balls this far (metres) from the scene and from each other: room
-    # for float32 kinematics against fcl's float64
+    # for rounding between the balls' float64 pass and fcl's own
     proof_margin: float = 1e-4
     chunk: int = 4096    # configurations per pass: the temporaries stay in cache
                          # (docs/results.md#labelling-and-distance-benchmarks)
@@ -127,24 +127,23 @@ class ArmEnvironment:
             best = min(best, float(self.clearance(q[order[k : k + chunk]]).min()))
         return best
 
-    @torch.no_grad()
-    def ball_gaps(self, q: np.ndarray) -> tuple[tuple[list[torch.Tensor], list[torch.Tensor]], torch.Tensor, torch.Tensor]:
-        """For at most ``chunk`` configurations q (N, dof): one float64 kinematics pass, its link rotations
-        and translations (which pose fcl), and from its float32 copy the covering balls' gaps per ball
-        (S, N) and per ball pair of non-adjacent links (R, N) (``ArmBalls.ball_gaps``)."""
-        exact = self.arm.kinematics.poses(self.arm.joints(torch.as_tensor(q, dtype=torch.float64)), self.arm.links)
-        rotations, translations = ([p.float() for p in parts] for parts in exact)
-        return exact, *self.balls.ball_gaps(self.balls.world(rotations, translations), self.grid)
+    def ball_gaps(self, q: np.ndarray) -> tuple[tuple[list[np.ndarray], list[np.ndarray]], np.ndarray, np.ndarray]:
+        """For at most ``chunk`` configurations q (N, dof): one float64 kinematics pass in numpy (at the
+        checker's small batches torch's cost per operation dominates), its link rotations and translations
+        (which pose fcl), and the covering balls' gaps per ball (S, N) and per ball pair of non-adjacent links
+        (R, N) (``ArmBalls.ball_gaps``)."""
+        exact = self.arm.kinematics.poses(self.arm.joints(np.asarray(q, dtype=np.float64)), self.arm.links)
+        return exact, *self.balls.ball_gaps(self.balls.world(*exact), self.grid)
 
-    def _unproven(self, balls: torch.Tensor, pairs: torch.Tensor) -> tuple[np.ndarray, np.ndarray]:
+    def _unproven(self, balls: np.ndarray, pairs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The links the balls do not prove clear of the scene, (N, L) bool in ``arm.links``' order, and the
         pairs of links they do not prove apart, (N, P) in ``arm.self_pairs``' order: a proof needs a gap above
         ``proof_margin``."""
         links, own = self.balls.link_gaps(balls, pairs)
-        return (links <= self.proof_margin).T.numpy(), (own <= self.proof_margin).T.numpy()
+        return (links <= self.proof_margin).T, (own <= self.proof_margin).T
 
-    def decide(self, exact: tuple[list[torch.Tensor], list[torch.Tensor]], balls: torch.Tensor,
-               pairs: torch.Tensor) -> tuple[np.ndarray, np.ndarray]:
+    def decide(self, exact: tuple[list[np.ndarray], list[np.ndarray]], balls: np.ndarray,
+               pairs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """At the configurations of one :meth:`ball_gaps` pass: fcl's collision verdict (N,) bool, fcl asked
         only about the links and pairs that the balls do not prove, and whether the balls proved each."""
         links, own = self._unproven(balls, pairs)
@@ -152,9 +151,8 @@ class ArmEnvironment:
         free = proven.copy()
         rest = np.flatnonzero(~proven)
         if len(rest):
-            rows = torch.as_tensor(rest)
-            poses = self.arm.pose_matrices(*([p.index_select(-1, rows) for p in parts] for parts in exact))
-            free[rest] = self.exact.free_where_posed({k: v.numpy() for k, v in poses.items()}, links[rest], own[rest])
+            poses = self.arm.pose_matrices(*([p[..., rest] for p in parts] for parts in exact))
+            free[rest] = self.exact.free_where_posed(poses, links[rest], own[rest])
         return free, proven
 
     def _chunks(self, q: np.ndarray) -> list[np.ndarray]:

@@ -24,8 +24,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import torch
-
 from pnmp.geometry.link_spheres import ArmBalls
 from pnmp.robots.arm import SerialArm
 from pnmp.robots.motion_bound import pair_speeds, point_speeds
@@ -36,17 +34,16 @@ class BallSpeeds:
     """How fast the covering balls and their pairs can move: metres per unit of |dx| in each normalised
     joint (``pnmp.robots.motion_bound``)."""
 
-    balls: torch.Tensor   # (S, dof) W_k of each covering ball's centre
-    pairs: torch.Tensor   # (R, dof) W_ij of each covering ball pair of non-adjacent links (ArmBalls.cover_a/b)
+    balls: np.ndarray   # (S, dof) W_k of each covering ball's centre
+    pairs: np.ndarray   # (R, dof) W_ij of each covering ball pair of non-adjacent links (ArmBalls.cover_a/b)
 
     @classmethod
     def of(cls, arm: SerialArm, balls: ArmBalls) -> BallSpeeds:
         links = [balls.links[i] for i in balls.owner.tolist()]
         centers = balls.centers.double().numpy()
         kin = arm.kinematics
-        w = point_speeds(kin, links, centers, arm.lower, arm.upper)
-        pairs = pair_speeds(kin, links, centers, arm.lower, arm.upper, balls.cover_a.numpy(), balls.cover_b.numpy())
-        return cls(torch.as_tensor(w, dtype=torch.float32), torch.as_tensor(pairs, dtype=torch.float32))
+        return cls(point_speeds(kin, links, centers, arm.lower, arm.upper),
+                   pair_speeds(kin, links, centers, arm.lower, arm.upper, balls.cover_a.numpy(), balls.cover_b.numpy()))
 
 
 def _test(env, x: np.ndarray, direction: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -59,9 +56,9 @@ def _test(env, x: np.ndarray, direction: np.ndarray) -> tuple[np.ndarray, np.nda
         part = slice(i, i + env.chunk)
         exact, balls, pairs = env.ball_gaps(x[part])
         free[part], proven = env.decide(exact, balls, pairs)
-        step = torch.as_tensor(direction[part], dtype=torch.float32).T
-        reach = torch.minimum(((balls - margin) / (env.speeds.balls @ step)).amin(0),
-                              ((pairs - margin) / (env.speeds.pairs @ step)).amin(0)).double().numpy()
+        step = direction[part].T
+        reach = np.minimum(((balls - margin) / (env.speeds.balls @ step)).min(0),
+                           ((pairs - margin) / (env.speeds.pairs @ step)).min(0))
         radius[part] = np.where(proven, reach, 0.0)
     return free, radius
 
