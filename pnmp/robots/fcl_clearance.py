@@ -108,30 +108,30 @@ class FclArmChecker:
         (N, 4, 4), float64): configuration i is free unless a link l with ``scene_links[i, l]``
         (``arm.links``' order) touches the scene or a pair k with ``link_pairs[i, k]`` (``arm.self_pairs``'
         order) touches; the tests not asked for are taken as passed (a caller that has proven them). Only the
-        links tested are placed."""
-        return np.array([not self._collides_where(poses, i, np.flatnonzero(scene_links[i]), np.flatnonzero(link_pairs[i]))
-                         for i in range(len(scene_links))], bool)
-
-    def _collides_where(self, poses: dict[str, np.ndarray], i: int, links: np.ndarray, pairs: np.ndarray) -> bool:
+        links tested are placed, their objects' poses composed for every configuration at once."""
+        index = {link: l for l, link in enumerate(self._links)}
+        pair_links = np.array([[index[a], index[b]] for a, b in self._link_names], int).reshape(-1, 2)
+        needed = scene_links.copy()
+        for side in (0, 1):
+            np.logical_or.at(needed, (slice(None), pair_links[:, side]), link_pairs)
+        placed = {}
+        for l in np.flatnonzero(needed.any(0)).tolist():
+            worlds = [(obj, poses[self._links[l]] @ local) for obj, local in self.objects[self._links[l]]]
+            placed[l] = [(obj, np.ascontiguousarray(w[:, :3, :3]), np.ascontiguousarray(w[:, :3, 3])) for obj, w in worlds]
         request = fcl.CollisionRequest()
-        posed: set[str] = set()
+        out = np.ones(len(scene_links), bool)
+        for i, (need, links, pairs) in enumerate(zip(needed.tolist(), scene_links.tolist(), link_pairs.tolist())):
+            for l, yes in enumerate(need):
+                if yes:
+                    for obj, rotation, translation in placed[l]:
+                        obj.setTransform(fcl.Transform(rotation[i], translation[i]))
+            out[i] = not (any(self._touches_scene(obj, request) for l, yes in enumerate(links) if yes
+                              for obj, _, _ in placed[l])
+                          or any(fcl.collide(x, y, request, fcl.CollisionResult())
+                                 for k, yes in enumerate(pairs) if yes for x, y in self._link_pairs[k]))
+        return out
 
-        def objects(link: str) -> list[fcl.CollisionObject]:
-            if link not in posed:
-                for obj, local in self.objects[link]:
-                    obj.setTransform(_transform(poses[link][i] @ local))
-                posed.add(link)
-            return [obj for obj, _ in self.objects[link]]
-
-        for l in links:
-            for obj in objects(self._links[l]):
-                data = fcl.CollisionData(request, fcl.CollisionResult())
-                self.scene.collide(obj, data, fcl.defaultCollisionCallback)
-                if data.result.is_collision:
-                    return True
-        for k in pairs:
-            a, b = self._link_names[k]
-            objects(a), objects(b)
-            if any(fcl.collide(x, y, request, fcl.CollisionResult()) for x, y in self._link_pairs[k]):
-                return True
-        return False
+    def _touches_scene(self, obj: fcl.CollisionObject, request: fcl.CollisionRequest) -> bool:
+        data = fcl.CollisionData(request, fcl.CollisionResult())
+        self.scene.collide(obj, data, fcl.defaultCollisionCallback)
+        return data.result.is_collision
