@@ -145,6 +145,33 @@ def test_kinematics_matches_pytorch_kinematics(arm):
             assert (poses[link].double() - ref).abs().max() < 1e-5, link
 
 
+def test_the_checkers_numpy_kinematics_equals_pytorch_kinematics(arm):
+    """The segment test's float64 kinematics in numpy gives pytorch-kinematics' float64 link poses."""
+    import copy
+
+    x = np.random.default_rng(2).uniform(-0.5, 0.5, size=(300, 6))
+    frames = copy.deepcopy(arm.chain).to(dtype=torch.float64).forward_kinematics(torch.as_tensor(arm.joints(x)))
+    poses = arm.pose_matrices(*arm.kinematics.poses(arm.joints(x), arm.links))
+    for link in arm.links:
+        assert isinstance(poses[link], np.ndarray) and poses[link].dtype == np.float64
+        np.testing.assert_allclose(poses[link], frames[link].get_matrix().numpy(), rtol=0, atol=1e-9, err_msg=link)
+
+
+def test_the_checkers_ball_gaps_in_numpy_equal_the_torch_ones(scene):
+    """Per ball, per ball pair, per link and per pair of links, the segment test's numpy gaps (float64 poses,
+    float32 balls) are the torch pass's on the same configurations."""
+    env = scene.envs[1]
+    arm, balls = env.arm, env.balls
+    x = np.random.default_rng(4).uniform(-0.5, 0.5, size=(2000, 6))
+    theta = arm.joints(x)
+    numeric = balls.ball_gaps(balls.world(*arm.kinematics.poses(theta, arm.links)), env.grid)
+    reference = balls.ball_gaps(balls.world(*arm.kinematics.poses(torch.as_tensor(theta, dtype=torch.float32),
+                                                                  arm.links)), env.grid)
+    for ours, theirs in zip(numeric + balls.link_gaps(*numeric), reference + balls.link_gaps(*reference)):
+        assert isinstance(ours, np.ndarray) and ours.shape == theirs.shape
+        np.testing.assert_allclose(ours, theirs.numpy(), rtol=0, atol=2e-5)
+
+
 def test_balls_cover_the_links(arm):
     """Every vertex of every collision mesh lies in one of its link's covering balls."""
     env_balls = ArmBalls.build(arm.links, arm.shapes, arm.self_pairs, 6, 3, 0.015)

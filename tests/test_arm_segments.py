@@ -41,11 +41,11 @@ def scene():
 
 
 def _every_point_free(env, a: np.ndarray, b: np.ndarray, resolution: float) -> np.ndarray:
-    """The verdict by definition: every check point of each segment free by ``is_free``."""
+    """The verdict by definition: every check point of each segment free by fcl's collision test alone."""
     n = np.maximum(1, np.ceil(np.abs(b - a).max(1) / resolution)).astype(int) + 1
     owner = np.repeat(np.arange(len(a)), n)
     t = (np.arange(len(owner)) - (np.cumsum(n) - n)[owner]) / (n[owner] - 1)
-    ok = env.is_free(a[owner] + t[:, None] * (b - a)[owner])
+    ok = env.exact.is_free(a[owner] + t[:, None] * (b - a)[owner])
     return np.bincount(owner, weights=~ok, minlength=len(a)) == 0
 
 
@@ -63,7 +63,7 @@ def test_the_certified_segment_test_gives_every_points_verdict(scene):
     cut = np.empty(len(blocked))
     for j, i in enumerate(blocked):   # the first blocked check point, then a segment ending just before it
         n = int(max(1, np.ceil(np.abs(b[i] - a[i]).max() / resolution))) + 1
-        first = np.flatnonzero(~env.is_free(a[i] + np.linspace(0, 1, n)[:, None] * (b[i] - a[i])))[0]
+        first = np.flatnonzero(~env.exact.is_free(a[i] + np.linspace(0, 1, n)[:, None] * (b[i] - a[i])))[0]
         cut[j] = max(first - 0.5, 0.0) / (n - 1)
     a = np.vstack([a, a[blocked]])
     b = np.vstack([b, a[len(b):] + cut[:, None] * (b[blocked] - a[blocked])])

@@ -141,22 +141,22 @@ class ArmBalls:
         return [slice(int(e - c), int(e)) for c, e in zip(counts, ends)]
 
     @cached_property
-    def float64(self) -> BallArrays:
-        """The covering balls as numpy float64 arrays (:meth:`world` and :meth:`ball_gaps` of numpy poses)."""
+    def arrays(self) -> BallArrays:
+        """The covering balls as numpy float32 arrays (:meth:`world` and :meth:`ball_gaps` of numpy poses)."""
         starts = lambda groups, count: np.searchsorted(groups, np.arange(count))  # noqa: E731
-        return BallArrays(self.centers.double().numpy(), self.radii.double().numpy(), self.cover_a.numpy(),
+        return BallArrays(self.centers.numpy(), self.radii.numpy(), self.cover_a.numpy(),
                           self.cover_b.numpy(), starts(self.owner.numpy(), len(self.links)),
                           starts(self.cover_pair.numpy(), self.pair_count))
 
     def world(self, rotations: list, translations: list, which: str = "cover"):
         """Centres in the world, (K, 3, N): R_l c + t_l with the link poses of :meth:`ChainKinematics.poses`
         ((3, 3, N) transposed rotations, (3, N) translations), of the covering balls, the self-collision
-        balls (``which``: "cover" | "self"); numpy float64 for numpy poses (covering balls only)."""
+        balls (``which``: "cover" | "self"); numpy float32 for numpy poses (covering balls only)."""
         numeric = isinstance(rotations[0], np.ndarray)
-        local, counts = {"cover": (self.float64.centers if numeric else self.centers, self.counts),
+        local, counts = {"cover": (self.arrays.centers if numeric else self.centers, self.counts),
                          "self": (self.self_centers, self.self_counts)}[which]
         n = rotations[0].shape[-1]
-        out = (np.empty if numeric else torch.empty)((len(local), 3, n), dtype=rotations[0].dtype)
+        out = np.empty((len(local), 3, n), np.float32) if numeric else torch.empty(len(local), 3, n, dtype=rotations[0].dtype)
         for part, r, t in zip(self._slices(counts), rotations, translations):
             c = local[part] if numeric else local[part].to(r.dtype)
             out[part] = (c @ r.reshape(3, -1)).reshape(len(c), 3, n) + t
@@ -177,7 +177,7 @@ class ArmBalls:
         """|c_a - c_b| - r_a - r_b for the ball pairs (a, b), (P, N); one coordinate at a time, so the
         temporaries are (P, N); numpy for numpy centres."""
         if isinstance(centers, np.ndarray):
-            square = np.zeros((len(a), centers.shape[-1]))
+            square = np.zeros((len(a), centers.shape[-1]), centers.dtype)
             for axis in range(3):
                 c = centers[:, axis]
                 step = np.subtract(c[a], c[b])
@@ -193,9 +193,9 @@ class ArmBalls:
     def ball_gaps(self, centers, sdf):
         """At world ``centers`` (S, 3, N) of the covering balls: each ball's sdf(c_k) - r_k (S, N), and each
         covering ball pair of non-adjacent links' |c_i - c_j| - r_i - r_j (R, N), in ``cover_a``'s order;
-        numpy float64 for numpy centres."""
+        numpy for numpy centres."""
         if isinstance(centers, np.ndarray):
-            b = self.float64
+            b = self.arrays
             return sdf(centers) - b.radii[:, None], self._gaps(centers, b.cover_a, b.cover_b, b.radii)
         return (sdf(centers) - self.radii[:, None].to(centers.dtype),
                 self._gaps(centers, self.cover_a, self.cover_b, self.radii))
@@ -204,7 +204,7 @@ class ArmBalls:
         """:meth:`ball_gaps`' per ball and per ball pair, reduced to per link (L, N) and per pair of links
         (len(self_pairs), N) by the minimum. A gap > 0 proves the link clear of the scene, or the pair apart."""
         if isinstance(balls, np.ndarray):
-            return self.float64.per_link(balls), self.float64.per_pair(pairs)
+            return self.arrays.per_link(balls), self.arrays.per_pair(pairs)
         n = balls.shape[-1]
         scene = torch.full((len(self.links), n), torch.inf, dtype=balls.dtype)
         scene.scatter_reduce_(0, self.owner[:, None].expand(-1, n), balls, "amin")
@@ -215,7 +215,7 @@ class ArmBalls:
 
 @dataclass(frozen=True)
 class BallArrays:
-    """:class:`ArmBalls`' covering balls as numpy float64 arrays, and where each link's balls and each pair
+    """:class:`ArmBalls`' covering balls as numpy float32 arrays, and where each link's balls and each pair
     of links' ball pairs start (both are stacked group after group; every link has balls, a pair of links
     without ball pairs reads +inf)."""
 
@@ -228,11 +228,20 @@ class BallArrays:
 
     def per_link(self, values: np.ndarray) -> np.ndarray:
         """min over each link's balls of values (S, N) -> (L, N)."""
-        return np.minimum.reduceat(values, self.link_start, axis=0)
+        return _group_min(values, self.link_start)
 
     def per_pair(self, values: np.ndarray) -> np.ndarray:
         """min over each pair of links' ball pairs of values (R, N) -> (len(self_pairs), N)."""
-        some = np.diff(np.append(self.pair_start, len(values))) > 0
-        out = np.full((len(self.pair_start), values.shape[1]), np.inf)
-        out[some] = np.minimum.reduceat(values, self.pair_start[some], axis=0)
-        return out
+        return _group_min(values, self.pair_start)
+
+
+def _group_min(values: np.ndarray, starts: np.ndarray) -> np.ndarray:
+    """min over the rows of each group of values (K, N), group g being rows starts[g] to starts[g + 1] (the
+    last to the end); +inf for an empty group. One contiguous block at a time: ``np.minimum.reduceat`` along
+    the first axis is many times slower at thousands of columns."""
+    ends = np.append(starts[1:], len(values))
+    out = np.full((len(starts), values.shape[1]), np.inf, values.dtype)
+    for g, (lo, hi) in enumerate(zip(starts.tolist(), ends.tolist())):
+        if hi > lo:
+            values[lo:hi].min(0, out=out[g])
+    return out

@@ -124,11 +124,13 @@ class SdfGrid:
         in float32 (exact below 2^24 nodes), one product with the strides."""
         nx, ny, nz = self.grid.shape
         if isinstance(points, np.ndarray):
-            u = (points - np.asarray(self.grid.lower)[:, None]) / np.asarray(self.grid.spacing)[:, None]
-            node = np.clip(np.rint(u), 0, np.array(self.grid.shape)[:, None] - 1)
-            w = np.square(u - np.rint(u))
-            offset = np.sqrt(w[..., 0, :] + w[..., 1, :] + w[..., 2, :]) * float(self.grid.spacing[0])
-            flat = (np.array([ny * nz, nz, 1.0]) @ node).astype(np.int64)
+            like = points.dtype
+            u = (points - np.asarray(self.grid.lower, like)[:, None]) / np.asarray(self.grid.spacing, like)[:, None]
+            node = np.rint(u)
+            w = np.square(u - node)
+            offset = np.sqrt(w[..., 0, :] + w[..., 1, :] + w[..., 2, :]) * like.type(self.grid.spacing[0])
+            np.clip(node, 0, np.array(self.grid.shape, like)[:, None] - 1, out=node)
+            flat = (np.array([ny * nz, nz, 1], like) @ node).astype(np.int64)
             return self._flat16[flat] - offset
         like = points.dtype
         scale = torch.tensor(1 / self.grid.spacing, dtype=like)[:, None]

@@ -37,10 +37,12 @@ class ArmEnvironment:
     exact: FclArmChecker
     cap: float           # the approximation is capped at 2 d_max: beyond it only "far" matters
     # a proof of freedom needs the covering balls this far (metres) from the scene and from each other: room
-    # for rounding between the balls' float64 pass and fcl's own
+    # for the balls' float32 gaps against fcl's float64
     proof_margin: float = 1e-4
     chunk: int = 4096    # configurations per pass: the temporaries stay in cache
                          # (docs/results.md#labelling-and-distance-benchmarks)
+    check_chunk: int = 1024   # configurations per pass of the exact test (ball_gaps): its (ball pairs, N)
+                              # float32 temporaries stay in cache (docs/results.md, "The arm's query with smoothing")
     verdicts: arm_segments.Verdicts = field(default_factory=arm_segments.Verdicts, compare=False, repr=False)
 
     @classmethod
@@ -128,10 +130,10 @@ class ArmEnvironment:
         return best
 
     def ball_gaps(self, q: np.ndarray) -> tuple[tuple[list[np.ndarray], list[np.ndarray]], np.ndarray, np.ndarray]:
-        """For at most ``chunk`` configurations q (N, dof): one float64 kinematics pass in numpy (at the
+        """For at most ``check_chunk`` configurations q (N, dof): one float64 kinematics pass in numpy (at the
         checker's small batches torch's cost per operation dominates), its link rotations and translations
-        (which pose fcl), and the covering balls' gaps per ball (S, N) and per ball pair of non-adjacent links
-        (R, N) (``ArmBalls.ball_gaps``)."""
+        (which pose fcl), and from it the covering balls' float32 gaps per ball (S, N) and per ball pair of
+        non-adjacent links (R, N) (``ArmBalls.ball_gaps``)."""
         exact = self.arm.kinematics.poses(self.arm.joints(np.asarray(q, dtype=np.float64)), self.arm.links)
         return exact, *self.balls.ball_gaps(self.balls.world(*exact), self.grid)
 
@@ -157,7 +159,7 @@ class ArmEnvironment:
 
     def _chunks(self, q: np.ndarray) -> list[np.ndarray]:
         q = np.asarray(q, dtype=np.float64).reshape(-1, self.arm.dof)
-        return [q[i : i + self.chunk] for i in range(0, len(q), self.chunk)]
+        return [q[i : i + self.check_chunk] for i in range(0, len(q), self.check_chunk)]
 
     def certainly_free(self, q: np.ndarray) -> np.ndarray:
         """Whether the covering balls prove each configuration free, (N,) bool."""

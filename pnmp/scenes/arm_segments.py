@@ -34,16 +34,16 @@ class BallSpeeds:
     """How fast the covering balls and their pairs can move: metres per unit of |dx| in each normalised
     joint (``pnmp.robots.motion_bound``)."""
 
-    balls: np.ndarray   # (S, dof) W_k of each covering ball's centre
-    pairs: np.ndarray   # (R, dof) W_ij of each covering ball pair of non-adjacent links (ArmBalls.cover_a/b)
+    balls: np.ndarray   # (S, dof) float32, W_k of each covering ball's centre
+    pairs: np.ndarray   # (R, dof) float32, W_ij of each covering ball pair of non-adjacent links (ArmBalls.cover_a/b)
 
     @classmethod
     def of(cls, arm: SerialArm, balls: ArmBalls) -> BallSpeeds:
         links = [balls.links[i] for i in balls.owner.tolist()]
         centers = balls.centers.double().numpy()
         kin = arm.kinematics
-        return cls(point_speeds(kin, links, centers, arm.lower, arm.upper),
-                   pair_speeds(kin, links, centers, arm.lower, arm.upper, balls.cover_a.numpy(), balls.cover_b.numpy()))
+        pairs = pair_speeds(kin, links, centers, arm.lower, arm.upper, balls.cover_a.numpy(), balls.cover_b.numpy())
+        return cls(point_speeds(kin, links, centers, arm.lower, arm.upper).astype(np.float32), pairs.astype(np.float32))
 
 
 def _test(env, x: np.ndarray, direction: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -52,11 +52,11 @@ def _test(env, x: np.ndarray, direction: np.ndarray) -> tuple[np.ndarray, np.nda
     balls do not prove the configuration."""
     margin = env.proof_margin
     free, radius = np.empty(len(x), bool), np.empty(len(x))
-    for i in range(0, len(x), env.chunk):
-        part = slice(i, i + env.chunk)
+    for i in range(0, len(x), env.check_chunk):
+        part = slice(i, i + env.check_chunk)
         exact, balls, pairs = env.ball_gaps(x[part])
         free[part], proven = env.decide(exact, balls, pairs)
-        step = direction[part].T
+        step = direction[part].T.astype(np.float32)
         reach = np.minimum(((balls - margin) / (env.speeds.balls @ step)).min(0),
                            ((pairs - margin) / (env.speeds.pairs @ step)).min(0))
         radius[part] = np.where(proven, reach, 0.0)
