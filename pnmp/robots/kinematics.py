@@ -101,7 +101,8 @@ class ChainKinematics:
             world_t.append(pt + (pr * local_t[:, None]).sum(0) if local_t.shape[1] > 1
                            else pt + (local_t[:, 0] @ flat).reshape(3, -1))
         picked = [self.frames[w] for w in wanted]
-        return ([expand(world_r[i], (3, 3, n)) for i in picked], [expand(world_t[i], (3, n)) for i in picked])
+        batched = lambda a, shape: a if a.shape == shape else expand(a, shape)  # noqa: E731  (frames no joint moves)
+        return ([batched(world_r[i], (3, 3, n)) for i in picked], [batched(world_t[i], (3, n)) for i in picked])
 
 
 @dataclass(frozen=True)
