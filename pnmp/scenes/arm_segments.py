@@ -57,8 +57,9 @@ def _test(env, x: np.ndarray, direction: np.ndarray) -> tuple[np.ndarray, np.nda
         exact, balls, pairs = env.ball_gaps(x[part])
         free[part], proven = env.decide(exact, balls, pairs)
         step = direction[part].T.astype(np.float32)
-        reach = np.minimum(((balls - margin) / (env.speeds.balls @ step)).min(0),
-                           ((pairs - margin) / (env.speeds.pairs @ step)).min(0))
+        with np.errstate(divide="ignore"):   # a ball (pair) the segment's joints do not move: +inf
+            reach = np.minimum(((balls - margin) / (env.speeds.balls @ step)).min(0),
+                               ((pairs - margin) / (env.speeds.pairs @ step)).min(0))
         radius[part] = np.where(proven, reach, 0.0)
     return free, radius
 
