@@ -124,7 +124,8 @@ class FclArmChecker:
             for l, yes in enumerate(need):
                 if yes:
                     for obj, rotation, translation in placed[l]:
-                        obj.setTransform(fcl.Transform(rotation[i], translation[i]))
+                        obj.setRotation(rotation[i])   # with setTranslation, 2 us less than a Transform
+                        obj.setTranslation(translation[i])
             out[i] = not (any(self._touches_scene(obj, request) for l, yes in enumerate(links) if yes
                               for obj, _, _ in placed[l])
                           or any(fcl.collide(x, y, request, fcl.CollisionResult())
