@@ -156,7 +156,8 @@ class ArmBalls:
         local, counts = {"cover": (self.arrays.centers if numeric else self.centers, self.counts),
                          "self": (self.self_centers, self.self_counts)}[which]
         n = rotations[0].shape[-1]
-        out = np.empty((len(local), 3, n), np.float32) if numeric else torch.empty(len(local), 3, n, dtype=rotations[0].dtype)
+        out = (np.empty((len(local), 3, n), np.float32) if numeric
+               else torch.empty(len(local), 3, n, dtype=rotations[0].dtype))
         for part, r, t in zip(self._slices(counts), rotations, translations):
             c = local[part] if numeric else local[part].to(r.dtype)
             out[part] = (c @ r.reshape(3, -1)).reshape(len(c), 3, n) + t

@@ -117,7 +117,8 @@ class FclArmChecker:
         placed = {}
         for l in np.flatnonzero(needed.any(0)).tolist():
             worlds = [(obj, poses[self._links[l]] @ local) for obj, local in self.objects[self._links[l]]]
-            placed[l] = [(obj, np.ascontiguousarray(w[:, :3, :3]), np.ascontiguousarray(w[:, :3, 3])) for obj, w in worlds]
+            placed[l] = [(obj, np.ascontiguousarray(w[:, :3, :3]), np.ascontiguousarray(w[:, :3, 3]))
+                         for obj, w in worlds]
         request = fcl.CollisionRequest()
         out = np.ones(len(scene_links), bool)
         for i, (need, links, pairs) in enumerate(zip(needed.tolist(), scene_links.tolist(), link_pairs.tolist())):

@@ -122,4 +122,5 @@ class _Constants:
         def like(t: torch.Tensor):
             return array(t.to(dtype).contiguous())
         return cls(like(kin.rotations.permute(0, 1, 3, 2).reshape(-1, 9, 3)), like(kin.offsets), like(kin.slides),
-                   like(kin.spread), like(kin.offset), like(kin.base[:3, :3].T[..., None]), like(kin.base[:3, 3][:, None]))
+                   like(kin.spread), like(kin.offset), like(kin.base[:3, :3].T[..., None]),
+                   like(kin.base[:3, 3][:, None]))

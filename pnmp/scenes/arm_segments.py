@@ -14,8 +14,9 @@ keeps every gap above proof_margin: it is free, as fcl would find, and needs no 
 balls do not prove are decided by fcl, as ``is_free`` does (a radius of 0).
 
 Two rounds, each one batched pass over every segment (a pass's fixed cost is that of tens of
-configurations; docs/results.md, "The arm's query with smoothing"): the first tests every ``spacing``-th check point and the last (a
-blocked segment is usually found here), the second every check point that no tested neighbour certifies.
+configurations; docs/results.md, "The arm's query with smoothing"): the first tests every ``spacing``-th
+check point and the last (a blocked segment is usually found here), the second every check point that no
+tested neighbour certifies.
 The verdicts are those of testing every check point.
 """
 
