@@ -13,9 +13,10 @@ point with
 keeps every gap above proof_margin: it is free, as fcl would find, and needs no test. Points that the
 balls do not prove are decided by fcl, as ``is_free`` does (a radius of 0).
 
-Two rounds, each one batched call over every segment (the kinematics' cost per call is much larger than
-per configuration at small batches): the first tests every ``spacing``-th check point and the last (a
-blocked segment is usually found here), the second every check point that no tested neighbour certifies.
+Two rounds, each one batched pass over every segment (a pass's fixed cost is that of tens of
+configurations; docs/results.md, "The arm's query with smoothing"): the first tests every ``spacing``-th
+check point and the last (a blocked segment is usually found here), the second every check point that no
+tested neighbour certifies.
 The verdicts are those of testing every check point.
 """
 
@@ -24,8 +25,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import torch
-
 from pnmp.geometry.link_spheres import ArmBalls
 from pnmp.robots.arm import SerialArm
 from pnmp.robots.motion_bound import pair_speeds, point_speeds
@@ -36,17 +35,16 @@ class BallSpeeds:
     """How fast the covering balls and their pairs can move: metres per unit of |dx| in each normalised
     joint (``pnmp.robots.motion_bound``)."""
 
-    balls: torch.Tensor   # (S, dof) W_k of each covering ball's centre
-    pairs: torch.Tensor   # (R, dof) W_ij of each covering ball pair of non-adjacent links (ArmBalls.cover_a/b)
+    balls: np.ndarray   # (S, dof) float32, W_k of each covering ball's centre
+    pairs: np.ndarray   # (R, dof) float32, W_ij of each covering ball pair of non-adjacent links (ArmBalls.cover_a/b)
 
     @classmethod
     def of(cls, arm: SerialArm, balls: ArmBalls) -> BallSpeeds:
         links = [balls.links[i] for i in balls.owner.tolist()]
         centers = balls.centers.double().numpy()
         kin = arm.kinematics
-        w = point_speeds(kin, links, centers, arm.lower, arm.upper)
         pairs = pair_speeds(kin, links, centers, arm.lower, arm.upper, balls.cover_a.numpy(), balls.cover_b.numpy())
-        return cls(torch.as_tensor(w, dtype=torch.float32), torch.as_tensor(pairs, dtype=torch.float32))
+        return cls(point_speeds(kin, links, centers, arm.lower, arm.upper).astype(np.float32), pairs.astype(np.float32))
 
 
 def _test(env, x: np.ndarray, direction: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -55,13 +53,14 @@ def _test(env, x: np.ndarray, direction: np.ndarray) -> tuple[np.ndarray, np.nda
     balls do not prove the configuration."""
     margin = env.proof_margin
     free, radius = np.empty(len(x), bool), np.empty(len(x))
-    for i in range(0, len(x), env.chunk):
-        part = slice(i, i + env.chunk)
+    for i in range(0, len(x), env.check_chunk):
+        part = slice(i, i + env.check_chunk)
         exact, balls, pairs = env.ball_gaps(x[part])
         free[part], proven = env.decide(exact, balls, pairs)
-        step = torch.as_tensor(direction[part], dtype=torch.float32).T
-        reach = torch.minimum(((balls - margin) / (env.speeds.balls @ step)).amin(0),
-                              ((pairs - margin) / (env.speeds.pairs @ step)).amin(0)).double().numpy()
+        step = direction[part].T.astype(np.float32)
+        with np.errstate(divide="ignore"):   # a ball (pair) the segment's joints do not move: +inf
+            reach = np.minimum(((balls - margin) / (env.speeds.balls @ step)).min(0),
+                               ((pairs - margin) / (env.speeds.pairs @ step)).min(0))
         radius[part] = np.where(proven, reach, 0.0)
     return free, radius
 
