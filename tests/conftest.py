@@ -92,9 +92,10 @@ def compiled_kernels(pytestconfig) -> None:
 
 
 @pytest.fixture(scope="session")
-def fork_server(compiled_kernels):
+def fork_server():
     """This worker's :class:`forked_cli.ForkServer`: stage processes forked from one that has imported the
-    stages (once the kernels are compiled, so that no child compiles them)."""
+    stages (it does not wait for the session's kernel compile: a child compiles what it needs and finds
+    uncompiled, as a fresh process would)."""
     from forked_cli import ForkServer
 
     server = ForkServer()
