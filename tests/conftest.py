@@ -92,10 +92,10 @@ def compiled_kernels(pytestconfig) -> None:
 
 
 @pytest.fixture(scope="session")
-def fork_server():
+def fork_server(compiled_kernels):
     """This worker's :class:`forked_cli.ForkServer`: stage processes forked from one that has imported the
-    stages (it does not wait for the session's kernel compile: a child compiles what it needs and finds
-    uncompiled, as a fresh process would)."""
+    stages, once the kernels are compiled (so that no child compiles them; its tests run last, when they
+    are)."""
     from forked_cli import ForkServer
 
     server = ForkServer()
@@ -115,7 +115,9 @@ def pytest_collection_modifyitems(config, items):
     ``worksteal``, which hands each of the N workers one contiguous 1/N of the list and lets an idle one
     steal from the end of another's: the ``long`` tests, then the other slow ones, are dealt round-robin to
     the N parts, and the rest fill the parts up in file order (a module's tests stay together, its fixtures
-    made once). Each worker starts on its share of the long tests and the short ones fill in; a worker
+    made once), but for the tests of the fork server, dealt to the parts' ends: they start once the
+    session's kernel compile has ended (a forked child would compile what it needs itself, or the server
+    wait for it). Each worker starts on its share of the long tests and the short ones fill in; a worker
     holds the test after the running one, so two long tests dealt to one worker in a row could not be
     stolen apart."""
     for item in items:
@@ -123,14 +125,16 @@ def pytest_collection_modifyitems(config, items):
             item.add_marker(pytest.mark.slow)
     yield
     workers = getattr(config, "workerinput", {}).get("workercount", 1)   # each xdist worker orders its own list
-    rank = {item.nodeid: 0 if item.get_closest_marker("long") else 1 if item.get_closest_marker("slow") else 2
-            for item in items}
+    rank = {item.nodeid: 3 if "fork_server" in getattr(item, "fixturenames", ()) else 0
+            if item.get_closest_marker("long") else 1 if item.get_closest_marker("slow") else 2 for item in items}
     dealt = sorted((item for item in items if rank[item.nodeid] < 2), key=lambda item: rank[item.nodeid])
     rest = iter([item for item in items if rank[item.nodeid] == 2])
+    forked = [item for item in items if rank[item.nodeid] == 3]
     parts = [dealt[k::workers] for k in range(workers)]
+    ends = [forked[k::workers] for k in range(workers)]
     sizes = [len(items) // workers] * (workers - 1) + [len(items) - len(items) // workers * (workers - 1)]
-    for part, size in zip(parts, sizes):   # the parts as worksteal splits the list: n // N each, the rest last
-        part += [item for _, item in zip(range(size - len(part)), rest)]
+    for part, end, size in zip(parts, ends, sizes):   # the parts as worksteal splits the list: n // N each,
+        part += [item for _, item in zip(range(size - len(part) - len(end)), rest)] + end   # the rest last
     items[:] = [item for part in parts for item in part] + list(rest)
 
 
