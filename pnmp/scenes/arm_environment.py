@@ -137,19 +137,19 @@ class ArmEnvironment:
         exact = self.arm.kinematics.poses(self.arm.joints(np.asarray(q, dtype=np.float64)), self.arm.links)
         return exact, *self.balls.ball_gaps(self.balls.world(*exact), self.grid)
 
-    def _unproven(self, balls: np.ndarray, pairs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The links the balls do not prove clear of the scene, (N, L) bool in ``arm.links``' order, and the
-        pairs of links they do not prove apart, (N, P) in ``arm.self_pairs``' order: a proof needs a gap above
-        ``proof_margin``."""
+    def _unproven(self, balls: np.ndarray, pairs: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The links the balls do not prove clear of the scene, (N, L) bool in ``arm.links``' order, the
+        pairs of links they do not prove apart, (N, P) in ``arm.self_pairs``' order (a proof needs a gap above
+        ``proof_margin``), and whether they prove each configuration free, (N,)."""
         links, own = self.balls.link_gaps(balls, pairs)
-        return (links <= self.proof_margin).T, (own <= self.proof_margin).T
+        links, own = (links <= self.proof_margin).T, (own <= self.proof_margin).T
+        return links, own, ~(links.any(1) | own.any(1))
 
     def decide(self, exact: tuple[list[np.ndarray], list[np.ndarray]], balls: np.ndarray,
                pairs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """At the configurations of one :meth:`ball_gaps` pass: fcl's collision verdict (N,) bool, fcl asked
         only about the links and pairs that the balls do not prove, and whether the balls proved each."""
-        links, own = self._unproven(balls, pairs)
-        proven = ~(links.any(1) | own.any(1))
+        links, own, proven = self._unproven(balls, pairs)
         free = proven.copy()
         rest = np.flatnonzero(~proven)
         if len(rest):
@@ -163,11 +163,8 @@ class ArmEnvironment:
 
     def certainly_free(self, q: np.ndarray) -> np.ndarray:
         """Whether the covering balls prove each configuration free, (N,) bool."""
-        out = [np.zeros(0, bool)]
-        for part in self._chunks(q):
-            links, own = self._unproven(*self.ball_gaps(part)[1:])
-            out.append(~(links.any(1) | own.any(1)))
-        return np.concatenate(out)
+        return np.concatenate([np.zeros(0, bool)] + [self._unproven(*self.ball_gaps(part)[1:])[2]
+                                                     for part in self._chunks(q)])
 
     def is_free(self, q: np.ndarray) -> np.ndarray:
         """fcl's collision verdict of each configuration, (N,) bool, fcl asked only what the balls leave

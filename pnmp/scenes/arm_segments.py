@@ -94,7 +94,7 @@ def segments_free(env, a: np.ndarray, b: np.ndarray, resolution: float, bound: f
     new = [i for i, key in enumerate(keys) if key not in known]
     if new:
         known.update(zip([keys[i] for i in new], _walk(env, a[new], b[new], resolution, bound).tolist()))
-    return np.array([known[key] for key in keys], bool).reshape(len(keys))
+    return np.array([known[key] for key in keys], bool)
 
 
 def _walk(env, a: np.ndarray, b: np.ndarray, resolution: float, bound: float, spacing: int = 16) -> np.ndarray:
