@@ -127,23 +127,15 @@ def smoothed(scene, field, spec, queries, single: int) -> None:
     its path smoothed alone, as ``pnmp plan`` answers a query (its test of which segments are free
     included, the segments its planner tested remembered), then all of them planned and smoothed at once;
     the success rate and mean length of the planner's own paths and of the smoothed ones."""
-    from pnmp.planning.evaluation import plan_queries
+    from pnmp.planning.evaluation import plan_and_smooth
     from pnmp.planning.judging import judge
-    from pnmp.planning.metrics import remembering
-    from pnmp.planning.smoothing import shortcut
 
     n = min(single, len(queries["env"]))
     part = {k: v[:n] for k, v in queries.items()}
     starts, goals, env = part["starts"], part["goals"], part["env"]
 
     def planned(rows: slice) -> tuple[list, list, float, float]:
-        with remembering(scene):   # as ``pnmp plan`` answers one query
-            t0 = time.perf_counter()
-            r = plan_queries(scene, field, starts[rows], goals[rows], env[rows], spec)
-            t1 = time.perf_counter()
-            raw = [p if ok else None for p, ok in zip(r.paths, r.reached)]
-            out = shortcut(scene, raw, env[rows], spec.smoothing).paths if spec.smoothing.enabled else raw
-            return raw, out, t1 - t0, time.perf_counter() - t1
+        return plan_and_smooth(scene, field, starts[rows], goals[rows], env[rows], spec)[1:]
 
     planned(slice(0, 1))   # the compiled passes loaded
     alone = [planned(slice(i, i + 1)) for i in range(n)]

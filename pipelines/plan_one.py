@@ -4,7 +4,6 @@ success check; with a robot, a successful path can be written out as a joint tra
 from __future__ import annotations
 
 import math
-import time
 from pathlib import Path
 from typing import Any
 
@@ -15,12 +14,11 @@ from pnmp_app.trained import answering_model, trained_field
 from pnmp.model.conditioned_network import ConditionedField
 from pnmp.errors import PnmpError
 from pnmp.files import read_yaml
-from pnmp.planning.metrics import check_path, remembering
+from pnmp.planning.metrics import check_path
 from pnmp.planning.moveit_requests import request_ends, request_scaling
 from pnmp.planning.timing import Limits
-from pnmp.planning.evaluation import plan_queries
+from pnmp.planning.evaluation import plan_and_smooth
 from pnmp.planning.planner_config import planner_spec
-from pnmp.planning.smoothing import shortcut
 from pnmp.planning.trajectory import arm_limits, arm_trajectory, check_format, write_trajectory
 from pnmp.viz.path_picture import path_picture
 from pnmp.viz.save import save_png
@@ -71,14 +69,8 @@ def run(ctx: StageContext, start: list[float], goal: list[float], env: int, plot
     # a conditioned field read the world it plans in alone: plan in that world's scene, where it is index 0
     scene, at = (ctx.scene.one_world(env), 0) if isinstance(field, ConditionedField) else (ctx.scene, env)
     spec = planner_spec(scene.config, scene.source, ctx.run)
-    t0 = time.perf_counter()
-    with remembering(scene):   # smoothing's first test is of the segments the planner's joins tested
-        result = plan_queries(scene, field, s[None], g[None], np.array([at]), spec)
-        path = result.paths[0] if result.reached[0] else None
-        raw = path
-        if path is not None and spec.smoothing.enabled:
-            path = shortcut(scene, [path], np.array([at]), spec.smoothing).paths[0]
-    seconds = time.perf_counter() - t0
+    result, (raw,), (path,), planning, smoothing = plan_and_smooth(scene, field, s[None], g[None], np.array([at]), spec)
+    seconds = planning + smoothing
     check = check_path(scene, at, path, s, g)
     raw_check = check_path(scene, at, raw, s, g) if raw is not path else check
     if raw_check.success and not check.success:   # smoothing keeps a successful path successful; if not, the raw one

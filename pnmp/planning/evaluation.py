@@ -9,7 +9,7 @@ import numpy as np
 from pnmp.bars import track
 from pnmp.model.network import TimeField
 from pnmp.planning.judging import Evaluation, judge, straight_solved, summarise
-from pnmp.planning.metrics import PathCheck, segments_free
+from pnmp.planning.metrics import PathCheck, remembering, segments_free
 from pnmp.planning.planner import PlanResult, plan
 from pnmp.planning.planner_config import PlannerSpec
 from pnmp.planning.repair import repair
@@ -26,6 +26,21 @@ def plan_queries(scene: Scene, field: TimeField, starts: np.ndarray, goals: np.n
     test = (lambda a, b, e: segments_free(scene, e, a, b)) if spec.tests_segments else None
     speed = (lambda points, e: speeds(scene, points, e)) if spec.step.needs_speed else None  # noqa: E731
     return plan(field, starts, goals, env, spec, test, speed)
+
+
+def plan_and_smooth(scene: Scene, field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarray,
+                    spec: PlannerSpec) -> tuple[PlanResult, list, list, float, float]:
+    """The queries planned, then the paths that reached smoothed (``spec.smoothing``), as ``pnmp plan``
+    answers a query: the segments the planner tested are remembered (``remembering``), so smoothing's first
+    test does not repeat them. (the plan, its paths with None where it did not reach, the smoothed ones,
+    seconds of planning, seconds of smoothing)."""
+    with remembering(scene):
+        t0 = time.perf_counter()
+        result = plan_queries(scene, field, starts, goals, env, spec)
+        t1 = time.perf_counter()
+        raw = [p if ok else None for p, ok in zip(result.paths, result.reached)]
+        smoothed = shortcut(scene, raw, env, spec.smoothing).paths if spec.smoothing.enabled else raw
+        return result, raw, smoothed, t1 - t0, time.perf_counter() - t1
 
 
 def single_query_times(scene: Scene, field: TimeField, queries: dict[str, np.ndarray], planner: PlannerSpec,
