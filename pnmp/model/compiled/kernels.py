@@ -27,6 +27,9 @@ ONE, ZERO = np.float32(1), np.float32(0)
 # rows from which a layer's product is one BLAS call (scipy's, as numba's np.dot): below, its fixed cost of
 # packing the weights exceeds the loop's time (docs/results.md, "The compiled backend's parts")
 BLAS_ROWS = 16
+# layer 0's index typed int64 like every computed index: numba compiles a function called with a literal
+# integer once more for that literal, so a literal 0 or 1 would compile a second copy of the layer functions
+FIRST_LAYER = np.int64(0)
 
 
 @njit(cache=True, fastmath=True, error_model="numpy")
@@ -150,11 +153,11 @@ def _encode(x, env, fourier, wt, bias, dims, n_enc):
         for j in range(m):
             feats[r, j], feats[r, m + j] = sin_cos(z[j])
     h = np.empty((rows, width), np.float32)
-    _dense(feats, wt, bias, dims, 0, h)
+    _dense(feats, wt, bias, dims, FIRST_LAYER, h)
     in_slope = np.empty_like(h)
     _softplus(h, in_slope)
     enc_slopes = np.empty((2 * n_enc, rows, width), np.float32)
-    h = _forward_blocks(h, wt, bias, dims, 1, n_enc, enc_slopes)
+    h = _forward_blocks(h, wt, bias, dims, FIRST_LAYER + 1, n_enc, enc_slopes)
     enc = np.empty((rows, width), np.float32)
     _dense(h, wt, bias, dims, 1 + 2 * n_enc, enc)
     return enc, feats, in_slope, enc_slopes
@@ -229,10 +232,10 @@ def tau_and_gradient(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c):
             g_enc[r, f], g_enc[n + r, f] = g_min + t, g_max - t
     g = np.empty((2 * n, width), np.float32)
     _dense_back(g_enc, w, dims, last, g)
-    g = _backward_blocks(g, w, dims, 1, n_enc, enc_slopes)
+    g = _backward_blocks(g, w, dims, FIRST_LAYER + 1, n_enc, enc_slopes)
     _scale(g, in_slope)
     g_feats = np.empty((2 * n, 2 * m), np.float32)
-    _dense_back(g, w, dims, 0, g_feats)
+    _dense_back(g, w, dims, FIRST_LAYER, g_feats)
     grad = np.zeros((n, 2 * d), np.float32)
     for r in range(2 * n):
         b_e, col = fourier[env[r % n]], d * (r // n)
