@@ -67,7 +67,7 @@ def _descend(q, g, beta):
     return out
 
 
-@njit(cache=True, fastmath=True, error_model="numpy")
+@njit(inline="always")   # its three calls inside the descent; a single step is a descent of one iteration
 def _compiled_step(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c, beta):
     """Both ends after one step: the compiled pass, grad T (:func:`_gradients`) and the step (:func:`_descend`)."""
     tau, grad = tau_and_gradient(xs, xg, env, fourier, w, wt, bias, dims, n_enc, n_gen, c)
@@ -221,7 +221,8 @@ class TimeGradients:
         """Both ends after one planner step of length beta S (the module's formula), in the dtype of xs."""
         one = self.compiled_one(len(xs))
         if one is not None:
-            qs, qg = _compiled_step(*one.inputs(xs, xg, env), *one.weights, np.float32(beta))
+            trace_s, trace_g, _ = _compiled_descent(*one.inputs(xs, xg, env), *one.weights, np.float32(beta), 0.0, 1)
+            qs, qg = trace_s[1], trace_g[1]
         else:
             g_s, g_g = self(xs, xg, env)
             qs, qg = _descend(xs.astype(g_s.dtype), g_s, beta), _descend(xg.astype(g_g.dtype), g_g, beta)
