@@ -94,8 +94,8 @@ def compiled_kernels(pytestconfig) -> None:
 @pytest.fixture(scope="session")
 def fork_server(compiled_kernels):
     """This worker's :class:`forked_cli.ForkServer`: stage processes forked from one that has imported the
-    stages, once the kernels are compiled (so that no child compiles them; its tests run last, when they
-    are)."""
+    stages, once the kernels are compiled (so that no child compiles them; its tests run after the long
+    ones, when they are)."""
     from forked_cli import ForkServer
 
     server = ForkServer()
@@ -114,12 +114,12 @@ def pytest_collection_modifyitems(config, items):
     of the quick loop (``-m "not slow"``). Then, over the tests selected, the order made for xdist's
     ``worksteal``, which hands each of the N workers one contiguous 1/N of the list and lets an idle one
     steal from the end of another's: the ``long`` tests, then the other slow ones, are dealt round-robin to
-    the N parts, and the rest fill the parts up in file order (a module's tests stay together, its fixtures
-    made once), but for the tests of the fork server, dealt to the parts' ends: they start once the
-    session's kernel compile has ended (a forked child would compile what it needs itself, or the server
-    wait for it). Each worker starts on its share of the long tests and the short ones fill in; a worker
-    holds the test after the running one, so two long tests dealt to one worker in a row could not be
-    stolen apart."""
+    the N parts, then the tests of the fork server (they start once the session's kernel compile has
+    ended, which it has by then: a forked child would compile what it needs itself, or the server wait for
+    it), and the rest fill the parts up in file order (a module's tests stay together, its fixtures made
+    once). Each worker starts on its share of the long tests and the short ones fill in and end the
+    session, so that the workers end close together; a worker holds the test after the running one, so two
+    long tests dealt to one worker in a row could not be stolen apart."""
     for item in items:
         if SLOW_FIXTURES & set(getattr(item, "fixturenames", ())):
             item.add_marker(pytest.mark.slow)
@@ -130,11 +130,10 @@ def pytest_collection_modifyitems(config, items):
     dealt = sorted((item for item in items if rank[item.nodeid] < 2), key=lambda item: rank[item.nodeid])
     rest = iter([item for item in items if rank[item.nodeid] == 2])
     forked = [item for item in items if rank[item.nodeid] == 3]
-    parts = [dealt[k::workers] for k in range(workers)]
-    ends = [forked[k::workers] for k in range(workers)]
+    parts = [dealt[k::workers] + forked[k::workers] for k in range(workers)]
     sizes = [len(items) // workers] * (workers - 1) + [len(items) - len(items) // workers * (workers - 1)]
-    for part, end, size in zip(parts, ends, sizes):   # the parts as worksteal splits the list: n // N each,
-        part += [item for _, item in zip(range(size - len(part) - len(end)), rest)] + end   # the rest last
+    for part, size in zip(parts, sizes):   # the parts as worksteal splits the list: n // N each, the rest last
+        part += [item for _, item in zip(range(size - len(part)), rest)]
     items[:] = [item for part in parts for item in part] + list(rest)
 
 
