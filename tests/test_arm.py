@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
+import trimesh
 from scipy.spatial.transform import Rotation
 
 from pnmp.robots.fcl_clearance import FclArmChecker
@@ -19,6 +20,8 @@ from pnmp.robots.robot_config import RobotSpec
 from pnmp.robots.urdf import origin_matrix, resolve_urdf, strip_undeclared_attributes
 from pnmp.solids import Obstacles
 from pnmp_app.conf import load_scene
+
+ROOT = Path(__file__).resolve().parent.parent
 
 PI = math.pi
 UR5E = RobotSpec(urdf="airo-models:ur5e", allowed_collisions=[("wrist_1_link", "wrist_3_link")])
@@ -257,3 +260,13 @@ def test_the_arms_motion_frames_are_evenly_spaced_along_the_path():
     assert at[0] == 0 and at[-1] == len(dense) - 1
     np.testing.assert_allclose(arc[at], [0.0, 0.1, 0.2, 0.3, 0.4], atol=0.005 + 1e-9)   # within a step
     np.testing.assert_allclose(dense[at[3]], [0.3, 0, 0, 0, 0, 0], atol=0.005 + 1e-9)   # the corner, 3/4 along
+
+
+def test_the_balls_of_a_mesh_are_the_same_at_every_build():
+    """The UR5 forearm of the shipped MotionBenchMaker robot, whose inside test by embree's rays differs
+    from call to call: its balls (and with them the grids' cache keys and every label) do not."""
+    from pnmp.geometry.link_spheres import interior_centers
+
+    mesh = trimesh.load(ROOT / "benchmarks/motionbenchmaker/ur5/meshes/ur5/collision/forearm.stl")
+    first, again = (interior_centers(mesh, 6, np.random.default_rng(0)) for _ in range(2))
+    assert all(np.array_equal(a, b) for a, b in zip(first, again)) and (first[1] > 0).all()

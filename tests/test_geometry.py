@@ -142,3 +142,19 @@ def test_point_cloud_distance_is_to_the_points_minus_radius(tmp_path):
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         load_scene(write_scene(tmp_path, "points: {path: cloud.xyz, radius: 0.02, grid: 32}"), tmp_path / "cache")
+
+
+def test_parity_inside_is_the_winding_numbers_verdict_for_rays_through_vertices_and_edges():
+    """The exact ray parity against the winding number on closed meshes, at random points and at points
+    whose ray along +z passes exactly through a vertex or the middle of an edge (counted once)."""
+    from pnmp.geometry.surface import parity_inside, winding_number
+
+    rng = np.random.default_rng(0)
+    for mesh in (trimesh.creation.box(extents=(0.4, 0.3, 0.2)), trimesh.creation.icosphere(2, 0.3),
+                 trimesh.creation.annulus(0.1, 0.3, 0.2)):
+        triangles = np.asarray(mesh.triangles)
+        through = np.concatenate([mesh.vertices[:, :2], mesh.vertices[mesh.edges_unique].mean(1)[:, :2]])
+        heights = rng.uniform(*mesh.bounds[:, 2] * 1.2, (len(through), 1))
+        q = np.concatenate([rng.uniform(*mesh.bounds * 1.2, (2000, 3)), np.hstack([through, heights])])
+        q = q[np.abs(mesh.nearest.signed_distance(q)) > 1e-6]   # none on the surface
+        assert np.array_equal(parity_inside(triangles, q), winding_number(triangles, q) > 0.5)

@@ -34,6 +34,7 @@ import torch
 import trimesh
 from scipy.cluster.vq import kmeans2
 
+from pnmp.geometry.surface import parity_inside
 from pnmp.solids import Solid
 
 
@@ -47,13 +48,16 @@ class Balls:
 def interior_centers(mesh: trimesh.Trimesh, count: int, rng: np.random.Generator,
                      samples: int = 3000) -> tuple[np.ndarray, np.ndarray]:
     """At most ``count`` k-means centres of points sampled inside the closed ``mesh``, and rho, each
-    centre's distance to the surface (0 for a centre outside)."""
+    centre's distance to the surface (0 for a centre outside), inside by :func:`parity_inside` (the same
+    balls in every process)."""
+    triangles = np.asarray(mesh.triangles)
     inside = rng.uniform(*mesh.bounds, size=(samples, 3))
-    inside = inside[mesh.contains(inside)]
+    inside = inside[parity_inside(triangles, inside)]
     if len(inside) <= count:
         inside = np.vstack([inside, mesh.vertices.mean(0, keepdims=True)])
     centers = kmeans2(inside, min(count, len(inside)), seed=int(rng.integers(2**31)), minit="++")[0]
-    return centers, np.maximum(trimesh.proximity.signed_distance(mesh, centers), 0.0)
+    distance = trimesh.proximity.closest_point(mesh, centers)[1]
+    return centers, np.where(parity_inside(triangles, centers), distance, 0.0)
 
 
 def fit_balls(mesh: trimesh.Trimesh, count: int, rng: np.random.Generator, edge: float = 0.015) -> Balls:

@@ -77,6 +77,59 @@ def winding_number(triangles: np.ndarray, q: np.ndarray, chunk: int = 2_000_000)
     return out
 
 
+def _edge_side(u: np.ndarray, v: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """The sign of orient(u, v, p + delta) in the xy plane for an infinitesimal delta = (e, e^2): the
+    cross product's sign, and where it is 0 the sign of the perturbation's term, -(v_y - u_y), then
+    (v_x - u_x) (simulation of simplicity). Computed from the edge's lexicographically first end, so that
+    the two triangles of an edge get exactly opposite values and a ray through it counts once."""
+    swap = (u[:, 0] > v[:, 0]) | ((u[:, 0] == v[:, 0]) & (u[:, 1] > v[:, 1]))
+    a, b = np.where(swap[:, None], v, u), np.where(swap[:, None], u, v)
+    cross = (b[:, 0] - a[:, 0]) * (p[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (p[:, 0] - a[:, 0])
+    side = np.sign(cross)
+    side = np.where(side == 0, np.sign(a[:, 1] - b[:, 1]), side)
+    side = np.where(side == 0, np.sign(b[:, 0] - a[:, 0]), side)
+    return np.where(swap, -side, side)
+
+
+def parity_inside(triangles: np.ndarray, q: np.ndarray, cells: int = 32) -> np.ndarray:
+    """Whether each point of ``q`` (N, 3) is inside the closed surface of ``triangles`` (T, 3, 3): an odd
+    number of triangles crossed by the ray from it along +z, the ray perturbed as in :func:`_edge_side`.
+    Exact and deterministic (embree's ray test is neither on some meshes: repeated calls differ). The
+    triangles are binned by their xy bounds in a ``cells`` x ``cells`` grid, so each point tests only the
+    triangles of its cell."""
+    xy = triangles[:, :, :2]
+    lo, hi = xy.min((0, 1)), xy.max((0, 1))
+    size = np.where(hi > lo, (hi - lo) / cells, 1.0)
+    first = np.clip(((xy.min(1) - lo) // size).astype(int), 0, cells - 1)
+    last = np.clip(((xy.max(1) - lo) // size).astype(int), 0, cells - 1)
+    spans = last - first + 1
+    tri = np.repeat(np.arange(len(triangles)), spans[:, 0] * spans[:, 1])
+    offset = np.arange(len(tri)) - np.repeat(np.cumsum(spans[:, 0] * spans[:, 1]) - spans[:, 0] * spans[:, 1],
+                                             spans[:, 0] * spans[:, 1])
+    cell = (first[tri, 0] + offset // spans[tri, 1]) * cells + first[tri, 1] + offset % spans[tri, 1]
+    order = np.argsort(cell, kind="stable")
+    tri, starts = tri[order], np.searchsorted(cell[order], np.arange(cells * cells + 1))
+    inside = np.zeros(len(q), bool)
+    box = ((q[:, :2] >= lo) & (q[:, :2] <= hi)).all(1)
+    at = np.flatnonzero(box)
+    own = np.clip(((q[at, :2] - lo) // size).astype(int), 0, cells - 1)
+    own = own[:, 0] * cells + own[:, 1]
+    counts = starts[own + 1] - starts[own]
+    point = np.repeat(at, counts)
+    cand = tri[np.repeat(starts[own], counts) + np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)]
+    a, b, c, p = triangles[cand, 0], triangles[cand, 1], triangles[cand, 2], q[point]
+    sides = np.stack([_edge_side(a, b, p), _edge_side(b, c, p), _edge_side(c, a, p)])
+    hit = (sides == sides[0]).all(0)
+    # the plane's height over p: z = a_z + (n_x (a_x - p_x) + n_y (a_y - p_y)) / n_z, n the normal
+    n = np.cross(b - a, c - a)
+    flat = n[:, 2] != 0
+    hit &= flat
+    z = a[:, 2] + (n[:, 0] * (a[:, 0] - p[:, 0]) + n[:, 1] * (a[:, 1] - p[:, 1])) / np.where(flat, n[:, 2], 1.0)
+    hit &= z > p[:, 2]
+    np.logical_xor.at(inside, point[hit], True)
+    return inside
+
+
 def inside_test(mesh: trimesh.Trimesh, method: str):
     """A function q -> bool (N,): ``winding`` (winding number > 1/2) or ``parity`` (odd number of ray
     crossings, trimesh with embree)."""
