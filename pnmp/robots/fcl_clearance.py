@@ -8,6 +8,8 @@ else 0. fcl gives primitives a negative penetration depth but a triangle mesh 0 
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import fcl
 import numpy as np
 
@@ -34,10 +36,22 @@ def _transform(pose: np.ndarray) -> fcl.Transform:
     return fcl.Transform(pose[:3, :3], pose[:3, 3])
 
 
+@dataclass(frozen=True)
+class LinkGeometries:
+    """The arm's fcl geometries, link -> [(geometry, pose in the link's frame)]: built once per robot and
+    shared by the checkers of all its environments (a mesh's BVH is most of a checker's memory)."""
+
+    shapes: dict[str, list[tuple[fcl.CollisionGeometry, np.ndarray]]]
+
+    @classmethod
+    def of(cls, arm: SerialArm) -> LinkGeometries:
+        return cls({link: [_geometry(shape) for shape in shapes] for link, shapes in arm.shapes.items()})
+
+
 class FclArmChecker:
     """The arm's collision objects and a broad-phase manager of the scene's obstacles (world frame)."""
 
-    def __init__(self, arm: SerialArm, obstacles: Obstacles):
+    def __init__(self, arm: SerialArm, obstacles: Obstacles, links: LinkGeometries | None = None):
         self.arm = arm
         # keep references to every geometry: fcl objects do not own them from Python's point of view
         placed = [(fcl.Box(*(2 * h)), fcl.Transform(np.asarray(c, float))) for c, h in zip(obstacles.centers, obstacles.halves)]
@@ -48,9 +62,8 @@ class FclArmChecker:
         self.scene.registerObjects(self._obstacles)
         self.scene.setup()
         self.objects: dict[str, list[tuple[fcl.CollisionObject, np.ndarray]]] = {}
-        for link, shapes in arm.shapes.items():
-            for shape in shapes:
-                geom, local = _geometry(shape)
+        for link, shapes in (links or LinkGeometries.of(arm)).shapes.items():
+            for geom, local in shapes:
                 self._geoms.append(geom)
                 self.objects.setdefault(link, []).append((fcl.CollisionObject(geom), local))
         self.robot = fcl.DynamicAABBTreeCollisionManager()

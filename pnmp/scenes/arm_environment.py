@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from pnmp.robots.fcl_clearance import FclArmChecker
+from pnmp.robots.fcl_clearance import FclArmChecker, LinkGeometries
 from pnmp.geometry.link_spheres import ArmBalls
 from pnmp.geometry.sdf_grid import SdfGrid
 from pnmp.robots.arm import SerialArm
@@ -47,14 +47,15 @@ class ArmEnvironment:
 
     @classmethod
     def build(cls, arm: SerialArm, obstacles: Obstacles, balls: ArmBalls, spec: RobotSpec,
-              d_max: float, cache_dir: Path | None = None) -> ArmEnvironment:
-        """The environment of ``obstacles``; a grid with rotated or round solids or meshes is cached in
+              d_max: float, cache_dir: Path | None = None, links: LinkGeometries | None = None) -> ArmEnvironment:
+        """The environment of ``obstacles``, its checker on the robot's shared fcl geometries ``links``
+        (built for it when not given); a grid with rotated or round solids or meshes is cached in
         ``cache_dir`` when given (``SdfGrid.from_obstacles``)."""
         # the grid resolves distances up to the cap plus the largest ball's radius, so that no ball nearer
         # than the cap reads a saturated value
         margin = 2 * d_max + float(balls.radii.max())
         grid = SdfGrid.from_obstacles(obstacles, spec.sdf_resolution, margin, cache_dir)
-        return cls(arm, obstacles, balls, grid, FclArmChecker(arm, obstacles), 2 * d_max)
+        return cls(arm, obstacles, balls, grid, FclArmChecker(arm, obstacles, links), 2 * d_max)
 
     def scene_distance(self, q: np.ndarray) -> np.ndarray:
         """Robot-scene part of the approximation alone, (N,) metres."""

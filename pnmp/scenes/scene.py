@@ -180,6 +180,7 @@ def build_scene(config: SceneConfig, path: Path, cache_dir: Path | None = None) 
     from pnmp.geometry.link_spheres import ArmBalls   # the arm's stack (torch, fcl) only when needed
     from pnmp.solids import Obstacles
     from pnmp.robots.arm import load_arm
+    from pnmp.robots.fcl_clearance import LinkGeometries
     from pnmp.scenes.arm_environment import ArmEnvironment
     from pnmp.scenes.moveit import planning_scene_obstacles
 
@@ -195,7 +196,8 @@ def build_scene(config: SceneConfig, path: Path, cache_dir: Path | None = None) 
         worlds = [Obstacles(e.centers, e.halves) for e in _point_envs(config, path, cache_dir)]
     balls = ArmBalls.build(arm.links, arm.shapes, arm.self_pairs, robot.spheres_per_shape,
                            robot.self_spheres_per_shape, robot.sphere_tolerance)
-    envs = tuple(ArmEnvironment.build(arm, w, balls, robot, config.d_max, cache_dir) for w in worlds)
+    links = LinkGeometries.of(arm)
+    envs = tuple(ArmEnvironment.build(arm, w, balls, robot, config.d_max, cache_dir, links) for w in worlds)
     return with_speed_model(SceneParts(config, envs, path, arm, cache_dir))
 
 
