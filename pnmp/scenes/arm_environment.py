@@ -113,14 +113,15 @@ class ArmEnvironment:
         return np.concatenate(out)
 
     def min_clearance(self, q: np.ndarray, chunk: int = 32) -> float:
-        """min of :meth:`clearance` over the configurations ``q``, exactly, with fcl's distance at few of
-        them: where some collide, the least of theirs (the others' is > 0); else the configurations in
-        the order of :meth:`scene_bound`, a chunk at a time, until the next one's bound is no lower than
-        the least distance found (none after it can be lower)."""
+        """min of :meth:`clearance` over the configurations ``q`` where all are free, exactly, with fcl's
+        distance at few of them: the configurations in the order of :meth:`scene_bound`, a chunk at a time,
+        until the next one's bound is no lower than the least distance found (none after it can be lower).
+        Where some collide, the clearance (<= 0) of the first that does: fcl measures no depth between
+        meshes (0), so a colliding path has no margin to rank, only its verdict."""
         q = np.asarray(q, dtype=np.float64).reshape(-1, self.arm.dof)
         free = self.is_free(q)
         if not free.all():
-            return float(self.clearance(q[~free]).min())
+            return float(self.clearance(q[np.argmin(free)][None]).min())
         bound = self.scene_bound(q)
         order = np.argsort(bound)
         best = np.inf
