@@ -30,7 +30,7 @@ class Bar:
         self.terminal = sys.stdout.isatty()
         self._rich: Progress | None = None
         self._t0 = self._last_time = time.perf_counter()
-        self._last_done = 0.0
+        self._last_done, self._last_description = 0.0, description
 
     def __enter__(self) -> Bar:
         if not self.disable and self.terminal:
@@ -58,14 +58,18 @@ class Bar:
             self._line()
 
     def _due(self) -> bool:
+        """Another tenth done (or all), or 15 s since the last line with something new: more done, or
+        a new description (a batch's iteration while none of its queries ends)."""
         step = LINE_FRACTION * self.total if self.total else 0
-        return (self.completed >= self.total or self.completed - self._last_done >= step
-                or time.perf_counter() - self._last_time >= LINE_SECONDS) and self.completed != self._last_done
+        moved = self.completed != self._last_done
+        return ((self.completed >= self.total or self.completed - self._last_done >= step) and moved
+                or time.perf_counter() - self._last_time >= LINE_SECONDS
+                and (moved or self.description != self._last_description))
 
     def _line(self) -> None:
         now = time.perf_counter()
         print(f"{self.description}: {self.completed:g}/{self.total:g} ({now - self._t0:.0f} s)", flush=True)
-        self._last_time, self._last_done = now, self.completed
+        self._last_time, self._last_done, self._last_description = now, self.completed, self.description
 
 
 def track(items: Iterable[T], description: str, disable: bool = False) -> Iterator[T]:

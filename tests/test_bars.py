@@ -20,3 +20,15 @@ def test_a_bar_says_its_new_description_and_nothing_when_disabled(capsys):
         bar.advance(4)
     [line] = capsys.readouterr().out.splitlines()
     assert line.startswith("feasible queries (1 dropped): 4/4 (")
+
+
+def test_a_batch_none_of_whose_queries_ends_still_says_where_it_is(capsys, monkeypatch):
+    """Every LINE_SECONDS a line with the new description, though the count has not moved; none where
+    neither has."""
+    monkeypatch.setattr(bars, "LINE_SECONDS", 0.0)
+    with bars.Bar("planning", 100) as bar:
+        for it in (1, 2, 2):
+            bar.update(completed=0, description=f"planning (iteration {it} of at most 9)")
+    lines = capsys.readouterr().out.splitlines()
+    assert [line.split(":")[0] for line in lines] == ["planning (iteration 1 of at most 9)",
+                                                      "planning (iteration 2 of at most 9)"]

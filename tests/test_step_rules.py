@@ -50,3 +50,23 @@ def test_a_step_rules_settings_are_checked_by_its_model():
         PlannerSpec.model_validate({"step": {"rule": "halfway", "fraction": 0.7}})
     with pytest.raises(ValidationError, match=r"unknown step rule 'nowhere' \(known: .*halfway"):
         PlannerSpec.model_validate({"step": {"rule": "nowhere"}})
+
+
+def test_the_planner_tells_its_progress_after_each_iteration():
+    """How many queries have ended and the iteration, after each iteration (the halfway rule ends the
+    queries at iterations 4 and 5, as above)."""
+    class Recorder:
+        def __init__(self):
+            self.seen = []
+
+        def update(self, completed=None, description=None):
+            self.seen.append((completed, description))
+
+    spec = PlannerSpec.model_validate({"beta": 0.03, "d_g": 0.05, "max_iters": 50,
+                                       "step": {"rule": "halfway", "fraction": 0.25},
+                                       "join": {"straight_first": False, "line_of_sight_every": 0}})
+    recorder = Recorder()
+    plan(UnitTau(), np.array([[-0.4, 0.0], [0.0, -0.2]]), np.array([[0.4, 0.0], [0.0, 0.2]]), np.zeros(2, int),
+         spec, progress=recorder)
+    assert recorder.seen == [(ended, f"planning (iteration {it} of at most 50)")
+                             for it, ended in enumerate([0, 0, 0, 1, 2], 1)]

@@ -6,7 +6,7 @@ import time
 
 import numpy as np
 
-from pnmp.bars import track
+from pnmp.bars import Bar, track
 from pnmp.model.network import TimeField
 from pnmp.planning.judging import Evaluation, judge, straight_solved, summarise
 from pnmp.planning.metrics import PathCheck, remembering, segments_free
@@ -19,13 +19,13 @@ from pnmp.scenes.speed import speeds
 
 
 def plan_queries(scene: Scene, field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarray,
-                 spec: PlannerSpec) -> PlanResult:
+                 spec: PlannerSpec, progress: Bar | None = None) -> PlanResult:
     """The gradient planner on ``scene``; its segments (the straight one first, joins, line of sight) are
     tested by the success check's own rule (``segments_free``); a step rule that needs the speed (the
     lookahead) reads the scene's."""
     test = (lambda a, b, e: segments_free(scene, e, a, b)) if spec.tests_segments else None
     speed = (lambda points, e: speeds(scene, points, e)) if spec.step.needs_speed else None  # noqa: E731
-    return plan(field, starts, goals, env, spec, test, speed)
+    return plan(field, starts, goals, env, spec, test, speed, progress=progress)
 
 
 def plan_and_smooth(scene: Scene, field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarray,
@@ -61,9 +61,10 @@ def evaluate_neural(scene: Scene, field: TimeField, queries: dict[str, np.ndarra
     ``single_query_samples`` queries, and as many of the hard ones (those the straight segment does not
     solve), planned one at a time: the time metrics are the first queries', ``hard_time_*`` the hard ones'."""
     starts, goals, env = queries["starts"], queries["goals"], queries["env"]
-    t0 = time.perf_counter()
-    result = plan_queries(scene, field, starts, goals, env, planner)
-    batched = (time.perf_counter() - t0) / len(starts)
+    with Bar("planning", len(starts), disable=not progress) as bar:
+        t0 = time.perf_counter()
+        result = plan_queries(scene, field, starts, goals, env, planner, bar)
+        batched = (time.perf_counter() - t0) / len(starts)
     hard = ~straight_solved(scene, queries)
     first = min(single_query_samples, len(starts))
     timed = np.union1d(np.arange(first), np.flatnonzero(hard)[:single_query_samples])

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
+from pnmp.bars import Bar
 from pnmp.model.compiled.blas_threads import one_blas_thread
 from pnmp.model.network import TimeField
 from pnmp.planning.joins import Joins
@@ -72,22 +73,24 @@ class _Traces:
 
 def plan(field: TimeField, starts: np.ndarray, goals: np.ndarray, env: np.ndarray, spec: PlannerSpec,
          segment_free: SegmentTest | None = None, speed: SpeedArrays | None = None,
-         seed: int = 0) -> PlanResult:
+         seed: int = 0, progress: Bar | None = None) -> PlanResult:
     """The paths of a batch of queries by the module's planner. Where it steps from Python (it decides
     between steps, or the field has no single compiled pass for the batch), the pauses between the compiled
     passes' BLAS products let OpenBLAS's threads fall asleep, to be woken again at a cost: it plans with one
-    BLAS thread (``one_blas_thread``). A descent in compiled calls keeps OpenBLAS busy, and its threads."""
+    BLAS thread (``one_blas_thread``). A descent in compiled calls keeps OpenBLAS busy, and its threads.
+    ``progress``, a bar over the queries, is told after each iteration how many have ended and at which
+    iteration the batch is."""
     gradients = TimeGradients.of(field, spec.backend)
     planning = Planning(gradients, np.shape(starts)[1], spec.beta, seed, segment_free, speed)
     step, joins = make_step(spec.step, planning), Joins(spec.join, spec.d_g, segment_free)
     plain = step.plain and joins.plain and spec.restart is None
     stepwise = not plain or gradients.compiled_one(len(starts)) is None
     with one_blas_thread(len(starts)) if stepwise else nullcontext():
-        return _plan(gradients, starts, goals, env, spec, step, joins, seed, plain)
+        return _plan(gradients, starts, goals, env, spec, step, joins, seed, plain, progress)
 
 
 def _plan(gradients: TimeGradients, starts: np.ndarray, goals: np.ndarray, env: np.ndarray, spec: PlannerSpec,
-          step: StepRule, joins: Joins, seed: int, plain: bool) -> PlanResult:
+          step: StepRule, joins: Joins, seed: int, plain: bool, progress: Bar | None = None) -> PlanResult:
     """:func:`plan` with the field's passes and the call's rules; ``plain``: nothing but d_g and line of
     sight decides between gradient steps."""
     dtype = np.float32 if gradients.dtype == torch.float32 else np.float64
@@ -121,6 +124,7 @@ def _plan(gradients: TimeGradients, starts: np.ndarray, goals: np.ndarray, env: 
                 met = joins.joined(qs, qg, env, active, np.zeros(len(active), bool), True)
                 done_at[active[met]] = it - 1
                 active = active[~met]
+            _report(progress, n - len(active), it - 1, spec.max_iters)
             continue
         qs[active], qg[active] = step.step(qs[active], qg[active], env[active])
         gap = np.linalg.norm(qs - qg, axis=1)
@@ -133,9 +137,15 @@ def _plan(gradients: TimeGradients, starts: np.ndarray, goals: np.ndarray, env: 
         met = joins.joined(qs, qg, env, active, gap[active] < spec.d_g, every > 0 and it % every == 0)
         done_at[active[met]] = it
         active = active[~met]
+        _report(progress, n - len(active), it, spec.max_iters)
         it += 1
     paths, entries = traces.paths()
     count = np.zeros(n, int) if restarts is None else restarts.restarts
     last = entries - count   # a restart's iteration records two points: the step's end and the jump's
     reached = done_at >= 0
     return PlanResult(paths=paths, reached=reached, iterations=last, restarts=count)
+
+
+def _report(progress: Bar | None, ended: int, it: int, max_iters: int) -> None:
+    if progress is not None:
+        progress.update(completed=ended, description=f"planning (iteration {it} of at most {max_iters})")
