@@ -91,6 +91,11 @@ def _edge_side(u: np.ndarray, v: np.ndarray, p: np.ndarray) -> np.ndarray:
     return np.where(swap, -side, side)
 
 
+def _within(counts: np.ndarray) -> np.ndarray:
+    """0, 1, ..., c - 1 for each count c, concatenated: each element's place in its group."""
+    return np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)
+
+
 def parity_inside(triangles: np.ndarray, q: np.ndarray, cells: int = 32) -> np.ndarray:
     """Whether each point of ``q`` (N, 3) is inside the closed surface of ``triangles`` (T, 3, 3): an odd
     number of triangles crossed by the ray from it along +z, the ray perturbed as in :func:`_edge_side`.
@@ -104,8 +109,7 @@ def parity_inside(triangles: np.ndarray, q: np.ndarray, cells: int = 32) -> np.n
     last = np.clip(((xy.max(1) - lo) // size).astype(int), 0, cells - 1)
     spans = last - first + 1
     tri = np.repeat(np.arange(len(triangles)), spans[:, 0] * spans[:, 1])
-    offset = np.arange(len(tri)) - np.repeat(np.cumsum(spans[:, 0] * spans[:, 1]) - spans[:, 0] * spans[:, 1],
-                                             spans[:, 0] * spans[:, 1])
+    offset = _within(spans[:, 0] * spans[:, 1])
     cell = (first[tri, 0] + offset // spans[tri, 1]) * cells + first[tri, 1] + offset % spans[tri, 1]
     order = np.argsort(cell, kind="stable")
     tri, starts = tri[order], np.searchsorted(cell[order], np.arange(cells * cells + 1))
@@ -116,7 +120,7 @@ def parity_inside(triangles: np.ndarray, q: np.ndarray, cells: int = 32) -> np.n
     own = own[:, 0] * cells + own[:, 1]
     counts = starts[own + 1] - starts[own]
     point = np.repeat(at, counts)
-    cand = tri[np.repeat(starts[own], counts) + np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)]
+    cand = tri[np.repeat(starts[own], counts) + _within(counts)]
     a, b, c, p = triangles[cand, 0], triangles[cand, 1], triangles[cand, 2], q[point]
     sides = np.stack([_edge_side(a, b, p), _edge_side(b, c, p), _edge_side(c, a, p)])
     hit = (sides == sides[0]).all(0)
