@@ -16,7 +16,7 @@ import numpy as np
 from pnmp.files import read_json
 from pnmp.planning.moveit_requests import read_request
 from pnmp.robots.arm import load_arm
-from pnmp.robots.fcl_clearance import FclArmChecker
+from pnmp.robots.fcl_clearance import FclArmChecker, LinkGeometries
 from pnmp.scenes.moveit import planning_scene_obstacles
 from pnmp.scenes.scene import WORKSPACE_HALF
 from pnmp_app.conf import load_scene_config
@@ -30,13 +30,14 @@ def check(scenario: str) -> dict:
     start_time = time.process_time()
     config, path = load_scene_config(f"mbm_{scenario}")
     arm = load_arm(config.robot, path.parent)
+    links = LinkGeometries.of(arm)   # the robot's fcl geometries, shared by every planning scene's checker
     queries_path = path.parent.parent.parent / QUERIES.format(scenario)
     queries = read_json(queries_path, "queries file")
     invalid = []
     for i, (name, env) in enumerate(zip(queries["moveit_requests"], queries["env"])):
         scene = path.parent / config.environments[env].moveit_scene
         ends = np.stack([arm.normalised(t) for t in read_request(queries_path.parent / name, arm)])
-        free = FclArmChecker(arm, planning_scene_obstacles(scene, arm.world_frames, arm.base_pose)).is_free(ends)
+        free = FclArmChecker(arm, planning_scene_obstacles(scene, arm.world_frames, arm.base_pose), links).is_free(ends)
         inside = np.all(np.abs(ends) <= WORKSPACE_HALF + 1e-9, axis=1)
         reasons = [f"{end} {'in collision' if ok else 'outside the joint limits'}"
                    for end, ok, good in zip(("start", "goal"), inside, free & inside) if not good]
