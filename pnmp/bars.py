@@ -62,9 +62,9 @@ class Bar:
         a new description (a batch's iteration while none of its queries ends)."""
         step = LINE_FRACTION * self.total if self.total else 0
         moved = self.completed != self._last_done
-        return ((self.completed >= self.total or self.completed - self._last_done >= step) and moved
-                or time.perf_counter() - self._last_time >= LINE_SECONDS
-                and (moved or self.description != self._last_description))
+        tenth = (self.completed >= self.total or self.completed - self._last_done >= step) and moved
+        new = moved or self.description != self._last_description
+        return tenth or (time.perf_counter() - self._last_time >= LINE_SECONDS and new)
 
     def _line(self) -> None:
         now = time.perf_counter()

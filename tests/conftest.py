@@ -125,8 +125,7 @@ def pytest_collection_modifyitems(config, items):
             item.add_marker(pytest.mark.slow)
     yield
     workers = getattr(config, "workerinput", {}).get("workercount", 1)   # each xdist worker orders its own list
-    rank = {item.nodeid: 3 if "fork_server" in getattr(item, "fixturenames", ()) else 0
-            if item.get_closest_marker("long") else 1 if item.get_closest_marker("slow") else 2 for item in items}
+    rank = {item.nodeid: _share(item) for item in items}
     dealt = sorted((item for item in items if rank[item.nodeid] < 2), key=lambda item: rank[item.nodeid])
     rest = iter([item for item in items if rank[item.nodeid] == 2])
     forked = [item for item in items if rank[item.nodeid] == 3]
@@ -135,6 +134,13 @@ def pytest_collection_modifyitems(config, items):
     for part, size in zip(parts, sizes):   # the parts as worksteal splits the list: n // N each, the rest last
         part += [item for _, item in zip(range(size - len(part)), rest)]
     items[:] = [item for part in parts for item in part] + list(rest)
+
+
+def _share(item) -> int:
+    """Where a test goes in a worker's share: 0 long, 1 slow, 3 the fork server's, 2 the rest."""
+    if "fork_server" in getattr(item, "fixturenames", ()):
+        return 3
+    return 0 if item.get_closest_marker("long") else 1 if item.get_closest_marker("slow") else 2
 
 
 REPO = Path(__file__).resolve().parent.parent
