@@ -228,6 +228,22 @@ def test_speed_oracle_reads_the_arm_on_tensors(scene):
     assert scene.d_min / scene.d_max - 1e-6 <= s.min() and s.max() <= 1   # S* in [d_min / d_max, 1]
 
 
+def test_the_planners_speed_of_rows_in_several_cabinets_is_each_cabinets_own(scene):
+    """``speeds`` of rows mixed over both cabinets (numpy passes, the chunks splitting a cabinet's rows) is
+    each cabinet's own ``Scene.speed`` of its rows (torch's passes) to float32's rounding."""
+    from pnmp.scenes.speed import speeds
+
+    rng = np.random.default_rng(3)
+    n = 2 * scene.envs[0].check_chunk + 37
+    x = rng.uniform(-0.5, 0.5, (n, 6)).astype(np.float32)
+    env = rng.integers(0, 2, n)
+    mixed = speeds(scene, x, env)
+    for e in (0, 1):
+        np.testing.assert_allclose(mixed[env == e], scene.speed(e, x[env == e]), rtol=0, atol=1e-5)
+    same = np.zeros(n, np.int64)
+    assert (speeds(scene, x, same) != speeds(scene, x, same + 1)).any()   # a row's own cabinet counts
+
+
 def test_the_arms_speed_check_bounds_how_fast_its_balls_move(scene):
     """The sufficient condition's K bounds the balls' speed at configurations it was not estimated at, and
     the chosen d_min passes the condition at twice itself with E* = sqrt(6)."""

@@ -74,8 +74,8 @@ def _resolved(scene: str, preset: str, method: str | None):
 def test_a_robot_scene_without_settings_gets_the_rules():
     """mbm_bookshelf_small (its robot and its 100 worlds, nothing else) at the smoke preset: the planner's
     beta = 0.3 d_max / L, d_g = 2 beta, max_iters = 7 sqrt(d) / beta, no straight segment first; bellman's
-    planner at the same beta with restarts of a tenth of the diagonal; data and epochs times d / 2, the
-    pairs and queries shared by the 100 worlds."""
+    planner by the same rules at 3 d_max / L, its lookahead's candidates segment-tested, with restarts of a
+    tenth of the diagonal; data and epochs times d / 2, the pairs and queries shared by the 100 worlds."""
     config, path, run = _resolved("mbm_bookshelf_small", "smoke", "bellman")
     size = robot_size(load_arm(config.robot, path.parent))
     beta = step_and_join(size, config.d_max)["beta"]
@@ -84,8 +84,10 @@ def test_a_robot_scene_without_settings_gets_the_rules():
     assert run.train.epochs == 3 * smoke["train"]["epochs"] and run.model.fourier_std == 0.5
     assert run.evaluate.queries_per_env == 1 and not run.evaluate.feasible.enabled
     planner = planner_spec(config, path, run)
-    assert planner.beta == pytest.approx(beta) and planner.d_g == pytest.approx(2 * beta)
-    assert planner.restart.jump == pytest.approx(0.1 * math.sqrt(6) / beta) and not planner.step.fallback.free_only
+    own = 10 * beta
+    assert planner.beta == pytest.approx(own) and planner.d_g == pytest.approx(2 * own)
+    assert planner.max_iters == math.ceil(7 * math.sqrt(6) / own) and planner.step.fallback.free_only
+    assert planner.restart.jump == pytest.approx(0.1 * math.sqrt(6) / own)
     assert run.method.speed_grid is None and run.method.roadmap_nodes is None   # over the smoke preset's sizes
     plain = planner_spec(config, path, load_run_config(config, path, "smoke", "pntfields"))
     local = load_run_config(config, path, "smoke", "bellman_local")   # bellman's training, the scene's planner

@@ -146,19 +146,21 @@ class ArmBalls:
 
     @cached_property
     def arrays(self) -> BallArrays:
-        """The covering balls as numpy float32 arrays (:meth:`world` and :meth:`ball_gaps` of numpy poses)."""
+        """The balls as numpy float32 arrays (:meth:`world`, :meth:`ball_gaps` and :meth:`self_distance` of numpy
+        poses)."""
         starts = lambda groups, count: np.searchsorted(groups, np.arange(count))  # noqa: E731
         return BallArrays(self.centers.numpy(), self.radii.numpy(), self.cover_a.numpy(),
                           self.cover_b.numpy(), starts(self.owner.numpy(), len(self.links)),
-                          starts(self.cover_pair.numpy(), self.pair_count))
+                          starts(self.cover_pair.numpy(), self.pair_count), self.self_centers.numpy(),
+                          self.self_radii.numpy(), self.pair_a.numpy(), self.pair_b.numpy())
 
     def world(self, rotations: list, translations: list, which: str = "cover"):
         """Centres in the world, (K, 3, N): R_l c + t_l with the link poses of :meth:`ChainKinematics.poses`
         ((3, 3, N) transposed rotations, (3, N) translations), of the covering balls, the self-collision
-        balls (``which``: "cover" | "self"); numpy float32 for numpy poses (covering balls only)."""
+        balls (``which``: "cover" | "self"); numpy float32 for numpy poses."""
         numeric = isinstance(rotations[0], np.ndarray)
         local, counts = {"cover": (self.arrays.centers if numeric else self.centers, self.counts),
-                         "self": (self.self_centers, self.self_counts)}[which]
+                         "self": (self.arrays.self_centers if numeric else self.self_centers, self.self_counts)}[which]
         n = rotations[0].shape[-1]
         out = (np.empty((len(local), 3, n), np.float32) if numeric
                else torch.empty(len(local), 3, n, dtype=rotations[0].dtype))
@@ -169,12 +171,17 @@ class ArmBalls:
 
     def scene_distance(self, centers: torch.Tensor, sdf) -> torch.Tensor:
         """min_k (sdf(c_k) - r_k), (N,), with ``sdf`` a lower bound of the scene's distance at points
-        (S, 3, N) -> (S, N)."""
+        (S, 3, N) -> (S, N); numpy for numpy centres."""
+        if isinstance(centers, np.ndarray):
+            return (sdf(centers) - self.arrays.radii[:, None]).min(0)
         return (sdf(centers) - self.radii[:, None].to(centers.dtype)).amin(0)
 
-    def self_distance(self, centers: torch.Tensor, cap: float) -> torch.Tensor:
+    def self_distance(self, centers, cap: float):
         """min over the self-collision ball pairs of non-adjacent links of |c_i - c_j| - s_i - s_j at world
-        ``centers`` (T, 3, N) of the self balls, (N,), capped at ``cap``."""
+        ``centers`` (T, 3, N) of the self balls, (N,), capped at ``cap``; numpy for numpy centres."""
+        if isinstance(centers, np.ndarray):
+            b = self.arrays
+            return np.minimum(self._gaps(centers, b.pair_a, b.pair_b, b.self_radii).min(0), cap)
         return self._gaps(centers, self.pair_a, self.pair_b, self.self_radii).amin(0).clamp_max(cap)
 
     @staticmethod
@@ -220,9 +227,9 @@ class ArmBalls:
 
 @dataclass(frozen=True)
 class BallArrays:
-    """:class:`ArmBalls`' covering balls as numpy float32 arrays, and where each link's balls and each pair
-    of links' ball pairs start (both are stacked group after group; every link has balls, a pair of links
-    without ball pairs reads +inf)."""
+    """:class:`ArmBalls`' covering and self-collision balls as numpy float32 arrays, and where each link's
+    balls and each pair of links' ball pairs start (both are stacked group after group; every link has
+    balls, a pair of links without ball pairs reads +inf)."""
 
     centers: np.ndarray       # (S, 3)
     radii: np.ndarray         # (S,)
@@ -230,6 +237,10 @@ class BallArrays:
     cover_b: np.ndarray       # (R,)
     link_start: np.ndarray    # (L,)
     pair_start: np.ndarray    # (len(self_pairs),)
+    self_centers: np.ndarray  # (T, 3), the self-collision balls
+    self_radii: np.ndarray    # (T,)
+    pair_a: np.ndarray        # (P,)
+    pair_b: np.ndarray        # (P,)
 
     def per_link(self, values: np.ndarray) -> np.ndarray:
         """min over each link's balls of values (S, N) -> (L, N)."""

@@ -97,6 +97,21 @@ class FclArmChecker:
             out[i] = min(d, 0.0) if d > 0 and self._self_collides() else d
         return out
 
+    def link_distances(self, q: np.ndarray, links: np.ndarray) -> np.ndarray:
+        """fcl's distance (metres) of link ``links[i]`` (its index in ``arm.links``) at configuration q[i] to the
+        scene, (N,): the robot-scene distance of :meth:`clearance` restricted to one link's objects."""
+        poses = self._poses(q)
+        request = fcl.DistanceRequest(enable_signed_distance=True)
+        out = np.full(len(q), np.inf)
+        for i, l in enumerate(np.asarray(links).tolist()):
+            link = self._links[l]
+            for obj, local in self.objects.get(link, []):
+                obj.setTransform(_transform(poses[link][i] @ local))
+                data = fcl.DistanceData(request, fcl.DistanceResult())
+                self.scene.distance(obj, data, fcl.defaultDistanceCallback)
+                out[i] = min(out[i], data.result.min_distance)
+        return out
+
     def _poses(self, q: np.ndarray) -> dict[str, np.ndarray]:
         return {k: v.double().numpy() for k, v in self.arm.link_poses(q).items()}
 

@@ -24,6 +24,9 @@ from pnmp.robots.arm import SerialArm
 
 STEP_CLEARANCE = 0.3   # a gradient step (beta S) moves no point by more than 0.3 d_max, as beta = 0.03 at
                        # d_max 0.1 (demo2d, C3D, the planner's defaults) and 0.01 at 0.03 (maze6) do
+BELLMAN_STEP_CLEARANCE = 3.0   # bellman's step (its lookahead's candidates, each segment-tested) moves no point
+                               # by more than 3 d_max: its 0.1 is 1 (C3D, demo2d) to 3.3 (maze6) d_max on the
+                               # point scenes, the top of that range
 JOIN_STEPS = 2.0       # d_g: two shortest steps (the planner's defaults, C3D)
 CROSSINGS = 7.0        # max_iters: seven diagonals sqrt(d) of the C-space in shortest steps (C3D 400 x 0.03
                        # = 6.9 sqrt(3), maze6 1000 x 0.01 = 7.1 sqrt(2))
@@ -69,21 +72,19 @@ def robot_size(arm: SerialArm, samples: int = 256, seed: int = 0, eps: float = 1
     return RobotSize(arm.dof, math.sqrt(largest))
 
 
-def step_and_join(size: RobotSize, d_max: float) -> dict[str, float]:
-    """beta = STEP_CLEARANCE d_max / L (a step of beta S moves no link point by more than 0.3 d_max) and
-    d_g = JOIN_STEPS beta, as ``planner:`` keys."""
-    beta = STEP_CLEARANCE * d_max / size.lipschitz
-    return {"beta": beta, "d_g": JOIN_STEPS * beta}
+def step_and_join(size: RobotSize, d_max: float, clearance: float = STEP_CLEARANCE) -> dict[str, Any]:
+    """beta = clearance d_max / L (a step of beta S moves no link point by more than ``clearance`` d_max),
+    d_g = JOIN_STEPS beta and max_iters = 7 sqrt(d) / beta, as ``planner:`` keys."""
+    beta = clearance * d_max / size.lipschitz
+    return {"beta": beta, "d_g": JOIN_STEPS * beta, "max_iters": math.ceil(CROSSINGS * math.sqrt(size.dof) / beta)}
 
 
 def planner_defaults(size: RobotSize, d_max: float) -> dict[str, Any]:
-    """The planner of a robot's scene (``planner:`` keys): beta and d_g by :func:`step_and_join`,
-    max_iters = 7 sqrt(d) / beta; no straight segment first and no line of sight (a robot's segment is a
-    check point every ``robot.path_step_rad``, whose tests cost more than the steps they save); the
-    repairing planner's row on."""
-    steps = step_and_join(size, d_max)
-    return {**steps, "max_iters": math.ceil(CROSSINGS * math.sqrt(size.dof) / steps["beta"]),
-            "join": {"straight_first": False, "line_of_sight_every": 0}, "repair": {"enabled": True}}
+    """The planner of a robot's scene (``planner:`` keys): beta, d_g and max_iters by :func:`step_and_join`;
+    no straight segment first and no line of sight (a robot's segment is a check point every
+    ``robot.path_step_rad``, whose tests cost more than the steps they save); the repairing planner's row on."""
+    return {**step_and_join(size, d_max), "join": {"straight_first": False, "line_of_sight_every": 0},
+            "repair": {"enabled": True}}
 
 
 def method_defaults(size: RobotSize, d_max: float, method: dict[str, Any]) -> dict[str, dict[str, Any]]:
@@ -91,17 +92,13 @@ def method_defaults(size: RobotSize, d_max: float, method: dict[str, Any]) -> di
     reads S* from the robot's clearance and bounds no target by a roadmap (``speed_grid`` and
     ``roadmap_nodes`` null, as their ``auto`` gives a robot, over a preset's sizes for point robots: no grid
     covers a joint space, and a roadmap's edges would be exact segment tests). Where the file has a planner
-    of its own, it takes the scene's beta and d_g and restarts that jump a tenth of the C-space's diagonal,
-    and where its step falls back on the lookahead, the lookahead's candidates are not segment-tested
-    (``free_only: false``, since each test is hundreds of exact ones: the step itself must be safe)."""
+    of its own, its beta, d_g and max_iters are :func:`step_and_join`'s at BELLMAN_STEP_CLEARANCE d_max
+    (the steps its file tests segment by segment may be longer than the scene planner's untested ones), and
+    its restarts jump a tenth of the C-space's diagonal."""
     bellman: dict[str, Any] = {"speed_grid": None, "roadmap_nodes": None}
-    own = method.get("planner") or {}
-    if own:
-        steps = step_and_join(size, d_max)
-        jump = RESTART_DIAGONAL * math.sqrt(size.dof) / steps["beta"]
-        bellman["planner"] = {**steps, "restart": {"jump": jump}}
-        if "fallback" in (own.get("step") or {}):
-            bellman["planner"]["step"] = {"fallback": {"free_only": False}}
+    if method.get("planner"):
+        steps = step_and_join(size, d_max, BELLMAN_STEP_CLEARANCE)
+        bellman["planner"] = {**steps, "restart": {"jump": RESTART_DIAGONAL * math.sqrt(size.dof) / steps["beta"]}}
     return {"bellman": bellman}
 
 

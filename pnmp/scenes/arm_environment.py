@@ -81,54 +81,55 @@ class ArmEnvironment:
         return torch.cat(parts) if parts else torch.zeros(0)
 
     def _chunk(self, x: torch.Tensor, scene: bool, own: bool) -> torch.Tensor:
-        rotations, translations = self.arm.kinematics.poses(self.arm.joints(x), self.arm.links)
-        d = torch.full((len(x),), self.cap)
-        if scene:
-            d = torch.minimum(d, self.balls.scene_distance(self.balls.world(rotations, translations), self.grid))
-        if own:
-            centers = self.balls.world(rotations, translations, "self")
-            d = torch.minimum(d, self.balls.self_distance(centers, self.cap))
-        return d
+        return _distances((self,), x, np.zeros(len(x), np.int64), scene, own)
 
     def clearance(self, q: np.ndarray) -> np.ndarray:
         return self.exact.clearance(np.asarray(q, dtype=np.float64))
 
-    @torch.no_grad()
     def scene_bound(self, q: np.ndarray) -> np.ndarray:
-        """A lower bound of the exact robot-scene distance, (N,) metres: min_k (sdf(c_k) - r_k) with the
-        obstacles' exact signed distance at the covering balls' centres (uncapped), or, where meshes have
-        no exact one, the grid's read (a lower bound, capped at its margin), less ``proof_margin``."""
+        """A lower bound of the exact robot-scene distance, (N,) metres: the least of :meth:`link_bounds`."""
+        return self.link_bounds(q).min(1)
+
+    @torch.no_grad()
+    def link_bounds(self, q: np.ndarray) -> np.ndarray:
+        """A lower bound of each link's exact distance to the scene, (N, L) metres in ``arm.links``' order:
+        min over the link's covering balls of sdf(c_k) - r_k, with the obstacles' exact signed distance at the
+        balls' centres (uncapped), or, where meshes have no exact one, the grid's read (a lower bound, capped
+        at its margin), less ``proof_margin``."""
         x = torch.as_tensor(np.asarray(q, dtype=np.float32).reshape(-1, self.arm.dof))
         radii = self.balls.radii.double().numpy()
-        out = [np.zeros(0)]
+        out = [np.zeros((0, len(self.arm.links)))]
         for i in range(0, len(x), self.chunk):
             rotations, translations = self.arm.kinematics.poses(self.arm.joints(x[i : i + self.chunk]), self.arm.links)
             world = self.balls.world(rotations, translations)                                   # (S, 3, N)
             if self.obstacles.analytic:
                 centers = world.permute(2, 0, 1).double().numpy()                                  # (N, S, 3)
-                sdf = self.obstacles.signed_distance(centers.reshape(-1, 3)).reshape(len(centers), -1)
+                sdf = self.obstacles.signed_distance(centers.reshape(-1, 3)).reshape(len(centers), -1).T
             else:
-                sdf = self.grid(world).T.double().numpy()
-            out.append((sdf - radii).min(1) - self.proof_margin)
+                sdf = self.grid(world).double().numpy()
+            out.append(self.balls.arrays.per_link(sdf - radii[:, None]).T - self.proof_margin)
         return np.concatenate(out)
 
     def min_clearance(self, q: np.ndarray, chunk: int = 32) -> float:
         """min of :meth:`clearance` over the configurations ``q`` where all are free, exactly, with fcl's
-        distance at few of them: the configurations in the order of :meth:`scene_bound`, a chunk at a time,
-        until the next one's bound is no lower than the least distance found (none after it can be lower).
-        Where some collide, the clearance (<= 0) of the first that does: fcl measures no depth between
-        meshes (0), so a colliding path has no margin to rank, only its verdict."""
+        distance of few links at few of them: the (configuration, link) pairs in the order of
+        :meth:`link_bounds`, a chunk at a time, until the next one's bound is no lower than the least link
+        distance found (none after it can be lower; a free configuration's clearance is its least link's
+        distance to the scene). Where some collide, the clearance (<= 0) of the first that does: fcl measures
+        no depth between meshes (0), so a colliding path has no margin to rank, only its verdict."""
         q = np.asarray(q, dtype=np.float64).reshape(-1, self.arm.dof)
         free = self.is_free(q)
         if not free.all():
             return float(self.clearance(q[np.argmin(free)][None]).min())
-        bound = self.scene_bound(q)
-        order = np.argsort(bound)
+        bound = self.link_bounds(q)
+        flat = bound.reshape(-1)
+        order = np.argsort(flat, kind="stable")
         best = np.inf
-        for k in range(0, len(q), chunk):
-            if bound[order[k]] >= best:
+        for k in range(0, len(order), chunk):
+            if flat[order[k]] >= best:
                 break
-            best = min(best, float(self.clearance(q[order[k : k + chunk]]).min()))
+            conf, link = np.divmod(order[k : k + chunk], bound.shape[1])
+            best = min(best, float(self.exact.link_distances(q[conf], link).min()))
         return best
 
     def ball_gaps(self, q: np.ndarray) -> tuple[tuple[list[np.ndarray], list[np.ndarray]], np.ndarray, np.ndarray]:
@@ -182,3 +183,39 @@ class ArmEnvironment:
         """Whether every point of each segment a_i -> b_i at ``resolution`` (largest joint step) is free by
         :meth:`is_free`, both ends within ``bound`` of 0 (``pnmp.scenes.arm_segments``)."""
         return arm_segments.segments_free(self, a, b, resolution, bound)
+
+
+def signed_distances(envs: tuple[ArmEnvironment, ...], q: np.ndarray, env: np.ndarray) -> np.ndarray:
+    """``signed_distance`` of each configuration q (N, dof) in its environment envs[env_i], (N,) metres, for
+    environments of one arm and one set of balls, in numpy (float64 kinematics of the float32
+    configurations: torch's cost per operation dominates at a planner's batches): the rows sorted by
+    environment, then ``check_chunk`` at a time (the self-collision part's (ball pairs, N) temporaries stay
+    in cache) the kinematics and the self-collision part of the whole chunk in one pass, the grid's read per
+    environment's slice of it (rows in many environments cost about one pass, not one each)."""
+    env = np.asarray(env, np.int64)
+    order = np.argsort(env, kind="stable")
+    x = np.asarray(q, dtype=np.float32).reshape(-1, envs[0].arm.dof)[order].astype(np.float64)
+    out = np.empty(len(env))
+    for i in range(0, len(x), envs[0].check_chunk):
+        rows = order[i : i + envs[0].check_chunk]
+        out[rows] = _distances(envs, x[i : i + envs[0].check_chunk], env[rows], True, True)
+    return out
+
+
+def _distances(envs: tuple[ArmEnvironment, ...], x, env: np.ndarray, scene: bool, own: bool):
+    """min(robot-scene part, self-collision part, cap) of rows x (N, dof) in environments envs[env], ``env``
+    sorted: a float32 torch tensor for float32 x (a float32 tensor), numpy float32 for numpy x (float64)."""
+    first = envs[0]
+    arm, balls = first.arm, first.balls
+    numeric = isinstance(x, np.ndarray)
+    lower = np.minimum if numeric else torch.minimum
+    rotations, translations = arm.kinematics.poses(arm.joints(x), arm.links)
+    d = np.full(len(x), first.cap, np.float32) if numeric else torch.full((len(x),), first.cap)
+    if scene:
+        world = balls.world(rotations, translations)
+        bounds = [0, *(np.flatnonzero(np.diff(env)) + 1).tolist(), len(env)]
+        for lo, hi in zip(bounds[:-1], bounds[1:]):
+            d[lo:hi] = lower(d[lo:hi], balls.scene_distance(world[..., lo:hi], envs[int(env[lo])].grid))
+    if own:
+        d = lower(d, balls.self_distance(balls.world(rotations, translations, "self"), first.cap))
+    return d
