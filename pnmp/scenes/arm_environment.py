@@ -3,7 +3,8 @@ normalised joint angles.
 
 ``signed_distance`` is the fast batched approximation (balls covering the links against a grid of the
 scene's signed distance, smaller balls for self-collision; metres, ``pnmp.geometry.link_spheres``), used
-for sampling, labels and the speed oracle (``signed_distance_torch``); ``clearance`` is python-fcl's exact
+for sampling, labels and the speed oracle (``signed_distance_torch``), and by the planner for rows in
+many environments at once (:func:`signed_distances`, in numpy); ``clearance`` is python-fcl's exact
 robot-scene distance, 0 where two non-adjacent links touch. ``is_free`` gives fcl's collision test's
 verdicts, asking fcl only about the links and link pairs that the covering balls do not prove free: the
 same verdicts at a fraction of the cost. ``segments_free`` is the success check's segment test, by
