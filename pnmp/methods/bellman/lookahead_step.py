@@ -6,9 +6,9 @@ spread directions, and the other end itself (T(other, other) = 0) when it is wit
 is below every candidate's total; c(q, q') = |q' - q| mean_j 1/S at the midpoints of ``pieces`` equal
 pieces. The candidates, the pieces and the totals are compiled loops over best_step's formulas
 (``moved``, ``piece_midpoints``, ``segment_cost``); the spread directions are best_step's, drawn for many
-rows at once (``SpreadDirections``). With the segment test, only the candidates along free segments are
-costed: tau from ``TimeGradients.tau_rows`` (compiled on the CPU) and S from the scene on numpy
-arrays, every piece of every such candidate in one call.
+rows at once (``SpreadDirections``): tau from ``TimeGradients.tau_rows`` (compiled on the CPU) and S from
+the scene on numpy arrays, every piece of every candidate in one call. With the segment test, the
+candidates are tested in the order of their totals until one is free.
 """
 
 from __future__ import annotations
@@ -85,14 +85,12 @@ def _midpoints(q, ends, row, col, pieces):
 
 
 @njit(cache=True, fastmath=True, error_model="numpy")
-def _choose(q, ends, other, row, col, at_pieces, tau):
-    """The end q' of least total per row among the costed ends ends[row, col]: c(q, q') + T(q', other), with
-    c = |q' - q| mean_p 1/S over the segment's pieces (S: ``at_pieces`` (M, pieces)) and T = |other - q'| /
-    tau (tau (M,); the join, the last column, has T(other, other) = 0). The first minimum, so the join wins
-    only when strictly cheaper; q itself for a row with no costed end."""
-    n, k, d = ends.shape
-    best = np.full(n, np.inf)
-    chosen = q.copy()
+def _totals(q, ends, other, row, col, at_pieces, tau):
+    """The total c(q, q') + T(q', other) of each costed end ends[row, col] (M,), with c = |q' - q| mean_p 1/S
+    over the segment's pieces (S: ``at_pieces`` (M, pieces)) and T = |other - q'| / tau (tau (M,); the join,
+    the last column, has T(other, other) = 0)."""
+    k, d = ends.shape[1], ends.shape[2]
+    out = np.empty(len(row))
     for m in range(len(row)):
         r, c = row[m], col[m]
         length, rest = 0.0, 0.0
@@ -102,38 +100,46 @@ def _choose(q, ends, other, row, col, at_pieces, tau):
         slow = 0.0
         for p in range(at_pieces.shape[1]):
             slow += 1.0 / at_pieces[m, p]
-        total = np.sqrt(length) * slow / at_pieces.shape[1]
+        out[m] = np.sqrt(length) * slow / at_pieces.shape[1]
         if c < k - 1:
-            total += np.sqrt(rest) / tau[m]
-        if total < best[r]:   # (row, col) in row-major order: the first minimum
-            best[r] = total
-            for j in range(d):
-                chosen[r, j] = ends[r, c, j]
-    return chosen
+            out[m] += np.sqrt(rest) / tau[m]
+    return out
 
 
 def lookahead_step(passes: Passes, q: np.ndarray, other: np.ndarray, env: np.ndarray, spread: np.ndarray,
                    speed: SpeedArrays, beta: float, pieces: int,
                    segment_free: SegmentTest | None = None) -> np.ndarray:
-    """The chosen q' (N, d) for rows q (N, d) going to ``other`` (N, d) in environments ``env`` (N,), among the
-    step towards ``other`` and those along ``spread`` (N, K, d). With ``segment_free`` (``free_steps``) only
-    candidates along free segments are taken; a row with none stays where it is."""
+    """The chosen q' (N, d) for rows q (N, d) going to ``other`` (N, d) in environments ``env`` (N,): the end of
+    least total among the step towards ``other``, those along ``spread`` (N, K, d) and the join within beta
+    (the first such end in that order where totals tie). With ``segment_free`` (``free_steps``), the least
+    total among the ends along free segments: each row's ends are tested in the order of their totals, one
+    per row and round, until one is free (the same choice as testing them all, in a test or two); a row
+    with none stays where it is."""
     ends, near = _ends(q, other, spread, beta)
     k = ends.shape[1]
-    taken = np.ones((len(q), k), bool)   # the ends whose total is computed: the join within beta, free ones
+    taken = np.ones((len(q), k), bool)   # the ends whose total is computed: the join only within beta
     taken[:, -1] = near
-    if segment_free is not None:
-        row, col = np.nonzero(taken)
-        taken[row, col] = segment_free(q[row], ends[row, col], env[row])
-    row, col = np.nonzero(taken)   # (views with strides: the kernels' one signature, with or without the test)
-    if not len(row):
-        return q.copy()
+    row, col = np.nonzero(taken)   # (views with strides: the kernels' one signature)
     midpoints = _midpoints(q, ends, row, col, pieces)
     at_pieces = speed(midpoints, np.repeat(env[row], pieces)).reshape(len(row), pieces)
     step = col < k - 1   # a candidate, not the join: its T(q', other) from tau
     tau = np.ones(len(row), np.float32)
     tau[step] = passes.tau_rows(ends[row[step], col[step]], row[step], other, env)
-    return _choose(q, ends, other, row, col, at_pieces, tau)
+    ranked = np.lexsort((col, _totals(q, ends, other, row, col, at_pieces, tau), row))   # by row, then total
+    first = np.searchsorted(row[ranked], np.arange(len(q)))   # where each row's ends start, least total first
+    if segment_free is None:
+        return ends[np.arange(len(q)), col[ranked[first]]]
+    count = np.bincount(row, minlength=len(q))
+    chosen, pending = q.copy(), np.arange(len(q))
+    for rank in range(k):
+        pending = pending[count[pending] > rank]
+        if not len(pending):
+            break
+        cols = col[ranked[first[pending] + rank]]
+        free = segment_free(q[pending], ends[pending, cols], env[pending])
+        chosen[pending[free]] = ends[pending[free], cols[free]]
+        pending = pending[~free]
+    return chosen
 
 
 @register("lookahead")
