@@ -27,20 +27,16 @@ import numpy as np  # noqa: E402
 
 def _wall(root: Path) -> tuple[Path, list[str], np.ndarray, np.ndarray]:
     from conftest import WALL_SCENE
-    from test_train_and_plan import TINY
+    from test_train_and_plan import GOAL, START, TINY
 
     (root / "wall.yaml").write_text(WALL_SCENE)
-    return root / "wall.yaml", TINY, np.array([-0.3, -0.2]), np.array([0.3, -0.2])
+    return root / "wall.yaml", TINY, START, GOAL
 
 
 def _rooms(root: Path) -> tuple[Path, list[str], np.ndarray, np.ndarray]:
-    import trimesh
-    from test_mesh_plan import ROOMS, SCENE, TINY
+    from test_mesh_plan import GOAL, START, TINY, write_rooms
 
-    boxes = [trimesh.creation.box(bounds=np.array(b, float)) for b in ROOMS]
-    trimesh.util.concatenate(boxes).export(root / "rooms.obj")
-    (root / "rooms.yaml").write_text(SCENE)
-    return root / "rooms.yaml", TINY, np.array([-0.25, -0.3, 0.0]), np.array([0.25, -0.3, 0.0])
+    return write_rooms(root), TINY, START, GOAL
 
 
 RECIPES = {"wall": _wall, "rooms": _rooms}

@@ -4,6 +4,8 @@ benchmarks/tiny_models.py; docs/results.md, "The tests' tiny models")."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 import numpy as np
@@ -33,18 +35,24 @@ TINY = [   # a small network (32 features, width 32), so that the test stays sho
     "train.field_images_every=1000", "model.fourier_std=0.5",
     "model.fourier_features=32", "model.encoder_width=32", "model.encoder_blocks=1", "model.generator_blocks=2",
 ]
+START, GOAL = np.array([-0.25, -0.3, 0.0]), np.array([0.25, -0.3, 0.0])   # either side of the divider
+
+
+def write_rooms(folder: Path) -> Path:
+    """The rooms as ``folder/rooms.obj`` and their scene file ``folder/rooms.yaml`` (returned)."""
+    mesh = trimesh.util.concatenate([trimesh.creation.box(bounds=np.array(b, float)) for b in ROOMS])
+    mesh.export(folder / "rooms.obj")
+    (folder / "rooms.yaml").write_text(SCENE)
+    return folder / "rooms.yaml"
 
 
 @pytest.mark.slow
 def test_mesh_scene_plans_through_the_doorway(tmp_path):
-    mesh = trimesh.util.concatenate([trimesh.creation.box(bounds=np.array(b, float)) for b in ROOMS])
-    mesh.export(tmp_path / "rooms.obj")
-    (tmp_path / "rooms.yaml").write_text(SCENE)
-    ctx = make_context(str(tmp_path / "rooms.yaml"), "cpu", "bellman", TINY, root=tmp_path)
+    ctx = make_context(str(write_rooms(tmp_path)), "cpu", "bellman", TINY, root=tmp_path)
     for stage in (sample, label, train):
         stage.run(ctx)
 
-    start, goal = np.array([-0.25, -0.3, 0.0]), np.array([0.25, -0.3, 0.0])
+    start, goal = START, GOAL
     assert not check_path(ctx.scene, 0, np.stack([start, goal]), start, goal).success
     field, _ = load_time_field(ctx.model_file, device())
     result = plan_queries(ctx.scene, field, start[None], goal[None], np.array([0]), run_planner(ctx))

@@ -19,8 +19,9 @@ from pnmp_app.context import make_context
 from pnmp_app.cli import app
 from pnmp.planning.metrics import check_path
 
-# The cpu preset, shortened, with a quarter of its network (34k parameters, a third of the time per step).
 METHOD = "bellman"
+START, GOAL = np.array([-0.3, -0.2]), np.array([0.3, -0.2])   # either side of the wall, below its door
+# The cpu preset, shortened, with a quarter of its network (34k parameters, a third of the time per step).
 TINY = [
     "data.pairs_per_env=40000", "train.epochs=90", "train.steps_per_epoch=4", "train.batch_size=1000",
     "train.field_images_every=1000",
@@ -36,7 +37,7 @@ def test_trained_model_plans_around_the_wall(wall_scene, tmp_path):
     for stage in (sample, label, train, queries):
         stage.run(ctx)
 
-    start, goal = np.array([-0.3, -0.2]), np.array([0.3, -0.2])
+    start, goal = START, GOAL
     assert not check_path(ctx.scene, 0, np.stack([start, goal]), start, goal).success
 
     result = CliRunner().invoke(app, ["plan", "--scene", str(wall_scene), "--preset", "cpu", "--method", METHOD,
