@@ -121,12 +121,16 @@ def test_postprocess_reports_smoothed_and_repaired_rows(scene):
     shown = [paths[0], paths[1], None]   # the third did not finish: evaluation sees no path
     checks = judge(scene, queries, shown)
     single = np.array([0.01, 0.02, np.nan])   # the third query not planned alone
+    smoothing = np.array([0.004, 0.006, np.nan])   # and each path smoothed right after its planning
     metrics = {**summarise(checks, queries["env"], single), "time_s_batched_per_query": 0.01}
     spec = PlannerSpec(smoothing=SPEC, repair=RepairSpec(enabled=True, time_limit_s=1.0))
-    ev = postprocess(scene, queries, Evaluation(metrics, shown, checks, planned, single), spec)
+    ev = postprocess(scene, queries, Evaluation(metrics, shown, checks, planned, single, smoothing_times=smoothing), spec)
     m = ev.metrics
     assert m["success_rate"] == pytest.approx(1 / 3) and m["length_mean"] < 0.8 < m["length_mean_raw"]
-    assert m["time_s_mean"] > m["time_s_mean_raw"] == pytest.approx(0.015) and m["smoothing_time_s_mean"] > 0
+    assert m["time_s_mean_raw"] == pytest.approx(0.015) and m["smoothing_time_s_mean"] == pytest.approx(0.005)
+    assert m["time_s_mean"] == pytest.approx(0.02)   # planning and smoothing, per query timed alone
+    with pytest.raises(ValueError, match="without their smoothing"):
+        postprocess(scene, queries, Evaluation(metrics, shown, checks, planned, single), spec)
     assert m["time_s_batched_per_query"] > 0.01 and m["smoothing_reverted"] == 0
     assert m["repair_success_rate"] == 1 and m["repair_needed_rate"] == pytest.approx(2 / 3)
     assert m["repair_fixed_rate"] == 1 and m["repair_length_mean"] < 0.8 and 0 < m["repair_time_share"] < 1

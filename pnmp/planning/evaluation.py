@@ -44,15 +44,16 @@ def plan_and_smooth(scene: Scene, field: TimeField, starts: np.ndarray, goals: n
 
 
 def single_query_times(scene: Scene, field: TimeField, queries: dict[str, np.ndarray], planner: PlannerSpec,
-                       rows: np.ndarray, progress: bool = False) -> np.ndarray:
-    """(Q,) seconds of planning each query of ``rows`` alone (the latency a single user sees), NaN elsewhere."""
+                       rows: np.ndarray, progress: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """(Q,) seconds of planning each query of ``rows`` alone and (Q,) seconds of then smoothing its path
+    (``planner.smoothing``; 0 when off), NaN elsewhere: the latency a single user of ``pnmp plan`` sees,
+    each query planned and smoothed as :func:`plan_and_smooth` answers it."""
     starts, goals, env = queries["starts"], queries["goals"], queries["env"]
-    times = np.full(len(env), np.nan)
+    planning, smoothing = np.full(len(env), np.nan), np.full(len(env), np.nan)
     for i in track(rows, description="single-query timing", disable=not progress):
-        t0 = time.perf_counter()
-        plan_queries(scene, field, starts[i : i + 1], goals[i : i + 1], env[i : i + 1], planner)
-        times[i] = time.perf_counter() - t0
-    return times
+        *_, planning[i], smoothing[i] = plan_and_smooth(scene, field, starts[i : i + 1], goals[i : i + 1],
+                                                        env[i : i + 1], planner)
+    return planning, smoothing
 
 
 def evaluate_neural(scene: Scene, field: TimeField, queries: dict[str, np.ndarray], planner: PlannerSpec,
@@ -68,7 +69,7 @@ def evaluate_neural(scene: Scene, field: TimeField, queries: dict[str, np.ndarra
     hard = ~straight_solved(scene, queries)
     first = min(single_query_samples, len(starts))
     timed = np.union1d(np.arange(first), np.flatnonzero(hard)[:single_query_samples])
-    single = single_query_times(scene, field, queries, planner, timed, progress) if len(timed) else None
+    single, smoothing = single_query_times(scene, field, queries, planner, timed, progress) if len(timed) else (None, None)
     if single is None:   # no query planned alone: the batched time per query stands for each
         first = None
     paths = [p if r else None for p, r in zip(result.paths, result.reached)]
@@ -83,7 +84,7 @@ def evaluate_neural(scene: Scene, field: TimeField, queries: dict[str, np.ndarra
         "restarts_mean": float(result.restarts.mean()),
         "straight_line_success_rate": float(np.mean(~hard)),
     })
-    return postprocess(scene, queries, Evaluation(metrics, paths, checks, result, single, first, hard), planner)
+    return postprocess(scene, queries, Evaluation(metrics, paths, checks, result, single, first, hard, smoothing), planner)
 
 
 def postprocess(scene: Scene, queries: dict[str, np.ndarray], ev: Evaluation, spec: PlannerSpec) -> Evaluation:
@@ -92,7 +93,8 @@ def postprocess(scene: Scene, queries: dict[str, np.ndarray], ev: Evaluation, sp
 
     Smoothed, the metrics are the smoothed paths': ``length_mean`` and ``margin_mean`` (the planner's own
     paths' as ``length_mean_raw``, ``margin_mean_raw``); ``time_s_*`` is each single-query plan's time
-    plus the smoothing of that query alone, its test of which segments are free included (without it:
+    plus the smoothing of its path right after it (``ev.smoothing_times``, as ``pnmp plan`` answers a
+    query: the test of which segments are free included, those its planner tested remembered; without it:
     ``time_s_mean_raw``), ``smoothing_time_s_mean`` the latter's mean; ``time_s_batched_per_query``
     includes the batch's smoothing (which reuses the success check's verdicts). The success rate is
     unchanged: smoothing changes successful paths only, by free segments (a path the check would fail
@@ -104,7 +106,6 @@ def postprocess(scene: Scene, queries: dict[str, np.ndarray], ev: Evaluation, sp
     and ``repair_time_share`` (its share of the repaired row's batched time)."""
     env, q = queries["env"], len(queries["env"])
     metrics, paths, checks = dict(ev.metrics), list(ev.paths), list(ev.checks)
-    timed = np.flatnonzero(np.isfinite(ev.single_times)) if ev.single_times is not None else np.zeros(0, int)
     times = ev.single_times   # None: no query planned alone, the batched time per query stands for each
 
     def summary(judged: list[PathCheck], seconds: np.ndarray | None, batched: float) -> dict[str, float]:
@@ -118,9 +119,9 @@ def postprocess(scene: Scene, queries: dict[str, np.ndarray], ev: Evaluation, sp
         for i in range(q):
             if ok[i] and i not in reverted:
                 paths[i], checks[i] = smoothed.paths[i], new[i]
-        alone = np.full(q, np.nan)
-        for i in timed:
-            alone[i] = shortcut(scene, [ev.paths[i] if ok[i] else None], env[i : i + 1], spec.smoothing).seconds
+        alone = ev.smoothing_times
+        if times is not None and alone is None:
+            raise ValueError("postprocess: queries timed alone without their smoothing's times")
         times = times + alone if times is not None else None
         batched = metrics["time_s_batched_per_query"] + smoothed.seconds / q
         raw = summarise(ev.checks, env)
@@ -129,7 +130,7 @@ def postprocess(scene: Scene, queries: dict[str, np.ndarray], ev: Evaluation, sp
                        **({"hard_time_s_median_raw": metrics["hard_time_s_median"]}
                           if "hard_time_s_median" in metrics else {}),
                        time_s_batched_per_query=batched,
-                       smoothing_time_s_mean=float(np.nanmean(alone[: ev.first])) if len(timed) else smoothed.seconds / q,
+                       smoothing_time_s_mean=float(np.nanmean(alone[: ev.first])) if times is not None else smoothed.seconds / q,
                        smoothing_time_s_batched_per_query=smoothed.seconds / q,
                        smoothing_reverted=float(len(reverted)))
         metrics.update(summary(checks, times, batched))
@@ -150,4 +151,4 @@ def postprocess(scene: Scene, queries: dict[str, np.ndarray], ev: Evaluation, sp
                        repair_time_s_per_query=float(fixed.seconds.mean()),
                        repair_time_s_batched_per_query=batched,
                        repair_time_share=float(fixed.seconds.mean() / batched))
-    return Evaluation(metrics, paths, checks, ev.planned, ev.single_times, ev.first, ev.hard)
+    return Evaluation(metrics, paths, checks, ev.planned, ev.single_times, ev.first, ev.hard, ev.smoothing_times)
