@@ -134,8 +134,10 @@ def test_dvc_repro_smoke(tmp_path, empty_store, monkeypatch, request):
     assert rrt.tags["method"] == "rrt_connect" and rrt.params["baseline.type"] == "ompl" and "train.epochs" not in rrt.params
     assert set(rrt.metrics) >= {"success_rate", "time_s_median", "length_mean", "margin_mean"}
 
-    # A 2 x 2 grid (two methods, two seeds each) through DVC's queue with two workers, its data and
-    # baselines from DVC's run cache, then `pnmp grid`: one row per method over its seeds.
+    # A 2 x 2 grid (two methods, two seeds each) through DVC's queue with two workers, queued on a commit of
+    # the data's lock and results (the run cache holds no stage with an uncached output) so that its
+    # experiments skip the data stages and baselines (their MLflow runs below: train and evaluate only), then
+    # `pnmp grid`: one row per method over its seeds.
     git = ["git", "-c", "user.name=t", "-c", "user.email=t@t"]
     _sh([*git, "add", "-A"], project, env)
     _sh([*git, "commit", "-q", "-m", "the smoke pipeline's results"], project, env)
