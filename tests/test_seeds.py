@@ -10,6 +10,7 @@ from pnmp.errors import PnmpError
 from pnmp.planning.significance import mcnemar_p, paired_p, wilson_interval
 from pnmp_app.compare import markdown_table, paired_tests
 from pnmp_app.context import make_context, pipeline_rows
+from pnmp_app.grid import rows_of
 from pnmp_app.seeds import aggregate_seeds, split_seed, with_seed
 
 
@@ -28,6 +29,13 @@ def test_the_pipeline_rows_name_every_seed_of_every_method(tmp_path):
     params.write_text("methods: [a]\nseeds: [-1]\nbaselines: [rrt]\n")
     with pytest.raises(PnmpError, match=r"params.yaml: seeds: expected a list of training seeds .*got \[-1\]"):
         pipeline_rows("s", params)
+
+
+def test_a_grid_of_one_experiment_per_seed_has_the_rows_of_one_experiment_over_every_seed():
+    common = {"scenes": ["arm"], "baselines": ["rrt"], "expert_methods": []}
+    per_seed = [{**common, "methods": [m], "seeds": [k]} for m in ("a", "b") for k in (0, 1)]
+    per_method = [{**common, "methods": [m], "seeds": [0, 1]} for m in ("a", "b")]
+    assert rows_of(per_seed) == rows_of(per_method) == {"arm": ["a.seed0", "a.seed1", "b.seed0", "b.seed1", "rrt"]}
 
 
 def _row(method: str, solved: np.ndarray, train_time: float) -> dict:
