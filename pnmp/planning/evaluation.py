@@ -46,7 +46,7 @@ def plan_and_smooth(scene: Scene, field: TimeField, starts: np.ndarray, goals: n
 def single_query_times(scene: Scene, field: TimeField, queries: dict[str, np.ndarray], planner: PlannerSpec,
                        rows: np.ndarray, progress: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """(Q,) seconds of planning each query of ``rows`` alone and (Q,) seconds of then smoothing its path
-    (``planner.smoothing``; 0 when off), NaN elsewhere: the latency a single user of ``pnmp plan`` sees,
+    (``planner.smoothing``; next to none when off), NaN elsewhere: the latency a single user of ``pnmp plan`` sees,
     each query planned and smoothed as :func:`plan_and_smooth` answers it."""
     starts, goals, env = queries["starts"], queries["goals"], queries["env"]
     planning, smoothing = np.full(len(env), np.nan), np.full(len(env), np.nan)
@@ -60,7 +60,8 @@ def evaluate_neural(scene: Scene, field: TimeField, queries: dict[str, np.ndarra
                     single_query_samples: int, progress: bool = False) -> Evaluation:
     """Batched planning of every query (time per query = wall time / Q), then the first
     ``single_query_samples`` queries, and as many of the hard ones (those the straight segment does not
-    solve), planned one at a time: the time metrics are the first queries', ``hard_time_*`` the hard ones'."""
+    solve), planned (and smoothed) one at a time: the time metrics are the first queries', ``hard_time_*``
+    the hard ones'."""
     starts, goals, env = queries["starts"], queries["goals"], queries["env"]
     with Bar("planning", len(starts), disable=not progress) as bar:
         t0 = time.perf_counter()
@@ -69,7 +70,8 @@ def evaluate_neural(scene: Scene, field: TimeField, queries: dict[str, np.ndarra
     hard = ~straight_solved(scene, queries)
     first = min(single_query_samples, len(starts))
     timed = np.union1d(np.arange(first), np.flatnonzero(hard)[:single_query_samples])
-    single, smoothing = single_query_times(scene, field, queries, planner, timed, progress) if len(timed) else (None, None)
+    single, smoothing = (single_query_times(scene, field, queries, planner, timed, progress) if len(timed)
+                         else (None, None))
     if single is None:   # no query planned alone: the batched time per query stands for each
         first = None
     paths = [p if r else None for p, r in zip(result.paths, result.reached)]
@@ -84,7 +86,8 @@ def evaluate_neural(scene: Scene, field: TimeField, queries: dict[str, np.ndarra
         "restarts_mean": float(result.restarts.mean()),
         "straight_line_success_rate": float(np.mean(~hard)),
     })
-    return postprocess(scene, queries, Evaluation(metrics, paths, checks, result, single, first, hard, smoothing), planner)
+    return postprocess(scene, queries, Evaluation(metrics, paths, checks, result, single, first, hard, smoothing),
+                       planner)
 
 
 def postprocess(scene: Scene, queries: dict[str, np.ndarray], ev: Evaluation, spec: PlannerSpec) -> Evaluation:
@@ -130,7 +133,8 @@ def postprocess(scene: Scene, queries: dict[str, np.ndarray], ev: Evaluation, sp
                        **({"hard_time_s_median_raw": metrics["hard_time_s_median"]}
                           if "hard_time_s_median" in metrics else {}),
                        time_s_batched_per_query=batched,
-                       smoothing_time_s_mean=float(np.nanmean(alone[: ev.first])) if times is not None else smoothed.seconds / q,
+                       smoothing_time_s_mean=(float(np.nanmean(alone[: ev.first])) if times is not None
+                                              else smoothed.seconds / q),
                        smoothing_time_s_batched_per_query=smoothed.seconds / q,
                        smoothing_reverted=float(len(reverted)))
         metrics.update(summary(checks, times, batched))

@@ -25,7 +25,7 @@ class Evaluation:
     single_times: np.ndarray | None = None   # (Q,) seconds of each query planned alone, NaN where not timed
     first: int | None = None                 # the time metrics' sample: the first queries (None: every timed one)
     hard: np.ndarray | None = None           # (Q,) bool: the queries the straight segment does not solve
-    smoothing_times: np.ndarray | None = None   # (Q,) seconds of smoothing each query's path planned alone, NaN where not timed
+    smoothing_times: np.ndarray | None = None   # (Q,) seconds smoothing each path planned alone, NaN: not timed
 
 
 def judge(scene: Scene, queries: dict[str, np.ndarray], paths: list[np.ndarray | None]) -> list[PathCheck]:
